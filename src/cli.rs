@@ -1,0 +1,365 @@
+//! The command line: arguments in, files and text out.
+//!
+//! `hypercast check`, `eval` and `bench` are thin shells over the library. Every failure becomes a message
+//! with the file and, where there is one, the line and column; nothing here panics on bad input.
+
+use crate::eval::{EvalOptions, Evaluator, Status, Tape};
+use crate::hyperfun::{self, diag, Options};
+use crate::ir::Program;
+use anyhow::{anyhow, bail, Context, Result};
+use clap::{Parser, Subcommand};
+use std::io::{BufRead, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+/// The model `hypercast` opens when it is given no file.
+pub const BUNDLED_EXAMPLE: (&str, &str) =
+    ("examples/torus.hf", include_str!("../examples/torus.hf"));
+
+#[derive(Parser, Debug)]
+#[command(name = "hypercast", version, about = "Ray cast HyperFun (FRep) models", long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Check models and print their diagnostics; exits with 1 if any has an error.
+    Check {
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+        /// The object to check as the rendered one (default: my_model, else the first object).
+        #[arg(long)]
+        object: Option<String>,
+        /// Print the lowered IR of each model that compiles.
+        #[arg(long)]
+        dump_ir: bool,
+        /// One line per diagnostic instead of source excerpts.
+        #[arg(long)]
+        short: bool,
+    },
+    /// Evaluate F at points read as lines `x y z` (coordinates past the model's dimension are ignored).
+    Eval {
+        file: PathBuf,
+        #[arg(long)]
+        object: Option<String>,
+        /// Values of the a[] array, comma separated; missing entries are 0.
+        #[arg(short = 'a', value_name = "V1,V2,...")]
+        params: Option<String>,
+        /// The file of points, or `-` for standard input (the default).
+        #[arg(long, value_name = "FILE|-")]
+        points: Option<String>,
+    },
+    /// Measure front-end and evaluator speed on a model.
+    Bench {
+        file: PathBuf,
+        #[arg(long)]
+        object: Option<String>,
+        /// Points to evaluate on one thread.
+        #[arg(long, default_value_t = 1_000_000)]
+        points: usize,
+        /// Repetitions of parse + sema; the median is reported.
+        #[arg(long, default_value_t = 200)]
+        runs: usize,
+    },
+}
+
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() {
+                ExitCode::from(2)
+            } else {
+                ExitCode::SUCCESS
+            };
+        }
+    };
+    match run(cli) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<ExitCode> {
+    match cli.command {
+        None => bundled_demo(),
+        Some(Command::Check {
+            files,
+            object,
+            dump_ir,
+            short,
+        }) => {
+            let mut failed = false;
+            for f in &files {
+                let text = read_model(f)?;
+                let (ok, _) = check_text(
+                    &f.display().to_string(),
+                    &text,
+                    object.clone(),
+                    short,
+                    dump_ir,
+                );
+                failed |= !ok;
+            }
+            Ok(if failed {
+                ExitCode::FAILURE
+            } else {
+                ExitCode::SUCCESS
+            })
+        }
+        Some(Command::Eval {
+            file,
+            object,
+            params,
+            points,
+        }) => {
+            let program = load_program(&file, object)?;
+            let params = parse_list(params.as_deref().unwrap_or(""), "-a")?;
+            let tape = Tape::new(&program, &EvalOptions::default());
+            let mut ev = Evaluator::new(&tape);
+            ev.set_params(&params);
+            let source = points.unwrap_or_else(|| "-".to_string());
+            let reader: Box<dyn BufRead> = if source == "-" {
+                Box::new(std::io::stdin().lock())
+            } else {
+                let f = std::fs::File::open(&source)
+                    .with_context(|| format!("can't read the points file `{source}`"))?;
+                Box::new(std::io::BufReader::new(f))
+            };
+            let out = std::io::stdout();
+            let mut out = std::io::BufWriter::new(out.lock());
+            let label = if source == "-" { "<stdin>" } else { &source };
+            let mut point = Vec::with_capacity(4);
+            for (n, line) in reader.lines().enumerate() {
+                let line = line.with_context(|| format!("can't read `{label}`"))?;
+                point.clear();
+                if !parse_point(&line, &mut point).map_err(|col| {
+                    anyhow!(
+                        "{label}:{}:{col}: expected a number, found `{}`",
+                        n + 1,
+                        line[col - 1..].split_whitespace().next().unwrap_or("")
+                    )
+                })? {
+                    continue;
+                }
+                let v = ev.eval(&point);
+                if ev.status() == Status::LoopCap {
+                    eprintln!(
+                        "warning: {label}:{}: a while loop ran past {} iterations; F is NaN",
+                        n + 1,
+                        EvalOptions::default().loop_cap
+                    );
+                }
+                writeln!(out, "{v}")?;
+            }
+            out.flush()?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Bench {
+            file,
+            object,
+            points,
+            runs,
+        }) => {
+            let text = read_model(&file)?;
+            let options = Options { object };
+            bench(
+                &file.display().to_string(),
+                &text,
+                &options,
+                points,
+                runs.max(1),
+            )
+        }
+    }
+}
+
+/// Until the IDE lands, `hypercast` with no arguments checks and evaluates the bundled example.
+fn bundled_demo() -> Result<ExitCode> {
+    let (name, text) = BUNDLED_EXAMPLE;
+    println!(
+        "hypercast {}: no file given, so checking and evaluating the bundled example {name}.",
+        env!("CARGO_PKG_VERSION")
+    );
+    println!(
+        "(The IDE is not built yet; see README.md for `hypercast check` and `hypercast eval`.)\n"
+    );
+    let (ok, program) = check_text(name, text, None, false, false);
+    let Some(program) = program.filter(|_| ok) else {
+        bail!("the bundled example does not compile");
+    };
+    let tape = Tape::new(&program, &EvalOptions::default());
+    let mut ev = Evaluator::new(&tape);
+    println!(
+        "object `{}`: {} instructions",
+        program.root().name,
+        tape.len()
+    );
+    for p in [
+        [0.0, 0.0, 0.0],
+        [3.0, 0.0, 0.0],
+        [0.0, 3.0, 1.0],
+        [5.0, 5.0, 5.0],
+    ] {
+        let v = ev.eval(&p);
+        let side = if v >= 0.0 { "inside" } else { "outside" };
+        println!("  F({}, {}, {}) = {v:<24} {side}", p[0], p[1], p[2]);
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn read_model(path: &Path) -> Result<String> {
+    let bytes = std::fs::read(path).with_context(|| format!("can't read `{}`", path.display()))?;
+    String::from_utf8(bytes).map_err(|e| {
+        let text = String::from_utf8_lossy(e.as_bytes());
+        let at = e.utf8_error().valid_up_to();
+        let lc = diag::LineIndex::new(&text).line_col(&text, at as u32);
+        anyhow!("{}:{lc}: the file is not UTF-8 text", path.display())
+    })
+}
+
+/// Compiles and prints diagnostics. Returns whether it compiled without errors, and the program.
+fn check_text(
+    name: &str,
+    text: &str,
+    object: Option<String>,
+    short: bool,
+    dump_ir: bool,
+) -> (bool, Option<Program>) {
+    let compiled = hyperfun::compile(text, &Options { object });
+    let rendered = if short {
+        diag::render_short(name, text, &compiled.diagnostics)
+    } else {
+        diag::render(name, text, &compiled.diagnostics)
+    };
+    eprint!("{rendered}");
+    let ok = !compiled.has_errors();
+    if let (true, Some(p)) = (dump_ir, &compiled.program) {
+        print!("{}", p.dump());
+    }
+    (ok, compiled.program)
+}
+
+fn load_program(path: &Path, object: Option<String>) -> Result<Program> {
+    let text = read_model(path)?;
+    let name = path.display().to_string();
+    let (ok, program) = check_text(&name, &text, object, false, false);
+    match program {
+        Some(p) if ok => Ok(p),
+        _ => bail!("`{name}` has errors"),
+    }
+}
+
+/// Parses `1,2.5,-3` (the `-a` list). An empty string is an empty list.
+fn parse_list(s: &str, flag: &str) -> Result<Vec<f64>> {
+    if s.trim().is_empty() {
+        return Ok(Vec::new());
+    }
+    s.split(',')
+        .map(|v| {
+            v.trim()
+                .parse::<f64>()
+                .map_err(|_| anyhow!("{flag}: `{v}` is not a number (expected a comma-separated list such as 1,0.5,2)"))
+        })
+        .collect()
+}
+
+/// Reads whitespace-separated numbers into `out`. Blank lines and lines starting with `#` yield `Ok(false)`;
+/// a bad number yields its 1-based column.
+fn parse_point(line: &str, out: &mut Vec<f64>) -> Result<bool, usize> {
+    let t = line.trim_start();
+    if t.is_empty() || t.starts_with('#') {
+        return Ok(false);
+    }
+    let mut col = 0;
+    for word in line.split_inclusive(char::is_whitespace) {
+        let w = word.trim_end();
+        if !w.is_empty() {
+            let v = w
+                .parse::<f64>()
+                .map_err(|_| line[..col].chars().count() + 1)?;
+            out.push(v);
+        }
+        col += word.len();
+    }
+    Ok(true)
+}
+
+fn bench(
+    name: &str,
+    text: &str,
+    options: &Options,
+    points: usize,
+    runs: usize,
+) -> Result<ExitCode> {
+    let mut times = Vec::with_capacity(runs);
+    let mut program = None;
+    for _ in 0..runs {
+        let t = Instant::now();
+        let c = hyperfun::compile(text, options);
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+        program = c.program;
+    }
+    let Some(program) = program else {
+        let c = hyperfun::compile(text, options);
+        eprint!("{}", diag::render(name, text, &c.diagnostics));
+        bail!("`{name}` has errors");
+    };
+    times.sort_by(f64::total_cmp);
+    let parse_ms = times[times.len() / 2];
+
+    let t = Instant::now();
+    let tape = Tape::new(&program, &EvalOptions::default());
+    let tape_ms = t.elapsed().as_secs_f64() * 1e3;
+    let mut ev = Evaluator::new(&tape);
+    // A fixed pseudo-random cloud in [-2, 2]^3: the same work on every run.
+    let mut state = 0x9E37_79B9_7F4A_7C15u64;
+    let mut next = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+    };
+    let cloud: Vec<[f64; 3]> = (0..points).map(|_| [next(), next(), next()]).collect();
+    let mut out = vec![0.0; points];
+    let t = Instant::now();
+    ev.eval_batch(&cloud, &mut out);
+    let eval_s = t.elapsed().as_secs_f64();
+    let checksum: f64 = out.iter().filter(|v| v.is_finite()).sum();
+
+    println!("model            {name} (object `{}`)", program.root().name);
+    println!("parse + sema     {parse_ms:.3} ms (median of {runs})");
+    println!(
+        "tape             {} instructions, built in {tape_ms:.3} ms",
+        tape.len()
+    );
+    println!(
+        "eval             {points} points in {eval_s:.3} s on one thread ({:.1} ns/point; checksum {checksum:.6e})",
+        eval_s * 1e9 / points.max(1) as f64
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn points_and_lists() {
+        let mut p = Vec::new();
+        assert_eq!(parse_point("1 2.5\t-3", &mut p), Ok(true));
+        assert_eq!(p, vec![1.0, 2.5, -3.0]);
+        p.clear();
+        assert_eq!(parse_point("   ", &mut p), Ok(false));
+        assert_eq!(parse_point("1 zz 3", &mut p), Err(3));
+        assert_eq!(parse_list("1, 2,3", "-a").unwrap(), vec![1.0, 2.0, 3.0]);
+        assert!(parse_list("1,,3", "-a").is_err());
+    }
+}

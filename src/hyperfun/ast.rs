@@ -1,0 +1,142 @@
+//! The syntax tree the parser builds: what the text says, with a span beside every node.
+//!
+//! Names are already classified (variable, array, function, object), because HyperFun's grammar depends on
+//! it: the original decides at parse time whether `v[` starts an element assignment, and whether a name in an
+//! expression is a variable or an object call. A statement that failed to parse is left out of the tree (its
+//! diagnostic says why), so the tree only holds what parsed.
+
+use super::diag::Span;
+use crate::builtins::Func;
+
+/// A name as written, with its lower-cased spelling (HyperFun names ignore case).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Name {
+    pub text: String,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct File {
+    pub objects: Vec<Object>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Object {
+    pub name: Name,
+    pub x_dim: u32,
+    pub a_dim: u32,
+    /// `None` when the header has no `s[N]`: the object behaves as if `s[1]` were declared.
+    pub s_dim: Option<u32>,
+    pub arrays: Vec<ArrayDecl>,
+    pub body: Vec<Stmt>,
+    /// The final `name = expr;`; `None` only when it failed to parse.
+    pub result: Option<Expr>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArrayDecl {
+    pub name: Name,
+    pub len: u32,
+}
+
+/// The array a name refers to: one of the three argument arrays or a local array (by declaration index).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ArrayName {
+    X,
+    A,
+    S,
+    Local(u32),
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Stmt {
+    pub kind: StmtKind,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum StmtKind {
+    Assign {
+        target: Name,
+        value: Expr,
+    },
+    SetElem {
+        array: ArrayName,
+        target: Name,
+        index: Expr,
+        value: Expr,
+    },
+    /// `arr = [c1, ..., cN];` (numeric literals only).
+    SetArray {
+        array: ArrayName,
+        target: Name,
+        values: Vec<(f64, Span)>,
+    },
+    If {
+        cond: Expr,
+        then: Vec<Stmt>,
+        otherwise: Vec<Stmt>,
+    },
+    While {
+        cond: Expr,
+        body: Vec<Stmt>,
+    },
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Expr {
+    pub kind: ExprKind,
+    pub span: Span,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum BinOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Pow,
+    /// `|`: R-union.
+    Union,
+    /// `&`: R-intersection.
+    Inter,
+    /// `\`: R-subtraction.
+    Diff,
+    /// `@`: documented as Cartesian product, computed as intersection by the original.
+    Cart,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum CmpOp {
+    Lt,
+    Gt,
+    Le,
+    Ge,
+    Eq,
+    Ne,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum CallArg {
+    Real(Expr),
+    Array(ArrayName, Span),
+    Str(String, Span),
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum ExprKind {
+    Number(f64),
+    Var(Name),
+    /// `x[e]`, `a[e]`, `s[e]` or `arr[e]`.
+    Index(ArrayName, Box<Expr>),
+    Neg(Box<Expr>),
+    Binary(BinOp, Box<Expr>, Box<Expr>),
+    Call(Func, Vec<CallArg>),
+    /// A call of an earlier object, by its index in the file.
+    Object(u32, Vec<(ArrayName, Span)>),
+    Compare(CmpOp, Box<Expr>, Box<Expr>),
+    And(Box<Expr>, Box<Expr>),
+    Or(Box<Expr>, Box<Expr>),
+    Not(Box<Expr>),
+}

@@ -1,0 +1,193 @@
+//! Sema: the syntax tree in, the lowered [`ir::Program`] out (or diagnostics).
+//!
+//! The parser has already resolved what HyperFun resolves at parse time (which names are variables, arrays,
+//! functions or objects, argument kinds, object call signatures). Sema assigns storage slots, picks the
+//! rendered object, and lowers expressions into the IR's arena with their spans.
+
+use super::ast::{self, CallArg, ExprKind, StmtKind};
+use super::diag::{Diagnostic, Span};
+use crate::ir::{self, Arg, ArrayRef, Expr, ExprId, ObjectId, Program};
+use std::collections::HashMap;
+
+/// Which object to render: `--object NAME` if given, else `my_model`, else the first object (hfp's rule,
+/// LANGUAGE.md §3). Names compare case-insensitively.
+pub fn choose_root(file: &ast::File, requested: Option<&str>) -> Result<usize, Diagnostic> {
+    if let Some(name) = requested {
+        return file
+            .objects
+            .iter()
+            .position(|o| o.name.text.eq_ignore_ascii_case(name))
+            .ok_or_else(|| {
+                let names: Vec<&str> = file.objects.iter().map(|o| o.name.text.as_str()).collect();
+                Diagnostic::error(
+                    Span::default(),
+                    format!("there is no object named `{name}`"),
+                )
+                .with_hint(format!("this file defines: {}", names.join(", ")))
+            });
+    }
+    Ok(file
+        .objects
+        .iter()
+        .position(|o| o.name.text == "my_model")
+        .unwrap_or(0))
+}
+
+pub fn lower(file: &ast::File, root: usize) -> Program {
+    let objects = file.objects.iter().map(lower_object).collect();
+    Program {
+        objects,
+        root: ObjectId(root as u32),
+    }
+}
+
+struct Lowerer {
+    obj: ir::Object,
+    scalar_slots: HashMap<String, u32>,
+}
+
+fn lower_object(o: &ast::Object) -> ir::Object {
+    let mut l = Lowerer {
+        obj: ir::Object {
+            name: o.name.text.clone(),
+            span: o.span,
+            x_dim: o.x_dim,
+            a_dim: o.a_dim,
+            s_dim: o.s_dim.unwrap_or(1),
+            arrays: o
+                .arrays
+                .iter()
+                .map(|a| ir::LocalArray {
+                    name: a.name.text.clone(),
+                    len: a.len,
+                    span: a.name.span,
+                })
+                .collect(),
+            scalars: Vec::new(),
+            exprs: Vec::new(),
+            expr_spans: Vec::new(),
+            body: Vec::new(),
+            result: ExprId(0),
+        },
+        scalar_slots: HashMap::new(),
+    };
+    let body = l.stmts(&o.body);
+    l.obj.body = body;
+    // Sema only runs on error-free trees, where the result always exists; stay total anyway.
+    l.obj.result = match &o.result {
+        Some(e) => l.expr(e),
+        None => l.push(Expr::Const(f64::NAN), o.span),
+    };
+    l.obj
+}
+
+impl Lowerer {
+    fn push(&mut self, e: Expr, span: Span) -> ExprId {
+        self.obj.exprs.push(e);
+        self.obj.expr_spans.push(span);
+        ExprId(self.obj.exprs.len() as u32 - 1)
+    }
+
+    fn slot(&mut self, name: &ast::Name) -> u32 {
+        if let Some(&s) = self.scalar_slots.get(&name.text) {
+            return s;
+        }
+        let s = self.obj.scalars.len() as u32;
+        self.obj.scalars.push(ir::Scalar {
+            name: name.text.clone(),
+            span: name.span,
+        });
+        self.scalar_slots.insert(name.text.clone(), s);
+        s
+    }
+
+    fn stmts(&mut self, stmts: &[ast::Stmt]) -> Vec<ir::Stmt> {
+        stmts
+            .iter()
+            .map(|s| {
+                let kind = match &s.kind {
+                    StmtKind::Assign { target, value } => {
+                        // The slot exists before the right-hand side, as the name does in the original.
+                        let slot = self.slot(target);
+                        ir::StmtKind::Assign(slot, self.expr(value))
+                    }
+                    StmtKind::SetElem {
+                        array,
+                        index,
+                        value,
+                        ..
+                    } => {
+                        let i = self.expr(index);
+                        let v = self.expr(value);
+                        ir::StmtKind::SetElem(*array, i, v)
+                    }
+                    StmtKind::SetArray { array, values, .. } => {
+                        ir::StmtKind::SetArray(*array, values.iter().map(|v| v.0).collect())
+                    }
+                    StmtKind::If {
+                        cond,
+                        then,
+                        otherwise,
+                    } => {
+                        let c = self.expr(cond);
+                        let t = self.stmts(then);
+                        let e = self.stmts(otherwise);
+                        ir::StmtKind::If(c, t, e)
+                    }
+                    StmtKind::While { cond, body } => {
+                        let c = self.expr(cond);
+                        let b = self.stmts(body);
+                        ir::StmtKind::While(c, b)
+                    }
+                };
+                ir::Stmt { kind, span: s.span }
+            })
+            .collect()
+    }
+
+    fn expr(&mut self, e: &ast::Expr) -> ExprId {
+        let lowered = match &e.kind {
+            ExprKind::Number(v) => Expr::Const(*v),
+            ExprKind::Var(name) => Expr::Scalar(self.slot(name)),
+            ExprKind::Index(a, i) => Expr::Elem(*a, self.expr(i)),
+            ExprKind::Neg(x) => Expr::Neg(self.expr(x)),
+            ExprKind::Binary(op, l, r) => {
+                let l = self.expr(l);
+                let r = self.expr(r);
+                Expr::Binary(*op, l, r)
+            }
+            ExprKind::Call(f, args) => {
+                let args = args
+                    .iter()
+                    .map(|a| match a {
+                        CallArg::Real(e) => Arg::Real(self.expr(e)),
+                        CallArg::Array(a, _) => Arg::Array(*a),
+                        CallArg::Str(s, _) => Arg::Str(s.clone()),
+                    })
+                    .collect();
+                Expr::Call(*f, args)
+            }
+            ExprKind::Object(callee, args) => {
+                let third = args.get(2).map_or(ArrayRef::S, |a| a.0);
+                Expr::Object(ObjectId(*callee), [args[0].0, args[1].0, third])
+            }
+            ExprKind::Compare(op, l, r) => {
+                let l = self.expr(l);
+                let r = self.expr(r);
+                Expr::Compare(*op, l, r)
+            }
+            ExprKind::And(l, r) => {
+                let l = self.expr(l);
+                let r = self.expr(r);
+                Expr::And(l, r)
+            }
+            ExprKind::Or(l, r) => {
+                let l = self.expr(l);
+                let r = self.expr(r);
+                Expr::Or(l, r)
+            }
+            ExprKind::Not(x) => Expr::Not(self.expr(x)),
+        };
+        self.push(lowered, e.span)
+    }
+}

@@ -1,0 +1,313 @@
+//! The lowered program that every backend reads: CPU evaluation, WGSL, exact roots, and interval
+//! arithmetic later.
+//!
+//! One [`Object`] per HyperFun object, in file order; an object may only call objects before it, so the call
+//! graph is acyclic and `objects[root]` is the rendered one. Names are resolved to slots, arrays to
+//! [`ArrayRef`]s, functions to [`Func`]s, and every expression sits in an arena with its source span beside
+//! it. Control flow stays structured (`If`, `While`), so that WGSL can be emitted directly.
+//!
+//! Semantics a backend must keep (LANGUAGE.md, with hypercast's deviations of §0):
+//! - operands and arguments are evaluated right to left, as the original does; it matters only when a space
+//!   mapping inside an expression moves a point that another operand reads;
+//! - scalars and local arrays start every evaluation unassigned (NaN), `s` starts at 0;
+//! - an element index is rounded with [`hf_round`](crate::hyperfun::parser::hf_round); out of range reads
+//!   NaN and the write is dropped;
+//! - conditions are values 1 or 0, and a value is true when `|v| >= 1e-6`.
+
+use crate::builtins::Func;
+use crate::hyperfun::ast::{BinOp, CmpOp};
+use crate::hyperfun::diag::Span;
+use std::fmt::{self, Write};
+
+pub use crate::hyperfun::ast::ArrayName as ArrayRef;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ExprId(pub u32);
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ObjectId(pub u32);
+
+/// The interpreter-wide epsilon of the original (`int_global.c: EPS = 0.1e-5`).
+pub const EPS: f64 = 1e-6;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Program {
+    pub objects: Vec<Object>,
+    pub root: ObjectId,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Object {
+    pub name: String,
+    pub span: Span,
+    pub x_dim: u32,
+    pub a_dim: u32,
+    /// 1 when the header has no `s[N]`.
+    pub s_dim: u32,
+    pub arrays: Vec<LocalArray>,
+    pub scalars: Vec<Scalar>,
+    pub exprs: Vec<Expr>,
+    pub expr_spans: Vec<Span>,
+    pub body: Vec<Stmt>,
+    pub result: ExprId,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct LocalArray {
+    pub name: String,
+    pub len: u32,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scalar {
+    pub name: String,
+    /// Where it is first assigned.
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Arg {
+    Real(ExprId),
+    Array(ArrayRef),
+    Str(String),
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Expr {
+    Const(f64),
+    Scalar(u32),
+    Elem(ArrayRef, ExprId),
+    Neg(ExprId),
+    Binary(BinOp, ExprId, ExprId),
+    Call(Func, Vec<Arg>),
+    /// The callee's x, a and s arrays. With two arguments in the source, the caller's `s` is the third.
+    Object(ObjectId, [ArrayRef; 3]),
+    Compare(CmpOp, ExprId, ExprId),
+    And(ExprId, ExprId),
+    Or(ExprId, ExprId),
+    Not(ExprId),
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Stmt {
+    pub kind: StmtKind,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum StmtKind {
+    Assign(u32, ExprId),
+    SetElem(ArrayRef, ExprId, ExprId),
+    SetArray(ArrayRef, Vec<f64>),
+    If(ExprId, Vec<Stmt>, Vec<Stmt>),
+    While(ExprId, Vec<Stmt>),
+}
+
+impl Object {
+    pub fn expr(&self, id: ExprId) -> &Expr {
+        &self.exprs[id.0 as usize]
+    }
+
+    pub fn span(&self, id: ExprId) -> Span {
+        self.expr_spans[id.0 as usize]
+    }
+
+    pub fn array_len(&self, a: ArrayRef) -> u32 {
+        match a {
+            ArrayRef::X => self.x_dim,
+            ArrayRef::A => self.a_dim,
+            ArrayRef::S => self.s_dim,
+            ArrayRef::Local(i) => self.arrays[i as usize].len,
+        }
+    }
+
+    pub fn array_name(&self, a: ArrayRef) -> &str {
+        match a {
+            ArrayRef::X => "x",
+            ArrayRef::A => "a",
+            ArrayRef::S => "s",
+            ArrayRef::Local(i) => &self.arrays[i as usize].name,
+        }
+    }
+}
+
+impl Program {
+    pub fn root(&self) -> &Object {
+        &self.objects[self.root.0 as usize]
+    }
+
+    /// Every library and built-in function the program can call from its root, in table order. Backends
+    /// emit only these.
+    pub fn used_funcs(&self) -> Vec<Func> {
+        let mut out = Vec::new();
+        for o in self.reachable() {
+            for e in &self.objects[o.0 as usize].exprs {
+                if let Expr::Call(f, _) = e {
+                    out.push(*f);
+                }
+            }
+        }
+        out.sort();
+        out.dedup();
+        out
+    }
+
+    /// The objects the root depends on (itself included), callees before callers.
+    pub fn reachable(&self) -> Vec<ObjectId> {
+        let mut seen = vec![false; self.objects.len()];
+        let mut stack = vec![self.root];
+        while let Some(o) = stack.pop() {
+            if std::mem::replace(&mut seen[o.0 as usize], true) {
+                continue;
+            }
+            for e in &self.objects[o.0 as usize].exprs {
+                if let Expr::Object(c, _) = e {
+                    stack.push(*c);
+                }
+            }
+        }
+        (0..self.objects.len() as u32)
+            .filter(|&i| seen[i as usize])
+            .map(ObjectId)
+            .collect()
+    }
+
+    /// The stable text form used in snapshot tests and `hypercast check --dump-ir`.
+    pub fn dump(&self) -> String {
+        let mut out = String::new();
+        for (i, o) in self.objects.iter().enumerate() {
+            let root = if i as u32 == self.root.0 {
+                " (root)"
+            } else {
+                ""
+            };
+            let _ = writeln!(
+                out,
+                "object {}(x[{}], a[{}], s[{}]){root}",
+                o.name, o.x_dim, o.a_dim, o.s_dim
+            );
+            for a in &o.arrays {
+                let _ = writeln!(out, "  array {}[{}]", a.name, a.len);
+            }
+            for s in &o.scalars {
+                let _ = writeln!(out, "  scalar {}", s.name);
+            }
+            for s in &o.body {
+                dump_stmt(self, o, s, 1, &mut out);
+            }
+            let _ = writeln!(out, "  result {}", Show(self, o, o.result));
+        }
+        out
+    }
+}
+
+fn dump_stmt(p: &Program, o: &Object, s: &Stmt, depth: usize, out: &mut String) {
+    let pad = "  ".repeat(depth);
+    match &s.kind {
+        StmtKind::Assign(v, e) => {
+            let _ = writeln!(
+                out,
+                "{pad}{} = {}",
+                o.scalars[*v as usize].name,
+                Show(p, o, *e)
+            );
+        }
+        StmtKind::SetElem(a, i, e) => {
+            let _ = writeln!(
+                out,
+                "{pad}{}[{}] = {}",
+                o.array_name(*a),
+                Show(p, o, *i),
+                Show(p, o, *e)
+            );
+        }
+        StmtKind::SetArray(a, vals) => {
+            let vals: Vec<String> = vals.iter().map(|v| format!("{v:?}")).collect();
+            let _ = writeln!(out, "{pad}{} = [{}]", o.array_name(*a), vals.join(", "));
+        }
+        StmtKind::If(c, t, e) => {
+            let _ = writeln!(out, "{pad}if {}", Show(p, o, *c));
+            for s in t {
+                dump_stmt(p, o, s, depth + 1, out);
+            }
+            if !e.is_empty() {
+                let _ = writeln!(out, "{pad}else");
+                for s in e {
+                    dump_stmt(p, o, s, depth + 1, out);
+                }
+            }
+            let _ = writeln!(out, "{pad}endif");
+        }
+        StmtKind::While(c, b) => {
+            let _ = writeln!(out, "{pad}while {}", Show(p, o, *c));
+            for s in b {
+                dump_stmt(p, o, s, depth + 1, out);
+            }
+            let _ = writeln!(out, "{pad}endloop");
+        }
+    }
+}
+
+/// Fully parenthesised expression text.
+struct Show<'a>(&'a Program, &'a Object, ExprId);
+
+impl fmt::Display for Show<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let Show(p, o, id) = *self;
+        let sub = |e: ExprId| Show(p, o, e);
+        match o.expr(id) {
+            // `{:?}` keeps a `.0` on integers, so constants read as reals and round-trip exactly.
+            Expr::Const(v) => write!(f, "{v:?}"),
+            Expr::Scalar(v) => write!(f, "{}", o.scalars[*v as usize].name),
+            Expr::Elem(a, i) => write!(f, "{}[{}]", o.array_name(*a), sub(*i)),
+            Expr::Neg(e) => write!(f, "(-{})", sub(*e)),
+            Expr::Binary(op, l, r) => {
+                let op = match op {
+                    BinOp::Add => "+",
+                    BinOp::Sub => "-",
+                    BinOp::Mul => "*",
+                    BinOp::Div => "/",
+                    BinOp::Pow => "^",
+                    BinOp::Union => "|",
+                    BinOp::Inter => "&",
+                    BinOp::Diff => "\\",
+                    BinOp::Cart => "@",
+                };
+                write!(f, "({} {op} {})", sub(*l), sub(*r))
+            }
+            Expr::Call(func, args) => {
+                write!(f, "{}(", func.name())?;
+                for (i, a) in args.iter().enumerate() {
+                    if i > 0 {
+                        f.write_str(", ")?;
+                    }
+                    match a {
+                        Arg::Real(e) => write!(f, "{}", sub(*e))?,
+                        Arg::Array(a) => f.write_str(o.array_name(*a))?,
+                        Arg::Str(s) => write!(f, "{s:?}")?,
+                    }
+                }
+                f.write_str(")")
+            }
+            Expr::Object(c, args) => {
+                let names: Vec<&str> = args.iter().map(|a| o.array_name(*a)).collect();
+                write!(f, "{}({})", p.objects[c.0 as usize].name, names.join(", "))
+            }
+            Expr::Compare(op, l, r) => {
+                let op = match op {
+                    CmpOp::Lt => "<",
+                    CmpOp::Gt => ">",
+                    CmpOp::Le => "<=",
+                    CmpOp::Ge => ">=",
+                    CmpOp::Eq => "=",
+                    CmpOp::Ne => "/=",
+                };
+                write!(f, "({} {op} {})", sub(*l), sub(*r))
+            }
+            Expr::And(l, r) => write!(f, "({} and {})", sub(*l), sub(*r)),
+            Expr::Or(l, r) => write!(f, "({} or {})", sub(*l), sub(*r)),
+            Expr::Not(e) => write!(f, "(not {})", sub(*e)),
+        }
+    }
+}

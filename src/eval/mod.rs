@@ -179,6 +179,39 @@ enum Op {
     },
 }
 
+impl Op {
+    /// The slot an instruction writes its value to, if it has one.
+    fn dst_mut(&mut self) -> Option<&mut Slot> {
+        match self {
+            Op::Copy { dst, .. }
+            | Op::Neg { dst, .. }
+            | Op::Add { dst, .. }
+            | Op::Sub { dst, .. }
+            | Op::Mul { dst, .. }
+            | Op::Div { dst, .. }
+            | Op::Pow { dst, .. }
+            | Op::Union { dst, .. }
+            | Op::Inter { dst, .. }
+            | Op::Diff { dst, .. }
+            | Op::Math1 { dst, .. }
+            | Op::Math2 { dst, .. }
+            | Op::Cmp { dst, .. }
+            | Op::And { dst, .. }
+            | Op::Or { dst, .. }
+            | Op::Not { dst, .. }
+            | Op::Load { dst, .. }
+            | Op::Zero { dst }
+            | Op::Lib { dst, .. }
+            | Op::Call { dst, .. } => Some(dst),
+            Op::Store { .. }
+            | Op::Fill { .. }
+            | Op::Jump { .. }
+            | Op::JumpIfFalse { .. }
+            | Op::LoopGuard { .. } => None,
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 struct Code {
     ops: Vec<Op>,
@@ -349,11 +382,16 @@ impl FnBuilder<'_> {
         for s in stmts {
             match &s.kind {
                 StmtKind::Assign(v, e) => {
+                    let dst = self.frame.scalars + v;
                     let src = self.expr(*e);
-                    self.ops.push(Op::Copy {
-                        dst: self.frame.scalars + v,
-                        src,
-                    });
+                    // Machine-generated models are long chains of `t = expr;`: write the value straight
+                    // into the variable instead of through a temporary. Only an expression that emitted an
+                    // instruction has a fresh temporary as its value.
+                    let emitted = !matches!(self.o.expr(*e), Expr::Const(_) | Expr::Scalar(_));
+                    match self.ops.last_mut().and_then(Op::dst_mut) {
+                        Some(d) if emitted && *d == src => *d = dst,
+                        _ => self.ops.push(Op::Copy { dst, src }),
+                    }
                 }
                 StmtKind::SetElem(arr, i, e) => {
                     // The index first, then the value, as the original does.

@@ -306,8 +306,10 @@ fn number(text: &str, start: usize, diags: &mut Vec<Diagnostic>) -> (TokenKind, 
             Diagnostic::warning(
                 Span::new(start, i),
                 format!(
-                    "the original HyperFun interpreter reads `{}` as {original:e}; hypercast reads {value:e}",
-                    &text[start..i]
+                    "the original HyperFun interpreter reads `{}` as {}; hypercast reads {}",
+                    &text[start..i],
+                    short(original),
+                    short(value)
                 ),
             )
             .with_hint(
@@ -317,6 +319,17 @@ fn number(text: &str, start: usize, diags: &mut Vec<Diagnostic>) -> (TokenKind, 
         );
     }
     (TokenKind::Number, i, value)
+}
+
+/// A number to ten significant digits, for messages: `9.999999999999982e-9` reads as `1e-8`.
+fn short(v: f64) -> String {
+    let s = format!("{v:.9e}");
+    match s.split_once('e') {
+        Some((m, e)) if m.contains('.') => {
+            format!("{}e{e}", m.trim_end_matches('0').trim_end_matches('.'))
+        }
+        _ => s,
+    }
 }
 
 /// The value the original interpreter computes for a well-formed literal (LANGUAGE.md §2, "Number value").

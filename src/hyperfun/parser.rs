@@ -208,8 +208,58 @@ impl<'t> Parser<'t> {
             if RECOVERY.contains(&k) {
                 return;
             }
+            // The final assignment is where a body resumes; a missing `;` must not swallow it.
+            let body = std::mem::take(&mut self.scope.body_name);
+            let at_body = !body.is_empty() && self.is_ident(&body);
+            self.scope.body_name = body;
+            if at_body {
+                return;
+            }
             self.bump();
         }
+    }
+
+    /// After a condition without its `then` or `loop`: if the keyword comes later in the statement, reports
+    /// the junk before it and resumes after it; if a statement follows, resumes there as if the keyword
+    /// were present. Either way the block is still parsed, so its errors are found too.
+    fn recover_keyword(
+        &mut self,
+        keyword: T,
+        message: String,
+        original: &'static str,
+    ) -> PResult<()> {
+        let span = self.peek().span;
+        let mut d = Diagnostic::error(span, message).with_original(original);
+        if keyword == T::KwThen
+            && matches!(
+                self.kind(),
+                T::Star | T::Slash | T::Caret | T::Plus | T::Minus
+            )
+        {
+            d = d.with_hint(
+                "in a condition `(` opens a sub-condition; write `2*(x[1]+1) > 0`, not `(x[1]+1)*2 > 0`",
+            );
+        }
+        if self.kind() == T::KwXor {
+            d = d.with_hint(
+                "`xor` is reserved but is no operator; write `(a or b) and not (a and b)`",
+            );
+        }
+        self.report(d);
+        let ahead = self.tokens[self.pos..]
+            .iter()
+            .take_while(|t| !matches!(t.kind, T::Semi | T::Eof) && !RECOVERY.contains(&t.kind))
+            .position(|t| t.kind == keyword);
+        if let Some(n) = ahead {
+            for _ in 0..=n {
+                self.bump();
+            }
+            return Ok(());
+        }
+        if self.starts_statement() {
+            return Ok(());
+        }
+        Err(Fail)
     }
 
     // ---- file and objects ----
@@ -335,6 +385,9 @@ impl<'t> Parser<'t> {
         let start = self.peek().span;
         let mut name = None;
         let header = self.header(&mut name);
+        if header.is_err() {
+            let _ = Fail.hint_last(self, header_hint());
+        }
         let name = name.unwrap_or(Name {
             text: String::new(),
             span: start,
@@ -370,7 +423,7 @@ impl<'t> Parser<'t> {
             ..Scope::default()
         };
         let arrays = self.array_decls();
-        let body = self.block(Block::Object);
+        let body = self.block(Block::Object, start);
         let result = self.body_definition();
         // The closing brace.
         let end = self.peek().span;
@@ -504,7 +557,9 @@ impl<'t> Parser<'t> {
         }
     }
 
-    fn block(&mut self, kind: Block) -> Vec<Stmt> {
+    /// Parses statements until the token that ends a block of this kind. `opener` is the `if` or `while`
+    /// (or the object's name) the block belongs to, for messages about a block that never closes.
+    fn block(&mut self, kind: Block, opener: Span) -> Vec<Stmt> {
         let mut stmts = Vec::new();
         loop {
             if self.starts_statement() {
@@ -535,7 +590,7 @@ impl<'t> Parser<'t> {
             if ends {
                 return stmts;
             }
-            self.bad_statement_start(kind, at_body_name);
+            self.bad_statement_start(kind, at_body_name, opener);
             if matches!(k, T::RBrace | T::Eof) || at_body_name {
                 return stmts;
             }
@@ -550,7 +605,7 @@ impl<'t> Parser<'t> {
     }
 
     /// Explains why the token in front of us cannot start a statement.
-    fn bad_statement_start(&mut self, kind: Block, at_body_name: bool) {
+    fn bad_statement_start(&mut self, kind: Block, at_body_name: bool, opener: Span) {
         let t = self.peek();
         let original = match kind {
             Block::Object => "Body name expected",
@@ -566,14 +621,30 @@ impl<'t> Parser<'t> {
         };
         let lower = self.lower(t);
         let body = self.scope.body_name.clone();
+        let construct = if kind == Block::Loop { "while" } else { "if" };
         let d = if at_body_name {
             Diagnostic::error(
                 t.span,
-                format!("the final assignment to `{body}` can't be inside `if` or `while`"),
+                format!("expected {} before the final assignment to `{body}`", closer.unwrap_or("")),
             )
+            .with_label(opener, format!("this `{construct}` is still open"))
             .with_hint(format!(
-                "compute the value in a variable, and end the object with `{body} = variable;`"
+                "the final `{body} = ...;` can't be inside `if` or `while`; close the `{construct}` first"
             ))
+        } else if matches!(t.kind, T::KwElse | T::KwEndif | T::KwEndloop)
+            && (kind == Block::Object
+                || (kind == Block::Else && t.kind == T::KwElse)
+                || (kind == Block::Loop && t.kind != T::KwEndloop)
+                || (kind == Block::Then && t.kind == T::KwEndloop)
+                || (kind == Block::Else && t.kind == T::KwEndloop))
+        {
+            let word = self.text_of(t);
+            let opens = if t.kind == T::KwEndloop {
+                "while"
+            } else {
+                "if"
+            };
+            Diagnostic::error(t.span, format!("`{word}` without a matching `{opens}`"))
         } else if t.kind == T::Ident && lower == "x" {
             Diagnostic::error(t.span, "coordinates can't be assigned: copy x into an array")
                 .with_hint("`array p[3]; p[1] = x[1]; ...`, or move the point with a space mapping such as `hfShift3D(x, ...)`")
@@ -627,7 +698,8 @@ impl<'t> Parser<'t> {
                 "the object ends"
             };
             match closer {
-                Some(c) => Diagnostic::error(t.span, format!("{what} before {c}")),
+                Some(c) => Diagnostic::error(t.span, format!("{what} before {c}"))
+                    .with_label(opener, format!("this `{construct}` is still open")),
                 None => Diagnostic::error(
                     t.span,
                     format!("{what} without its final assignment `{body} = ...;`"),
@@ -665,30 +737,20 @@ impl<'t> Parser<'t> {
     }
 
     fn if_statement(&mut self) -> PResult<StmtKind> {
-        self.bump();
+        let opener = self.bump().span;
         let cond = self.condition()?;
         if !self.eat(T::KwThen) {
             let found = self.found();
-            let mut d = Diagnostic::error(
-                self.peek().span,
+            self.recover_keyword(
+                T::KwThen,
                 format!("expected `then` after the condition, found {found}"),
-            )
-            .with_original("Reserved word \"then\" expected");
-            if matches!(
-                self.kind(),
-                T::Star | T::Slash | T::Caret | T::Plus | T::Minus
-            ) {
-                d = d.with_hint(
-                    "in a condition `(` opens a sub-condition; write `2*(x[1]+1) > 0`, not `(x[1]+1)*2 > 0`",
-                );
-            }
-            self.report(d);
-            return Err(Fail);
+                "Reserved word \"then\" expected",
+            )?;
         }
-        let then = self.block(Block::Then);
+        let then = self.block(Block::Then, opener);
         let mut otherwise = Vec::new();
         if self.eat(T::KwElse) {
-            otherwise = self.block(Block::Else);
+            otherwise = self.block(Block::Else, opener);
         }
         self.expect(T::KwEndif, "Reserved word \"endif\" expected")?;
         self.expect_semi("endif")?;
@@ -700,16 +762,17 @@ impl<'t> Parser<'t> {
     }
 
     fn while_statement(&mut self) -> PResult<StmtKind> {
-        self.bump();
+        let opener = self.bump().span;
         let cond = self.condition()?;
         if !self.eat(T::KwLoop) {
             let found = self.found();
-            return Err(self.error_here(
+            self.recover_keyword(
+                T::KwLoop,
                 format!("expected `loop` after the condition, found {found}"),
                 "Reserved word \"loop\" expected",
-            ));
+            )?;
         }
-        let body = self.block(Block::Loop);
+        let body = self.block(Block::Loop, opener);
         self.expect(T::KwEndloop, "Reserved word \"endloop\" expected")?;
         self.expect_semi("endloop")?;
         Ok(StmtKind::While { cond, body })
@@ -1189,7 +1252,15 @@ impl<'t> Parser<'t> {
                     self.report(
                         Diagnostic::error(
                             span,
-                            format!("`{}` takes {n} arguments, but {} were given", f.name, i + 1),
+                            format!(
+                                "`{}` takes {}, but {} given",
+                                f.name,
+                                plural(n, "argument"),
+                                match i + 1 {
+                                    1 => "1 was".to_string(),
+                                    k => format!("{k} were"),
+                                }
+                            ),
                         )
                         .with_hint(signature(f))
                         .with_original("Comma expected"),
@@ -1202,7 +1273,11 @@ impl<'t> Parser<'t> {
         let end = self.peek().span;
         if self.kind() != T::RParen {
             let msg = if self.kind() == T::Comma {
-                format!("`{}` takes {n} arguments, but more were given", f.name)
+                format!(
+                    "`{}` takes {}, but more were given",
+                    f.name,
+                    plural(n, "argument")
+                )
             } else {
                 let found = self.found();
                 format!(
@@ -1359,6 +1434,14 @@ enum Block {
     Then,
     Else,
     Loop,
+}
+
+fn plural(n: usize, what: &str) -> String {
+    if n == 1 {
+        format!("1 {what}")
+    } else {
+        format!("{n} {what}s")
+    }
 }
 
 fn header_hint() -> &'static str {

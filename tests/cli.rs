@@ -1,0 +1,137 @@
+//! The `hypercast` binary as a user runs it: exit codes, output formats and messages.
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn hypercast(args: &[&str], stdin: &str) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_hypercast"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(stdin.as_bytes())
+        .unwrap();
+    child.wait_with_output().unwrap()
+}
+
+fn temp_model(name: &str, text: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("hypercast-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+#[test]
+fn eval_prints_shortest_round_trip_values_and_non_finite_names() {
+    let m = temp_model(
+        "nonfinite.hf",
+        "m(x[3], a[1]) { if x[2] > 0 then v = 1/x[1]; else v = log(x[1]); endif; m = v + a[1]; }",
+    );
+    let out = hypercast(
+        &["eval", m.to_str().unwrap(), "-a", "0"],
+        "0.5 -1 0\n0 1 0\n0 -1 0\n-1 -1 0\n\n# a comment\n4 1 0 99\n",
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert_eq!(
+        text(&out.stdout),
+        "-0.6931471805599453\ninf\n-inf\nNaN\n0.25\n"
+    );
+}
+
+#[test]
+fn eval_uses_parameters_and_ignores_extra_coordinates() {
+    let m = temp_model(
+        "plane.hf",
+        "plane(x[2], a[2]) { plane = a[1] * x[1] + a[2] - x[2]; }",
+    );
+    let out = hypercast(
+        &["eval", m.to_str().unwrap(), "-a", "2,0.5"],
+        "1 1 7\n0.25 0.5 3 4\n",
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert_eq!(text(&out.stdout), "1.5\n0.5\n");
+}
+
+#[test]
+fn eval_reports_a_bad_point_at_its_line_and_column() {
+    let m = temp_model("s.hf", "m(x[3], a[1]) { m = 1; }");
+    let out = hypercast(&["eval", m.to_str().unwrap()], "1 2 3\n1 oops 3\n");
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("<stdin>:2:3: expected a number, found `oops`"),
+        "{}",
+        text(&out.stderr)
+    );
+}
+
+#[test]
+fn check_exits_with_1_and_points_at_the_error() {
+    let m = temp_model("bad.hf", "Sphere([x[3], a[1])\n{\n  Sphere = 1;\n}\n");
+    let out = hypercast(&["check", "--short", m.to_str().unwrap()], "");
+    assert_eq!(out.status.code(), Some(1));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("bad.hf:1:8: error: expected the argument array `x`"),
+        "{err}"
+    );
+
+    let good = temp_model("good.hf", "m(x[3], a[1]) { m = 1; }");
+    let out = hypercast(&["check", good.to_str().unwrap()], "");
+    assert!(out.status.success());
+    assert_eq!(text(&out.stderr), "");
+}
+
+#[test]
+fn missing_files_and_bad_options_get_clear_messages() {
+    let out = hypercast(&["check", "/nonexistent/model.hf"], "");
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("can't read `/nonexistent/model.hf`"),
+        "{}",
+        text(&out.stderr)
+    );
+
+    let m = temp_model("opt.hf", "m(x[3], a[1]) { m = 1; }");
+    let out = hypercast(&["eval", m.to_str().unwrap(), "-a", "1,x"], "");
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("-a: `x` is not a number"),
+        "{}",
+        text(&out.stderr)
+    );
+
+    let out = hypercast(&["eval", m.to_str().unwrap(), "--object", "nope"], "");
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("there is no object named `nope`"),
+        "{}",
+        text(&out.stderr)
+    );
+
+    let out = hypercast(&["frobnicate"], "");
+    assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn no_arguments_checks_and_evaluates_the_bundled_example() {
+    let out = hypercast(&[], "");
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let stdout = text(&out.stdout);
+    assert!(
+        stdout.contains("bundled example examples/torus.hf"),
+        "{stdout}"
+    );
+    // The torus of radii 2.5 and 1 around z: (2.5, 0, 0) is on its core circle, the origin is in the hole.
+    assert!(stdout.contains("F(0, 0, 0) = -5.25"), "{stdout}");
+}

@@ -73,6 +73,20 @@ fn every_table_entry_parses_lowers_and_evaluates() {
         let tape = Tape::new(&program, &EvalOptions::default());
         let mut ev = Evaluator::new(&tape);
         let v = ev.eval(&[0.3, 0.2, 0.1]);
+        // The batch path (lanes, for straight-line code like this) calls the library the same way.
+        let cloud: Vec<[f64; 3]> = (0..20)
+            .map(|i| [0.3, 0.2, 0.1 + 0.05 * (i % 7) as f64])
+            .collect();
+        let mut batch = vec![0.0; cloud.len()];
+        ev.eval_batch(&cloud, &mut batch);
+        for (p, b) in cloud.iter().zip(&batch) {
+            assert_eq!(
+                b.to_bits(),
+                ev.eval(p).to_bits(),
+                "{} batch differs at {p:?}",
+                f.name
+            );
+        }
         // Every function yields a number at this ordinary point.
         assert!(!v.is_nan(), "{} gave NaN\n{text}", f.name);
     }

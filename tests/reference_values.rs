@@ -29,6 +29,10 @@ fn read_tsv(path: &Path) -> BTreeMap<(String, String), Points> {
     rows
 }
 
+fn checked_in(points: &Points, p: &[f64; 3]) -> usize {
+    points.iter().position(|q| &q.0 == p).unwrap()
+}
+
 fn check_set(tsv: &Path, dir: &Path) -> usize {
     let rows = read_tsv(tsv);
     assert!(!rows.is_empty());
@@ -51,8 +55,18 @@ fn check_set(tsv: &Path, dir: &Path) -> usize {
         };
         let tape = Tape::new(&program, &EvalOptions::default());
         let mut ev = Evaluator::new(&tape);
+        // The batch entry point must give the very same bits as point evaluation.
+        let cloud: Vec<[f64; 3]> = points.iter().map(|p| p.0).collect();
+        let mut batch = vec![0.0; cloud.len()];
+        ev.eval_batch(&cloud, &mut batch);
         for (p, want) in points {
             let got = ev.eval(p);
+            let b = batch[checked_in(points, p)];
+            if b.to_bits() != got.to_bits() {
+                failures.push(format!(
+                    "{file} {object} at {p:?}: batch gave {b:e}, point gave {got:e}"
+                ));
+            }
             checked += 1;
             // Written so that a NaN result fails.
             let close = (got - want).abs() <= 1e-9 * want.abs().max(1.0);

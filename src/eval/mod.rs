@@ -13,6 +13,7 @@
 //! errors, `sign`, NaN for out-of-range indices, a cap on `while` iterations).
 
 mod dispatch;
+mod lanes;
 pub mod library;
 pub mod math;
 
@@ -579,6 +580,8 @@ pub struct Evaluator<'t> {
     mem: Vec<f64>,
     params: Vec<f64>,
     status: Status,
+    /// Batch memory, made on the first batch of a straight-line root.
+    lanes: Option<lanes::Lanes>,
 }
 
 /// Unwinds an evaluation that hit the loop cap.
@@ -591,6 +594,7 @@ impl<'t> Evaluator<'t> {
             mem: tape.init.clone(),
             params: vec![0.0; tape.a_dim()],
             status: Status::Ok,
+            lanes: None,
         }
     }
 
@@ -631,11 +635,25 @@ impl<'t> Evaluator<'t> {
         }
     }
 
-    /// F at many 3-D points.
+    /// F at many 3-D points, bit-identical with [`Evaluator::eval`] at each. Straight-line models (no
+    /// `if`, `while` or object call) run several points per instruction.
     pub fn eval_batch(&mut self, points: &[[f64; 3]], out: &mut [f64]) {
-        for (p, o) in points.iter().zip(out.iter_mut()) {
-            *o = self.eval(p);
+        let n = points.len().min(out.len());
+        if !lanes::is_straight(&self.tape.codes[self.tape.root]) {
+            for (p, o) in points[..n].iter().zip(out[..n].iter_mut()) {
+                *o = self.eval(p);
+            }
+            return;
         }
+        let tape = self.tape;
+        let lanes = self.lanes.get_or_insert_with(|| lanes::Lanes::new(tape));
+        for (p, o) in points[..n]
+            .chunks(lanes::LANES)
+            .zip(out[..n].chunks_mut(lanes::LANES))
+        {
+            lanes.run(tape, &mut self.mem, &self.params, p, o);
+        }
+        self.status = Status::Ok;
     }
 
     /// The root's `s` array after the last evaluation (HyperFun attributes).

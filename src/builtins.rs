@@ -30,7 +30,7 @@ pub enum Group {
 }
 
 macro_rules! funcs {
-    ($($variant:ident $name:literal $group:ident [$($p:ident)*] $(mut [$($m:literal)*])?;)*) => {
+    ($($variant:ident $name:literal $snake:ident $group:ident [$($p:ident)*] $(mut [$($m:literal)*])?;)*) => {
         /// A built-in or library function, one variant per row of [`FUNCS`].
         #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
         pub enum Func { $($variant,)* }
@@ -40,6 +40,7 @@ macro_rules! funcs {
             $(FuncInfo {
                 func: Func::$variant,
                 name: $name,
+                snake: stringify!($snake),
                 group: Group::$group,
                 params: &[$(Param::$p),*],
                 mutates: &[$($($m),*)?],
@@ -53,6 +54,8 @@ pub struct FuncInfo {
     pub func: Func,
     /// The name as LIBRARY.md spells it; lookups ignore case.
     pub name: &'static str,
+    /// The snake-case name of its implementations: `eval::library::{snake}`, WGSL `hf_{snake}`.
+    pub snake: &'static str,
     pub group: Group,
     pub params: &'static [Param],
     /// Indices of the array parameters the function writes to.
@@ -60,95 +63,95 @@ pub struct FuncInfo {
 }
 
 funcs! {
-    Sqrt "sqrt" Math [Real];
-    Exp "exp" Math [Real];
-    Log "log" Math [Real];
-    Logd "logd" Math [Real];
-    Sin "sin" Math [Real];
-    Cos "cos" Math [Real];
-    Tan "tan" Math [Real];
-    Asin "asin" Math [Real];
-    Acos "acos" Math [Real];
-    Atan "atan" Math [Real];
-    Abs "abs" Math [Real];
-    Sinh "sinh" Math [Real];
-    Cosh "cosh" Math [Real];
-    Tanh "tanh" Math [Real];
-    Sign "sign" Math [Real];
-    Ceil "ceil" Math [Real];
-    Floor "floor" Math [Real];
-    Int "int" Math [Real];
-    Frac "frac" Math [Real];
-    Mod "mod" Math [Real Real];
-    Max "max" Math [Real Real];
-    Min "min" Math [Real Real];
-    Atan2 "atan2" Math [Real Real];
+    Sqrt "sqrt" sqrt Math [Real];
+    Exp "exp" exp Math [Real];
+    Log "log" log Math [Real];
+    Logd "logd" logd Math [Real];
+    Sin "sin" sin Math [Real];
+    Cos "cos" cos Math [Real];
+    Tan "tan" tan Math [Real];
+    Asin "asin" asin Math [Real];
+    Acos "acos" acos Math [Real];
+    Atan "atan" atan Math [Real];
+    Abs "abs" abs Math [Real];
+    Sinh "sinh" sinh Math [Real];
+    Cosh "cosh" cosh Math [Real];
+    Tanh "tanh" tanh Math [Real];
+    Sign "sign" sign Math [Real];
+    Ceil "ceil" ceil Math [Real];
+    Floor "floor" floor Math [Real];
+    Int "int" int Math [Real];
+    Frac "frac" frac Math [Real];
+    Mod "mod" mod Math [Real Real];
+    Max "max" max Math [Real Real];
+    Min "min" min Math [Real Real];
+    Atan2 "atan2" atan2 Math [Real Real];
 
-    Sphere "hfSphere" Primitive [Array Array Real];
-    Ellipsoid "hfEllipsoid" Primitive [Array Array Real Real Real];
-    CylinderX "hfCylinderX" Primitive [Array Array Real];
-    CylinderY "hfCylinderY" Primitive [Array Array Real];
-    CylinderZ "hfCylinderZ" Primitive [Array Array Real];
-    EllCylX "hfEllCylX" Primitive [Array Array Real Real];
-    EllCylY "hfEllCylY" Primitive [Array Array Real Real];
-    EllCylZ "hfEllCylZ" Primitive [Array Array Real Real];
-    TorusX "hfTorusX" Primitive [Array Array Real Real];
-    TorusY "hfTorusY" Primitive [Array Array Real Real];
-    TorusZ "hfTorusZ" Primitive [Array Array Real Real];
-    ConeX "hfConeX" Primitive [Array Array Real];
-    ConeY "hfConeY" Primitive [Array Array Real];
-    ConeZ "hfConeZ" Primitive [Array Array Real];
-    EllConeX "hfEllConeX" Primitive [Array Array Real Real];
-    EllConeY "hfEllConeY" Primitive [Array Array Real Real];
-    EllConeZ "hfEllConeZ" Primitive [Array Array Real Real];
-    Block "hfBlock" Primitive [Array Array Real Real Real];
-    Superell "hfSuperell" Primitive [Array Array Real Real Real Real Real];
-    Blobby "hfBlobby" Primitive [Array Array Array Array Array Array Real];
-    Metaball "hfMetaball" Primitive [Array Array Array Array Array Array Real];
-    Soft "hfSoft" Primitive [Array Array Array Array Array Real];
-    NoiseG "hfNoiseG" Primitive [Array Real Real Real];
+    Sphere "hfSphere" sphere Primitive [Array Array Real];
+    Ellipsoid "hfEllipsoid" ellipsoid Primitive [Array Array Real Real Real];
+    CylinderX "hfCylinderX" cylinder_x Primitive [Array Array Real];
+    CylinderY "hfCylinderY" cylinder_y Primitive [Array Array Real];
+    CylinderZ "hfCylinderZ" cylinder_z Primitive [Array Array Real];
+    EllCylX "hfEllCylX" ell_cyl_x Primitive [Array Array Real Real];
+    EllCylY "hfEllCylY" ell_cyl_y Primitive [Array Array Real Real];
+    EllCylZ "hfEllCylZ" ell_cyl_z Primitive [Array Array Real Real];
+    TorusX "hfTorusX" torus_x Primitive [Array Array Real Real];
+    TorusY "hfTorusY" torus_y Primitive [Array Array Real Real];
+    TorusZ "hfTorusZ" torus_z Primitive [Array Array Real Real];
+    ConeX "hfConeX" cone_x Primitive [Array Array Real];
+    ConeY "hfConeY" cone_y Primitive [Array Array Real];
+    ConeZ "hfConeZ" cone_z Primitive [Array Array Real];
+    EllConeX "hfEllConeX" ell_cone_x Primitive [Array Array Real Real];
+    EllConeY "hfEllConeY" ell_cone_y Primitive [Array Array Real Real];
+    EllConeZ "hfEllConeZ" ell_cone_z Primitive [Array Array Real Real];
+    Block "hfBlock" block Primitive [Array Array Real Real Real];
+    Superell "hfSuperell" superell Primitive [Array Array Real Real Real Real Real];
+    Blobby "hfBlobby" blobby Primitive [Array Array Array Array Array Array Real];
+    Metaball "hfMetaball" metaball Primitive [Array Array Array Array Array Array Real];
+    Soft "hfSoft" soft Primitive [Array Array Array Array Array Real];
+    NoiseG "hfNoiseG" noise_g Primitive [Array Real Real Real];
 
-    ConvPoint "hfConvPoint" Convolution [Array Array Array Real];
-    ConvLine "hfConvLine" Convolution [Array Array Array Array Real];
-    ConvArc "hfConvArc" Convolution [Array Array Array Array Array Array Array Real] mut [3 5];
-    ConvTriangle "hfConvTriangle" Convolution [Array Array Array Real];
-    ConvCurve "hfConvCurve" Convolution [Array Array Array Real];
-    ConvMesh "hfConvMesh" Convolution [Array Array Array Array Real];
-    ConvLineR "hfConvLineR" Convolution [Array Array Array Real];
+    ConvPoint "hfConvPoint" conv_point Convolution [Array Array Array Real];
+    ConvLine "hfConvLine" conv_line Convolution [Array Array Array Array Real];
+    ConvArc "hfConvArc" conv_arc Convolution [Array Array Array Array Array Array Array Real] mut [3 5];
+    ConvTriangle "hfConvTriangle" conv_triangle Convolution [Array Array Array Real];
+    ConvCurve "hfConvCurve" conv_curve Convolution [Array Array Array Real];
+    ConvMesh "hfConvMesh" conv_mesh Convolution [Array Array Array Array Real];
+    ConvLineR "hfConvLineR" conv_line_r Convolution [Array Array Array Real];
 
-    BlendUni "hfBlendUni" Blend [Real Real Real Real Real];
-    BlendInt "hfBlendInt" Blend [Real Real Real Real Real];
+    BlendUni "hfBlendUni" blend_uni Blend [Real Real Real Real Real];
+    BlendInt "hfBlendInt" blend_int Blend [Real Real Real Real Real];
 
-    Scale3D "hfScale3D" SpaceMap [Array Real Real Real] mut [0];
-    Shift3D "hfShift3D" SpaceMap [Array Real Real Real] mut [0];
-    Rotate3DX "hfRotate3DX" SpaceMap [Array Real] mut [0];
-    Rotate3DY "hfRotate3DY" SpaceMap [Array Real] mut [0];
-    Rotate3DZ "hfRotate3DZ" SpaceMap [Array Real] mut [0];
-    Stretch3D "hfStretch3D" SpaceMap [Array Array Real Real Real] mut [0];
-    TwistX "hfTwistX" SpaceMap [Array Real Real Real Real] mut [0];
-    TwistY "hfTwistY" SpaceMap [Array Real Real Real Real] mut [0];
-    TwistZ "hfTwistZ" SpaceMap [Array Real Real Real Real] mut [0];
-    TaperX "hfTaperX" SpaceMap [Array Real Real Real Real] mut [0];
-    TaperY "hfTaperY" SpaceMap [Array Real Real Real Real] mut [0];
-    TaperZ "hfTaperZ" SpaceMap [Array Real Real Real Real] mut [0];
-    SpaceMapCubic "hfSpaceMapCubic" SpaceMap [Array Array Array Array] mut [0];
-    SpaceMapExp "hfSpaceMapExp" SpaceMap [Array Array Array Array] mut [0];
+    Scale3D "hfScale3D" scale3d SpaceMap [Array Real Real Real] mut [0];
+    Shift3D "hfShift3D" shift3d SpaceMap [Array Real Real Real] mut [0];
+    Rotate3DX "hfRotate3DX" rotate3d_x SpaceMap [Array Real] mut [0];
+    Rotate3DY "hfRotate3DY" rotate3d_y SpaceMap [Array Real] mut [0];
+    Rotate3DZ "hfRotate3DZ" rotate3d_z SpaceMap [Array Real] mut [0];
+    Stretch3D "hfStretch3D" stretch3d SpaceMap [Array Array Real Real Real] mut [0];
+    TwistX "hfTwistX" twist_x SpaceMap [Array Real Real Real Real] mut [0];
+    TwistY "hfTwistY" twist_y SpaceMap [Array Real Real Real Real] mut [0];
+    TwistZ "hfTwistZ" twist_z SpaceMap [Array Real Real Real Real] mut [0];
+    TaperX "hfTaperX" taper_x SpaceMap [Array Real Real Real Real] mut [0];
+    TaperY "hfTaperY" taper_y SpaceMap [Array Real Real Real Real] mut [0];
+    TaperZ "hfTaperZ" taper_z SpaceMap [Array Real Real Real Real] mut [0];
+    SpaceMapCubic "hfSpaceMapCubic" space_map_cubic SpaceMap [Array Array Array Array] mut [0];
+    SpaceMapExp "hfSpaceMapExp" space_map_exp SpaceMap [Array Array Array Array] mut [0];
 
-    BezierVolume "hfBezierVolume" Other [Array Real Real Real Array Array];
-    DConeX "hfDConeX" Distance [Array Array Real];
-    DConeY "hfDConeY" Distance [Array Array Real];
-    DConeZ "hfDConeZ" Distance [Array Array Real];
-    DCylinder "hfDCylinder" Distance [Array Array Array Real];
-    DEllipsoid "hfDEllipsoid" Distance [Array Array Real Real Real];
-    DTorusX "hfDTorusX" Distance [Array Array Real Real];
-    DTorusY "hfDTorusY" Distance [Array Array Real Real];
-    DTorusZ "hfDTorusZ" Distance [Array Array Real Real];
-    DUni "hfDUni" Distance [Real Real Real Real];
-    DInt "hfDInt" Distance [Real Real Real Real];
-    DSub "hfDSub" Distance [Real Real Real Real];
-    DBlendUni "hfDBlendUni" Distance [Real Real Real];
-    DBlendInt "hfDBlendInt" Distance [Real Real Real];
-    Sawtooth "hfSawtooth" Other [Real Real Real Real];
+    BezierVolume "hfBezierVolume" bezier_volume Other [Array Real Real Real Array Array];
+    DConeX "hfDConeX" dcone_x Distance [Array Array Real];
+    DConeY "hfDConeY" dcone_y Distance [Array Array Real];
+    DConeZ "hfDConeZ" dcone_z Distance [Array Array Real];
+    DCylinder "hfDCylinder" dcylinder Distance [Array Array Array Real];
+    DEllipsoid "hfDEllipsoid" dellipsoid Distance [Array Array Real Real Real];
+    DTorusX "hfDTorusX" dtorus_x Distance [Array Array Real Real];
+    DTorusY "hfDTorusY" dtorus_y Distance [Array Array Real Real];
+    DTorusZ "hfDTorusZ" dtorus_z Distance [Array Array Real Real];
+    DUni "hfDUni" d_uni Distance [Real Real Real Real];
+    DInt "hfDInt" d_int Distance [Real Real Real Real];
+    DSub "hfDSub" d_sub Distance [Real Real Real Real];
+    DBlendUni "hfDBlendUni" d_blend_uni Distance [Real Real Real];
+    DBlendInt "hfDBlendInt" d_blend_int Distance [Real Real Real];
+    Sawtooth "hfSawtooth" sawtooth Other [Real Real Real Real];
 }
 
 /// Names the original interpreter reserves for functions hypercast does not implement yet: the attribute

@@ -3,12 +3,18 @@
 //! The pipeline, front to back (see ARCHITECTURE.md):
 //! - [`hyperfun`]: text to a checked, lowered [`ir::Program`], with diagnostics;
 //! - [`eval`]: CPU evaluation of the IR in f64, the reference for every other backend;
+//! - [`codegen`]: WGSL for the GPU, with a source map back to HyperFun;
+//! - [`scene`]: box, camera and settings shared by [`render`] (wgpu) and [`cpu_render`] (the reference);
 //! - [`cli`]: the `hypercast` command line.
 //!
 //! [`builtins`] is the one table of built-in and library functions that every stage reads.
 
 pub mod builtins;
 pub mod cli;
+pub mod codegen;
+pub mod cpu_render;
 pub mod eval;
 pub mod hyperfun;
 pub mod ir;
+pub mod render;
+pub mod scene;

@@ -3,6 +3,8 @@
 //! `hypercast check`, `eval` and `bench` are thin shells over the library. Every failure becomes a message
 //! with the file and, where there is one, the line and column; nothing here panics on bad input.
 
+mod render;
+
 use crate::eval::{EvalOptions, Evaluator, Status, Tape};
 use crate::hyperfun::{self, diag, Options};
 use crate::ir::Program;
@@ -15,7 +17,7 @@ use std::time::Instant;
 
 /// The model `hypercast` opens when it is given no file.
 pub const BUNDLED_EXAMPLE: (&str, &str) =
-    ("examples/torus.hf", include_str!("../examples/torus.hf"));
+    ("examples/torus.hf", include_str!("../../examples/torus.hf"));
 
 #[derive(Parser, Debug)]
 #[command(name = "hypercast", version, about = "Ray cast HyperFun (FRep) models", long_about = None)]
@@ -52,6 +54,8 @@ enum Command {
         #[arg(long, value_name = "FILE|-")]
         points: Option<String>,
     },
+    /// Ray cast a model to a PNG (on the GPU, or with --cpu on the CPU reference renderer).
+    Render(Box<RenderArgs>),
     /// Measure front-end and evaluator speed on a model.
     Bench {
         file: PathBuf,
@@ -64,6 +68,92 @@ enum Command {
         #[arg(long, default_value_t = 200)]
         runs: usize,
     },
+}
+
+#[derive(clap::Args, Debug, Clone)]
+pub struct RenderArgs {
+    pub file: PathBuf,
+    /// The PNG to write.
+    #[arg(short = 'o', long = "output")]
+    pub output: PathBuf,
+    /// Image size, WxH.
+    #[arg(long, default_value = "512x512")]
+    pub size: String,
+    #[arg(long)]
+    pub object: Option<String>,
+    /// Values of the a[] array, comma separated.
+    #[arg(short = 'a', value_name = "V1,V2,...")]
+    pub params: Option<String>,
+    /// The bounding box: xmin,ymin,zmin,xmax,ymax,zmax (or hfp's 1-, 2- and 3-value forms). Default: the
+    /// model's `-- @bbox`, else [-10,10]³.
+    #[arg(long, allow_hyphen_values = true)]
+    pub bbox: Option<String>,
+    #[arg(long, allow_hyphen_values = true, value_name = "X,Y,Z")]
+    pub eye: Option<String>,
+    #[arg(long, allow_hyphen_values = true, value_name = "X,Y,Z")]
+    pub target: Option<String>,
+    #[arg(long, allow_hyphen_values = true, value_name = "X,Y,Z")]
+    pub up: Option<String>,
+    /// Camera on a sphere around the box centre: azimuth, elevation (degrees), distance.
+    #[arg(long, allow_hyphen_values = true, value_name = "AZ,EL,DIST")]
+    pub orbit: Option<String>,
+    /// Orthographic (parallel) rays with this half height of the view.
+    #[arg(long, conflicts_with = "fov")]
+    pub ortho: Option<f64>,
+    /// Perspective with this vertical field of view in degrees (default 35).
+    #[arg(long)]
+    pub fov: Option<f64>,
+    /// Number of intervals across the box diagonal.
+    #[arg(long, conflicts_with = "step")]
+    pub steps: Option<u32>,
+    /// Interval length along rays.
+    #[arg(long)]
+    pub step: Option<f64>,
+    /// Newton iterations.
+    #[arg(long)]
+    pub newton: Option<u32>,
+    /// Newton stops when |F| is below this.
+    #[arg(long)]
+    pub tol: Option<f64>,
+    /// Central-difference step for normals.
+    #[arg(long)]
+    pub eps: Option<f64>,
+    #[arg(long, value_name = "R,G,B")]
+    pub background: Option<String>,
+    /// Misses get alpha 0.
+    #[arg(long)]
+    pub transparent: bool,
+    /// Light positions and colours: x,y,z[,r,g,b].
+    #[arg(long, allow_hyphen_values = true)]
+    pub light0: Option<String>,
+    #[arg(long, allow_hyphen_values = true)]
+    pub light1: Option<String>,
+    /// Surface colour r,g,b in [0,1].
+    #[arg(long, value_name = "R,G,B")]
+    pub color: Option<String>,
+    #[arg(long)]
+    pub ambient: Option<f64>,
+    #[arg(long)]
+    pub diffuse: Option<f64>,
+    #[arg(long)]
+    pub specular: Option<f64>,
+    #[arg(long)]
+    pub shininess: Option<f64>,
+    /// Iterations a `while` loop may run per evaluation.
+    #[arg(long, default_value_t = 100_000)]
+    pub loop_cap: u32,
+    /// Write depth as a float32 PFM (+inf for a miss).
+    #[arg(long)]
+    pub depth: Option<PathBuf>,
+    /// Write timings and counts as JSON.
+    #[arg(long)]
+    pub stats: Option<PathBuf>,
+    /// Frames to time; the median is reported.
+    #[arg(long, default_value_t = 5)]
+    pub frames: u32,
+    /// Use the CPU reference renderer (f64, fine sampling and bisection) instead of the GPU.
+    #[arg(long)]
+    pub cpu: bool,
 }
 
 pub fn main() -> ExitCode {
@@ -162,6 +252,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             out.flush()?;
             Ok(ExitCode::SUCCESS)
         }
+        Some(Command::Render(args)) => render::render(&args),
         Some(Command::Bench {
             file,
             object,
@@ -215,7 +306,7 @@ fn bundled_demo() -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn read_model(path: &Path) -> Result<String> {
+pub(crate) fn read_model(path: &Path) -> Result<String> {
     let bytes = std::fs::read(path).with_context(|| format!("can't read `{}`", path.display()))?;
     String::from_utf8(bytes).map_err(|e| {
         let text = String::from_utf8_lossy(e.as_bytes());
@@ -247,7 +338,7 @@ fn check_text(
     (ok, compiled.program)
 }
 
-fn load_program(path: &Path, object: Option<String>) -> Result<Program> {
+pub(crate) fn load_program(path: &Path, object: Option<String>) -> Result<Program> {
     let text = read_model(path)?;
     let name = path.display().to_string();
     let (ok, program) = check_text(&name, &text, object, false, false);
@@ -258,7 +349,7 @@ fn load_program(path: &Path, object: Option<String>) -> Result<Program> {
 }
 
 /// Parses `1,2.5,-3` (the `-a` list). An empty string is an empty list.
-fn parse_list(s: &str, flag: &str) -> Result<Vec<f64>> {
+pub(crate) fn parse_list(s: &str, flag: &str) -> Result<Vec<f64>> {
     if s.trim().is_empty() {
         return Ok(Vec::new());
     }

@@ -1,0 +1,156 @@
+// hypercast's WGSL prelude, shared by every generated model (see src/codegen/wgsl.rs).
+//
+// Storage: every array of every object lives in `hf_mem`, a private (per-invocation) array, at offsets fixed
+// by codegen, as in the CPU evaluator. Library functions take an array as a (base, len) pair into it. The
+// generated code declares `const HF_MEM_SIZE: u32` before this file, and the entry point sets `hf_nan_v`
+// from a uniform once per invocation: WGSL has no NaN literal, and a constant NaN is a compile error.
+
+var<private> hf_mem: array<f32, HF_MEM_SIZE>;
+var<private> hf_nan_v: f32;
+// Bit 0: a `while` loop hit its iteration cap during this evaluation.
+var<private> hf_status: u32;
+
+const HF_EPS: f32 = 1e-6;
+const HF_PI: f32 = 3.14159265358979;
+
+fn hf_nan() -> f32 {
+    return hf_nan_v;
+}
+
+// +inf, made from the NaN's bits at run time (an infinite constant is a compile error too).
+fn hf_inf() -> f32 {
+    return bitcast<f32>(bitcast<u32>(hf_nan_v) & 0xff800000u);
+}
+
+// NaN test on the bits: `v != v` may be folded away by an optimiser that assumes no NaNs.
+fn hf_is_nan(v: f32) -> bool {
+    return (bitcast<u32>(v) & 0x7fffffffu) > 0x7f800000u;
+}
+
+// Element i (0-based) of the array at `base` of length `len`; NaN past the end.
+fn hf_at(base: u32, len: u32, i: u32) -> f32 {
+    if i < len {
+        return hf_mem[base + i];
+    }
+    return hf_nan_v;
+}
+
+// Writes element i; a write past the end is dropped.
+fn hf_set(base: u32, len: u32, i: u32, v: f32) {
+    if i < len {
+        hf_mem[base + i] = v;
+    }
+}
+
+// The original's HF_round: round half up.
+fn hf_round(v: f32) -> f32 {
+    let c = ceil(v);
+    return select(c, c - 1.0, c - v > 0.5);
+}
+
+// A 1-based HyperFun index as a 0-based one, or 0xffffffff when out of range (NaN included).
+fn hf_index(v: f32, len: u32) -> u32 {
+    let i = hf_round(v);
+    if i >= 1.0 && i <= f32(len) {
+        return u32(i) - 1u;
+    }
+    return 0xffffffffu;
+}
+
+fn hf_truth(v: f32) -> bool {
+    return abs(v) >= HF_EPS;
+}
+
+fn hf_bool(b: bool) -> f32 {
+    return select(0.0, 1.0, b);
+}
+
+// `b ^ e` as the original computes it (see eval::math::pow).
+fn hf_pow(b: f32, e: f32) -> f32 {
+    if abs(b) < HF_EPS {
+        if e <= HF_EPS {
+            return select(1.0 / b, 1.0, e == 0.0);
+        }
+        return 0.0;
+    }
+    if e - floor(e) < HF_EPS {
+        let n = u32(min(hf_round(abs(e)), 64.0));
+        var r = 1.0;
+        for (var i = 0u; i < n; i++) {
+            r = r * b;
+        }
+        if hf_round(abs(e)) > 64.0 {
+            r = pow(abs(b), hf_round(abs(e)));
+        }
+        return select(r, 1.0 / r, e < 0.0);
+    }
+    if b < 0.0 {
+        return hf_nan_v;
+    }
+    return exp(e * log(b));
+}
+
+// The R-functions with alpha = 0; the vanishing alpha term keeps inf operands giving NaN, as on the CPU.
+fn hf_rterm(l: f32, r: f32) -> f32 {
+    return sqrt(abs((l * l + r * r) - ((2.0 * 0.0) * r) * l));
+}
+
+fn hf_union(l: f32, r: f32) -> f32 {
+    return l + r + hf_rterm(l, r);
+}
+
+fn hf_inter(l: f32, r: f32) -> f32 {
+    return l + r - hf_rterm(l, r);
+}
+
+fn hf_diff(l: f32, r: f32) -> f32 {
+    return hf_inter(l, -r);
+}
+
+fn hf_max(a: f32, b: f32) -> f32 {
+    return select(b, a, a > b);
+}
+
+fn hf_min(a: f32, b: f32) -> f32 {
+    return select(b, a, a < b);
+}
+
+fn hf_mod(a: f32, b: f32) -> f32 {
+    let x = hf_round(a);
+    let y = hf_round(b);
+    if y == 0.0 {
+        return hf_nan_v;
+    }
+    // C fmod: the remainder has the sign of x.
+    return x - y * trunc(x / y);
+}
+
+fn hf_sign(v: f32) -> f32 {
+    if hf_is_nan(v) {
+        return v;
+    }
+    return sign(v);
+}
+
+fn hf_sqrt(v: f32) -> f32 {
+    return select(sqrt(v), hf_nan_v, v < 0.0);
+}
+
+fn hf_log(v: f32) -> f32 {
+    if v < 0.0 {
+        return hf_nan_v;
+    }
+    return log(v);
+}
+
+fn hf_logd(v: f32) -> f32 {
+    return hf_log(v) * 0.4342944819032518;
+}
+
+fn hf_asin(v: f32) -> f32 {
+    return select(asin(v), hf_nan_v, abs(v) > 1.0);
+}
+
+fn hf_acos(v: f32) -> f32 {
+    return select(acos(v), hf_nan_v, abs(v) > 1.0);
+}

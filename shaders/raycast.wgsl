@@ -1,0 +1,249 @@
+// hypercast's general mode: GPU ray casting of an FRep model F >= 0 (the paper's §3.2–3.3).
+//
+// The generated model (prelude, library, `fn hf_model(p: vec3<f32>) -> f32`) is placed before this file.
+// Per pixel: clip the ray to the box, walk it in uniform intervals until F changes sign, refine the root with
+// safeguarded Newton, take the normal from central differences and shade with two Phong lights. Every loop
+// is bounded by a uniform; the model's own `while` loops are capped by `hf_loop_cap()`.
+
+struct Params {
+    eye: vec4<f32>,          // w: orthographic half height, 0 for perspective
+    right: vec4<f32>,        // w: tan(fov / 2)
+    up: vec4<f32>,           // w: image width
+    fwd: vec4<f32>,          // w: image height
+    box_min: vec4<f32>,      // w: interval length
+    box_max: vec4<f32>,      // w: Newton tolerance on |F|
+    light0_pos: vec4<f32>,   // w: normal epsilon
+    light0_color: vec4<f32>, // w: shininess
+    light1_pos: vec4<f32>,   // w: ambient
+    light1_color: vec4<f32>, // w: diffuse
+    color: vec4<f32>,        // w: specular
+    background: vec4<f32>,
+    counts: vec4<u32>,       // x: Newton iterations, y: loop cap, z: NaN bits, w: max intervals
+    flags: vec4<u32>,        // x: transparent misses
+    params: array<vec4<f32>, 16>,
+}
+
+@group(0) @binding(0) var<uniform> P: Params;
+
+fn hf_param(i: u32) -> f32 {
+    if i < 64u {
+        return P.params[i / 4u][i % 4u];
+    }
+    return 0.0;
+}
+
+fn hf_loop_cap() -> u32 {
+    return P.counts.y;
+}
+
+// Per-pixel counters: F evaluations, and flags (bit 1: a non-finite F was seen, bit 2: a loop hit its cap).
+var<private> rc_evals: u32;
+var<private> rc_flags: u32;
+
+fn rc_f(p: vec3<f32>) -> f32 {
+    rc_evals = rc_evals + 1u;
+    let v = hf_model(p);
+    if (hf_status & 1u) != 0u {
+        rc_flags = rc_flags | 4u;
+    }
+    if (bitcast<u32>(v) & 0x7f800000u) == 0x7f800000u {
+        rc_flags = rc_flags | 2u;
+    }
+    return v;
+}
+
+// Inside means F >= 0 and finite: NaN and ±inf count as outside.
+fn rc_inside(v: f32) -> bool {
+    return (bitcast<u32>(v) & 0x7f800000u) != 0x7f800000u && v >= 0.0;
+}
+
+struct Hit {
+    t: f32,
+    // The box face normal when the solid is clipped by the box, else zero.
+    face: vec3<f32>,
+    found: bool,
+}
+
+fn rc_march(o: vec3<f32>, d: vec3<f32>) -> Hit {
+    var hit = Hit(0.0, vec3<f32>(0.0), false);
+    let inv = 1.0 / d;
+    let a = (P.box_min.xyz - o) * inv;
+    let b = (P.box_max.xyz - o) * inv;
+    let lo = min(a, b);
+    let hi = max(a, b);
+    let t0 = max(max(max(lo.x, lo.y), lo.z), 0.0);
+    let t1 = min(min(hi.x, hi.y), hi.z);
+    if !(t0 <= t1) {
+        return hit;
+    }
+    let f0 = rc_f(o + d * t0);
+    if rc_inside(f0) {
+        hit.t = t0;
+        hit.found = true;
+        // The face the ray enters through: the slab whose entry is t0.
+        if t0 == lo.x {
+            hit.face = vec3<f32>(-sign(d.x), 0.0, 0.0);
+        } else if t0 == lo.y {
+            hit.face = vec3<f32>(0.0, -sign(d.y), 0.0);
+        } else {
+            hit.face = vec3<f32>(0.0, 0.0, -sign(d.z));
+        }
+        return hit;
+    }
+    let step = P.box_min.w;
+    let n = min(u32(ceil((t1 - t0) / step)), P.counts.w);
+    var ta = t0;
+    var fa = f0;
+    var tb = t0;
+    var fb = f0;
+    var found = false;
+    for (var k = 1u; k <= n; k++) {
+        tb = min(t0 + f32(k) * step, t1);
+        fb = rc_f(o + d * tb);
+        if rc_inside(fb) {
+            found = true;
+            break;
+        }
+        ta = tb;
+        fa = fb;
+    }
+    if !found {
+        return hit;
+    }
+    hit.found = true;
+    hit.t = rc_refine(o, d, ta, fa, tb, fb);
+    return hit;
+}
+
+// Safeguarded Newton on [ta, tb], F(ta) outside, F(tb) inside: a step that leaves the bracket, or a vanishing
+// derivative, bisects instead.
+fn rc_refine(o: vec3<f32>, d: vec3<f32>, ta: f32, fa: f32, tb: f32, fb: f32) -> f32 {
+    var a = ta;
+    var b = tb;
+    // Start from the secant through the bracket when both ends are finite, else the middle.
+    var t = 0.5 * (a + b);
+    if rc_inside(fb) && (bitcast<u32>(fa) & 0x7f800000u) != 0x7f800000u && fb != fa {
+        t = clamp(a - fa * (b - a) / (fb - fa), a, b);
+    }
+    var ft = rc_f(o + d * t);
+    let h = P.light0_pos.w;
+    for (var i = 0u; i < P.counts.x; i++) {
+        if abs(ft) < P.box_max.w {
+            break;
+        }
+        if rc_inside(ft) {
+            b = t;
+        } else {
+            a = t;
+        }
+        let df = (rc_f(o + d * (t + h)) - rc_f(o + d * (t - h))) / (2.0 * h);
+        var tn = t - ft / df;
+        if !(df != 0.0) || !(tn > a && tn < b) {
+            tn = 0.5 * (a + b);
+        }
+        t = tn;
+        ft = rc_f(o + d * t);
+    }
+    return t;
+}
+
+fn rc_normal(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
+    let e = P.light0_pos.w;
+    let g = vec3<f32>(
+        rc_f(p + vec3<f32>(e, 0.0, 0.0)) - rc_f(p - vec3<f32>(e, 0.0, 0.0)),
+        rc_f(p + vec3<f32>(0.0, e, 0.0)) - rc_f(p - vec3<f32>(0.0, e, 0.0)),
+        rc_f(p + vec3<f32>(0.0, 0.0, e)) - rc_f(p - vec3<f32>(0.0, 0.0, e)),
+    );
+    let l = length(g);
+    // F grows inwards, so the outward normal is -grad F.
+    if !(l > 0.0) || (bitcast<u32>(l) & 0x7f800000u) == 0x7f800000u {
+        return -d;
+    }
+    return -g / l;
+}
+
+fn rc_shade(p: vec3<f32>, n_in: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
+    // Two-sided: a surface seen from behind (inside a clipped solid) is lit like its front.
+    var n = n_in;
+    if dot(n, d) > 0.0 {
+        n = -n;
+    }
+    let base = P.color.xyz;
+    var c = base * P.light1_pos.w;
+    let lights = array<vec4<f32>, 4>(P.light0_pos, P.light0_color, P.light1_pos, P.light1_color);
+    for (var k = 0u; k < 2u; k++) {
+        let l = normalize(lights[2u * k].xyz - p);
+        let lc = lights[2u * k + 1u].xyz;
+        let ndl = max(dot(n, l), 0.0);
+        c = c + lc * (P.light1_color.w * ndl) * base;
+        if ndl > 0.0 {
+            let r = reflect(-l, n);
+            c = c + lc * (P.color.w * pow(max(dot(r, -d), 0.0), P.light0_color.w));
+        }
+    }
+    return clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
+}
+
+struct VsOut {
+    @builtin(position) pos: vec4<f32>,
+}
+
+@vertex
+fn vs_main(@builtin(vertex_index) i: u32) -> VsOut {
+    // One triangle that covers the viewport.
+    let x = f32(i32(i & 1u) * 4 - 1);
+    let y = f32(i32(i >> 1u) * 4 - 1);
+    return VsOut(vec4<f32>(x, y, 0.0, 1.0));
+}
+
+struct FsOut {
+    @location(0) color: vec4<f32>,
+    // x: F evaluations; y: bit 0 hit, bit 1 non-finite F seen, bit 2 loop cap hit; z: the bits of the depth,
+    // t of the first hit along the unit direction (-1 for a miss). Integer targets are renderable everywhere,
+    // where R32Float is not (GL without EXT_color_buffer_float).
+    @location(1) stats: vec4<u32>,
+}
+
+@fragment
+fn fs_main(@builtin(position) pos: vec4<f32>) -> FsOut {
+    hf_nan_v = bitcast<f32>(P.counts.z);
+    rc_evals = 0u;
+    rc_flags = 0u;
+    let w = P.up.w;
+    let h = P.fwd.w;
+    // pos.xy is the pixel centre (i + 0.5, j + 0.5), j from the top.
+    let u = (2.0 * pos.x / w - 1.0) * w / h;
+    let v = 1.0 - 2.0 * pos.y / h;
+    let offset = u * P.right.xyz + v * P.up.xyz;
+    var o = P.eye.xyz;
+    var d = P.fwd.xyz;
+    if P.eye.w > 0.0 {
+        o = o + P.eye.w * offset;
+    } else {
+        d = normalize(P.fwd.xyz + P.right.w * offset);
+    }
+    let hit = rc_march(o, d);
+    var out: FsOut;
+    var depth = -1.0;
+    if !hit.found {
+        out.color = P.background;
+        if P.flags.x != 0u {
+            out.color = vec4<f32>(P.background.xyz, 0.0);
+        }
+    } else {
+        let p = o + d * hit.t;
+        var n = hit.face;
+        if dot(n, n) == 0.0 {
+            n = rc_normal(p, d);
+        }
+        out.color = vec4<f32>(rc_shade(p, n, d), 1.0);
+        depth = hit.t;
+        rc_flags = rc_flags | 1u;
+    }
+    if (rc_flags & 4u) != 0u {
+        // A pixel whose model loop hit the cap is shown as an error.
+        out.color = vec4<f32>(1.0, 0.0, 1.0, 1.0);
+    }
+    out.stats = vec4<u32>(rc_evals, rc_flags, bitcast<u32>(depth), 0u);
+    return out;
+}

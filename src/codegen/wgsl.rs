@@ -1,0 +1,564 @@
+//! WGSL generation: an [`ir::Program`] in, the model's WGSL functions and a source map out.
+//!
+//! The output is spliced into a host shader (the ray caster in `shaders/raycast.wgsl`), which provides two
+//! functions the model calls: `hf_param(i: u32) -> f32` (the `a` array) and `hf_loop_cap() -> u32`. The
+//! model's entry point is `fn hf_model(p: vec3<f32>) -> f32`; after it returns, `hf_status` bit 0 says
+//! whether a `while` loop hit its cap.
+//!
+//! Layout and semantics mirror the CPU evaluator ([`crate::eval`]): every array lives in the private array
+//! `hf_mem` at an offset fixed here, each object is one function over its static frame, scalars are WGSL
+//! `var`s that start as NaN, and every expression node becomes one `let` in the evaluator's order (right to
+//! left), so that space mappings with side effects act in the same order on both.
+//!
+//! No HyperFun name reaches the WGSL text except inside an identifier with our own prefix (`v3_name`), and
+//! HyperFun names are `[a-z0-9_]`, so a model can't inject WGSL. Only the library functions (and their
+//! helpers) that the model calls are emitted: the paper's "include only the used library functions".
+
+use crate::builtins::{Func, Group};
+use crate::hyperfun::ast::{BinOp, CmpOp};
+use crate::hyperfun::diag::Span;
+use crate::ir::{self, Arg, ArrayRef, Expr, ExprId, ObjectId, Program, StmtKind};
+use std::collections::{BTreeSet, HashMap};
+use std::fmt::Write;
+use std::sync::OnceLock;
+
+pub const PRELUDE: &str = include_str!("../../shaders/prelude.wgsl");
+pub const LIBRARY: &str = include_str!("../../shaders/library.wgsl");
+
+/// Generated WGSL for one model.
+#[derive(Clone, Debug)]
+pub struct ModelWgsl {
+    /// The prelude, the used library sections and the model's functions.
+    pub source: String,
+    /// The HyperFun span each line of `source` came from (0-based line index), if any.
+    pub line_spans: Vec<Option<Span>>,
+    /// The library functions this model calls.
+    pub used: Vec<Func>,
+}
+
+impl ModelWgsl {
+    /// The HyperFun span behind the WGSL line holding byte `offset` of `self.source` shifted by `base` (where
+    /// the model text starts in a larger shader).
+    pub fn span_at(&self, offset: usize) -> Option<Span> {
+        let line = self.source.get(..offset)?.matches('\n').count();
+        self.line_spans.get(line).copied().flatten()
+    }
+}
+
+/// One section of `shaders/library.wgsl`.
+#[derive(Debug)]
+struct Section {
+    name: String,
+    needs: Vec<String>,
+    text: String,
+}
+
+/// The library file split into its `// @fn` and `// @helper` sections, in file order.
+fn sections() -> &'static [Section] {
+    static SECTIONS: OnceLock<Vec<Section>> = OnceLock::new();
+    SECTIONS.get_or_init(|| parse_sections(LIBRARY))
+}
+
+fn parse_sections(text: &str) -> Vec<Section> {
+    let mut out: Vec<Section> = Vec::new();
+    let mut current: Option<Section> = None;
+    for line in text.lines() {
+        let t = line.trim();
+        if let Some(name) = t
+            .strip_prefix("// @fn ")
+            .or_else(|| t.strip_prefix("// @helper "))
+        {
+            current = Some(Section {
+                name: name.trim().to_string(),
+                needs: Vec::new(),
+                text: String::new(),
+            });
+        } else if t == "// @end" {
+            out.extend(current.take());
+        } else if let Some(cur) = current.as_mut() {
+            if let Some(needs) = t.strip_prefix("// @needs ") {
+                cur.needs
+                    .extend(needs.split(',').map(|n| n.trim().to_string()));
+            } else {
+                cur.text.push_str(line);
+                cur.text.push('\n');
+            }
+        }
+    }
+    out
+}
+
+/// Whether the library has a section for each library function of the builtins table.
+pub fn library_function_names() -> Vec<&'static str> {
+    sections()
+        .iter()
+        .filter(|s| !s.name.starts_with("hf_lib"))
+        .map(|s| s.name.as_str())
+        .collect()
+}
+
+/// The WGSL function implementing a library function.
+pub fn wgsl_name(f: Func) -> String {
+    format!("hf_{}", f.info().snake)
+}
+
+struct Layout {
+    /// Per object: base of x, a, s and each local array.
+    frames: Vec<Option<Frame>>,
+    size: u32,
+}
+
+#[derive(Clone)]
+struct Frame {
+    x: u32,
+    a: u32,
+    s: u32,
+    arrays: Vec<u32>,
+}
+
+impl Frame {
+    fn base(&self, a: ArrayRef) -> u32 {
+        match a {
+            ArrayRef::X => self.x,
+            ArrayRef::A => self.a,
+            ArrayRef::S => self.s,
+            ArrayRef::Local(i) => self.arrays[i as usize],
+        }
+    }
+}
+
+fn layout(p: &Program) -> Layout {
+    let mut frames = vec![None; p.objects.len()];
+    let mut next = 0u32;
+    for id in p.reachable() {
+        let o = &p.objects[id.0 as usize];
+        let mut alloc = |n: u32| {
+            let b = next;
+            next += n;
+            b
+        };
+        let x = alloc(o.x_dim);
+        let a = alloc(o.a_dim);
+        let s = alloc(o.s_dim);
+        let arrays = o.arrays.iter().map(|arr| alloc(arr.len)).collect();
+        frames[id.0 as usize] = Some(Frame { x, a, s, arrays });
+    }
+    Layout {
+        frames,
+        size: next.max(1),
+    }
+}
+
+/// An f32 literal for WGSL. Values f32 can't hold finitely (overflow, NaN) are made at run time.
+fn literal(v: f64) -> String {
+    let f = v as f32;
+    if f.is_nan() {
+        "hf_nan()".to_string()
+    } else if f.is_infinite() {
+        if f > 0.0 {
+            "hf_inf()".to_string()
+        } else {
+            "(-hf_inf())".to_string()
+        }
+    } else {
+        let s = format!("{f:?}");
+        if f < 0.0 {
+            format!("({s})")
+        } else {
+            s
+        }
+    }
+}
+
+struct Emitter<'p> {
+    program: &'p Program,
+    layout: &'p Layout,
+    out: String,
+    line_spans: Vec<Option<Span>>,
+    /// The span attributed to lines written now.
+    span: Option<Span>,
+    indent: usize,
+}
+
+impl Emitter<'_> {
+    fn line(&mut self, text: &str) {
+        for _ in 0..self.indent {
+            self.out.push_str("    ");
+        }
+        self.out.push_str(text);
+        self.out.push('\n');
+        self.line_spans.push(self.span);
+    }
+
+    fn object(&mut self, id: ObjectId) {
+        let o = &self.program.objects[id.0 as usize];
+        let frame = self.layout.frames[id.0 as usize]
+            .clone()
+            .expect("reachable objects have frames");
+        self.span = Some(o.span);
+        self.line(&format!("// object {}", o.name));
+        self.line(&format!("fn hf_obj{}() -> f32 {{", id.0));
+        self.indent += 1;
+        // Locals start unassigned: NaN, as on the CPU.
+        let locals_len: u32 = o.arrays.iter().map(|a| a.len).sum();
+        if locals_len > 0 {
+            let start = frame.arrays[0];
+            self.line(&format!(
+                "for (var i = {start}u; i < {}u; i++) {{ hf_mem[i] = hf_nan(); }}",
+                start + locals_len
+            ));
+        }
+        for (i, s) in o.scalars.iter().enumerate() {
+            self.line(&format!("var v{i}_{}: f32 = hf_nan();", s.name));
+        }
+        let mut f = FnEmitter {
+            e: self,
+            o,
+            frame: &frame,
+            next_temp: 0,
+            next_loop: 0,
+        };
+        f.stmts(&o.body);
+        let r = f.expr(o.result);
+        self.span = Some(o.span);
+        self.line(&format!("return {r};"));
+        self.indent -= 1;
+        self.line("}");
+        self.line("");
+    }
+}
+
+struct FnEmitter<'e, 'p> {
+    e: &'e mut Emitter<'p>,
+    o: &'p ir::Object,
+    frame: &'e Frame,
+    next_temp: u32,
+    next_loop: u32,
+}
+
+impl FnEmitter<'_, '_> {
+    fn var(&self, v: u32) -> String {
+        format!("v{v}_{}", self.o.scalars[v as usize].name)
+    }
+
+    fn arr(&self, a: ArrayRef) -> (u32, u32) {
+        (self.frame.base(a), self.o.array_len(a))
+    }
+
+    fn stmts(&mut self, stmts: &[ir::Stmt]) {
+        for s in stmts {
+            self.e.span = Some(s.span);
+            match &s.kind {
+                StmtKind::Assign(v, e) => {
+                    let t = self.expr(*e);
+                    self.e.span = Some(s.span);
+                    let line = format!("{} = {t};", self.var(*v));
+                    self.e.line(&line);
+                }
+                StmtKind::SetElem(arr, i, e) => {
+                    let i = self.expr(*i);
+                    let v = self.expr(*e);
+                    let (b, l) = self.arr(*arr);
+                    self.e.span = Some(s.span);
+                    self.e
+                        .line(&format!("hf_set({b}u, {l}u, hf_index({i}, {l}u), {v});"));
+                }
+                StmtKind::SetArray(arr, vals) => {
+                    let (b, _) = self.arr(*arr);
+                    for (k, v) in vals.iter().enumerate() {
+                        self.e
+                            .line(&format!("hf_mem[{}u] = {};", b + k as u32, literal(*v)));
+                    }
+                }
+                StmtKind::If(c, t, e) => {
+                    let c = self.expr(*c);
+                    self.e.span = Some(s.span);
+                    self.e.line(&format!("if hf_truth({c}) {{"));
+                    self.e.indent += 1;
+                    self.stmts(t);
+                    self.e.indent -= 1;
+                    if !e.is_empty() {
+                        self.e.span = Some(s.span);
+                        self.e.line("} else {");
+                        self.e.indent += 1;
+                        self.stmts(e);
+                        self.e.indent -= 1;
+                    }
+                    self.e.span = Some(s.span);
+                    self.e.line("}");
+                }
+                StmtKind::While(c, body) => {
+                    let n = self.next_loop;
+                    self.next_loop += 1;
+                    self.e.line(&format!("var hf_iter{n} = 0u;"));
+                    self.e.line("loop {");
+                    self.e.indent += 1;
+                    let c = self.expr(*c);
+                    self.e.span = Some(s.span);
+                    self.e.line(&format!("if !hf_truth({c}) {{ break; }}"));
+                    self.e.line(&format!("hf_iter{n} = hf_iter{n} + 1u;"));
+                    // The cap keeps every model's loops finite: a GPU must never hang on a model.
+                    self.e.line(&format!(
+                        "if hf_iter{n} > hf_loop_cap() {{ hf_status = hf_status | 1u; return hf_nan(); }}"
+                    ));
+                    self.stmts(body);
+                    self.e.indent -= 1;
+                    self.e.span = Some(s.span);
+                    self.e.line("}");
+                }
+            }
+        }
+    }
+
+    fn temp(&mut self, id: ExprId, value: String) -> String {
+        let t = format!("t{}", self.next_temp);
+        self.next_temp += 1;
+        self.e.span = Some(self.o.span(id));
+        self.e.line(&format!("let {t}: f32 = {value};"));
+        t
+    }
+
+    /// Emits the `let`s for an expression and returns the WGSL expression (a temporary, a variable or a
+    /// literal) holding its value.
+    fn expr(&mut self, id: ExprId) -> String {
+        match self.o.expr(id) {
+            Expr::Const(v) => literal(*v),
+            Expr::Scalar(v) => self.var(*v),
+            Expr::Elem(a, i) => {
+                let i = self.expr(*i);
+                let (b, l) = self.arr(*a);
+                self.temp(id, format!("hf_at({b}u, {l}u, hf_index({i}, {l}u))"))
+            }
+            Expr::Neg(e) => {
+                let a = self.expr(*e);
+                self.temp(id, format!("-{a}"))
+            }
+            Expr::Binary(op, l, r) => {
+                let b = self.expr(*r);
+                let a = self.expr(*l);
+                let v = match op {
+                    BinOp::Add => format!("{a} + {b}"),
+                    BinOp::Sub => format!("{a} - {b}"),
+                    BinOp::Mul => format!("{a} * {b}"),
+                    BinOp::Div => format!("{a} / {b}"),
+                    BinOp::Pow => format!("hf_pow({a}, {b})"),
+                    BinOp::Union => format!("hf_union({a}, {b})"),
+                    BinOp::Inter | BinOp::Cart => format!("hf_inter({a}, {b})"),
+                    BinOp::Diff => format!("hf_diff({a}, {b})"),
+                };
+                self.temp(id, v)
+            }
+            Expr::Compare(op, l, r) => {
+                let b = self.expr(*r);
+                let a = self.expr(*l);
+                let v = match op {
+                    CmpOp::Lt => format!("hf_bool({a} < {b})"),
+                    CmpOp::Gt => format!("hf_bool({a} > {b})"),
+                    CmpOp::Le => format!("hf_bool({a} <= {b})"),
+                    CmpOp::Ge => format!("hf_bool({a} >= {b})"),
+                    CmpOp::Eq => format!("hf_bool(abs({a} - {b}) < HF_EPS)"),
+                    CmpOp::Ne => format!("hf_bool(abs({a} - {b}) >= HF_EPS)"),
+                };
+                self.temp(id, v)
+            }
+            Expr::And(l, r) => {
+                let b = self.expr(*r);
+                let a = self.expr(*l);
+                self.temp(id, format!("hf_bool(hf_truth({a}) && hf_truth({b}))"))
+            }
+            Expr::Or(l, r) => {
+                let b = self.expr(*r);
+                let a = self.expr(*l);
+                self.temp(id, format!("hf_bool(hf_truth({a}) || hf_truth({b}))"))
+            }
+            Expr::Not(e) => {
+                let a = self.expr(*e);
+                self.temp(id, format!("hf_bool(!hf_truth({a}))"))
+            }
+            Expr::Call(f, args) => {
+                let mut vals = vec![String::new(); args.len()];
+                for (i, a) in args.iter().enumerate().rev() {
+                    vals[i] = match a {
+                        Arg::Real(e) => self.expr(*e),
+                        Arg::Array(arr) => {
+                            let (b, l) = self.arr(*arr);
+                            format!("{b}u, {l}u")
+                        }
+                        Arg::Str(_) => "hf_nan()".to_string(),
+                    };
+                }
+                let v = if f.info().group == Group::Math {
+                    math_call(*f, &vals)
+                } else {
+                    format!("{}({})", wgsl_name(*f), vals.join(", "))
+                };
+                self.temp(id, v)
+            }
+            Expr::Object(callee, arrays) => {
+                let cf = self.e.layout.frames[callee.0 as usize]
+                    .clone()
+                    .expect("callees are reachable");
+                let c = &self.e.program.objects[callee.0 as usize];
+                let dims = [c.x_dim, c.a_dim, c.s_dim];
+                let dst = [cf.x, cf.a, cf.s];
+                self.e.span = Some(self.o.span(id));
+                for k in 0..3 {
+                    let src = self.frame.base(arrays[k]);
+                    self.e.line(&format!(
+                        "for (var i = 0u; i < {}u; i++) {{ hf_mem[{}u + i] = hf_mem[{src}u + i]; }}",
+                        dims[k], dst[k]
+                    ));
+                }
+                let t = self.temp(id, format!("hf_obj{}()", callee.0));
+                // Only `s` is copied back (LANGUAGE.md §3).
+                let s_dst = self.frame.base(arrays[2]);
+                self.e.line(&format!(
+                    "for (var i = 0u; i < {}u; i++) {{ hf_mem[{s_dst}u + i] = hf_mem[{}u + i]; }}",
+                    dims[2], cf.s
+                ));
+                t
+            }
+        }
+    }
+}
+
+fn math_call(f: Func, a: &[String]) -> String {
+    let one = |name: &str| format!("{name}({})", a[0]);
+    match f {
+        Func::Sqrt => one("hf_sqrt"),
+        Func::Exp => one("exp"),
+        Func::Log => one("hf_log"),
+        Func::Logd => one("hf_logd"),
+        Func::Sin => one("sin"),
+        Func::Cos => one("cos"),
+        Func::Tan => one("tan"),
+        Func::Asin => one("hf_asin"),
+        Func::Acos => one("hf_acos"),
+        Func::Atan => one("atan"),
+        Func::Abs => one("abs"),
+        Func::Sinh => one("sinh"),
+        Func::Cosh => one("cosh"),
+        Func::Tanh => one("tanh"),
+        Func::Sign => one("hf_sign"),
+        Func::Ceil => one("ceil"),
+        Func::Floor => one("floor"),
+        Func::Int => one("trunc"),
+        Func::Frac => format!("({} - trunc({}))", a[0], a[0]),
+        Func::Mod => format!("hf_mod({}, {})", a[0], a[1]),
+        Func::Max => format!("hf_max({}, {})", a[0], a[1]),
+        Func::Min => format!("hf_min({}, {})", a[0], a[1]),
+        Func::Atan2 => format!("atan2({}, {})", a[0], a[1]),
+        // Library functions are called by name, never through here.
+        _ => format!("{}()", wgsl_name(f)),
+    }
+}
+
+/// The library sections a set of functions needs, with their helpers, in file order.
+fn library_text(used: &[Func]) -> String {
+    let secs = sections();
+    let by_name: HashMap<&str, usize> = secs
+        .iter()
+        .enumerate()
+        .map(|(i, s)| (s.name.as_str(), i))
+        .collect();
+    let mut want = BTreeSet::new();
+    let mut stack: Vec<usize> = used
+        .iter()
+        .filter(|f| f.info().group != Group::Math)
+        .filter_map(|f| by_name.get(f.name()).copied())
+        .collect();
+    while let Some(i) = stack.pop() {
+        if want.insert(i) {
+            stack.extend(
+                secs[i]
+                    .needs
+                    .iter()
+                    .filter_map(|n| by_name.get(n.as_str()).copied()),
+            );
+        }
+    }
+    want.into_iter().map(|i| secs[i].text.as_str()).collect()
+}
+
+/// Generates the model's WGSL. The program must come from sema (`hyperfun::compile`), which is what makes
+/// every name and call in it valid.
+pub fn generate(program: &Program) -> ModelWgsl {
+    let layout = layout(program);
+    let used = program.used_funcs();
+    let mut e = Emitter {
+        program,
+        layout: &layout,
+        out: String::new(),
+        line_spans: Vec::new(),
+        span: None,
+        indent: 0,
+    };
+    e.line(&format!("const HF_MEM_SIZE: u32 = {}u;", layout.size));
+    for l in PRELUDE.lines() {
+        e.line(l);
+    }
+    for l in library_text(&used).lines() {
+        e.line(l);
+    }
+    for id in program.reachable() {
+        e.object(id);
+    }
+    let root = program.root();
+    let frame = layout.frames[program.root.0 as usize]
+        .clone()
+        .expect("the root is reachable");
+    e.span = Some(root.span);
+    e.line("fn hf_model(p: vec3<f32>) -> f32 {");
+    e.indent += 1;
+    e.line("hf_status = 0u;");
+    for i in 0..root.x_dim {
+        // Coordinates past the third are 0, as on the CPU.
+        let v = if i < 3 {
+            format!("p[{i}]")
+        } else {
+            "0.0".to_string()
+        };
+        e.line(&format!("hf_mem[{}u] = {v};", frame.x + i));
+    }
+    for i in 0..root.a_dim {
+        e.line(&format!("hf_mem[{}u] = hf_param({i}u);", frame.a + i));
+    }
+    for i in 0..root.s_dim {
+        e.line(&format!("hf_mem[{}u] = 0.0;", frame.s + i));
+    }
+    e.line(&format!("return hf_obj{}();", program.root.0));
+    e.indent -= 1;
+    e.line("}");
+    let mut source = e.out;
+    let _ = writeln!(source);
+    ModelWgsl {
+        source,
+        line_spans: e.line_spans,
+        used,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sections_parse_with_needs() {
+        let s = parse_sections(
+            "// x\n// @fn hfA\n// @needs h1, h2\nfn a() {}\n// @end\n// @helper h1\nfn h1() {}\n// @end\n",
+        );
+        assert_eq!(s.len(), 2);
+        assert_eq!(s[0].name, "hfA");
+        assert_eq!(s[0].needs, vec!["h1", "h2"]);
+        assert_eq!(s[0].text, "fn a() {}\n");
+    }
+
+    #[test]
+    fn literals_are_valid_wgsl() {
+        assert_eq!(literal(0.5), "0.5");
+        assert_eq!(literal(3.0), "3.0");
+        assert_eq!(literal(-2.0), "(-2.0)");
+        assert_eq!(literal(1e300), "hf_inf()");
+        assert_eq!(literal(f64::NAN), "hf_nan()");
+    }
+}

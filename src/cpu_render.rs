@@ -1,0 +1,164 @@
+//! The CPU reference renderer: the same camera and hit rule as the GPU ray caster, in f64 on the CPU
+//! evaluator, with fine uniform sampling followed by bisection. It is the oracle of the GPU tests and of
+//! accuracy measurements (`hypercast render --cpu`).
+//!
+//! The hit is the first t in the ray's clipped interval where F is finite and >= 0; if that holds at the
+//! entry point, the hit is the box face. Normals come from central differences of F.
+
+use crate::eval::{Evaluator, Tape};
+use crate::scene::Settings;
+use glam::DVec3;
+use rayon::prelude::*;
+
+/// Samples per ray are evaluated in batches of this many.
+const CHUNK: usize = 64;
+
+#[derive(Clone, Debug)]
+pub struct CpuFrame {
+    pub width: u32,
+    pub height: u32,
+    /// Distance along the unit direction to the first hit; +inf for a miss.
+    pub depth: Vec<f64>,
+    /// Outward unit normals at the hits (zero for misses).
+    pub normals: Vec<DVec3>,
+}
+
+fn inside(v: f64) -> bool {
+    v.is_finite() && v >= 0.0
+}
+
+/// Renders with sampling `oversample` times finer than `settings.step()`.
+pub fn render(tape: &Tape, s: &Settings, oversample: u32) -> CpuFrame {
+    let (w, h) = (s.width, s.height);
+    let step = s.step() / f64::from(oversample.max(1));
+    let eps = s.eps();
+    let rows: Vec<Vec<(f64, DVec3)>> = (0..h)
+        .into_par_iter()
+        .map_init(
+            || {
+                let mut ev = Evaluator::new(tape);
+                ev.set_params(&s.params);
+                ev
+            },
+            |ev, j| (0..w).map(|i| pixel(ev, s, i, j, step, eps)).collect(),
+        )
+        .collect();
+    let (depth, normals) = rows.into_iter().flatten().unzip();
+    CpuFrame {
+        width: w,
+        height: h,
+        depth,
+        normals,
+    }
+}
+
+fn pixel(ev: &mut Evaluator, s: &Settings, i: u32, j: u32, step: f64, eps: f64) -> (f64, DVec3) {
+    let miss = (f64::INFINITY, DVec3::ZERO);
+    let (o, d) = s.camera.ray(i, j, s.width, s.height);
+    let Some((t0, t1)) = s.bbox.clip(o, d) else {
+        return miss;
+    };
+    let at = |t: f64| o + d * t;
+    let f = |ev: &mut Evaluator, t: f64| ev.eval(&at(t).to_array());
+    if inside(f(ev, t0)) {
+        return (t0, face_normal(s, at(t0), d));
+    }
+    let n = ((t1 - t0) / step).ceil().min(1e7) as usize;
+    let mut pts = [[0.0; 3]; CHUNK];
+    let mut vals = [0.0; CHUNK];
+    let mut prev = t0;
+    let mut k = 1;
+    while k <= n {
+        let m = CHUNK.min(n - k + 1);
+        for (q, p) in pts[..m].iter_mut().enumerate() {
+            *p = at((t0 + (k + q) as f64 * step).min(t1)).to_array();
+        }
+        ev.eval_batch(&pts[..m], &mut vals[..m]);
+        if let Some(q) = vals[..m].iter().position(|&v| inside(v)) {
+            let hi = (t0 + (k + q) as f64 * step).min(t1);
+            let lo = if q == 0 { prev } else { (t0 + (k + q - 1) as f64 * step).min(t1) };
+            let t = bisect(ev, &at, lo, hi);
+            return (t, normal(ev, at(t), d, eps));
+        }
+        prev = (t0 + (k + m - 1) as f64 * step).min(t1);
+        k += m;
+    }
+    miss
+}
+
+/// Shrinks [lo, hi] (lo outside, hi inside) to the first inside point at f64 precision.
+fn bisect(ev: &mut Evaluator, at: &impl Fn(f64) -> DVec3, mut lo: f64, mut hi: f64) -> f64 {
+    for _ in 0..64 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if inside(ev.eval(&at(mid).to_array())) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    hi
+}
+
+fn normal(ev: &mut Evaluator, p: DVec3, d: DVec3, e: f64) -> DVec3 {
+    let mut g = DVec3::ZERO;
+    for axis in 0..3 {
+        let mut dp = DVec3::ZERO;
+        dp[axis] = e;
+        g[axis] = ev.eval(&(p + dp).to_array()) - ev.eval(&(p - dp).to_array());
+    }
+    let n = -g.normalize_or_zero();
+    if n == DVec3::ZERO || !n.is_finite() {
+        -d
+    } else {
+        n
+    }
+}
+
+/// The outward normal of the box face a point lies on.
+fn face_normal(s: &Settings, p: DVec3, d: DVec3) -> DVec3 {
+    let b = &s.bbox;
+    let gaps = [
+        ((p.x - b.min.x).abs(), DVec3::NEG_X),
+        ((p.x - b.max.x).abs(), DVec3::X),
+        ((p.y - b.min.y).abs(), DVec3::NEG_Y),
+        ((p.y - b.max.y).abs(), DVec3::Y),
+        ((p.z - b.min.z).abs(), DVec3::NEG_Z),
+        ((p.z - b.max.z).abs(), DVec3::Z),
+    ];
+    gaps.iter()
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map_or(-d, |g| g.1)
+}
+
+/// Phong shading of a CPU frame with the settings' lights and material, as the GPU shades: RGBA bytes.
+pub fn shade(s: &Settings, f: &CpuFrame) -> Vec<u8> {
+    let mut out = Vec::with_capacity(f.depth.len() * 4);
+    let m = &s.material;
+    for (k, (&t, &n)) in f.depth.iter().zip(&f.normals).enumerate() {
+        let (i, j) = (k as u32 % f.width, k as u32 / f.width);
+        let (o, d) = s.camera.ray(i, j, f.width, f.height);
+        let (c, alpha) = if t.is_finite() {
+            let p = o + d * t;
+            let n = if n.dot(d) > 0.0 { -n } else { n };
+            let mut c = m.color * m.ambient;
+            for l in &s.lights {
+                let ld = (l.position - p).normalize();
+                let ndl = n.dot(ld).max(0.0);
+                c += l.color * (m.diffuse * ndl) * m.color;
+                if ndl > 0.0 {
+                    let r = (-ld) - 2.0 * (-ld).dot(n) * n;
+                    c += l.color * (m.specular * r.dot(-d).max(0.0).powf(m.shininess));
+                }
+            }
+            (c, 1.0)
+        } else {
+            (s.background, if s.transparent { 0.0 } else { 1.0 })
+        };
+        let c = c.clamp(DVec3::ZERO, DVec3::ONE);
+        out.extend([c.x, c.y, c.z, alpha].map(|v| (v * 255.0).round() as u8));
+    }
+    out
+}

@@ -1,0 +1,442 @@
+//! The GPU side: a model's WGSL and [`Settings`] in, pixels, depths and per-pixel statistics out.
+//!
+//! [`Gpu`] owns the wgpu device; [`Gpu::pipeline`] builds the ray-casting pipeline for one model (the
+//! generated WGSL before `shaders/raycast.wgsl`); [`Gpu::render`] draws offscreen into three targets (colour,
+//! depth, statistics) and reads them back. Nothing here panics on a GPU error: errors are captured with
+//! error scopes and returned, and the device's uncaptured-error handler only logs.
+
+use crate::codegen::{self, wgsl::ModelWgsl};
+use crate::hyperfun::diag::Diagnostic;
+use crate::scene::{Projection, Settings, MAX_STEPS};
+use std::sync::Arc;
+use std::time::Instant;
+
+pub const RAYCAST: &str = include_str!("../../shaders/raycast.wgsl");
+
+/// The largest image side we render; the device may allow less.
+pub const MAX_SIZE: u32 = 8192;
+
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    #[error("no GPU adapter was found ({0}); on Linux without a GPU, install Mesa's software drivers (lavapipe: `mesa-vulkan-drivers`, or llvmpipe through EGL)")]
+    NoAdapter(String),
+    #[error("the GPU device could not be opened: {0}")]
+    Device(String),
+    #[error("the generated shader was rejected: {}", .0.message)]
+    Shader(Box<Diagnostic>),
+    #[error("GPU error: {0}")]
+    Gpu(String),
+    #[error("{0}")]
+    Settings(String),
+}
+
+/// An opened GPU.
+#[derive(Debug)]
+pub struct Gpu {
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    pub info: wgpu::AdapterInfo,
+}
+
+/// A model's compiled ray-casting pipeline.
+#[derive(Debug)]
+pub struct ModelPipeline {
+    pipeline: wgpu::RenderPipeline,
+    layout: wgpu::BindGroupLayout,
+    /// Size of the whole shader text.
+    pub wgsl_bytes: usize,
+    /// Shader module and pipeline creation.
+    pub create_ms: f64,
+}
+
+/// What one render produced, row by row from the top.
+#[derive(Clone, Debug)]
+pub struct Frame {
+    pub width: u32,
+    pub height: u32,
+    pub rgba: Vec<u8>,
+    /// Distance to the first hit along the unit direction; +inf for a miss.
+    pub depth: Vec<f32>,
+    /// F evaluations per pixel.
+    pub evals: Vec<u32>,
+    /// Per pixel: bit 0 hit, bit 1 a non-finite F was seen, bit 2 a loop hit its cap.
+    pub flags: Vec<u32>,
+    /// Wall time of each frame, submission to completion.
+    pub frame_ms: Vec<f64>,
+}
+
+impl Frame {
+    pub fn count(&self, bit: u32) -> usize {
+        self.flags.iter().filter(|f| *f & bit != 0).count()
+    }
+
+    pub fn median_frame_ms(&self) -> f64 {
+        let mut v = self.frame_ms.clone();
+        v.sort_by(f64::total_cmp);
+        v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+    }
+
+    pub fn mean_evals(&self) -> f64 {
+        self.evals.iter().map(|&e| f64::from(e)).sum::<f64>() / self.evals.len().max(1) as f64
+    }
+}
+
+pub const HIT: u32 = 1;
+pub const NON_FINITE: u32 = 2;
+pub const LOOP_CAP: u32 = 4;
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct Params {
+    eye: [f32; 4],
+    right: [f32; 4],
+    up: [f32; 4],
+    fwd: [f32; 4],
+    box_min: [f32; 4],
+    box_max: [f32; 4],
+    light0_pos: [f32; 4],
+    light0_color: [f32; 4],
+    light1_pos: [f32; 4],
+    light1_color: [f32; 4],
+    color: [f32; 4],
+    background: [f32; 4],
+    counts: [u32; 4],
+    flags: [u32; 4],
+    params: [[f32; 4]; 16],
+}
+
+fn v4(v: glam::DVec3, w: f64) -> [f32; 4] {
+    [v.x as f32, v.y as f32, v.z as f32, w as f32]
+}
+
+fn params(s: &Settings) -> Params {
+    let b = s.camera.basis();
+    let (ortho, tan) = match s.camera.projection {
+        Projection::Ortho(h) => (h, 0.0),
+        Projection::Perspective(fov) => (0.0, (fov.to_radians() * 0.5).tan()),
+    };
+    let mut a = [[0.0f32; 4]; 16];
+    for (i, v) in s.params.iter().take(64).enumerate() {
+        a[i / 4][i % 4] = *v as f32;
+    }
+    let m = &s.material;
+    Params {
+        eye: v4(s.camera.eye, ortho),
+        right: v4(b.r, tan),
+        up: v4(b.u, f64::from(s.width)),
+        fwd: v4(b.f, f64::from(s.height)),
+        box_min: v4(s.bbox.min, s.step()),
+        box_max: v4(s.bbox.max, s.tolerance),
+        light0_pos: v4(s.lights[0].position, s.eps()),
+        light0_color: v4(s.lights[0].color, m.shininess),
+        light1_pos: v4(s.lights[1].position, m.ambient),
+        light1_color: v4(s.lights[1].color, m.diffuse),
+        color: v4(m.color, m.specular),
+        background: v4(s.background, 1.0),
+        counts: [
+            s.newton_iterations.min(64),
+            s.loop_cap,
+            f32::NAN.to_bits(),
+            MAX_STEPS,
+        ],
+        flags: [u32::from(s.transparent), 0, 0, 0],
+        params: a,
+    }
+}
+
+const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+const STATS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Uint;
+
+/// Waits for the GPU. On the GL backend a long frame makes a blocking poll time out: keep waiting.
+fn wait(device: &wgpu::Device) -> Result<(), RenderError> {
+    for _ in 0..1000 {
+        match device.poll(wgpu::PollType::Wait {
+            submission_index: None,
+            timeout: None,
+        }) {
+            Ok(_) => return Ok(()),
+            Err(wgpu::PollError::Timeout) => continue,
+            Err(e) => return Err(RenderError::Gpu(e.to_string())),
+        }
+    }
+    Err(RenderError::Gpu("the GPU did not finish the frame".into()))
+}
+
+impl Gpu {
+    /// Opens the first adapter wgpu finds, on the backends `WGPU_BACKEND` names (default: Vulkan and GL).
+    pub fn new() -> Result<Gpu, RenderError> {
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+        desc.backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::VULKAN | wgpu::Backends::GL);
+        let instance = wgpu::Instance::new(desc);
+        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::HighPerformance,
+            ..Default::default()
+        }))
+        .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
+        let info = adapter.get_info();
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("hypercast"),
+            required_limits: wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits()),
+            ..Default::default()
+        }))
+        .map_err(|e| RenderError::Device(e.to_string()))?;
+        // The default handler panics; a GPU error must never take the process down.
+        device.on_uncaptured_error(Arc::new(|e: wgpu::Error| {
+            eprintln!("hypercast: uncaptured GPU error: {e}");
+        }));
+        Ok(Gpu {
+            device,
+            queue,
+            info,
+        })
+    }
+
+    /// `vulkan` or `gl`, as wgpu names its backends.
+    pub fn backend(&self) -> String {
+        self.info.backend.to_string().to_lowercase()
+    }
+
+    /// Validates the model's shader with naga (so that an error maps to a HyperFun span), then creates the
+    /// module and pipeline.
+    pub fn pipeline(&self, model: &ModelWgsl) -> Result<ModelPipeline, RenderError> {
+        let source = format!("{}{RAYCAST}", model.source);
+        if let Err(e) = codegen::validate(&source) {
+            return Err(RenderError::Shader(Box::new(codegen::diagnostic(model, &e))));
+        }
+        let start = Instant::now();
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        // SAFETY: naga's loop bounding is off because every loop in our shaders is bounded already: the
+        // ray caster's by uniforms, the model's `while` loops by an iteration cap (codegen), the library's
+        // by array lengths or clamped counts. Bounds checks stay on.
+        #[allow(unsafe_code)]
+        let module = unsafe {
+            self.device.create_shader_module_trusted(
+                wgpu::ShaderModuleDescriptor {
+                    label: Some("hypercast model"),
+                    source: wgpu::ShaderSource::Wgsl(source.as_str().into()),
+                },
+                wgpu::ShaderRuntimeChecks {
+                    force_loop_bounding: false,
+                    ..wgpu::ShaderRuntimeChecks::checked()
+                },
+            )
+        };
+        let layout = self
+            .device
+            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("hypercast params"),
+                entries: &[wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                }],
+            });
+        let pl = self
+            .device
+            .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("hypercast"),
+                bind_group_layouts: &[Some(&layout)],
+                immediate_size: 0,
+            });
+        let target = |format| {
+            Some(wgpu::ColorTargetState {
+                format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })
+        };
+        let pipeline = self
+            .device
+            .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("hypercast raycast"),
+                layout: Some(&pl),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("fs_main"),
+                    compilation_options: Default::default(),
+                    targets: &[target(COLOR_FORMAT), target(STATS_FORMAT)],
+                }),
+                multiview_mask: None,
+                cache: None,
+            });
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(e.to_string()));
+        }
+        Ok(ModelPipeline {
+            pipeline,
+            layout,
+            wgsl_bytes: source.len(),
+            create_ms: start.elapsed().as_secs_f64() * 1e3,
+        })
+    }
+
+    /// Renders `frames` frames (at least one) and reads the last one back.
+    pub fn render(&self, p: &ModelPipeline, s: &Settings, frames: u32) -> Result<Frame, RenderError> {
+        let max = self.device.limits().max_texture_dimension_2d.min(MAX_SIZE);
+        if s.width == 0 || s.height == 0 || s.width > max || s.height > max {
+            return Err(RenderError::Settings(format!(
+                "the image size {}x{} is out of range: each side must be 1 to {max}",
+                s.width, s.height
+            )));
+        }
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let uniform = wgpu::util::DeviceExt::create_buffer_init(
+            &self.device,
+            &wgpu::util::BufferInitDescriptor {
+                label: Some("hypercast params"),
+                contents: bytemuck::bytes_of(&params(s)),
+                usage: wgpu::BufferUsages::UNIFORM,
+            },
+        );
+        let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("hypercast params"),
+            layout: &p.layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniform.as_entire_binding(),
+            }],
+        });
+        let size = wgpu::Extent3d {
+            width: s.width,
+            height: s.height,
+            depth_or_array_layers: 1,
+        };
+        let texture = |format, label| {
+            self.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                view_formats: &[],
+            })
+        };
+        let targets = [
+            (texture(COLOR_FORMAT, "colour"), 4u32),
+            (texture(STATS_FORMAT, "stats"), 16),
+        ];
+        let views: Vec<wgpu::TextureView> = targets
+            .iter()
+            .map(|(t, _)| t.create_view(&Default::default()))
+            .collect();
+        let mut frame_ms = Vec::new();
+        for _ in 0..frames.max(1) {
+            let start = Instant::now();
+            let mut enc = self.device.create_command_encoder(&Default::default());
+            {
+                let attachments: Vec<Option<wgpu::RenderPassColorAttachment>> = views
+                    .iter()
+                    .map(|v| {
+                        Some(wgpu::RenderPassColorAttachment {
+                            view: v,
+                            depth_slice: None,
+                            resolve_target: None,
+                            ops: wgpu::Operations {
+                                load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                                store: wgpu::StoreOp::Store,
+                            },
+                        })
+                    })
+                    .collect();
+                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("hypercast raycast"),
+                    color_attachments: &attachments,
+                    depth_stencil_attachment: None,
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                pass.set_pipeline(&p.pipeline);
+                pass.set_bind_group(0, &bind, &[]);
+                pass.draw(0..3, 0..1);
+            }
+            self.queue.submit([enc.finish()]);
+            wait(&self.device)?;
+            frame_ms.push(start.elapsed().as_secs_f64() * 1e3);
+        }
+        // Read the two targets back; rows are padded to 256 bytes for the copy.
+        let mut enc = self.device.create_command_encoder(&Default::default());
+        let mut buffers = Vec::new();
+        for (t, bpp) in &targets {
+            let row = (s.width * bpp).div_ceil(256) * 256;
+            let buf = self.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("hypercast readback"),
+                size: u64::from(row) * u64::from(s.height),
+                usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+                mapped_at_creation: false,
+            });
+            enc.copy_texture_to_buffer(
+                t.as_image_copy(),
+                wgpu::TexelCopyBufferInfo {
+                    buffer: &buf,
+                    layout: wgpu::TexelCopyBufferLayout {
+                        offset: 0,
+                        bytes_per_row: Some(row),
+                        rows_per_image: None,
+                    },
+                },
+                size,
+            );
+            buffers.push((buf, row, *bpp));
+        }
+        self.queue.submit([enc.finish()]);
+        for (b, _, _) in &buffers {
+            b.slice(..).map_async(wgpu::MapMode::Read, |_| {});
+        }
+        wait(&self.device)?;
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(e.to_string()));
+        }
+        let read = |i: usize| -> Result<Vec<u8>, RenderError> {
+            let (b, row, bpp) = &buffers[i];
+            let data = b
+                .slice(..)
+                .get_mapped_range()
+                .map_err(|e| RenderError::Gpu(format!("reading the image back failed: {e}")))?;
+            let mut out = Vec::with_capacity((s.width * s.height * bpp) as usize);
+            for y in 0..s.height as usize {
+                let start = y * *row as usize;
+                out.extend_from_slice(&data[start..start + (s.width * bpp) as usize]);
+            }
+            Ok(out)
+        };
+        let rgba = read(0)?;
+        // Byte vectors need not be 4-aligned, so decode rather than cast.
+        let words = |b: Vec<u8>| -> Vec<u32> {
+            b.chunks_exact(4)
+                .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+                .collect()
+        };
+        let stats = words(read(1)?);
+        let depth: Vec<f32> = stats
+            .chunks_exact(4)
+            .map(|p| f32::from_bits(p[2]))
+            .map(|d| if d < 0.0 { f32::INFINITY } else { d })
+            .collect();
+        Ok(Frame {
+            width: s.width,
+            height: s.height,
+            rgba,
+            depth,
+            evals: stats.iter().step_by(4).copied().collect(),
+            flags: stats.iter().skip(1).step_by(4).copied().collect(),
+            frame_ms,
+        })
+    }
+}

@@ -1,0 +1,378 @@
+//! What a render sees: the bounding box, the camera, the ray-casting and shading settings. Pure math, shared
+//! by the GPU ray caster and the CPU reference renderer, so both cast exactly the same rays.
+//!
+//! Camera convention (tests and users rely on it): pixel (i, j) counts i from the left and j from the top
+//! and uses its centre, `u = (2(i+0.5)/W - 1)·W/H`, `v = 1 - 2(j+0.5)/H`. The basis is
+//! `f = normalize(target - eye)`, `r = normalize(f × up)`, `u' = r × f`. Orthographic rays start at
+//! `eye + half_height·(u·r + v·u')` and go along `f`; perspective rays start at `eye` and go along
+//! `normalize(f + tan(fov/2)·(u·r + v·u'))`. Depth is the distance along the unit direction.
+
+use glam::DVec3;
+
+/// An axis-aligned box, hfp's `[-10,10]³` by default.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Aabb {
+    pub min: DVec3,
+    pub max: DVec3,
+}
+
+impl Default for Aabb {
+    fn default() -> Self {
+        Aabb {
+            min: DVec3::splat(-10.0),
+            max: DVec3::splat(10.0),
+        }
+    }
+}
+
+impl Aabb {
+    pub fn center(&self) -> DVec3 {
+        (self.min + self.max) * 0.5
+    }
+
+    pub fn diagonal(&self) -> f64 {
+        (self.max - self.min).length()
+    }
+
+    /// The parameter range where the ray is inside the box, if any (slab method).
+    pub fn clip(&self, origin: DVec3, dir: DVec3) -> Option<(f64, f64)> {
+        let inv = dir.recip();
+        let a = (self.min - origin) * inv;
+        let b = (self.max - origin) * inv;
+        let lo = a.min(b);
+        let hi = a.max(b);
+        // NaN (a zero direction component with the origin on the slab) counts as unbounded.
+        let t0 = [lo.x, lo.y, lo.z]
+            .into_iter()
+            .filter(|v| !v.is_nan())
+            .fold(f64::NEG_INFINITY, f64::max)
+            .max(0.0);
+        let t1 = [hi.x, hi.y, hi.z]
+            .into_iter()
+            .filter(|v| !v.is_nan())
+            .fold(f64::INFINITY, f64::min);
+        (t0 <= t1).then_some((t0, t1))
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Projection {
+    /// Parallel rays (the paper's); the half height of the view.
+    Ortho(f64),
+    /// The vertical field of view in degrees.
+    Perspective(f64),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Camera {
+    pub eye: DVec3,
+    pub target: DVec3,
+    pub up: DVec3,
+    pub projection: Projection,
+}
+
+/// The orthonormal basis of a camera.
+#[derive(Clone, Copy, Debug)]
+pub struct Basis {
+    pub f: DVec3,
+    pub r: DVec3,
+    pub u: DVec3,
+}
+
+impl Camera {
+    /// A camera on a sphere around `center`: azimuth from +x towards +y, elevation from the xy plane (z is
+    /// up), both in degrees.
+    pub fn orbit(center: DVec3, azimuth: f64, elevation: f64, distance: f64, projection: Projection) -> Camera {
+        let (az, el) = (azimuth.to_radians(), elevation.to_radians());
+        let dir = DVec3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin());
+        // Looking straight down or up, z can't be the up vector.
+        let up = if el.cos().abs() < 1e-9 { DVec3::Y } else { DVec3::Z };
+        Camera {
+            eye: center + dir * distance,
+            target: center,
+            up,
+            projection,
+        }
+    }
+
+    /// The default view of a box: from azimuth 30°, elevation 25°, far enough for a 35° field of view to
+    /// hold the whole box.
+    pub fn framing(b: &Aabb) -> Camera {
+        let fov = 35.0f64;
+        let radius = b.diagonal() * 0.5;
+        let distance = radius / (fov.to_radians() * 0.5).sin() * 1.05;
+        Camera::orbit(b.center(), 30.0, 25.0, distance, Projection::Perspective(fov))
+    }
+
+    pub fn basis(&self) -> Basis {
+        let f = (self.target - self.eye).normalize();
+        let r = f.cross(self.up).normalize();
+        let u = r.cross(f);
+        Basis { f, r, u }
+    }
+
+    /// The ray through pixel (i, j) of a `w`×`h` image: origin and unit direction.
+    pub fn ray(&self, i: u32, j: u32, w: u32, h: u32) -> (DVec3, DVec3) {
+        let b = self.basis();
+        let (wf, hf) = (f64::from(w), f64::from(h));
+        let u = (2.0 * (f64::from(i) + 0.5) / wf - 1.0) * wf / hf;
+        let v = 1.0 - 2.0 * (f64::from(j) + 0.5) / hf;
+        match self.projection {
+            Projection::Ortho(half) => (self.eye + half * (u * b.r + v * b.u), b.f),
+            Projection::Perspective(fov) => {
+                let t = (fov.to_radians() * 0.5).tan();
+                (self.eye, (b.f + t * (u * b.r + v * b.u)).normalize())
+            }
+        }
+    }
+
+    /// The world-space width of one pixel at the box centre: the finest detail the image can show there.
+    pub fn pixel_footprint(&self, b: &Aabb, h: u32) -> f64 {
+        let half = match self.projection {
+            Projection::Ortho(half) => half,
+            Projection::Perspective(fov) => {
+                (b.center() - self.eye).length().max(1e-9) * (fov.to_radians() * 0.5).tan()
+            }
+        };
+        2.0 * half / f64::from(h.max(1))
+    }
+}
+
+/// A point light.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light {
+    pub position: DVec3,
+    pub color: DVec3,
+}
+
+/// Phong material.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material {
+    pub color: DVec3,
+    pub ambient: f64,
+    pub diffuse: f64,
+    pub specular: f64,
+    pub shininess: f64,
+}
+
+impl Default for Material {
+    fn default() -> Self {
+        Material {
+            color: DVec3::new(0.86, 0.62, 0.38),
+            ambient: 0.18,
+            diffuse: 0.75,
+            specular: 0.35,
+            shininess: 32.0,
+        }
+    }
+}
+
+/// The interval walk along each ray.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Sampling {
+    /// One interval per pixel footprint (the default).
+    Auto,
+    /// This many intervals across the box diagonal.
+    Steps(u32),
+    /// Intervals of this length.
+    Length(f64),
+}
+
+/// Everything a render needs besides the model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Settings {
+    pub width: u32,
+    pub height: u32,
+    pub bbox: Aabb,
+    pub camera: Camera,
+    pub sampling: Sampling,
+    pub newton_iterations: u32,
+    /// Newton stops when |F| falls below this.
+    pub tolerance: f64,
+    /// The central-difference step of normals; `None` scales it to the box.
+    pub normal_eps: Option<f64>,
+    pub lights: [Light; 2],
+    pub material: Material,
+    pub background: DVec3,
+    pub transparent: bool,
+    pub params: Vec<f64>,
+    /// Iterations a `while` loop may run per evaluation.
+    pub loop_cap: u32,
+}
+
+/// The most intervals one ray may be cut into: a bound on per-pixel work whatever the settings say.
+pub const MAX_STEPS: u32 = 1 << 16;
+
+impl Settings {
+    pub fn new(width: u32, height: u32, bbox: Aabb, camera: Camera) -> Settings {
+        let b = camera.basis();
+        let d = (camera.eye - camera.target).length().max(bbox.diagonal());
+        Settings {
+            width,
+            height,
+            bbox,
+            camera,
+            sampling: Sampling::Auto,
+            newton_iterations: 8,
+            tolerance: 1e-7,
+            normal_eps: None,
+            lights: [
+                Light {
+                    position: camera.eye + (b.u * 0.8 + b.r * 0.6) * d,
+                    color: DVec3::splat(0.85),
+                },
+                Light {
+                    position: camera.eye + (-b.r * 0.9 - b.u * 0.2) * d,
+                    color: DVec3::splat(0.35),
+                },
+            ],
+            material: Material::default(),
+            background: DVec3::new(0.12, 0.13, 0.15),
+            transparent: false,
+            params: Vec::new(),
+            loop_cap: 100_000,
+        }
+    }
+
+    /// The interval length along rays.
+    pub fn step(&self) -> f64 {
+        let diag = self.bbox.diagonal();
+        let step = match self.sampling {
+            Sampling::Auto => self.camera.pixel_footprint(&self.bbox, self.height),
+            Sampling::Steps(n) => diag / f64::from(n.max(1)),
+            Sampling::Length(l) => l,
+        };
+        step.max(diag / f64::from(MAX_STEPS))
+    }
+
+    pub fn eps(&self) -> f64 {
+        self.normal_eps.unwrap_or(self.bbox.diagonal() * 1e-4)
+    }
+}
+
+/// `-- @bbox` and `-- @camera` lines in a model's leading comments.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Directives {
+    pub bbox: Option<Aabb>,
+    /// azimuth, elevation, distance.
+    pub orbit: Option<(f64, f64, f64)>,
+}
+
+/// Reads the directives from the comment lines before the first code line. Malformed ones are reported
+/// with their 1-based line number.
+pub fn directives(text: &str) -> Result<Directives, (usize, String)> {
+    let mut d = Directives::default();
+    for (n, line) in text.lines().enumerate() {
+        let t = line.trim();
+        if t.is_empty() {
+            continue;
+        }
+        let Some(comment) = t.strip_prefix("--") else {
+            break;
+        };
+        let c = comment.trim();
+        if let Some(rest) = c.strip_prefix("@bbox") {
+            let v = numbers(rest).map_err(|e| (n + 1, format!("@bbox: {e}")))?;
+            d.bbox = Some(bbox_from(&v).map_err(|e| (n + 1, format!("@bbox: {e}")))?);
+        } else if let Some(rest) = c.strip_prefix("@camera") {
+            let rest = rest.trim();
+            let Some(vals) = rest.strip_prefix("orbit") else {
+                return Err((n + 1, format!("@camera: expected `orbit az,el,dist`, found `{rest}`")));
+            };
+            let v = numbers(vals).map_err(|e| (n + 1, format!("@camera: {e}")))?;
+            if v.len() != 3 || v[2] <= 0.0 {
+                return Err((n + 1, "@camera orbit takes azimuth,elevation,distance (distance > 0)".into()));
+            }
+            d.orbit = Some((v[0], v[1], v[2]));
+        }
+    }
+    Ok(d)
+}
+
+/// Parses `1,2.5,-3`.
+pub fn numbers(s: &str) -> Result<Vec<f64>, String> {
+    s.split(',')
+        .map(|v| {
+            let v = v.trim();
+            v.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| format!("`{v}` is not a finite number"))
+        })
+        .collect()
+}
+
+/// hfp's `-b` forms: 1 value `v` → `[-|v|,|v|]³`, 2 values → `[lo,hi]³`, 3 → `[-X,X]×[-Y,Y]×[-Z,Z]`, 6 →
+/// `xmin,ymin,zmin,xmax,ymax,zmax`.
+pub fn bbox_from(v: &[f64]) -> Result<Aabb, String> {
+    let b = match *v {
+        [s] => Aabb {
+            min: DVec3::splat(-s.abs()),
+            max: DVec3::splat(s.abs()),
+        },
+        [lo, hi] => Aabb {
+            min: DVec3::splat(lo),
+            max: DVec3::splat(hi),
+        },
+        [x, y, z] => Aabb {
+            min: -DVec3::new(x, y, z).abs(),
+            max: DVec3::new(x, y, z).abs(),
+        },
+        [a, b, c, d, e, f] => Aabb {
+            min: DVec3::new(a, b, c),
+            max: DVec3::new(d, e, f),
+        },
+        _ => return Err(format!("expected 1, 2, 3 or 6 numbers, found {}", v.len())),
+    };
+    if !(b.min.cmplt(b.max).all()) {
+        return Err("the box is empty: each minimum must be below its maximum".into());
+    }
+    Ok(b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn camera_convention() {
+        let cam = Camera {
+            eye: DVec3::new(0.0, 0.0, 10.0),
+            target: DVec3::ZERO,
+            up: DVec3::Y,
+            projection: Projection::Ortho(2.0),
+        };
+        // f = -z, r = f × up = +x, u' = r × f = +y. Pixel (0, 0) of 4×2 is the top left.
+        let (o, d) = cam.ray(0, 0, 4, 2);
+        assert_eq!(d, DVec3::new(0.0, 0.0, -1.0));
+        assert!((o - DVec3::new(-1.5 * 2.0, 0.5 * 2.0, 10.0)).length() < 1e-12, "{o}");
+        let p = Camera {
+            projection: Projection::Perspective(90.0),
+            ..cam
+        };
+        let (o, d) = p.ray(1, 0, 2, 2);
+        assert_eq!(o, cam.eye);
+        let want = DVec3::new(0.5, 0.5, -1.0).normalize();
+        assert!((d - want).length() < 1e-12, "{d}");
+    }
+
+    #[test]
+    fn clipping_and_boxes() {
+        let b = Aabb::default();
+        assert_eq!(b.clip(DVec3::new(-20.0, 0.0, 0.0), DVec3::X), Some((10.0, 30.0)));
+        assert_eq!(b.clip(DVec3::new(-20.0, 11.0, 0.0), DVec3::X), None);
+        assert_eq!(b.clip(DVec3::ZERO, DVec3::Z), Some((0.0, 10.0)));
+        assert_eq!(bbox_from(&[2.0]).unwrap().min, DVec3::splat(-2.0));
+        assert!(bbox_from(&[1.0, 2.0, 3.0, 0.0, 5.0, 6.0]).is_err());
+        assert!(bbox_from(&[1.0, 2.0, 3.0, 4.0]).is_err());
+    }
+
+    #[test]
+    fn directives_are_read_from_leading_comments() {
+        let d = directives("-- a torus\n-- @bbox -4,-4,-2,4,4,2\n-- @camera orbit 30,35,11\nt(x[3],a[1]){t=1;}\n-- @bbox 1")
+            .unwrap();
+        assert_eq!(d.bbox.unwrap().max, DVec3::new(4.0, 4.0, 2.0));
+        assert_eq!(d.orbit, Some((30.0, 35.0, 11.0)));
+        assert_eq!(directives("-- @bbox 1,2,x\n").unwrap_err().0, 1);
+    }
+}

@@ -52,9 +52,10 @@ fn hf_lib_dist3(p: vec3<f32>, q: vec3<f32>) -> f32 {
 // @end
 
 // @helper hf_lib_r_int
-// R-intersection with ALPHA = 0: p + q − sqrt(p² + q²).
+// R-intersection with ALPHA = 0: p + q − sqrt(p² + q²), through the prelude's cancellation-free form (a
+// block's slab products span many orders of magnitude far from the block).
 fn hf_lib_r_int(p: f32, q: f32) -> f32 {
-    return p + q - sqrt(p * p + q * q);
+    return hf_inter(p, q);
 }
 // @end
 
@@ -69,7 +70,7 @@ fn hf_lib_pow(b: f32, e: f32) -> f32 {
         if e > 0.0 {
             return 0.0;
         }
-        return 1.0 / b;
+        return hf_inf();
     }
     return pow(b, e);
 }

@@ -90,17 +90,49 @@ fn hf_pow(b: f32, e: f32) -> f32 {
     return exp(e * log(b));
 }
 
-// The R-functions with alpha = 0; the vanishing alpha term keeps inf operands giving NaN, as on the CPU.
-fn hf_rterm(l: f32, r: f32) -> f32 {
-    return sqrt(abs((l * l + r * r) - ((2.0 * 0.0) * r) * l));
+// The R-functions with alpha = 0, rewritten for f32. The original's l + r ± sqrt(l² + r²) cancels
+// catastrophically when one operand is far larger than the other (a union of a distant primitive, F ~ -1e10,
+// with a near one): in f32 the rounding of the square root alone is then larger than the near value. The
+// forms below are algebraically the same and add only terms of one sign. An infinite operand gives NaN, as
+// the original's vanishing alpha term makes it on the CPU.
+fn hf_rhyp(l: f32, r: f32) -> f32 {
+    let m = max(abs(l), abs(r));
+    if m == 0.0 {
+        return 0.0;
+    }
+    let a = l / m;
+    let b = r / m;
+    return m * sqrt(a * a + b * b);
+}
+
+fn hf_rfinite(l: f32, r: f32) -> bool {
+    return (bitcast<u32>(l) & 0x7f800000u) != 0x7f800000u && (bitcast<u32>(r) & 0x7f800000u) != 0x7f800000u;
 }
 
 fn hf_union(l: f32, r: f32) -> f32 {
-    return l + r + hf_rterm(l, r);
+    if !hf_rfinite(l, r) {
+        return hf_nan_v;
+    }
+    let s = l + r;
+    let h = hf_rhyp(l, r);
+    if s >= 0.0 {
+        return s + h;
+    }
+    // s + h = (h² - s²) / (h - s) = -2lr / (h - s)
+    return -2.0 * l * r / (h - s);
 }
 
 fn hf_inter(l: f32, r: f32) -> f32 {
-    return l + r - hf_rterm(l, r);
+    if !hf_rfinite(l, r) {
+        return hf_nan_v;
+    }
+    let s = l + r;
+    let h = hf_rhyp(l, r);
+    if s <= 0.0 {
+        return s - h;
+    }
+    // s - h = (s² - h²) / (s + h) = 2lr / (s + h)
+    return 2.0 * l * r / (s + h);
 }
 
 fn hf_diff(l: f32, r: f32) -> f32 {

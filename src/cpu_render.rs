@@ -76,7 +76,11 @@ fn pixel(ev: &mut Evaluator, s: &Settings, i: u32, j: u32, step: f64, eps: f64) 
         ev.eval_batch(&pts[..m], &mut vals[..m]);
         if let Some(q) = vals[..m].iter().position(|&v| inside(v)) {
             let hi = (t0 + (k + q) as f64 * step).min(t1);
-            let lo = if q == 0 { prev } else { (t0 + (k + q - 1) as f64 * step).min(t1) };
+            let lo = if q == 0 {
+                prev
+            } else {
+                (t0 + (k + q - 1) as f64 * step).min(t1)
+            };
             let t = bisect(ev, &at, lo, hi);
             return (t, normal(ev, at(t), d, eps));
         }

@@ -82,11 +82,21 @@ pub struct Basis {
 impl Camera {
     /// A camera on a sphere around `center`: azimuth from +x towards +y, elevation from the xy plane (z is
     /// up), both in degrees.
-    pub fn orbit(center: DVec3, azimuth: f64, elevation: f64, distance: f64, projection: Projection) -> Camera {
+    pub fn orbit(
+        center: DVec3,
+        azimuth: f64,
+        elevation: f64,
+        distance: f64,
+        projection: Projection,
+    ) -> Camera {
         let (az, el) = (azimuth.to_radians(), elevation.to_radians());
         let dir = DVec3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin());
         // Looking straight down or up, z can't be the up vector.
-        let up = if el.cos().abs() < 1e-9 { DVec3::Y } else { DVec3::Z };
+        let up = if el.cos().abs() < 1e-9 {
+            DVec3::Y
+        } else {
+            DVec3::Z
+        };
         Camera {
             eye: center + dir * distance,
             target: center,
@@ -101,7 +111,13 @@ impl Camera {
         let fov = 35.0f64;
         let radius = b.diagonal() * 0.5;
         let distance = radius / (fov.to_radians() * 0.5).sin() * 1.05;
-        Camera::orbit(b.center(), 30.0, 25.0, distance, Projection::Perspective(fov))
+        Camera::orbit(
+            b.center(),
+            30.0,
+            25.0,
+            distance,
+            Projection::Perspective(fov),
+        )
     }
 
     pub fn basis(&self) -> Basis {
@@ -246,7 +262,8 @@ impl Settings {
     }
 
     pub fn eps(&self) -> f64 {
-        self.normal_eps.unwrap_or(self.bbox.diagonal() * 1e-4)
+        // Small enough for detail, large enough that f32 cancellation in F(p+e) - F(p-e) stays invisible.
+        self.normal_eps.unwrap_or(self.bbox.diagonal() * 1e-3)
     }
 }
 
@@ -277,11 +294,17 @@ pub fn directives(text: &str) -> Result<Directives, (usize, String)> {
         } else if let Some(rest) = c.strip_prefix("@camera") {
             let rest = rest.trim();
             let Some(vals) = rest.strip_prefix("orbit") else {
-                return Err((n + 1, format!("@camera: expected `orbit az,el,dist`, found `{rest}`")));
+                return Err((
+                    n + 1,
+                    format!("@camera: expected `orbit az,el,dist`, found `{rest}`"),
+                ));
             };
             let v = numbers(vals).map_err(|e| (n + 1, format!("@camera: {e}")))?;
             if v.len() != 3 || v[2] <= 0.0 {
-                return Err((n + 1, "@camera orbit takes azimuth,elevation,distance (distance > 0)".into()));
+                return Err((
+                    n + 1,
+                    "@camera orbit takes azimuth,elevation,distance (distance > 0)".into(),
+                ));
             }
             d.orbit = Some((v[0], v[1], v[2]));
         }
@@ -345,7 +368,10 @@ mod tests {
         // f = -z, r = f × up = +x, u' = r × f = +y. Pixel (0, 0) of 4×2 is the top left.
         let (o, d) = cam.ray(0, 0, 4, 2);
         assert_eq!(d, DVec3::new(0.0, 0.0, -1.0));
-        assert!((o - DVec3::new(-1.5 * 2.0, 0.5 * 2.0, 10.0)).length() < 1e-12, "{o}");
+        assert!(
+            (o - DVec3::new(-1.5 * 2.0, 0.5 * 2.0, 10.0)).length() < 1e-12,
+            "{o}"
+        );
         let p = Camera {
             projection: Projection::Perspective(90.0),
             ..cam
@@ -359,7 +385,10 @@ mod tests {
     #[test]
     fn clipping_and_boxes() {
         let b = Aabb::default();
-        assert_eq!(b.clip(DVec3::new(-20.0, 0.0, 0.0), DVec3::X), Some((10.0, 30.0)));
+        assert_eq!(
+            b.clip(DVec3::new(-20.0, 0.0, 0.0), DVec3::X),
+            Some((10.0, 30.0))
+        );
         assert_eq!(b.clip(DVec3::new(-20.0, 11.0, 0.0), DVec3::X), None);
         assert_eq!(b.clip(DVec3::ZERO, DVec3::Z), Some((0.0, 10.0)));
         assert_eq!(bbox_from(&[2.0]).unwrap().min, DVec3::splat(-2.0));

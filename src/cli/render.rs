@@ -39,7 +39,9 @@ fn light(s: &str, flag: &str, default: Light) -> Result<Light> {
 
 fn positive(v: Option<f64>, flag: &str) -> Result<Option<f64>> {
     match v {
-        Some(x) if !(x.is_finite() && x > 0.0) => bail!("--{flag} must be a positive number, not {x}"),
+        Some(x) if !(x.is_finite() && x > 0.0) => {
+            bail!("--{flag} must be a positive number, not {x}")
+        }
         v => Ok(v),
     }
 }
@@ -52,12 +54,21 @@ pub fn settings(args: &RenderArgs, text: &str) -> Result<Settings> {
         .size
         .split_once(['x', 'X'])
         .and_then(|(w, h)| Some((w.trim().parse::<u32>().ok()?, h.trim().parse::<u32>().ok()?)))
-        .ok_or_else(|| anyhow!("--size: expected WIDTHxHEIGHT such as 512x512, found `{}`", args.size))?;
+        .ok_or_else(|| {
+            anyhow!(
+                "--size: expected WIDTHxHEIGHT such as 512x512, found `{}`",
+                args.size
+            )
+        })?;
     if w == 0 || h == 0 || w > render::MAX_SIZE || h > render::MAX_SIZE {
-        bail!("--size: each side must be 1 to {}, found {w}x{h}", render::MAX_SIZE);
+        bail!(
+            "--size: each side must be 1 to {}, found {w}x{h}",
+            render::MAX_SIZE
+        );
     }
     let bbox = match &args.bbox {
-        Some(b) => bbox_from(&numbers(b).map_err(|e| anyhow!("--bbox: {e}"))?).map_err(|e| anyhow!("--bbox: {e}"))?,
+        Some(b) => bbox_from(&numbers(b).map_err(|e| anyhow!("--bbox: {e}"))?)
+            .map_err(|e| anyhow!("--bbox: {e}"))?,
         None => d.bbox.unwrap_or_default(),
     };
     let fov = positive(args.fov, "fov")?;
@@ -198,7 +209,10 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
             write_pfm(d, s.width, s.height, &depth)?;
         }
         let hits = f.depth.iter().filter(|d| d.is_finite()).count();
-        eprintln!("{name}: CPU reference, {}x{} in {ms:.0} ms, {hits} hits", s.width, s.height);
+        eprintln!(
+            "{name}: CPU reference, {}x{} in {ms:.0} ms, {hits} hits",
+            s.width, s.height
+        );
         return Ok(ExitCode::SUCCESS);
     }
     let model = wgsl::generate(&program);

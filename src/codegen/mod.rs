@@ -19,7 +19,10 @@ pub struct WgslError {
 pub fn validate(source: &str) -> Result<(), WgslError> {
     let module = naga::front::wgsl::parse_str(source).map_err(|e| WgslError {
         message: e.emit_to_string(source),
-        offset: e.labels().next().map(|(s, _)| s.to_range().map_or(0, |r| r.start)),
+        offset: e
+            .labels()
+            .next()
+            .map(|(s, _)| s.to_range().map_or(0, |r| r.start)),
     })?;
     let mut validator = naga::valid::Validator::new(
         naga::valid::ValidationFlags::all(),
@@ -27,7 +30,11 @@ pub fn validate(source: &str) -> Result<(), WgslError> {
     );
     validator.validate(&module).map_err(|e| WgslError {
         message: e.emit_to_string(source),
-        offset: e.spans().next().and_then(|(s, _)| s.to_range()).map(|r| r.start),
+        offset: e
+            .spans()
+            .next()
+            .and_then(|(s, _)| s.to_range())
+            .map(|r| r.start),
     })?;
     Ok(())
 }
@@ -37,8 +44,13 @@ pub fn validate(source: &str) -> Result<(), WgslError> {
 pub fn diagnostic(model: &wgsl::ModelWgsl, err: &WgslError) -> Diagnostic {
     let mapped = err.offset.and_then(|o| model.span_at(o));
     match mapped {
-        Some(span) => Diagnostic::error(span, "the GPU shader generated for this code was rejected")
-            .with_hint(format!("internal error in hypercast's WGSL generation; naga says:\n{}", err.message)),
+        Some(span) => {
+            Diagnostic::error(span, "the GPU shader generated for this code was rejected")
+                .with_hint(format!(
+                    "internal error in hypercast's WGSL generation; naga says:\n{}",
+                    err.message
+                ))
+        }
         None => Diagnostic::error(
             Span::default(),
             "internal error: the generated GPU shader was rejected",

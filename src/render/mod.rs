@@ -162,11 +162,30 @@ fn wait(device: &wgpu::Device) -> Result<(), RenderError> {
     Err(RenderError::Gpu("the GPU did not finish the frame".into()))
 }
 
+/// Which wgpu backend to open.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Backend {
+    /// Whatever `WGPU_BACKEND` names, else Vulkan or GL.
+    Any,
+    Vulkan,
+    Gl,
+}
+
 impl Gpu {
     /// Opens the first adapter wgpu finds, on the backends `WGPU_BACKEND` names (default: Vulkan and GL).
     pub fn new() -> Result<Gpu, RenderError> {
+        Gpu::open(Backend::Any)
+    }
+
+    pub fn open(backend: Backend) -> Result<Gpu, RenderError> {
         let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
-        desc.backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::VULKAN | wgpu::Backends::GL);
+        desc.backends = match backend {
+            Backend::Any => {
+                wgpu::Backends::from_env().unwrap_or(wgpu::Backends::VULKAN | wgpu::Backends::GL)
+            }
+            Backend::Vulkan => wgpu::Backends::VULKAN,
+            Backend::Gl => wgpu::Backends::GL,
+        };
         let instance = wgpu::Instance::new(desc);
         let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
             power_preference: wgpu::PowerPreference::HighPerformance,
@@ -201,7 +220,9 @@ impl Gpu {
     pub fn pipeline(&self, model: &ModelWgsl) -> Result<ModelPipeline, RenderError> {
         let source = format!("{}{RAYCAST}", model.source);
         if let Err(e) = codegen::validate(&source) {
-            return Err(RenderError::Shader(Box::new(codegen::diagnostic(model, &e))));
+            return Err(RenderError::Shader(Box::new(codegen::diagnostic(
+                model, &e,
+            ))));
         }
         let start = Instant::now();
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
@@ -285,7 +306,12 @@ impl Gpu {
     }
 
     /// Renders `frames` frames (at least one) and reads the last one back.
-    pub fn render(&self, p: &ModelPipeline, s: &Settings, frames: u32) -> Result<Frame, RenderError> {
+    pub fn render(
+        &self,
+        p: &ModelPipeline,
+        s: &Settings,
+        frames: u32,
+    ) -> Result<Frame, RenderError> {
         let max = self.device.limits().max_texture_dimension_2d.min(MAX_SIZE);
         if s.width == 0 || s.height == 0 || s.width > max || s.height > max {
             return Err(RenderError::Settings(format!(

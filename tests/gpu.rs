@@ -1,0 +1,298 @@
+//! The GPU ray caster on both wgpu backends (lavapipe through Vulkan, llvmpipe through GL), against the CPU
+//! reference renderer, plus golden images of the examples.
+//!
+//! When `CI` is set, a backend without an adapter fails the test; elsewhere it is skipped with a message.
+
+mod common;
+
+use glam::DVec3;
+use hypercast::codegen::wgsl;
+use hypercast::cpu_render;
+use hypercast::eval::{EvalOptions, Evaluator, Tape};
+use hypercast::hyperfun::{compile, Options};
+use hypercast::ir::Program;
+use hypercast::render::{self, Backend, Gpu};
+use hypercast::scene::{self, Aabb, Camera, Settings};
+use std::path::PathBuf;
+
+fn gpus() -> Vec<(&'static str, Gpu)> {
+    let mut out = Vec::new();
+    for (name, b) in [("vulkan", Backend::Vulkan), ("gl", Backend::Gl)] {
+        match Gpu::open(b) {
+            Ok(g) => out.push((name, g)),
+            Err(e) if std::env::var_os("CI").is_some() => panic!("{name}: {e}"),
+            Err(e) => eprintln!("skipped the {name} backend: {e}"),
+        }
+    }
+    out
+}
+
+/// The model's `@bbox`, or else a box fitted to where F >= 0 on a coarse grid of [-10,10]³ (corpus models
+/// carry no box, and many are small in hfp's default one).
+fn bbox_for(text: &str, program: &Program) -> Aabb {
+    if let Some(b) = scene::directives(text).unwrap().bbox {
+        return b;
+    }
+    let tape = Tape::new(program, &EvalOptions { loop_cap: 1000 });
+    let mut ev = Evaluator::new(&tape);
+    let n = 40;
+    let cell = 20.0 / n as f64;
+    let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
+    for i in 0..=n {
+        for j in 0..=n {
+            for k in 0..=n {
+                let p = DVec3::new(i as f64, j as f64, k as f64) * cell - 10.0;
+                let v = ev.eval(&p.to_array());
+                if v.is_finite() && v >= 0.0 {
+                    lo = lo.min(p);
+                    hi = hi.max(p);
+                }
+            }
+        }
+    }
+    if lo.x > hi.x {
+        return Aabb::default();
+    }
+    Aabb {
+        min: (lo - 2.0 * cell).max(DVec3::splat(-10.0)),
+        max: (hi + 2.0 * cell).min(DVec3::splat(10.0)),
+    }
+}
+
+fn settings_for(text: &str, program: &Program, size: u32) -> Settings {
+    let bbox = bbox_for(text, program);
+    let d = scene::directives(text).unwrap();
+    let mut camera = Camera::framing(&bbox);
+    if let Some((az, el, dist)) = d.orbit {
+        camera = Camera::orbit(bbox.center(), az, el, dist, camera.projection);
+    }
+    Settings::new(size, size, bbox, camera)
+}
+
+fn corpus_and_examples() -> Vec<PathBuf> {
+    let mut v = common::hf_files(&common::examples_dir());
+    if let Some(shared) = common::shared_dir() {
+        v.extend(common::hf_files(&shared.join("hyperfun/models")));
+    }
+    v
+}
+
+/// Pixels whose 3×3 neighbourhood in the reference holds both hits and misses.
+fn near_silhouette(depth: &[f64], w: usize, h: usize) -> Vec<bool> {
+    let hit = |x: usize, y: usize| depth[y * w + x].is_finite();
+    let mut out = vec![false; w * h];
+    for y in 0..h {
+        for x in 0..w {
+            let me = hit(x, y);
+            'n: for dy in -1i64..=1 {
+                for dx in -1i64..=1 {
+                    let (nx, ny) = (x as i64 + dx, y as i64 + dy);
+                    if nx >= 0
+                        && ny >= 0
+                        && (nx as usize) < w
+                        && (ny as usize) < h
+                        && hit(nx as usize, ny as usize) != me
+                    {
+                        out[y * w + x] = true;
+                        break 'n;
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn gpu_depth_agrees_with_the_cpu_reference_on_every_model() {
+    let gpus = gpus();
+    if gpus.is_empty() {
+        return;
+    }
+    let size = 128;
+    let mut failures = Vec::new();
+    let mut compared = 0;
+    for path in corpus_and_examples() {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let Some(program) = compile(&text, &Options::default()).program else {
+            continue;
+        };
+        let s = settings_for(&text, &program, size);
+        let tape = Tape::new(
+            &program,
+            &EvalOptions {
+                loop_cap: s.loop_cap,
+            },
+        );
+        let reference = cpu_render::render(&tape, &s, 4);
+        let near = near_silhouette(&reference.depth, size as usize, size as usize);
+        let model = wgsl::generate(&program);
+        let diag = s.bbox.diagonal();
+        for (backend, gpu) in &gpus {
+            let name = format!(
+                "{} on {backend}",
+                path.file_name().unwrap().to_string_lossy()
+            );
+            let pipeline = match gpu.pipeline(&model) {
+                Ok(p) => p,
+                Err(e) => {
+                    failures.push(format!("{name}: {e}"));
+                    continue;
+                }
+            };
+            let frame = gpu.render(&pipeline, &s, 1).unwrap();
+            let (mut away, mut agree) = (0usize, 0usize);
+            let mut errors = Vec::new();
+            for (k, (&g, &c)) in frame.depth.iter().zip(&reference.depth).enumerate() {
+                if near[k] {
+                    continue;
+                }
+                away += 1;
+                if g.is_finite() == c.is_finite() {
+                    agree += 1;
+                    if c.is_finite() {
+                        errors.push((f64::from(g) - c).abs());
+                    }
+                }
+            }
+            errors.sort_by(f64::total_cmp);
+            let median = errors.get(errors.len() / 2).copied().unwrap_or(0.0);
+            let share = agree as f64 / away.max(1) as f64;
+            compared += 1;
+            if share < 0.99 || median > 1e-3 * diag {
+                failures.push(format!(
+                    "{name}: hit/miss agree on {:.2}% of {away} pixels away from silhouettes; median depth error {:.2e} of the diagonal",
+                    share * 100.0,
+                    median / diag
+                ));
+            }
+        }
+    }
+    assert!(compared > 0);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn an_endless_loop_renders_ends_and_is_counted() {
+    let gpus = gpus();
+    let text = "m(x[3], a[1])\n{\n  v = 0;\n  while 1 > 0 loop\n    v = v + 1;\n  endloop;\n  m = 1 - (x[1]*x[1] + x[2]*x[2] + x[3]*x[3]);\n}\n";
+    let program = compile(text, &Options::default()).program.unwrap();
+    let bbox = Aabb {
+        min: DVec3::splat(-2.0),
+        max: DVec3::splat(2.0),
+    };
+    let mut s = Settings::new(64, 64, bbox, Camera::framing(&bbox));
+    s.loop_cap = 200;
+    let model = wgsl::generate(&program);
+    for (backend, gpu) in &gpus {
+        let frame = gpu.render(&gpu.pipeline(&model).unwrap(), &s, 1).unwrap();
+        let capped = frame.count(render::LOOP_CAP);
+        // Every ray that enters the box evaluates F, and every evaluation runs into the cap.
+        let in_box = (0..64 * 64).filter(|k| {
+            let (o, d) = s.camera.ray(k % 64, k / 64, 64, 64);
+            bbox.clip(o, d).is_some()
+        });
+        assert_eq!(capped, in_box.count(), "{backend}");
+        let magenta = frame
+            .rgba
+            .chunks(4)
+            .filter(|p| p == &[255, 0, 255, 255])
+            .count();
+        assert_eq!(
+            magenta, capped,
+            "{backend}: loop-cap pixels are shown as errors"
+        );
+    }
+    // The CPU evaluator caps the same loop.
+    let tape = Tape::new(&program, &EvalOptions { loop_cap: 200 });
+    let mut ev = Evaluator::new(&tape);
+    assert!(ev.eval(&[0.0, 0.0, 0.0]).is_nan());
+    assert_eq!(ev.status(), hypercast::eval::Status::LoopCap);
+}
+
+fn golden_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden")
+}
+
+/// Compares with a tolerance: a pixel differs when a channel is off by more than 24; at most 1% may differ.
+fn compare_golden(name: &str, frame: &render::Frame) -> Result<(), String> {
+    let path = golden_dir().join(format!("{name}.png"));
+    if std::env::var_os("UPDATE_GOLDEN").is_some() {
+        image::save_buffer(
+            &path,
+            &frame.rgba,
+            frame.width,
+            frame.height,
+            image::ExtendedColorType::Rgba8,
+        )
+        .unwrap();
+        return Ok(());
+    }
+    let golden = image::open(&path)
+        .map_err(|e| format!("{name}: {e} (run with UPDATE_GOLDEN=1 to create it)"))?
+        .to_rgba8();
+    let (w, h) = (frame.width, frame.height);
+    if golden.dimensions() != (w, h) {
+        return Err(format!(
+            "{name}: golden is {:?}, frame is {w}x{h}",
+            golden.dimensions()
+        ));
+    }
+    let mut diff = vec![0u8; frame.rgba.len()];
+    let mut differing = 0;
+    for (k, (a, b)) in frame
+        .rgba
+        .chunks(4)
+        .zip(golden.as_raw().chunks(4))
+        .enumerate()
+    {
+        let off = a.iter().zip(b).map(|(x, y)| x.abs_diff(*y)).max().unwrap();
+        if off > 24 {
+            differing += 1;
+        }
+        diff[k * 4..k * 4 + 4].copy_from_slice(&[off.saturating_mul(4), 0, 0, 255]);
+    }
+    let share = differing as f64 / f64::from(w * h);
+    if share > 0.01 {
+        let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+        let save = |suffix: &str, data: &[u8]| {
+            let p = out.join(format!("{name}-{suffix}.png"));
+            image::save_buffer(&p, data, w, h, image::ExtendedColorType::Rgba8).unwrap();
+            p
+        };
+        let actual = save("actual", &frame.rgba);
+        let diff = save("diff", &diff);
+        return Err(format!(
+            "{name}: {:.2}% of the pixels differ from {}; see {} and {}",
+            share * 100.0,
+            path.display(),
+            actual.display(),
+            diff.display()
+        ));
+    }
+    Ok(())
+}
+
+#[test]
+fn examples_match_their_golden_images() {
+    let gpus = gpus();
+    let mut failures = Vec::new();
+    for path in common::hf_files(&common::examples_dir()) {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let program = compile(&text, &Options::default()).program.unwrap();
+        let s = settings_for(&text, &program, 128);
+        let model = wgsl::generate(&program);
+        let stem = path.file_stem().unwrap().to_string_lossy().into_owned();
+        // Goldens come from Vulkan; GL must match them within the same tolerance.
+        for (backend, gpu) in &gpus {
+            let frame = gpu.render(&gpu.pipeline(&model).unwrap(), &s, 1).unwrap();
+            if *backend != "vulkan" && std::env::var_os("UPDATE_GOLDEN").is_some() {
+                continue;
+            }
+            if let Err(e) = compare_golden(&stem, &frame) {
+                failures.push(format!("{backend}: {e}"));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -1,0 +1,137 @@
+//! Generated WGSL, checked without a GPU: every model of the corpus, the tour and the examples yields a
+//! shader that naga validates, and a shader holds no library function its model does not call.
+
+mod common;
+
+use hypercast::builtins::{Group, FUNCS};
+use hypercast::codegen::{self, wgsl};
+use hypercast::hyperfun::{compile, Options};
+use hypercast::render::RAYCAST;
+use std::path::PathBuf;
+
+fn models() -> Vec<PathBuf> {
+    let mut v = common::hf_files(&common::examples_dir());
+    if let Some(shared) = common::shared_dir() {
+        v.extend(common::hf_files(&shared.join("hyperfun/models")));
+        v.extend(common::hf_files(&shared.join("hyperfun/tour")));
+    }
+    v
+}
+
+/// Every object of a file, each as the rendered one.
+fn programs(path: &PathBuf) -> Vec<(String, hypercast::ir::Program)> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let Some(p) = compile(&text, &Options::default()).program else {
+        return Vec::new();
+    };
+    p.objects
+        .iter()
+        .filter_map(|o| {
+            let c = compile(
+                &text,
+                &Options {
+                    object: Some(o.name.clone()),
+                },
+            );
+            c.program.map(|p| (o.name.clone(), p))
+        })
+        .collect()
+}
+
+#[test]
+fn every_model_yields_wgsl_that_naga_validates() {
+    let mut failures = Vec::new();
+    let mut checked = 0;
+    for path in models() {
+        for (object, program) in programs(&path) {
+            let model = wgsl::generate(&program);
+            let source = format!("{}{RAYCAST}", model.source);
+            checked += 1;
+            if let Err(e) = codegen::validate(&source) {
+                failures.push(format!("{} ({object}):\n{}", path.display(), e.message));
+            }
+        }
+    }
+    assert!(checked >= 14, "only {checked} programs");
+    assert!(failures.is_empty(), "{}", failures.join("\n\n"));
+}
+
+#[test]
+fn shaders_hold_only_the_library_functions_their_model_calls() {
+    let library: Vec<_> = FUNCS.iter().filter(|f| f.group != Group::Math).collect();
+    let mut checked = 0;
+    for path in models() {
+        for (object, program) in programs(&path) {
+            let model = wgsl::generate(&program);
+            for f in &library {
+                let def = format!("fn {}(", wgsl::wgsl_name(f.func));
+                let defined = model.source.contains(&def);
+                let used = model.used.contains(&f.func);
+                assert_eq!(
+                    defined,
+                    used,
+                    "{} ({object}): {} defined={defined} used={used}",
+                    path.display(),
+                    f.name
+                );
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 14);
+}
+
+#[test]
+fn the_library_implements_every_table_entry() {
+    let mut names = wgsl::library_function_names();
+    names.sort();
+    let mut want: Vec<&str> = FUNCS
+        .iter()
+        .filter(|f| f.group != Group::Math)
+        .map(|f| f.name)
+        .collect();
+    want.sort();
+    assert_eq!(names, want);
+}
+
+#[test]
+fn hyperfun_names_never_reach_wgsl_unprefixed() {
+    // Every name WGSL reserves or predeclares that HyperFun allows as a variable or an object.
+    let text = "fn(x[3], a[1]) { let = 1; var = 2; return = 3; f32 = 4; vec3 = let + var; loop2 = return; fn = f32 * vec3 - loop2; }\n\
+                my_model(x[3], a[1]) { struct = fn(x, a); my_model = struct; }\n";
+    let program = compile(text, &Options::default())
+        .program
+        .expect("compiles");
+    let model = wgsl::generate(&program);
+    codegen::validate(&format!("{}{RAYCAST}", model.source)).unwrap();
+    // The names appear only behind our prefixes.
+    for name in ["let", "var", "return", "f32", "vec3", "struct"] {
+        assert!(
+            model.source.contains(&format!("_{name}: f32 = hf_nan()")),
+            "no prefixed `{name}`"
+        );
+        for bad in [
+            format!("var {name}:"),
+            format!("let {name}:"),
+            format!("\n    {name} = "),
+        ] {
+            assert!(!model.source.contains(&bad), "{bad:?} in the WGSL");
+        }
+    }
+}
+
+#[test]
+fn a_rejected_shader_is_reported_at_the_hyperfun_line() {
+    let text = "m(x[3], a[1])\n{\n  r = sqrt(x[1]*x[1] + x[2]*x[2]);\n  m = 1 - r;\n}\n";
+    let program = compile(text, &Options::default()).program.unwrap();
+    let model = wgsl::generate(&program);
+    // Force a rejection: break the WGSL that line 3's `sqrt` became, as a codegen bug would.
+    let mut broken = model.clone();
+    broken.source = broken.source.replacen("hf_sqrt(t", "hf_sqrt_missing(t", 1);
+    assert_ne!(broken.source, model.source);
+    let err = codegen::validate(&format!("{}{RAYCAST}", broken.source)).unwrap_err();
+    let d = codegen::diagnostic(&broken, &err);
+    let lc = hypercast::hyperfun::diag::LineIndex::new(text).line_col(text, d.span.start);
+    assert_eq!(lc.line, 3, "{d:?}");
+    assert!(d.hint.unwrap().contains("hf_sqrt_missing"));
+}

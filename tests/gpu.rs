@@ -11,21 +11,9 @@ use hypercast::cpu_render;
 use hypercast::eval::{EvalOptions, Evaluator, Tape};
 use hypercast::hyperfun::{compile, Options};
 use hypercast::ir::Program;
-use hypercast::render::{self, Backend, Gpu};
+use hypercast::render;
 use hypercast::scene::{self, Aabb, Camera, Settings};
 use std::path::PathBuf;
-
-fn gpus() -> Vec<(&'static str, Gpu)> {
-    let mut out = Vec::new();
-    for (name, b) in [("vulkan", Backend::Vulkan), ("gl", Backend::Gl)] {
-        match Gpu::open(b) {
-            Ok(g) => out.push((name, g)),
-            Err(e) if std::env::var_os("CI").is_some() => panic!("{name}: {e}"),
-            Err(e) => eprintln!("skipped the {name} backend: {e}"),
-        }
-    }
-    out
-}
 
 /// The model's `@bbox`, or else a box fitted to where F >= 0 on a coarse grid of [-10,10]³ (corpus models
 /// carry no box, and many are small in hfp's default one).
@@ -105,7 +93,7 @@ fn near_silhouette(depth: &[f64], w: usize, h: usize) -> Vec<bool> {
 
 #[test]
 fn gpu_depth_agrees_with_the_cpu_reference_on_every_model() {
-    let gpus = gpus();
+    let gpus = common::gpus();
     if gpus.is_empty() {
         return;
     }
@@ -174,7 +162,7 @@ fn gpu_depth_agrees_with_the_cpu_reference_on_every_model() {
 
 #[test]
 fn an_endless_loop_renders_ends_and_is_counted() {
-    let gpus = gpus();
+    let gpus = common::gpus();
     let text = "m(x[3], a[1])\n{\n  v = 0;\n  while 1 > 0 loop\n    v = v + 1;\n  endloop;\n  m = 1 - (x[1]*x[1] + x[2]*x[2] + x[3]*x[3]);\n}\n";
     let program = compile(text, &Options::default()).program.unwrap();
     let bbox = Aabb {
@@ -275,7 +263,7 @@ fn compare_golden(name: &str, frame: &render::Frame) -> Result<(), String> {
 
 #[test]
 fn examples_match_their_golden_images() {
-    let gpus = gpus();
+    let gpus = common::gpus();
     let mut failures = Vec::new();
     for path in common::hf_files(&common::examples_dir()) {
         let text = std::fs::read_to_string(&path).unwrap();

@@ -71,6 +71,7 @@ enum Command {
 }
 
 #[derive(clap::Args, Debug, Clone)]
+#[command(allow_negative_numbers = true)]
 pub struct RenderArgs {
     pub file: PathBuf,
     /// The PNG to write.

@@ -31,3 +31,18 @@ pub fn hf_files(dir: &std::path::Path) -> Vec<PathBuf> {
     v.sort();
     v
 }
+
+/// Both wgpu backends the project supports, opened. When `CI` is set a missing adapter fails the test;
+/// elsewhere the backend is skipped with a message.
+pub fn gpus() -> Vec<(&'static str, hypercast::render::Gpu)> {
+    use hypercast::render::{Backend, Gpu};
+    let mut out = Vec::new();
+    for (name, b) in [("vulkan", Backend::Vulkan), ("gl", Backend::Gl)] {
+        match Gpu::open(b) {
+            Ok(g) => out.push((name, g)),
+            Err(e) if std::env::var_os("CI").is_some() => panic!("{name}: {e}"),
+            Err(e) => eprintln!("skipped the {name} backend: {e}"),
+        }
+    }
+    out
+}

@@ -1,0 +1,35 @@
+// Point evaluation on the GPU: F at a list of points, for conformance tests and throughput benchmarks.
+// The generated model is placed before this file, as for the ray caster.
+
+struct PointParams {
+    count: u32,
+    loop_cap: u32,
+    nan_bits: u32,
+    pad: u32,
+    params: array<vec4<f32>, 16>,
+}
+
+@group(0) @binding(0) var<uniform> Q: PointParams;
+@group(0) @binding(1) var<storage, read> points: array<vec4<f32>>;
+@group(0) @binding(2) var<storage, read_write> values: array<f32>;
+
+fn hf_param(i: u32) -> f32 {
+    if i < 64u {
+        return Q.params[i / 4u][i % 4u];
+    }
+    return 0.0;
+}
+
+fn hf_loop_cap() -> u32 {
+    return Q.loop_cap;
+}
+
+@compute @workgroup_size(64)
+fn eval_points(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if i >= Q.count {
+        return;
+    }
+    hf_nan_v = bitcast<f32>(Q.nan_bits);
+    values[i] = hf_model(points[i].xyz);
+}

@@ -1,0 +1,175 @@
+//! `hypercast render` end to end: PNG, PFM depth, JSON statistics and option errors.
+
+use std::process::{Command, Output};
+
+fn hypercast(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hypercast"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("hypercast-render-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn gpu_available() -> bool {
+    let ok = hypercast::render::Gpu::new().is_ok();
+    if !ok && std::env::var_os("CI").is_some() {
+        panic!("no GPU adapter, and CI is set");
+    }
+    ok
+}
+
+const SPHERE: &str =
+    "ball(x[3], a[1]) { array c[3]; c = [0, 1.2, 0]; ball = hfSphere(x, c, 0.7); }";
+
+#[test]
+fn png_depth_and_stats() {
+    if !gpu_available() {
+        eprintln!("skipped: no GPU adapter");
+        return;
+    }
+    let model = tmp("sphere.hf");
+    std::fs::write(&model, SPHERE).unwrap();
+    let (png, pfm, json) = (tmp("s.png"), tmp("s.pfm"), tmp("s.json"));
+    let out = hypercast(&[
+        "render",
+        model.to_str().unwrap(),
+        "-o",
+        png.to_str().unwrap(),
+        "--size",
+        "64x48",
+        "--bbox",
+        "-2,-2,-2,2,2,2",
+        "--eye",
+        "0,0,10",
+        "--target",
+        "0,0,0",
+        "--up",
+        "0,1,0",
+        "--ortho",
+        "2",
+        "--depth",
+        pfm.to_str().unwrap(),
+        "--stats",
+        json.to_str().unwrap(),
+        "--frames",
+        "2",
+        "--transparent",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let img = image::open(&png).unwrap().to_rgba8();
+    assert_eq!(img.dimensions(), (64, 48));
+    assert_eq!(img.get_pixel(0, 47)[3], 0, "a miss is transparent");
+
+    let bytes = std::fs::read(&pfm).unwrap();
+    let header = b"Pf\n64 48\n-1.0\n";
+    assert_eq!(&bytes[..header.len()], header);
+    let depth: Vec<f32> = bytes[header.len()..]
+        .chunks_exact(4)
+        .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+        .collect();
+    assert_eq!(depth.len(), 64 * 48);
+    // Rows run bottom to top: the sphere sits in the upper half of the image, so in the file's upper rows.
+    let hit_rows: Vec<usize> = (0..48)
+        .filter(|r| depth[r * 64..(r + 1) * 64].iter().any(|d| d.is_finite()))
+        .collect();
+    assert!(
+        !hit_rows.is_empty() && hit_rows.iter().all(|&r| r >= 24),
+        "{hit_rows:?}"
+    );
+    assert!(depth[0].is_infinite() && depth[0] > 0.0, "a miss is +inf");
+    // The pixel nearest the sphere's centre: image row j = 48/2 - 1.2/2*24 ≈ 9.6, file row 47 - 9.
+    let (i, j) = (31usize, 9usize);
+    let d = depth[(47 - j) * 64 + i];
+    let u = (2.0 * (i as f64 + 0.5) / 64.0 - 1.0) * 64.0 / 48.0 * 2.0;
+    let v = (1.0 - 2.0 * (j as f64 + 0.5) / 48.0) * 2.0 - 1.2;
+    let want = 10.0 - (0.49 - u * u - v * v).sqrt();
+    assert!((f64::from(d) - want).abs() < 2e-3, "depth {d}, want {want}");
+
+    let stats = std::fs::read_to_string(&json).unwrap();
+    for key in [
+        "\"adapter\"",
+        "\"backend\"",
+        "\"wgsl_bytes\"",
+        "\"compile_ms\"",
+        "\"frame_ms\"",
+        "\"pixels\": 3072",
+        "\"hits\"",
+        "\"nan_pixels\": 0",
+        "\"loop_cap_pixels\": 0",
+        "\"evals_per_pixel\"",
+    ] {
+        assert!(stats.contains(key), "{key} missing from {stats}");
+    }
+}
+
+#[test]
+fn cpu_reference_render_writes_a_png() {
+    let model = tmp("cpu.hf");
+    std::fs::write(&model, SPHERE).unwrap();
+    let png = tmp("cpu.png");
+    let out = hypercast(&[
+        "render",
+        model.to_str().unwrap(),
+        "-o",
+        png.to_str().unwrap(),
+        "--size",
+        "32x32",
+        "--bbox",
+        "2",
+        "--cpu",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(image::open(&png).unwrap().to_rgba8().dimensions(), (32, 32));
+}
+
+#[test]
+fn absurd_options_get_clear_messages() {
+    let model = tmp("opts.hf");
+    std::fs::write(&model, SPHERE).unwrap();
+    let m = model.to_str().unwrap();
+    let png = tmp("never.png");
+    let p = png.to_str().unwrap();
+    for (args, message) in [
+        (
+            vec!["--size", "0x10"],
+            "--size: each side must be 1 to 8192",
+        ),
+        (vec!["--size", "big"], "--size: expected WIDTHxHEIGHT"),
+        (
+            vec!["--bbox", "1,2,3,4"],
+            "--bbox: expected 1, 2, 3 or 6 numbers",
+        ),
+        (vec!["--bbox", "1,1,1,0,2,2"], "--bbox: the box is empty"),
+        (vec!["--fov", "200"], "--fov must be below 179 degrees"),
+        (vec!["--step", "-1"], "--step must be a positive number"),
+        (
+            vec!["--eye", "0,0,0", "--target", "0,0,0"],
+            "the camera is degenerate",
+        ),
+        (
+            vec!["--orbit", "1,2"],
+            "--orbit: expected azimuth,elevation,distance",
+        ),
+    ] {
+        let mut all = vec!["render", m, "-o", p];
+        all.extend(args.iter());
+        let out = hypercast(&all);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
+        assert!(err.contains(message), "{args:?}: {err}");
+        assert!(!png.exists(), "{args:?} wrote an image");
+    }
+}

@@ -1,0 +1,84 @@
+//! The WGSL library and language semantics against the CPU evaluator: F at every reference point of the
+//! library tour and the real models, computed in f32 on each GPU backend, must match the f64 values.
+
+mod common;
+
+use hypercast::codegen::wgsl;
+use hypercast::eval::{EvalOptions, Evaluator, Tape};
+use hypercast::hyperfun::{compile, Options};
+use std::collections::BTreeMap;
+use std::path::Path;
+
+type Rows = BTreeMap<(String, String), Vec<[f64; 3]>>;
+
+fn points(tsv: &Path) -> Rows {
+    let mut rows: Rows = BTreeMap::new();
+    for line in std::fs::read_to_string(tsv).unwrap().lines() {
+        if line.starts_with('#') || line.trim().is_empty() {
+            continue;
+        }
+        let f: Vec<&str> = line.split('\t').collect();
+        let n = |i: usize| f[i].parse::<f64>().unwrap();
+        rows.entry((f[0].to_string(), f[1].to_string()))
+            .or_default()
+            .push([n(2), n(3), n(4)]);
+    }
+    rows
+}
+
+#[test]
+fn gpu_values_match_the_cpu_at_every_reference_point() {
+    let Some(shared) = common::shared_dir() else {
+        return;
+    };
+    let gpus = common::gpus();
+    let sets = [
+        (
+            shared.join("hyperfun/reference-values.tsv"),
+            shared.join("hyperfun/models"),
+        ),
+        (
+            shared.join("hyperfun/tour/reference-values.tsv"),
+            shared.join("hyperfun/tour"),
+        ),
+    ];
+    let mut failures = Vec::new();
+    let mut checked = 0;
+    for (tsv, dir) in &sets {
+        for ((file, object), pts) in points(tsv) {
+            let text = std::fs::read_to_string(dir.join(&file)).unwrap();
+            let program = compile(
+                &text,
+                &Options {
+                    object: Some(object.clone()),
+                },
+            )
+            .program
+            .unwrap();
+            let tape = Tape::new(&program, &EvalOptions::default());
+            let mut ev = Evaluator::new(&tape);
+            let model = wgsl::generate(&program);
+            for (backend, gpu) in &gpus {
+                let got = gpu.eval_points(&model, &[], 100_000, &pts).unwrap();
+                for (p, g) in pts.iter().zip(got) {
+                    let want = ev.eval(p);
+                    checked += 1;
+                    // f32 against f64: relative to max(1, |F|).
+                    let close = (f64::from(g) - want).abs() <= 1e-4 * want.abs().max(1.0);
+                    if want.is_finite() && !close {
+                        failures.push(format!(
+                            "{file} {object} on {backend} at {p:?}: GPU {g:e}, CPU {want:e}"
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    assert!(gpus.is_empty() || checked > 1000, "{checked}");
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}

@@ -204,11 +204,13 @@ struct FsOut {
     @location(1) stats: vec4<u32>,
 }
 
-@fragment
-fn fs_main(@builtin(position) pos: vec4<f32>) -> FsOut {
-    hf_nan_v = bitcast<f32>(P.counts.z);
-    rc_evals = 0u;
-    rc_flags = 0u;
+struct Ray {
+    o: vec3<f32>,
+    d: vec3<f32>,
+}
+
+// The ray through a pixel centre, by the camera convention (scene.rs).
+fn rc_ray(pos: vec4<f32>) -> Ray {
     let w = P.up.w;
     let h = P.fwd.w;
     // pos.xy is the pixel centre (i + 0.5, j + 0.5), j from the top.
@@ -222,7 +224,25 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> FsOut {
     } else {
         d = normalize(P.fwd.xyz + P.right.w * offset);
     }
-    let hit = rc_march(o, d);
+    return Ray(o, d);
+}
+
+// The outward normal of the box face a ray enters through.
+fn rc_entry_face(o: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
+    let inv = 1.0 / d;
+    let lo = min((P.box_min.xyz - o) * inv, (P.box_max.xyz - o) * inv);
+    if lo.x >= lo.y && lo.x >= lo.z {
+        return vec3<f32>(-sign(d.x), 0.0, 0.0);
+    }
+    if lo.y >= lo.z {
+        return vec3<f32>(0.0, -sign(d.y), 0.0);
+    }
+    return vec3<f32>(0.0, 0.0, -sign(d.z));
+}
+
+// Shading and statistics of a pixel once its hit (or miss) is known: the same for every mode, so that
+// their images compare pixel for pixel.
+fn rc_finish(r: Ray, hit: Hit) -> FsOut {
     var out: FsOut;
     var depth = -1.0;
     if !hit.found {
@@ -231,12 +251,12 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> FsOut {
             out.color = vec4<f32>(P.background.xyz, 0.0);
         }
     } else {
-        let p = o + d * hit.t;
+        let p = r.o + r.d * hit.t;
         var n = hit.face;
         if dot(n, n) == 0.0 {
-            n = rc_normal(p, d);
+            n = rc_normal(p, r.d);
         }
-        out.color = vec4<f32>(rc_shade(p, n, d), 1.0);
+        out.color = vec4<f32>(rc_shade(p, n, r.d), 1.0);
         depth = hit.t;
         rc_flags = rc_flags | 1u;
     }
@@ -246,4 +266,34 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> FsOut {
     }
     out.stats = vec4<u32>(rc_evals, rc_flags, bitcast<u32>(depth), 0u);
     return out;
+}
+
+// General mode: interval walk, Newton, central differences.
+@fragment
+fn fs_main(@builtin(position) pos: vec4<f32>) -> FsOut {
+    hf_nan_v = bitcast<f32>(P.counts.z);
+    rc_evals = 0u;
+    rc_flags = 0u;
+    let r = rc_ray(pos);
+    return rc_finish(r, rc_march(r.o, r.d));
+}
+
+// Exact-root mode: the first hit comes from the CPU, one t per pixel: t >= 0 a hit, -1 a miss, and
+// -(t + 2) a hit on the box face (the solid clipped by the box). Normals and shading are the general mode's.
+@group(0) @binding(1) var exact_t: texture_2d<f32>;
+
+@fragment
+fn fs_exact(@builtin(position) pos: vec4<f32>) -> FsOut {
+    hf_nan_v = bitcast<f32>(P.counts.z);
+    rc_evals = 0u;
+    rc_flags = 0u;
+    let r = rc_ray(pos);
+    let t = textureLoad(exact_t, vec2<i32>(pos.xy), 0).x;
+    var hit = Hit(0.0, vec3<f32>(0.0), false);
+    if t >= 0.0 {
+        hit = Hit(t, vec3<f32>(0.0), true);
+    } else if t <= -2.0 {
+        hit = Hit(-t - 2.0, rc_entry_face(r.o, r.d), true);
+    }
+    return rc_finish(r, hit);
 }

@@ -4,6 +4,7 @@
 //! - [`hyperfun`]: text to a checked, lowered [`ir::Program`], with diagnostics;
 //! - [`eval`]: CPU evaluation of the IR in f64, the reference for every other backend;
 //! - [`codegen`]: WGSL for the GPU, with a source map back to HyperFun;
+//! - [`roots`]: exact-root analysis and solving for CSG of polynomial primitives;
 //! - [`scene`]: box, camera and settings shared by [`render`] (wgpu) and [`cpu_render`] (the reference);
 //! - [`cli`]: the `hypercast` command line.
 //!
@@ -17,4 +18,5 @@ pub mod eval;
 pub mod hyperfun;
 pub mod ir;
 pub mod render;
+pub mod roots;
 pub mod scene;

@@ -41,6 +41,9 @@ enum Command {
         /// One line per diagnostic instead of source excerpts.
         #[arg(long)]
         short: bool,
+        /// Also say which render modes each model supports, and why not.
+        #[arg(long)]
+        modes: bool,
     },
     /// Evaluate F at points read as lines `x y z` (coordinates past the model's dimension are ignored).
     Eval {
@@ -155,6 +158,10 @@ pub struct RenderArgs {
     /// Use the CPU reference renderer (f64, fine sampling and bisection) instead of the GPU.
     #[arg(long)]
     pub cpu: bool,
+    /// `general` (interval walk and Newton on the GPU) or `exact` (roots on the CPU, for CSG of
+    /// polynomial primitives; shading on the GPU).
+    #[arg(long, default_value = "general", value_parser = ["general", "exact"])]
+    pub mode: String,
 }
 
 pub fn main() -> ExitCode {
@@ -186,18 +193,17 @@ fn run(cli: Cli) -> Result<ExitCode> {
             object,
             dump_ir,
             short,
+            modes,
         }) => {
             let mut failed = false;
             for f in &files {
                 let text = read_model(f)?;
-                let (ok, _) = check_text(
-                    &f.display().to_string(),
-                    &text,
-                    object.clone(),
-                    short,
-                    dump_ir,
-                );
+                let name = f.display().to_string();
+                let (ok, program) = check_text(&name, &text, object.clone(), short, dump_ir);
                 failed |= !ok;
+                if let (true, Some(p)) = (modes, program) {
+                    println!("{name}: {}", modes_line(&text, &p));
+                }
             }
             Ok(if failed {
                 ExitCode::FAILURE
@@ -271,6 +277,22 @@ fn run(cli: Cli) -> Result<ExitCode> {
             )
         }
     }
+}
+
+/// `general: yes; exact: no (reason at line:col)`, for `check --modes`.
+pub(crate) fn modes_line(text: &str, program: &Program) -> String {
+    let exact = match crate::roots::analyze(program, &[]) {
+        Ok(solver) => {
+            let (leaves, degree) = solver.shape();
+            let noun = if leaves == 1 { "leaf" } else { "leaves" };
+            format!("yes ({leaves} polynomial {noun}, degree up to {degree})")
+        }
+        Err(e) => {
+            let lc = diag::LineIndex::new(text).line_col(text, e.span.start);
+            format!("no: {} at {lc}", e.reason)
+        }
+    };
+    format!("general: yes; exact: {exact}")
 }
 
 /// Until the IDE lands, `hypercast` with no arguments checks and evaluates the bundled example.

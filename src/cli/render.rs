@@ -6,6 +6,7 @@ use crate::codegen::wgsl;
 use crate::cpu_render;
 use crate::eval::{EvalOptions, Tape};
 use crate::render::{self, Gpu, RenderError};
+use crate::roots;
 use crate::scene::{self, bbox_from, numbers, Camera, Light, Projection, Sampling, Settings};
 use anyhow::{anyhow, bail, Context, Result};
 use glam::DVec3;
@@ -216,6 +217,19 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
         return Ok(ExitCode::SUCCESS);
     }
     let model = wgsl::generate(&program);
+    // Exact mode's roots come first: a model that does not qualify is reported before any GPU work.
+    let exact = if args.mode == "exact" {
+        let solver = roots::analyze(&program, &s.params).map_err(|e| {
+            let lc = crate::hyperfun::diag::LineIndex::new(&text).line_col(&text, e.span.start);
+            anyhow!(
+                "{name}:{lc}: exact-root mode is not available: {}",
+                e.reason
+            )
+        })?;
+        Some(solver)
+    } else {
+        None
+    };
     let gpu = Gpu::new()?;
     let start = Instant::now();
     let pipeline = match gpu.pipeline(&model) {
@@ -226,11 +240,22 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
         }
         Err(e) => return Err(e.into()),
     };
+    let mut cpu_roots_ms = None;
+    let t = exact.as_ref().map(|solver| {
+        let start = Instant::now();
+        let t = roots::encode(&roots::depths(solver, &s));
+        cpu_roots_ms = Some(start.elapsed().as_secs_f64() * 1e3);
+        t
+    });
+    let draw = |frames: u32| match &t {
+        Some(t) => gpu.render_exact(&pipeline, &s, t, frames),
+        None => gpu.render(&pipeline, &s, frames),
+    };
     // The first frame includes the driver's shader compilation (llvmpipe compiles at the first draw).
-    let first = gpu.render(&pipeline, &s, 1)?;
-    let compile_ms = start.elapsed().as_secs_f64() * 1e3;
+    let first = draw(1)?;
+    let compile_ms = start.elapsed().as_secs_f64() * 1e3 - cpu_roots_ms.unwrap_or(0.0);
     let frame = if args.frames > 0 {
-        gpu.render(&pipeline, &s, args.frames)?
+        draw(args.frames)?
     } else {
         first
     };
@@ -245,8 +270,12 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
         eprintln!("warning: {name}: on {capped} pixels a while loop ran past {} iterations (shown in magenta)", s.loop_cap);
     }
     if let Some(path) = &args.stats {
+        let roots = cpu_roots_ms.map_or(String::new(), |ms| {
+            format!("  \"cpu_roots_ms\": {ms:.3},\n")
+        });
         let json = format!(
-            "{{\n  \"adapter\": {},\n  \"backend\": {},\n  \"wgsl_bytes\": {},\n  \"compile_ms\": {:.3},\n  \"frame_ms\": {:.3},\n  \"pixels\": {},\n  \"hits\": {hits},\n  \"nan_pixels\": {nan},\n  \"loop_cap_pixels\": {capped},\n  \"evals_per_pixel\": {:.3}\n}}\n",
+            "{{\n  \"mode\": {},\n{roots}  \"adapter\": {},\n  \"backend\": {},\n  \"wgsl_bytes\": {},\n  \"compile_ms\": {:.3},\n  \"frame_ms\": {:.3},\n  \"pixels\": {},\n  \"hits\": {hits},\n  \"nan_pixels\": {nan},\n  \"loop_cap_pixels\": {capped},\n  \"evals_per_pixel\": {:.3}\n}}\n",
+            json_string(&args.mode),
             json_string(&gpu.info.name),
             json_string(&gpu.backend()),
             pipeline.wgsl_bytes,

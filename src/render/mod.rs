@@ -42,8 +42,11 @@ pub struct Gpu {
 /// A model's compiled ray-casting pipeline.
 #[derive(Debug)]
 pub struct ModelPipeline {
-    pipeline: wgpu::RenderPipeline,
+    /// General mode (`fs_main`) and exact-root mode (`fs_exact`, which reads t from a texture).
+    general: wgpu::RenderPipeline,
+    exact: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
+    exact_layout: wgpu::BindGroupLayout,
     /// Size of the whole shader text.
     pub wgsl_bytes: usize,
     /// Shader module and pipeline creation.
@@ -371,27 +374,39 @@ impl Gpu {
                 },
             )
         };
+        let uniform_entry = wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
         let layout = self
             .device
             .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("hypercast params"),
-                entries: &[wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                }],
+                entries: &[uniform_entry],
             });
-        let pl = self
+        let exact_layout = self
             .device
-            .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some("hypercast"),
-                bind_group_layouts: &[Some(&layout)],
-                immediate_size: 0,
+            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("hypercast exact"),
+                entries: &[
+                    uniform_entry,
+                    wgpu::BindGroupLayoutEntry {
+                        binding: 1,
+                        visibility: wgpu::ShaderStages::FRAGMENT,
+                        ty: wgpu::BindingType::Texture {
+                            sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                            view_dimension: wgpu::TextureViewDimension::D2,
+                            multisampled: false,
+                        },
+                        count: None,
+                    },
+                ],
             });
         let target = |format| {
             Some(wgpu::ColorTargetState {
@@ -400,46 +415,88 @@ impl Gpu {
                 write_mask: wgpu::ColorWrites::ALL,
             })
         };
-        let pipeline = self
-            .device
-            .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some("hypercast raycast"),
-                layout: Some(&pl),
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some("vs_main"),
-                    compilation_options: Default::default(),
-                    buffers: &[],
-                },
-                primitive: wgpu::PrimitiveState::default(),
-                depth_stencil: None,
-                multisample: wgpu::MultisampleState::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some("fs_main"),
-                    compilation_options: Default::default(),
-                    targets: &[target(COLOR_FORMAT), target(STATS_FORMAT)],
-                }),
-                multiview_mask: None,
-                cache: None,
-            });
+        let make = |layout: &wgpu::BindGroupLayout, entry: &str| {
+            let pl = self
+                .device
+                .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                    label: Some("hypercast"),
+                    bind_group_layouts: &[Some(layout)],
+                    immediate_size: 0,
+                });
+            self.device
+                .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                    label: Some(entry),
+                    layout: Some(&pl),
+                    vertex: wgpu::VertexState {
+                        module: &module,
+                        entry_point: Some("vs_main"),
+                        compilation_options: Default::default(),
+                        buffers: &[],
+                    },
+                    primitive: wgpu::PrimitiveState::default(),
+                    depth_stencil: None,
+                    multisample: wgpu::MultisampleState::default(),
+                    fragment: Some(wgpu::FragmentState {
+                        module: &module,
+                        entry_point: Some(entry),
+                        compilation_options: Default::default(),
+                        targets: &[target(COLOR_FORMAT), target(STATS_FORMAT)],
+                    }),
+                    multiview_mask: None,
+                    cache: None,
+                })
+        };
+        let general = make(&layout, "fs_main");
+        let exact = make(&exact_layout, "fs_exact");
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Gpu(e.to_string()));
         }
         Ok(ModelPipeline {
-            pipeline,
+            general,
+            exact,
             layout,
+            exact_layout,
             wgsl_bytes: source.len(),
             create_ms: start.elapsed().as_secs_f64() * 1e3,
         })
     }
 
-    /// Renders `frames` frames (at least one) and reads the last one back.
+    /// Renders `frames` frames (at least one) in general mode and reads the last one back.
     pub fn render(
         &self,
         p: &ModelPipeline,
         s: &Settings,
         frames: u32,
+    ) -> Result<Frame, RenderError> {
+        self.draw(p, s, frames, None)
+    }
+
+    /// Renders in exact-root mode: `t` holds each pixel's first hit from the CPU (row by row from the top;
+    /// see [`crate::roots::encode`]), and the GPU computes normals and shading as in general mode.
+    pub fn render_exact(
+        &self,
+        p: &ModelPipeline,
+        s: &Settings,
+        t: &[f32],
+        frames: u32,
+    ) -> Result<Frame, RenderError> {
+        if t.len() != (s.width * s.height) as usize {
+            return Err(RenderError::Settings(format!(
+                "{} depths for a {}x{} image",
+                t.len(),
+                s.width,
+                s.height
+            )));
+        }
+        self.draw(p, s, frames, Some(t))
+    }
+
+    fn draw(
+        &self,
+        p: &ModelPipeline,
+        s: &Settings,
+        frames: u32,
+        exact: Option<&[f32]>,
     ) -> Result<Frame, RenderError> {
         let max = self.device.limits().max_texture_dimension_2d.min(MAX_SIZE);
         if s.width == 0 || s.height == 0 || s.width > max || s.height > max {
@@ -457,18 +514,59 @@ impl Gpu {
                 usage: wgpu::BufferUsages::UNIFORM,
             },
         );
-        let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("hypercast params"),
-            layout: &p.layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniform.as_entire_binding(),
-            }],
-        });
         let size = wgpu::Extent3d {
             width: s.width,
             height: s.height,
             depth_or_array_layers: 1,
+        };
+        let (pipeline, bind) = match exact {
+            None => (
+                &p.general,
+                self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some("hypercast params"),
+                    layout: &p.layout,
+                    entries: &[wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: uniform.as_entire_binding(),
+                    }],
+                }),
+            ),
+            Some(t) => {
+                let tex = wgpu::util::DeviceExt::create_texture_with_data(
+                    &self.device,
+                    &self.queue,
+                    &wgpu::TextureDescriptor {
+                        label: Some("hypercast exact t"),
+                        size,
+                        mip_level_count: 1,
+                        sample_count: 1,
+                        dimension: wgpu::TextureDimension::D2,
+                        format: wgpu::TextureFormat::R32Float,
+                        usage: wgpu::TextureUsages::TEXTURE_BINDING,
+                        view_formats: &[],
+                    },
+                    wgpu::util::TextureDataOrder::LayerMajor,
+                    bytemuck::cast_slice(t),
+                );
+                let view = tex.create_view(&Default::default());
+                (
+                    &p.exact,
+                    self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                        label: Some("hypercast exact"),
+                        layout: &p.exact_layout,
+                        entries: &[
+                            wgpu::BindGroupEntry {
+                                binding: 0,
+                                resource: uniform.as_entire_binding(),
+                            },
+                            wgpu::BindGroupEntry {
+                                binding: 1,
+                                resource: wgpu::BindingResource::TextureView(&view),
+                            },
+                        ],
+                    }),
+                )
+            }
         };
         let texture = |format, label| {
             self.device.create_texture(&wgpu::TextureDescriptor {
@@ -517,7 +615,7 @@ impl Gpu {
                     occlusion_query_set: None,
                     multiview_mask: None,
                 });
-                pass.set_pipeline(&p.pipeline);
+                pass.set_pipeline(pipeline);
                 pass.set_bind_group(0, &bind, &[]);
                 pass.draw(0..3, 0..1);
             }

@@ -1,0 +1,628 @@
+//! Which models exact-root mode can render: an abstract interpretation of the IR.
+//!
+//! Every value is evaluated symbolically: a constant, a polynomial in the world coordinates, or a set (a CSG
+//! tree whose leaves are polynomials). The R-functions with alpha = 0 have exactly the sign of max and min,
+//! so `| & \ @ ~`, `max`, `min`, negation and positive scaling keep a value a set; the primitive library
+//! functions become polynomial leaves (hfBlock three slabs, the tori their quartic); affine space mappings
+//! transform the point. Anything else ends the analysis with the construct and its span.
+
+use super::poly::{Poly, MAX_DEGREE};
+use crate::builtins::{Func, Group};
+use crate::hyperfun::ast::BinOp;
+use crate::hyperfun::diag::Span;
+use crate::ir::{self, Arg, ArrayRef, Expr, ExprId, Program, StmtKind};
+
+/// A set operation tree; leaves are `P >= 0`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Csg {
+    Leaf(Poly),
+    Union(Box<Csg>, Box<Csg>),
+    Inter(Box<Csg>, Box<Csg>),
+    /// The closure of the complement (`-F >= 0`).
+    Not(Box<Csg>),
+}
+
+/// Why a model does not qualify, and where.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NotExact {
+    pub reason: String,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+enum Av {
+    Const(f64),
+    Poly(Poly),
+    Set(Csg),
+}
+
+impl Av {
+    fn csg(self) -> Csg {
+        match self {
+            Av::Const(c) => Csg::Leaf(Poly::constant(c)),
+            Av::Poly(p) => Csg::Leaf(p),
+            Av::Set(s) => s,
+        }
+    }
+
+    fn poly(&self) -> Option<Poly> {
+        match self {
+            Av::Const(c) => Some(Poly::constant(*c)),
+            Av::Poly(p) => Some(p.clone()),
+            Av::Set(_) => None,
+        }
+    }
+
+    fn constant(&self) -> Option<f64> {
+        match self {
+            Av::Const(c) => Some(*c),
+            Av::Poly(p) => p.as_constant(),
+            Av::Set(_) => None,
+        }
+    }
+}
+
+fn poly_or_const(p: Poly) -> Av {
+    match p.as_constant() {
+        Some(c) => Av::Const(c),
+        None => Av::Poly(p),
+    }
+}
+
+struct Frame {
+    x: Vec<Av>,
+    a: Vec<Av>,
+    s: Vec<Av>,
+    arrays: Vec<Vec<Av>>,
+    scalars: Vec<Option<Av>>,
+}
+
+impl Frame {
+    fn array(&mut self, a: ArrayRef) -> &mut Vec<Av> {
+        match a {
+            ArrayRef::X => &mut self.x,
+            ArrayRef::A => &mut self.a,
+            ArrayRef::S => &mut self.s,
+            ArrayRef::Local(i) => &mut self.arrays[i as usize],
+        }
+    }
+}
+
+type R<T> = Result<T, NotExact>;
+
+fn fail<T>(o: &ir::Object, id: ExprId, reason: impl Into<String>) -> R<T> {
+    Err(NotExact {
+        reason: reason.into(),
+        span: o.span(id),
+    })
+}
+
+/// Analyses the program's root with the given `a` values.
+pub fn analyze(program: &Program, params: &[f64]) -> Result<Csg, NotExact> {
+    let root = program.root();
+    let x = (0..root.x_dim as usize)
+        .map(|i| {
+            if i < 3 {
+                Av::Poly(Poly::var(i))
+            } else {
+                Av::Const(0.0)
+            }
+        })
+        .collect();
+    let a = (0..root.a_dim as usize)
+        .map(|i| Av::Const(params.get(i).copied().unwrap_or(0.0)))
+        .collect();
+    let s = vec![Av::Const(0.0); root.s_dim as usize];
+    let (v, _) = run(program, root, x, a, s)?;
+    Ok(v.csg())
+}
+
+fn run(p: &Program, o: &ir::Object, x: Vec<Av>, a: Vec<Av>, s: Vec<Av>) -> R<(Av, Vec<Av>)> {
+    let mut f = Frame {
+        x,
+        a,
+        s,
+        arrays: o
+            .arrays
+            .iter()
+            .map(|arr| vec![Av::Const(f64::NAN); arr.len as usize])
+            .collect(),
+        scalars: vec![None; o.scalars.len()],
+    };
+    for st in &o.body {
+        stmt(p, o, &mut f, st)?;
+    }
+    let v = expr(p, o, &mut f, o.result)?;
+    Ok((v, f.s))
+}
+
+fn stmt(p: &Program, o: &ir::Object, f: &mut Frame, s: &ir::Stmt) -> R<()> {
+    match &s.kind {
+        StmtKind::Assign(v, e) => {
+            let val = expr(p, o, f, *e)?;
+            f.scalars[*v as usize] = Some(val);
+        }
+        StmtKind::SetElem(arr, i, e) => {
+            let Some(i) = expr(p, o, f, *i)?.constant() else {
+                return fail(
+                    o,
+                    *i,
+                    "an array index that depends on the point can't be analysed",
+                );
+            };
+            let val = expr(p, o, f, *e)?;
+            let idx = crate::hyperfun::parser::hf_round(i);
+            let a = f.array(*arr);
+            if idx >= 1.0 && idx <= a.len() as f64 {
+                a[idx as usize - 1] = val;
+            }
+        }
+        StmtKind::SetArray(arr, vals) => {
+            *f.array(*arr) = vals.iter().map(|&v| Av::Const(v)).collect();
+        }
+        StmtKind::If(..) => {
+            return Err(NotExact {
+                reason: "`if` makes the function depend on a condition, not only on set operations"
+                    .into(),
+                span: s.span,
+            })
+        }
+        StmtKind::While(..) => {
+            return Err(NotExact {
+                reason: "`while` loops can't be analysed for exact roots".into(),
+                span: s.span,
+            })
+        }
+    }
+    Ok(())
+}
+
+fn arith(o: &ir::Object, id: ExprId, op: BinOp, a: Av, b: Av) -> R<Av> {
+    use BinOp::*;
+    if let (Some(x), Some(y)) = (a.constant(), b.constant()) {
+        return Ok(Av::Const(match op {
+            Add => x + y,
+            Sub => x - y,
+            Mul => x * y,
+            Div => x / y,
+            Pow => crate::eval::math::pow(x, y),
+            _ => unreachable!("set operations are handled by the caller"),
+        }));
+    }
+    match op {
+        Add | Sub => match (a.poly(), b.poly()) {
+            (Some(x), Some(y)) => Ok(poly_or_const(if op == Add { x.add(&y) } else { x.sub(&y) })),
+            _ => fail(
+                o,
+                id,
+                "adding to the result of a set operation is not a set operation",
+            ),
+        },
+        Mul | Div => {
+            // A set scaled by a constant keeps (or, negative, flips) its sign.
+            let k = if op == Mul {
+                a.constant().or(b.constant())
+            } else {
+                b.constant().map(|c| 1.0 / c)
+            };
+            let other = if op == Mul && a.constant().is_some() {
+                b.clone()
+            } else {
+                a.clone()
+            };
+            match (k, other) {
+                (Some(k), Av::Set(s)) if k > 0.0 && k.is_finite() => Ok(Av::Set(s)),
+                (Some(k), Av::Set(s)) if k < 0.0 && k.is_finite() => {
+                    Ok(Av::Set(Csg::Not(Box::new(s))))
+                }
+                (Some(k), Av::Poly(q)) if k.is_finite() => Ok(poly_or_const(q.scale(k))),
+                (None, _) if op == Mul => match (a.poly(), b.poly()) {
+                    (Some(x), Some(y)) => match x.mul(&y) {
+                        Some(pr) => Ok(poly_or_const(pr)),
+                        None => fail(
+                            o,
+                            id,
+                            format!("this product has a degree above {MAX_DEGREE}"),
+                        ),
+                    },
+                    _ => fail(
+                        o,
+                        id,
+                        "multiplying a set operation by a non-constant is not a set operation",
+                    ),
+                },
+                _ => fail(
+                    o,
+                    id,
+                    "dividing by something that is not a non-zero constant is not polynomial",
+                ),
+            }
+        }
+        Pow => {
+            let (Some(base), Some(e)) = (a.poly(), b.constant()) else {
+                return fail(o, id, "`^` with a non-constant exponent is not polynomial");
+            };
+            if e < 0.0 || e.fract() != 0.0 {
+                return fail(
+                    o,
+                    id,
+                    "`^` with an exponent that is not a non-negative integer is not polynomial",
+                );
+            }
+            let mut r = Poly::constant(1.0);
+            for _ in 0..(e as u32).min(MAX_DEGREE + 1) {
+                r = match r.mul(&base) {
+                    Some(r) => r,
+                    None => {
+                        return fail(o, id, format!("this power has a degree above {MAX_DEGREE}"))
+                    }
+                };
+            }
+            Ok(poly_or_const(r))
+        }
+        _ => unreachable!("set operations are handled by the caller"),
+    }
+}
+
+fn expr(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId) -> R<Av> {
+    Ok(match o.expr(id) {
+        Expr::Const(v) => Av::Const(*v),
+        Expr::Scalar(v) => match &f.scalars[*v as usize] {
+            Some(v) => v.clone(),
+            None => Av::Const(f64::NAN),
+        },
+        Expr::Elem(arr, i) => {
+            let Some(i) = expr(p, o, f, *i)?.constant() else {
+                return fail(
+                    o,
+                    *i,
+                    "an array index that depends on the point can't be analysed",
+                );
+            };
+            let idx = crate::hyperfun::parser::hf_round(i);
+            let a = f.array(*arr);
+            if idx >= 1.0 && idx <= a.len() as f64 {
+                a[idx as usize - 1].clone()
+            } else {
+                Av::Const(f64::NAN)
+            }
+        }
+        Expr::Neg(e) => match expr(p, o, f, *e)? {
+            Av::Const(c) => Av::Const(-c),
+            Av::Poly(q) => Av::Poly(q.scale(-1.0)),
+            Av::Set(s) => Av::Set(Csg::Not(Box::new(s))),
+        },
+        Expr::Binary(op, l, r) => {
+            let b = expr(p, o, f, *r)?;
+            let a = expr(p, o, f, *l)?;
+            match op {
+                BinOp::Union => Av::Set(Csg::Union(Box::new(a.csg()), Box::new(b.csg()))),
+                BinOp::Inter | BinOp::Cart => {
+                    Av::Set(Csg::Inter(Box::new(a.csg()), Box::new(b.csg())))
+                }
+                BinOp::Diff => Av::Set(Csg::Inter(
+                    Box::new(a.csg()),
+                    Box::new(Csg::Not(Box::new(b.csg()))),
+                )),
+                _ => arith(o, id, *op, a, b)?,
+            }
+        }
+        Expr::Call(func, args) => call(p, o, f, id, *func, args)?,
+        Expr::Object(callee, arrays) => {
+            let c = &p.objects[callee.0 as usize];
+            let x = f.array(arrays[0]).clone();
+            let a = f.array(arrays[1]).clone();
+            let s = f.array(arrays[2]).clone();
+            let (v, s_out) = run(p, c, x, a, s)?;
+            *f.array(arrays[2]) = s_out;
+            v
+        }
+        Expr::Compare(..) | Expr::And(..) | Expr::Or(..) | Expr::Not(..) => {
+            return fail(o, id, "comparisons make the function depend on a condition");
+        }
+    })
+}
+
+/// The three coordinates of a point array, as polynomials.
+fn point(o: &ir::Object, id: ExprId, arr: &[Av]) -> R<[Poly; 3]> {
+    let get = |i: usize| arr.get(i).and_then(Av::poly);
+    match (get(0), get(1), get(2)) {
+        (Some(a), Some(b), Some(c)) => Ok([a, b, c]),
+        _ => fail(o, id, "the point passed here is not polynomial"),
+    }
+}
+
+fn consts(o: &ir::Object, id: ExprId, arr: &[Av], n: usize) -> R<Vec<f64>> {
+    (0..n)
+        .map(|i| match arr.get(i).and_then(Av::constant) {
+            Some(c) if c.is_finite() => Ok(c),
+            _ => fail(o, id, "this argument array must hold constants"),
+        })
+        .collect()
+}
+
+fn sq(o: &ir::Object, id: ExprId, p: &Poly) -> R<Poly> {
+    p.square()
+        .map_or_else(|| fail(o, id, format!("a degree above {MAX_DEGREE}")), Ok)
+}
+
+fn call(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId, func: Func, args: &[Arg]) -> R<Av> {
+    // Arguments right to left, as everywhere.
+    let mut vals: Vec<Option<Av>> = vec![None; args.len()];
+    for (i, a) in args.iter().enumerate().rev() {
+        if let Arg::Real(e) = a {
+            vals[i] = Some(expr(p, o, f, *e)?);
+        }
+    }
+    let name = func.name();
+    let real = |i: usize| -> R<f64> {
+        match vals[i].as_ref().and_then(Av::constant) {
+            Some(c) => Ok(c),
+            None => fail(o, id, format!("{name} needs constant arguments here")),
+        }
+    };
+    let array = |f: &mut Frame, i: usize| -> Vec<Av> {
+        match &args[i] {
+            Arg::Array(a) => f.array(*a).clone(),
+            _ => Vec::new(),
+        }
+    };
+    let group = func.info().group;
+    if group == Group::Math {
+        return match func {
+            Func::Max | Func::Min => {
+                let a = vals[0].clone().expect("real argument").csg();
+                let b = vals[1].clone().expect("real argument").csg();
+                Ok(Av::Set(if func == Func::Max {
+                    Csg::Union(Box::new(a), Box::new(b))
+                } else {
+                    Csg::Inter(Box::new(a), Box::new(b))
+                }))
+            }
+            _ => {
+                let c: Vec<f64> = (0..args.len())
+                    .map(|i| match vals[i].as_ref().and_then(Av::constant) {
+                        Some(c) => Ok(c),
+                        None => fail(
+                            o,
+                            id,
+                            format!(
+                                "`{name}` of a value that depends on the point is not polynomial"
+                            ),
+                        ),
+                    })
+                    .collect::<R<_>>()?;
+                Ok(Av::Const(if c.len() == 1 {
+                    crate::eval::math::call1(func, c[0])
+                } else {
+                    crate::eval::math::call2(func, c[0], c[1])
+                }))
+            }
+        };
+    }
+    if group == Group::SpaceMap {
+        return space_map(o, f, id, func, args, &vals);
+    }
+    let x_arr = array(f, 0);
+    let x_len = match &args[0] {
+        Arg::Array(a) => o.array_len(*a),
+        _ => 0,
+    };
+    let is_primitive = matches!(
+        func,
+        Func::Sphere
+            | Func::Ellipsoid
+            | Func::CylinderX
+            | Func::CylinderY
+            | Func::CylinderZ
+            | Func::EllCylX
+            | Func::EllCylY
+            | Func::EllCylZ
+            | Func::TorusX
+            | Func::TorusY
+            | Func::TorusZ
+            | Func::ConeX
+            | Func::ConeY
+            | Func::ConeZ
+            | Func::EllConeX
+            | Func::EllConeY
+            | Func::EllConeZ
+            | Func::Block
+    );
+    if !is_primitive {
+        let what = match group {
+            Group::Blend => "is a blend, not a set operation",
+            Group::Convolution => "is a convolution surface, not a polynomial",
+            Group::Distance => "is a distance function, not a polynomial",
+            _ => "is not a polynomial primitive",
+        };
+        return fail(o, id, format!("{name} {what}"));
+    }
+    if x_len != 3 {
+        // The library returns its "far outside" sentinel for a point that is not 3-D.
+        return Ok(Av::Const(crate::eval::library::S13));
+    }
+    let x = point(o, id, &x_arr)?;
+    let c = consts(o, id, &array(f, 1), 3)?;
+    let d: Vec<Poly> = (0..3).map(|i| x[i].sub(&Poly::constant(c[i]))).collect();
+    let sum = |o2: &ir::Object, ps: &[Poly]| -> R<Poly> {
+        let mut s = Poly::default();
+        for q in ps {
+            s = s.add(&sq(o2, id, q)?);
+        }
+        Ok(s)
+    };
+    let k = |v: f64| Poly::constant(v);
+    let axis_pair = |ax: usize| -> [usize; 2] {
+        match ax {
+            0 => [1, 2],
+            1 => [0, 2],
+            _ => [0, 1],
+        }
+    };
+    let eps = crate::ir::EPS;
+    let leaf = match func {
+        Func::Sphere => {
+            let r = real(2)?;
+            k(r * r).sub(&sum(o, &d)?)
+        }
+        Func::Ellipsoid => {
+            let (a, b, c3) = (real(2)?, real(3)?, real(4)?);
+            if a.abs() < eps || b.abs() < eps || c3.abs() < eps {
+                return Ok(Av::Const(crate::eval::library::S13));
+            }
+            k(1.0).sub(&sum(
+                o,
+                &[
+                    d[0].scale(1.0 / a),
+                    d[1].scale(1.0 / b),
+                    d[2].scale(1.0 / c3),
+                ],
+            )?)
+        }
+        Func::CylinderX | Func::CylinderY | Func::CylinderZ => {
+            let ax = func as usize - Func::CylinderX as usize;
+            let [u, v] = axis_pair(ax);
+            let r = real(2)?;
+            k(r * r).sub(&sum(o, &[d[u].clone(), d[v].clone()])?)
+        }
+        Func::EllCylX | Func::EllCylY | Func::EllCylZ => {
+            let ax = func as usize - Func::EllCylX as usize;
+            let [u, v] = axis_pair(ax);
+            let (a, b) = (real(2)?, real(3)?);
+            if a.abs() < eps || b.abs() < eps {
+                return Ok(Av::Const(crate::eval::library::S13));
+            }
+            k(1.0).sub(&sum(o, &[d[u].scale(1.0 / a), d[v].scale(1.0 / b)])?)
+        }
+        Func::ConeX
+        | Func::ConeY
+        | Func::ConeZ
+        | Func::EllConeX
+        | Func::EllConeY
+        | Func::EllConeZ => {
+            let ell = func >= Func::EllConeX;
+            let ax = if ell {
+                func as usize - Func::EllConeX as usize
+            } else {
+                func as usize - Func::ConeX as usize
+            };
+            let [u, v] = axis_pair(ax);
+            let (a, b) = if ell {
+                (real(2)?, real(3)?)
+            } else {
+                (real(2)?, real(2)?)
+            };
+            if a == 0.0 || b == 0.0 {
+                return fail(o, id, format!("{name} with a zero radius divides by zero"));
+            }
+            sq(o, id, &d[ax])?.sub(&sum(o, &[d[u].scale(1.0 / a), d[v].scale(1.0 / b)])?)
+        }
+        Func::TorusX | Func::TorusY | Func::TorusZ => {
+            let ax = func as usize - Func::TorusX as usize;
+            let [u, v] = axis_pair(ax);
+            let (big, r0) = (real(2)?, real(3)?);
+            // F >= 0 exactly where the quartic (|p|² + R² - r0²)² - 4R²(u² + v²) <= 0, when R > r0 >= 0.
+            if !(big > r0 && r0 >= 0.0) {
+                return fail(
+                    o,
+                    id,
+                    format!(
+                        "{name} with R <= r0 (a spindle torus) has no quartic of the same sign"
+                    ),
+                );
+            }
+            let p2 = sum(o, &d)?.add(&k(big * big - r0 * r0));
+            let uv = sum(o, &[d[u].clone(), d[v].clone()])?.scale(4.0 * big * big);
+            sq(o, id, &p2)?.sub(&uv).scale(-1.0)
+        }
+        Func::Block => {
+            let (dx, dy, dz) = (real(2)?, real(3)?, real(4)?);
+            if dx < 0.0 || dy < 0.0 || dz < 0.0 {
+                return Ok(Av::Const(crate::eval::library::S13));
+            }
+            // The intersection of three slabs (x - v)(v + d - x) >= 0.
+            let slab = |i: usize, e: f64| -> R<Csg> {
+                let lo = x[i].sub(&k(c[i]));
+                let hi = k(c[i] + e).sub(&x[i]);
+                lo.mul(&hi)
+                    .map(Csg::Leaf)
+                    .map_or_else(|| fail(o, id, format!("a degree above {MAX_DEGREE}")), Ok)
+            };
+            return Ok(Av::Set(Csg::Inter(
+                Box::new(Csg::Inter(Box::new(slab(0, dx)?), Box::new(slab(1, dy)?))),
+                Box::new(slab(2, dz)?),
+            )));
+        }
+        _ => unreachable!("is_primitive lists these"),
+    };
+    Ok(poly_or_const(leaf))
+}
+
+fn space_map(
+    o: &ir::Object,
+    f: &mut Frame,
+    id: ExprId,
+    func: Func,
+    args: &[Arg],
+    vals: &[Option<Av>],
+) -> R<Av> {
+    let name = func.name();
+    let real = |i: usize| -> R<f64> {
+        match vals[i].as_ref().and_then(Av::constant) {
+            Some(c) if c.is_finite() => Ok(c),
+            _ => fail(
+                o,
+                id,
+                format!("{name} needs constant arguments to be an affine mapping"),
+            ),
+        }
+    };
+    let Arg::Array(target) = args[0] else {
+        unreachable!("space maps take an array first")
+    };
+    let xt = f.array(target).clone();
+    let pt = point(o, id, &xt)?;
+    let new: [Poly; 3] = match func {
+        Func::Shift3D => {
+            let d = [real(1)?, real(2)?, real(3)?];
+            [0, 1, 2].map(|i| pt[i].sub(&Poly::constant(d[i])))
+        }
+        Func::Scale3D => {
+            let s = [real(1)?, real(2)?, real(3)?];
+            [0, 1, 2].map(|i| pt[i].scale(1.0 / s[i]))
+        }
+        Func::Stretch3D => {
+            let Arg::Array(origin) = args[1] else {
+                unreachable!()
+            };
+            let x0 = consts(o, id, &f.array(origin).clone(), 3)?;
+            let s = [real(2)?, real(3)?, real(4)?];
+            [0, 1, 2].map(|i| {
+                Poly::constant(x0[i]).add(&pt[i].sub(&Poly::constant(x0[i])).scale(1.0 / s[i]))
+            })
+        }
+        Func::Rotate3DX | Func::Rotate3DY | Func::Rotate3DZ => {
+            let th = real(1)?;
+            let (ct, st) = (th.cos(), th.sin());
+            // (a, b) is the rotated pair, as in the library: a' = a·ct + b·st, b' = -a·st + b·ct.
+            let (ia, ib) = match func {
+                Func::Rotate3DX => (1, 2),
+                Func::Rotate3DY => (2, 0),
+                _ => (0, 1),
+            };
+            let mut n = pt.clone();
+            n[ia] = pt[ia].scale(ct).add(&pt[ib].scale(st));
+            n[ib] = pt[ia].scale(-st).add(&pt[ib].scale(ct));
+            n
+        }
+        _ => return fail(o, id, format!("{name} is not an affine mapping")),
+    };
+    let arr = f.array(target);
+    for (i, p) in new.into_iter().enumerate() {
+        if i < arr.len() {
+            arr[i] = poly_or_const(p);
+        }
+    }
+    Ok(Av::Const(1.0))
+}

@@ -1,0 +1,64 @@
+//! Exact-root mode (the paper's §4.2): for models that are CSG of polynomial primitives, the first hit of
+//! each pixel's ray is found on the CPU, exactly, and the GPU only computes normals and shading.
+//!
+//! [`analyze`] decides whether a model qualifies ([`analysis`]), and [`depths`] solves every pixel in f64 in
+//! parallel ([`solve`]). This module does no I/O and knows nothing of wgpu.
+
+pub mod analysis;
+pub mod poly;
+pub mod solve;
+
+pub use analysis::{Csg, NotExact};
+pub use solve::Solver;
+
+use crate::ir::Program;
+use crate::scene::Settings;
+use rayon::prelude::*;
+
+/// The render modes, side by side in the IDE and `hypercast render --mode`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    General,
+    Exact,
+}
+
+impl Mode {
+    pub fn name(self) -> &'static str {
+        match self {
+            Mode::General => "general",
+            Mode::Exact => "exact",
+        }
+    }
+}
+
+/// Whether the model's rendered object qualifies for exact roots, with its `a` values.
+pub fn analyze(program: &Program, params: &[f64]) -> Result<Solver, NotExact> {
+    analysis::analyze(program, params).map(|c| Solver::new(&c))
+}
+
+/// The first hit of each pixel (row by row from the top), in f64: `None` for a miss, `Some((t, face))`
+/// with `face` when the solid is clipped by the box at the entry point.
+pub fn depths(solver: &Solver, s: &Settings) -> Vec<Option<(f64, bool)>> {
+    let (w, h) = (s.width, s.height);
+    (0..w * h)
+        .into_par_iter()
+        .map(|k| {
+            let (o, d) = s.camera.ray(k % w, k / w, w, h);
+            let (t0, t1) = s.bbox.clip(o, d)?;
+            let t = solver.first_hit(o, d, t0, t1)?;
+            Some((t, t == t0))
+        })
+        .collect()
+}
+
+/// The per-pixel values the GPU's exact mode reads: t for a hit, -1 for a miss, -(t + 2) for a box face.
+pub fn encode(depths: &[Option<(f64, bool)>]) -> Vec<f32> {
+    depths
+        .iter()
+        .map(|d| match d {
+            None => -1.0,
+            Some((t, false)) => *t as f32,
+            Some((t, true)) => -(*t as f32) - 2.0,
+        })
+        .collect()
+}

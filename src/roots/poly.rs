@@ -1,0 +1,326 @@
+//! Polynomials in the three world coordinates, of total degree at most [`MAX_DEGREE`], and the
+//! univariate tools the exact-root solver needs.
+
+use glam::DVec3;
+use std::collections::BTreeMap;
+
+pub const MAX_DEGREE: u32 = 8;
+
+/// A polynomial in x, y, z: exponent triple → coefficient (no zero coefficients stored).
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Poly {
+    terms: BTreeMap<[u8; 3], f64>,
+}
+
+impl Poly {
+    pub fn constant(c: f64) -> Poly {
+        let mut p = Poly::default();
+        p.add_term([0, 0, 0], c);
+        p
+    }
+
+    /// The coordinate `axis` (0, 1, 2).
+    pub fn var(axis: usize) -> Poly {
+        let mut e = [0u8; 3];
+        e[axis] = 1;
+        let mut p = Poly::default();
+        p.add_term(e, 1.0);
+        p
+    }
+
+    fn add_term(&mut self, e: [u8; 3], c: f64) {
+        if c == 0.0 {
+            return;
+        }
+        let v = self.terms.entry(e).or_insert(0.0);
+        *v += c;
+        if *v == 0.0 {
+            self.terms.remove(&e);
+        }
+    }
+
+    pub fn degree(&self) -> u32 {
+        self.terms
+            .keys()
+            .map(|e| u32::from(e[0]) + u32::from(e[1]) + u32::from(e[2]))
+            .max()
+            .unwrap_or(0)
+    }
+
+    /// The value if the polynomial is a constant.
+    pub fn as_constant(&self) -> Option<f64> {
+        match self.terms.len() {
+            0 => Some(0.0),
+            1 => self.terms.get(&[0, 0, 0]).copied(),
+            _ => None,
+        }
+    }
+
+    pub fn add(&self, o: &Poly) -> Poly {
+        let mut p = self.clone();
+        for (e, c) in &o.terms {
+            p.add_term(*e, *c);
+        }
+        p
+    }
+
+    pub fn scale(&self, k: f64) -> Poly {
+        let mut p = Poly::default();
+        for (e, c) in &self.terms {
+            p.add_term(*e, c * k);
+        }
+        p
+    }
+
+    pub fn sub(&self, o: &Poly) -> Poly {
+        self.add(&o.scale(-1.0))
+    }
+
+    /// The product, or `None` past [`MAX_DEGREE`].
+    pub fn mul(&self, o: &Poly) -> Option<Poly> {
+        if self.degree() + o.degree() > MAX_DEGREE {
+            return None;
+        }
+        let mut p = Poly::default();
+        for (a, ca) in &self.terms {
+            for (b, cb) in &o.terms {
+                p.add_term([a[0] + b[0], a[1] + b[1], a[2] + b[2]], ca * cb);
+            }
+        }
+        Some(p)
+    }
+
+    pub fn square(&self) -> Option<Poly> {
+        self.mul(self)
+    }
+
+    pub fn eval(&self, p: DVec3) -> f64 {
+        let mut pw = [[1.0f64; 9]; 3];
+        for axis in 0..3 {
+            for k in 1..9 {
+                pw[axis][k] = pw[axis][k - 1] * p[axis];
+            }
+        }
+        self.terms
+            .iter()
+            .map(|(e, c)| c * pw[0][e[0] as usize] * pw[1][e[1] as usize] * pw[2][e[2] as usize])
+            .sum()
+    }
+
+    pub fn terms(&self) -> impl Iterator<Item = ([u8; 3], f64)> + '_ {
+        self.terms.iter().map(|(e, c)| (*e, *c))
+    }
+}
+
+/// Monomial coefficients (`c[k]` multiplies `s^k`) of the degree-`n` polynomial through the values at the
+/// Chebyshev points `cos(π(j+½)/(n+1))` of [-1, 1]. Interpolating there is well conditioned, so the
+/// restriction of a leaf to a ray is exact to rounding without expanding it symbolically.
+pub fn chebyshev_nodes(n: usize) -> Vec<f64> {
+    (0..=n)
+        .map(|j| (std::f64::consts::PI * (j as f64 + 0.5) / (n as f64 + 1.0)).cos())
+        .collect()
+}
+
+pub fn interpolate(values: &[f64]) -> Vec<f64> {
+    let n = values.len() - 1;
+    let m = (n + 1) as f64;
+    // Chebyshev coefficients by the discrete cosine transform.
+    let mut cheb = vec![0.0; n + 1];
+    for (k, ck) in cheb.iter_mut().enumerate() {
+        let mut s = 0.0;
+        for (j, v) in values.iter().enumerate() {
+            s += v * (std::f64::consts::PI * k as f64 * (j as f64 + 0.5) / m).cos();
+        }
+        *ck = s * 2.0 / m;
+    }
+    cheb[0] *= 0.5;
+    // T_k in the monomial basis, by T_{k+1} = 2 s T_k - T_{k-1}.
+    let mut out = vec![0.0; n + 1];
+    let mut t_prev = vec![0.0; n + 1];
+    let mut t_cur = vec![0.0; n + 1];
+    t_prev[0] = 1.0;
+    if n >= 1 {
+        t_cur[1] = 1.0;
+    }
+    for (k, ck) in cheb.iter().enumerate() {
+        let tk: &Vec<f64> = if k == 0 { &t_prev } else { &t_cur };
+        for (o, t) in out.iter_mut().zip(tk) {
+            *o += ck * t;
+        }
+        if k >= 1 && k < n {
+            let mut next = vec![0.0; n + 1];
+            for i in 0..n {
+                next[i + 1] += 2.0 * t_cur[i];
+            }
+            for i in 0..=n {
+                next[i] -= t_prev[i];
+            }
+            t_prev = std::mem::replace(&mut t_cur, next);
+        }
+    }
+    out
+}
+
+fn horner(c: &[f64], s: f64) -> f64 {
+    c.iter().rev().fold(0.0, |acc, &k| acc * s + k)
+}
+
+fn derivative(c: &[f64]) -> Vec<f64> {
+    c.iter()
+        .enumerate()
+        .skip(1)
+        .map(|(k, &v)| v * k as f64)
+        .collect()
+}
+
+/// The real roots of the polynomial `c` in `[lo, hi]`, sorted, double roots included once. Degree ≤ 2 in
+/// closed form; higher degrees split at the roots of the derivative (found the same way), so that each
+/// piece is monotone and holds at most one root, found by safeguarded bisection.
+pub fn roots_in(c: &[f64], lo: f64, hi: f64) -> Vec<f64> {
+    let mut c = c.to_vec();
+    // Leading coefficients that are zero relative to the rest lower the degree.
+    let scale = c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    while c.len() > 1 && c.last().is_some_and(|v| v.abs() <= scale * 1e-14) {
+        c.pop();
+    }
+    let mut out = match c.len() {
+        0 | 1 => Vec::new(),
+        2 => vec![-c[0] / c[1]],
+        3 => quadratic(c[2], c[1], c[0]),
+        _ => {
+            let crit = roots_in(&derivative(&c), lo, hi);
+            let mut pts = vec![lo];
+            pts.extend(crit.iter().copied());
+            pts.push(hi);
+            let mut r = Vec::new();
+            for w in pts.windows(2) {
+                let (a, b) = (w[0], w[1]);
+                let (fa, fb) = (horner(&c, a), horner(&c, b));
+                if fa == 0.0 {
+                    r.push(a);
+                } else if fa.signum() != fb.signum() && fb != 0.0 {
+                    r.push(bisect_poly(&c, a, b, fa));
+                }
+            }
+            if horner(&c, hi) == 0.0 {
+                r.push(hi);
+            }
+            // A critical point where the polynomial touches zero is a double root.
+            for &x in &crit {
+                let v = horner(&c, x);
+                if v.abs() <= scale * 1e-15 {
+                    r.push(x);
+                }
+            }
+            r
+        }
+    };
+    out.retain(|&x| x >= lo && x <= hi && x.is_finite());
+    out.sort_by(f64::total_cmp);
+    out.dedup_by(|a, b| (*a - *b).abs() <= 1e-15 * (hi - lo));
+    out
+}
+
+fn bisect_poly(c: &[f64], mut a: f64, mut b: f64, fa: f64) -> f64 {
+    let sa = fa.signum();
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        if m <= a || m >= b {
+            break;
+        }
+        if horner(c, m).signum() == sa {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    0.5 * (a + b)
+}
+
+/// Roots of `a s² + b s + c`, without cancellation; a double root once.
+fn quadratic(a: f64, b: f64, c: f64) -> Vec<f64> {
+    let disc = b * b - 4.0 * a * c;
+    if disc < 0.0 {
+        // A ray that only grazes: keep the touching point when the discriminant is zero to rounding.
+        if disc > -1e-14 * (b * b + (4.0 * a * c).abs()) {
+            return vec![-b / (2.0 * a)];
+        }
+        return Vec::new();
+    }
+    if disc == 0.0 {
+        return vec![-b / (2.0 * a)];
+    }
+    let q = -0.5 * (b + b.signum() * disc.sqrt());
+    if q == 0.0 {
+        return vec![0.0];
+    }
+    vec![q / a, c / q]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn interpolation_recovers_monomials() {
+        let c = [0.5, -2.0, 0.25, 3.0, -1.0];
+        let nodes = chebyshev_nodes(4);
+        let vals: Vec<f64> = nodes.iter().map(|&s| horner(&c, s)).collect();
+        let got = interpolate(&vals);
+        for (g, w) in got.iter().zip(c) {
+            assert!((g - w).abs() < 1e-13, "{got:?}");
+        }
+    }
+
+    #[test]
+    fn roots_of_known_polynomials() {
+        // (s - 0.5)(s + 0.25)(s - 0.75)(s + 0.9)
+        let r = [0.5, -0.25, 0.75, -0.9];
+        let mut c = vec![1.0];
+        for x in r {
+            let mut n = vec![0.0; c.len() + 1];
+            for (i, v) in c.iter().enumerate() {
+                n[i + 1] += v;
+                n[i] -= v * x;
+            }
+            c = n;
+        }
+        let got = roots_in(&c, -1.0, 1.0);
+        let mut want = r.to_vec();
+        want.sort_by(f64::total_cmp);
+        assert_eq!(got.len(), 4, "{got:?}");
+        for (g, w) in got.iter().zip(want) {
+            assert!((g - w).abs() < 1e-12);
+        }
+        // A double root of a quartic: (s - 0.3)² (s² + 1)
+        let c = [0.09, -0.6, 1.09, -0.6, 1.0];
+        let got = roots_in(&c, -1.0, 1.0);
+        assert_eq!(got.len(), 1, "{got:?}");
+        assert!((got[0] - 0.3).abs() < 1e-7);
+        assert_eq!(quadratic(1.0, 0.0, 0.0), vec![0.0]);
+        assert!(quadratic(1.0, 0.0, 1.0).is_empty());
+    }
+
+    #[test]
+    fn polynomial_arithmetic() {
+        let x = Poly::var(0);
+        let y = Poly::var(1);
+        let p = x
+            .mul(&x)
+            .unwrap()
+            .add(&y.scale(2.0))
+            .sub(&Poly::constant(1.0));
+        assert_eq!(p.degree(), 2);
+        assert_eq!(p.eval(DVec3::new(3.0, 0.5, 9.0)), 9.0);
+        assert!(Poly::var(2)
+            .mul(&Poly::var(2))
+            .unwrap()
+            .square()
+            .unwrap()
+            .square()
+            .unwrap()
+            .mul(&x)
+            .is_none());
+        assert_eq!(Poly::constant(2.0).as_constant(), Some(2.0));
+    }
+}

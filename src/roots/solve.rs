@@ -1,0 +1,225 @@
+//! Exact first hits: per ray, each leaf's polynomial restricted to the ray, its real roots in the clipped
+//! interval, the inside intervals, combined by the set operations.
+
+use super::analysis::Csg;
+use super::poly::{chebyshev_nodes, interpolate, roots_in, Poly};
+use glam::DVec3;
+
+/// Closed intervals, sorted and disjoint.
+type Spans = Vec<(f64, f64)>;
+
+fn union(a: &Spans, b: &Spans) -> Spans {
+    let mut all: Spans = a.iter().chain(b).copied().collect();
+    all.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let mut out: Spans = Vec::with_capacity(all.len());
+    for (s, e) in all {
+        match out.last_mut() {
+            Some(last) if s <= last.1 => last.1 = last.1.max(e),
+            _ => out.push((s, e)),
+        }
+    }
+    out
+}
+
+fn intersection(a: &Spans, b: &Spans) -> Spans {
+    let mut out = Vec::new();
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() && j < b.len() {
+        let s = a[i].0.max(b[j].0);
+        let e = a[i].1.min(b[j].1);
+        if s <= e {
+            out.push((s, e));
+        }
+        if a[i].1 < b[j].1 {
+            i += 1;
+        } else {
+            j += 1;
+        }
+    }
+    out
+}
+
+/// The closure of the complement within [t0, t1]: `-F >= 0` includes the boundary `F = 0`.
+fn complement(a: &Spans, t0: f64, t1: f64) -> Spans {
+    let mut out = Vec::new();
+    let mut start = t0;
+    for &(s, e) in a {
+        if s > start {
+            out.push((start, s));
+        }
+        start = e;
+    }
+    if start < t1 || a.is_empty() {
+        out.push((start, t1));
+    }
+    out
+}
+
+/// A leaf ready for rays: its polynomial and degree.
+#[derive(Clone, Debug)]
+struct Leaf {
+    poly: Poly,
+    degree: usize,
+    nodes: Vec<f64>,
+}
+
+#[derive(Clone, Debug)]
+enum Node {
+    Leaf(usize),
+    Union(Box<Node>, Box<Node>),
+    Inter(Box<Node>, Box<Node>),
+    Not(Box<Node>),
+}
+
+/// A qualifying model, compiled for solving.
+#[derive(Clone, Debug)]
+pub struct Solver {
+    leaves: Vec<Leaf>,
+    root: Node,
+}
+
+impl Solver {
+    pub fn new(csg: &Csg) -> Solver {
+        let mut leaves = Vec::new();
+        let root = build(csg, &mut leaves);
+        Solver { leaves, root }
+    }
+
+    /// The number of polynomial leaves and the highest degree.
+    pub fn shape(&self) -> (usize, usize) {
+        (
+            self.leaves.len(),
+            self.leaves.iter().map(|l| l.degree).max().unwrap_or(0),
+        )
+    }
+
+    /// The first t in [t0, t1] where the model is inside, along `o + t d`.
+    pub fn first_hit(&self, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Option<f64> {
+        let spans = self.spans(&self.root, o, d, t0, t1);
+        spans.first().map(|s| s.0)
+    }
+
+    fn spans(&self, n: &Node, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
+        match n {
+            Node::Leaf(i) => leaf_spans(&self.leaves[*i], o, d, t0, t1),
+            Node::Union(a, b) => union(&self.spans(a, o, d, t0, t1), &self.spans(b, o, d, t0, t1)),
+            Node::Inter(a, b) => {
+                let x = self.spans(a, o, d, t0, t1);
+                if x.is_empty() {
+                    return x;
+                }
+                intersection(&x, &self.spans(b, o, d, t0, t1))
+            }
+            Node::Not(a) => complement(&self.spans(a, o, d, t0, t1), t0, t1),
+        }
+    }
+}
+
+fn build(c: &Csg, leaves: &mut Vec<Leaf>) -> Node {
+    match c {
+        Csg::Leaf(p) => {
+            let degree = p.degree() as usize;
+            leaves.push(Leaf {
+                poly: p.clone(),
+                degree,
+                nodes: chebyshev_nodes(degree),
+            });
+            Node::Leaf(leaves.len() - 1)
+        }
+        Csg::Union(a, b) => Node::Union(Box::new(build(a, leaves)), Box::new(build(b, leaves))),
+        Csg::Inter(a, b) => Node::Inter(Box::new(build(a, leaves)), Box::new(build(b, leaves))),
+        Csg::Not(a) => Node::Not(Box::new(build(a, leaves))),
+    }
+}
+
+fn inside(v: f64) -> bool {
+    v.is_finite() && v >= 0.0
+}
+
+/// Where `P(o + t d) >= 0` on [t0, t1].
+fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
+    let at = |t: f64| l.poly.eval(o + d * t);
+    if l.degree == 0 {
+        return if inside(at(t0)) {
+            vec![(t0, t1)]
+        } else {
+            Vec::new()
+        };
+    }
+    // The polynomial in s ∈ [-1, 1], t = tm + s·hw: interpolated at Chebyshev points, exact to rounding.
+    let (tm, hw) = (0.5 * (t0 + t1), 0.5 * (t1 - t0));
+    if hw <= 0.0 {
+        return if inside(at(t0)) {
+            vec![(t0, t0)]
+        } else {
+            Vec::new()
+        };
+    }
+    let values: Vec<f64> = l.nodes.iter().map(|&s| at(tm + s * hw)).collect();
+    let coeffs = interpolate(&values);
+    let roots: Vec<f64> = roots_in(&coeffs, -1.0, 1.0)
+        .into_iter()
+        .map(|s| polish(&at, (tm + s * hw).clamp(t0, t1), hw))
+        .collect();
+    // Classify the pieces between roots by their middles, and keep roots the model touches.
+    let mut cuts = vec![t0];
+    cuts.extend(roots.iter().copied());
+    cuts.push(t1);
+    let mut out: Spans = Vec::new();
+    for w in cuts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if inside(at(0.5 * (a + b))) {
+            match out.last_mut() {
+                Some(last) if last.1 >= a => last.1 = b,
+                _ => out.push((a, b)),
+            }
+        }
+    }
+    for &r in &roots {
+        let covered = out.iter().any(|&(a, b)| a <= r && r <= b);
+        if !covered && at(r) >= -1e-12 * l.poly.eval(o).abs().max(1.0) {
+            out.push((r, r));
+        }
+    }
+    out.sort_by(|x, y| x.0.total_cmp(&y.0));
+    out
+}
+
+/// A few Newton steps on the true polynomial from an interpolated root, kept only if they improve |P|.
+fn polish(at: &impl Fn(f64) -> f64, t: f64, hw: f64) -> f64 {
+    let mut best = t;
+    let mut fb = at(t).abs();
+    let mut x = t;
+    for _ in 0..4 {
+        let h = hw * 1e-7;
+        let fx = at(x);
+        let df = (at(x + h) - at(x - h)) / (2.0 * h);
+        if df == 0.0 || !df.is_finite() {
+            break;
+        }
+        x -= fx / df;
+        let fx = at(x).abs();
+        if fx < fb {
+            best = x;
+            fb = fx;
+        } else {
+            break;
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn interval_algebra() {
+        let a = vec![(0.0, 2.0), (5.0, 6.0)];
+        let b = vec![(1.0, 5.5)];
+        assert_eq!(union(&a, &b), vec![(0.0, 6.0)]);
+        assert_eq!(intersection(&a, &b), vec![(1.0, 2.0), (5.0, 5.5)]);
+        assert_eq!(complement(&a, 0.0, 10.0), vec![(2.0, 5.0), (6.0, 10.0)]);
+        assert_eq!(complement(&Vec::new(), 0.0, 1.0), vec![(0.0, 1.0)]);
+    }
+}

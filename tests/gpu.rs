@@ -284,3 +284,80 @@ fn examples_match_their_golden_images() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+#[test]
+fn exact_and_general_modes_agree_on_every_qualifying_model() {
+    let gpus = common::gpus();
+    let mut files = corpus_and_examples();
+    if let Some(shared) = common::shared_dir() {
+        files.extend(common::hf_files(&shared.join("hyperfun/tour")));
+    }
+    let size = 96;
+    let mut failures = Vec::new();
+    let mut qualifying = 0;
+    for path in files {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let Some(program) = compile(&text, &Options::default()).program else {
+            continue;
+        };
+        let Ok(solver) = hypercast::roots::analyze(&program, &[]) else {
+            continue;
+        };
+        qualifying += 1;
+        let mut s = settings_for(&text, &program, size);
+        let exact = hypercast::roots::depths(&solver, &s);
+        let exact_depth: Vec<f64> = exact
+            .iter()
+            .map(|e| e.map_or(f64::INFINITY, |e| e.0))
+            .collect();
+        let near = near_silhouette(&exact_depth, size as usize, size as usize);
+        let model = wgsl::generate(&program);
+        let diag = s.bbox.diagonal();
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        for (backend, gpu) in &gpus {
+            let pipeline = gpu.pipeline(&model).unwrap();
+            // The exact-mode image itself, shaded on the GPU.
+            let ex = gpu
+                .render_exact(&pipeline, &s, &hypercast::roots::encode(&exact), 1)
+                .unwrap();
+            assert_eq!(
+                ex.count(render::HIT),
+                exact.iter().filter(|e| e.is_some()).count(),
+                "{name}"
+            );
+            let mut errors = Vec::new();
+            for steps in [32u32, 128, 512] {
+                s.sampling = hypercast::scene::Sampling::Steps(steps);
+                let g = gpu.render(&pipeline, &s, 1).unwrap();
+                let (mut away, mut agree, mut err) = (0, 0, Vec::new());
+                for (k, (&gd, &ed)) in g.depth.iter().zip(&exact_depth).enumerate() {
+                    if near[k] {
+                        continue;
+                    }
+                    away += 1;
+                    if gd.is_finite() == ed.is_finite() {
+                        agree += 1;
+                        if ed.is_finite() {
+                            err.push((f64::from(gd) - ed).abs() / diag);
+                        }
+                    }
+                }
+                err.sort_by(f64::total_cmp);
+                let mean = err.iter().sum::<f64>() / err.len().max(1) as f64;
+                errors.push(mean);
+                if steps == 512 && (agree as f64) < 0.99 * away as f64 {
+                    failures.push(format!(
+                        "{name} on {backend}: hit/miss agree on {agree} of {away} pixels"
+                    ));
+                }
+            }
+            // Shorter intervals bring the general mode closer to the exact roots (or keep it at f32's floor).
+            let floor = 1e-6;
+            if !(errors[1] <= errors[0].max(floor) && errors[2] <= errors[1].max(floor)) {
+                failures.push(format!("{name} on {backend}: mean depth error by interval count 32/128/512: {errors:?}"));
+            }
+        }
+    }
+    assert!(qualifying >= 10, "{qualifying}");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -1,0 +1,63 @@
+//! A snapshot of which render modes every corpus, tour and example model supports, and why not.
+//! Run with `UPDATE_SNAPSHOTS=1` to rewrite `tests/snapshots/modes.txt`, then review the diff.
+
+mod common;
+
+use hypercast::hyperfun::diag::LineIndex;
+use hypercast::hyperfun::{compile, Options};
+use std::fmt::Write;
+use std::path::Path;
+
+fn row(out: &mut String, label: &str, text: &str, object: Option<String>) {
+    let Some(p) = compile(text, &Options { object }).program else {
+        let _ = writeln!(out, "{label}\tdoes not compile");
+        return;
+    };
+    let exact = match hypercast::roots::analyze(&p, &[]) {
+        Ok(s) => {
+            let (leaves, degree) = s.shape();
+            format!("exact\t{leaves} leaves, degree {degree}")
+        }
+        Err(e) => {
+            let lc = LineIndex::new(text).line_col(text, e.span.start);
+            format!("general only\t{} at {lc}", e.reason)
+        }
+    };
+    let _ = writeln!(out, "{label}\t{exact}");
+}
+
+#[test]
+fn qualification_table() {
+    let Some(shared) = common::shared_dir() else {
+        return;
+    };
+    let mut out = String::from("# model\tmodes\twhy (exact-root qualification)\n");
+    for (set, dir) in [
+        ("examples", common::examples_dir()),
+        ("models", shared.join("hyperfun/models")),
+    ] {
+        for path in common::hf_files(&dir) {
+            let text = std::fs::read_to_string(&path).unwrap();
+            let label = format!("{set}/{}", path.file_name().unwrap().to_string_lossy());
+            row(&mut out, &label, &text, None);
+        }
+    }
+    for path in common::hf_files(&shared.join("hyperfun/tour")) {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let program = compile(&text, &Options::default()).program.unwrap();
+        for o in &program.objects {
+            let label = format!(
+                "tour/{} {}",
+                path.file_name().unwrap().to_string_lossy(),
+                o.name
+            );
+            row(&mut out, &label, &text, Some(o.name.clone()));
+        }
+    }
+    let snap = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots/modes.txt");
+    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
+        std::fs::write(&snap, &out).unwrap();
+    }
+    let expected = std::fs::read_to_string(&snap).expect("run with UPDATE_SNAPSHOTS=1");
+    assert_eq!(expected, out);
+}

@@ -361,3 +361,50 @@ fn exact_and_general_modes_agree_on_every_qualifying_model() {
     assert!(qualifying >= 10, "{qualifying}");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+#[test]
+fn procedural_solution_is_within_1e_4_of_the_exact_roots() {
+    let gpus = common::gpus();
+    // The exact solver matches analytic answers to 1e-9 (tests/exact.rs), so it is the truth here.
+    let models = [
+        "m(x[3], a[1]) { array c[3]; c = [0.3, -0.2, 0.1]; m = hfSphere(x, c, 1.5); }",
+        "m(x[3], a[1]) { array c[3]; c = [0, 0, 0]; m = hfCylinderZ(x, c, 1) & (x[3] + 1.5) & (1.5 - x[3]); }",
+        "m(x[3], a[1]) { array c[3]; c = [0, 0, 0]; q = hfRotate3DX(x, 0.6); m = hfTorusZ(x, c, 1.4, 0.5); }",
+        "m(x[3], a[1]) { array v[3]; v = [-1, -1.2, -0.8]; m = hfBlock(x, v, 2, 2.4, 1.6); }",
+        "m(x[3], a[1]) { array v[3], c[3]; v = [-1, -1, -1]; c = [0.8, 0.8, 0.8]; m = (hfBlock(x, v, 2, 2, 2) \\ hfSphere(x, c, 1.1)) | hfSphere(x, v, 0.6); }",
+    ];
+    let bbox = Aabb { min: DVec3::splat(-2.0), max: DVec3::splat(2.0) };
+    let mut failures = Vec::new();
+    for text in models {
+        let program = compile(text, &Options::default()).program.unwrap();
+        let solver = hypercast::roots::analyze(&program, &[]).unwrap();
+        let s = Settings::new(96, 96, bbox, Camera::framing(&bbox));
+        let exact = hypercast::roots::depths(&solver, &s);
+        let exact_depth: Vec<f64> = exact.iter().map(|e| e.map_or(f64::INFINITY, |e| e.0)).collect();
+        let near = near_silhouette(&exact_depth, 96, 96);
+        let words = solver.pack(bbox.center()).unwrap();
+        let model = wgsl::generate(&program);
+        for (backend, gpu) in &gpus {
+            let f = gpu.render_procedural(&gpu.pipeline(&model).unwrap(), &s, &words, 1).unwrap();
+            let mut worst = 0.0f64;
+            let mut hits = 0;
+            for (k, (&g, &e)) in f.depth.iter().zip(&exact_depth).enumerate() {
+                if near[k] {
+                    continue;
+                }
+                if g.is_finite() != e.is_finite() {
+                    failures.push(format!("{text} on {backend}: hit/miss differ at pixel {k}"));
+                    break;
+                }
+                if e.is_finite() {
+                    hits += 1;
+                    worst = worst.max((f64::from(g) - e).abs() / bbox.diagonal());
+                }
+            }
+            if worst > 1e-4 || hits < 100 {
+                failures.push(format!("{text} on {backend}: worst depth error {worst:.2e} of the diagonal over {hits} hits"));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -158,9 +158,9 @@ pub struct RenderArgs {
     /// Use the CPU reference renderer (f64, fine sampling and bisection) instead of the GPU.
     #[arg(long)]
     pub cpu: bool,
-    /// `general` (interval walk and Newton on the GPU) or `exact` (roots on the CPU, for CSG of
-    /// polynomial primitives; shading on the GPU).
-    #[arg(long, default_value = "general", value_parser = ["general", "exact"])]
+    /// `general` (interval walk and Newton on the GPU), `exact` (roots on the CPU, for CSG of polynomial
+    /// primitives; shading on the GPU) or `procedural` (the same leaves solved per pixel on the GPU).
+    #[arg(long, default_value = "general", value_parser = ["general", "exact", "procedural"])]
     pub mode: String,
 }
 

@@ -218,7 +218,7 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
     }
     let model = wgsl::generate(&program);
     // Exact mode's roots come first: a model that does not qualify is reported before any GPU work.
-    let exact = if args.mode == "exact" {
+    let exact = if args.mode != "general" {
         let solver = roots::analyze(&program, &s.params).map_err(|e| {
             let lc = crate::hyperfun::diag::LineIndex::new(&text).line_col(&text, e.span.start);
             anyhow!(
@@ -241,15 +241,22 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
         Err(e) => return Err(e.into()),
     };
     let mut cpu_roots_ms = None;
-    let t = exact.as_ref().map(|solver| {
+    let words = match (&exact, args.mode.as_str()) {
+        (Some(solver), "procedural") => Some(solver.pack(s.bbox.center()).ok_or_else(|| {
+            anyhow!("{name}: the model is too large for the procedural solver (use --mode exact)")
+        })?),
+        _ => None,
+    };
+    let t = exact.as_ref().filter(|_| words.is_none()).map(|solver| {
         let start = Instant::now();
         let t = roots::encode(&roots::depths(solver, &s));
         cpu_roots_ms = Some(start.elapsed().as_secs_f64() * 1e3);
         t
     });
-    let draw = |frames: u32| match &t {
-        Some(t) => gpu.render_exact(&pipeline, &s, t, frames),
-        None => gpu.render(&pipeline, &s, frames),
+    let draw = |frames: u32| match (&t, &words) {
+        (Some(t), _) => gpu.render_exact(&pipeline, &s, t, frames),
+        (None, Some(w)) => gpu.render_procedural(&pipeline, &s, w, frames),
+        (None, None) => gpu.render(&pipeline, &s, frames),
     };
     // The first frame includes the driver's shader compilation (llvmpipe compiles at the first draw).
     let first = draw(1)?;

@@ -45,8 +45,11 @@ pub struct ModelPipeline {
     /// General mode (`fs_main`) and exact-root mode (`fs_exact`, which reads t from a texture).
     general: wgpu::RenderPipeline,
     exact: wgpu::RenderPipeline,
+    /// Procedural exact roots (`fs_procedural`, which solves the leaves per pixel).
+    procedural: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
     exact_layout: wgpu::BindGroupLayout,
+    procedural_layout: wgpu::BindGroupLayout,
     /// Size of the whole shader text.
     pub wgsl_bytes: usize,
     /// Shader module and pipeline creation.
@@ -156,6 +159,13 @@ fn params(s: &Settings) -> Params {
         flags: [u32::from(s.transparent), 0, 0, 0],
         params: a,
     }
+}
+
+/// What a mode adds to the general pipeline's inputs.
+enum Extra<'a> {
+    None,
+    Exact(&'a [f32]),
+    Procedural(&'a [[f32; 4]]),
 }
 
 const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -408,6 +418,18 @@ impl Gpu {
                     },
                 ],
             });
+        let procedural_layout = self
+            .device
+            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("hypercast procedural"),
+                entries: &[
+                    uniform_entry,
+                    wgpu::BindGroupLayoutEntry {
+                        binding: 2,
+                        ..uniform_entry
+                    },
+                ],
+            });
         let target = |format| {
             Some(wgpu::ColorTargetState {
                 format,
@@ -448,14 +470,17 @@ impl Gpu {
         };
         let general = make(&layout, "fs_main");
         let exact = make(&exact_layout, "fs_exact");
+        let procedural = make(&procedural_layout, "fs_procedural");
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Gpu(e.to_string()));
         }
         Ok(ModelPipeline {
             general,
             exact,
+            procedural,
             layout,
             exact_layout,
+            procedural_layout,
             wgsl_bytes: source.len(),
             create_ms: start.elapsed().as_secs_f64() * 1e3,
         })
@@ -468,7 +493,22 @@ impl Gpu {
         s: &Settings,
         frames: u32,
     ) -> Result<Frame, RenderError> {
-        self.draw(p, s, frames, None)
+        self.draw(p, s, frames, Extra::None)
+    }
+
+    /// Renders with the procedural exact solution: `words` is the model packed by
+    /// [`crate::roots::Solver::pack`]; each pixel solves the leaves on the GPU.
+    pub fn render_procedural(
+        &self,
+        p: &ModelPipeline,
+        s: &Settings,
+        words: &[[f32; 4]],
+        frames: u32,
+    ) -> Result<Frame, RenderError> {
+        if words.len() > crate::roots::solve::PROCEDURAL_WORDS {
+            return Err(RenderError::Settings("the model is too large for the procedural solver".into()));
+        }
+        self.draw(p, s, frames, Extra::Procedural(words))
     }
 
     /// Renders in exact-root mode: `t` holds each pixel's first hit from the CPU (row by row from the top;
@@ -488,7 +528,7 @@ impl Gpu {
                 s.height
             )));
         }
-        self.draw(p, s, frames, Some(t))
+        self.draw(p, s, frames, Extra::Exact(t))
     }
 
     fn draw(
@@ -496,7 +536,7 @@ impl Gpu {
         p: &ModelPipeline,
         s: &Settings,
         frames: u32,
-        exact: Option<&[f32]>,
+        extra: Extra,
     ) -> Result<Frame, RenderError> {
         let max = self.device.limits().max_texture_dimension_2d.min(MAX_SIZE);
         if s.width == 0 || s.height == 0 || s.width > max || s.height > max {
@@ -519,8 +559,37 @@ impl Gpu {
             height: s.height,
             depth_or_array_layers: 1,
         };
-        let (pipeline, bind) = match exact {
-            None => (
+        let (pipeline, bind) = match extra {
+            Extra::Procedural(words) => {
+                let mut block = vec![[0.0f32; 4]; crate::roots::solve::PROCEDURAL_WORDS];
+                block[..words.len()].copy_from_slice(words);
+                let data = wgpu::util::DeviceExt::create_buffer_init(
+                    &self.device,
+                    &wgpu::util::BufferInitDescriptor {
+                        label: Some("hypercast procedural"),
+                        contents: bytemuck::cast_slice(&block),
+                        usage: wgpu::BufferUsages::UNIFORM,
+                    },
+                );
+                (
+                    &p.procedural,
+                    self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                        label: Some("hypercast procedural"),
+                        layout: &p.procedural_layout,
+                        entries: &[
+                            wgpu::BindGroupEntry {
+                                binding: 0,
+                                resource: uniform.as_entire_binding(),
+                            },
+                            wgpu::BindGroupEntry {
+                                binding: 2,
+                                resource: data.as_entire_binding(),
+                            },
+                        ],
+                    }),
+                )
+            }
+            Extra::None => (
                 &p.general,
                 self.device.create_bind_group(&wgpu::BindGroupDescriptor {
                     label: Some("hypercast params"),
@@ -531,7 +600,7 @@ impl Gpu {
                     }],
                 }),
             ),
-            Some(t) => {
+            Extra::Exact(t) => {
                 let tex = wgpu::util::DeviceExt::create_texture_with_data(
                     &self.device,
                     &self.queue,

@@ -15,22 +15,6 @@ use crate::ir::Program;
 use crate::scene::Settings;
 use rayon::prelude::*;
 
-/// The render modes, side by side in the IDE and `hypercast render --mode`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Mode {
-    General,
-    Exact,
-}
-
-impl Mode {
-    pub fn name(self) -> &'static str {
-        match self {
-            Mode::General => "general",
-            Mode::Exact => "exact",
-        }
-    }
-}
-
 /// Whether the model's rendered object qualifies for exact roots, with its `a` values.
 pub fn analyze(program: &Program, params: &[f64]) -> Result<Solver, NotExact> {
     analysis::analyze(program, params).map(|c| Solver::new(&c))

@@ -107,6 +107,25 @@ impl Poly {
             .sum()
     }
 
+    /// The same polynomial in coordinates relative to `c`: Q(q) = P(c + q).
+    pub fn shifted(&self, c: DVec3) -> Poly {
+        let axes: Vec<Poly> = (0..3)
+            .map(|i| Poly::var(i).add(&Poly::constant(c[i])))
+            .collect();
+        let mut out = Poly::default();
+        for (e, k) in &self.terms {
+            let mut t = Poly::constant(*k);
+            for axis in 0..3 {
+                for _ in 0..e[axis] {
+                    // Degrees never grow: the shifted term has the same total degree.
+                    t = t.mul(&axes[axis]).expect("same degree as the original term");
+                }
+            }
+            out = out.add(&t);
+        }
+        out
+    }
+
     pub fn terms(&self) -> impl Iterator<Item = ([u8; 3], f64)> + '_ {
         self.terms.iter().map(|(e, c)| (*e, *c))
     }
@@ -322,5 +341,9 @@ mod tests {
             .mul(&x)
             .is_none());
         assert_eq!(Poly::constant(2.0).as_constant(), Some(2.0));
+        let c = DVec3::new(1.0, -2.0, 0.5);
+        let q = p.shifted(c);
+        let at = DVec3::new(0.3, 0.7, -1.1);
+        assert!((q.eval(at) - p.eval(c + at)).abs() < 1e-12);
     }
 }

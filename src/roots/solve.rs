@@ -223,3 +223,68 @@ mod tests {
         assert_eq!(complement(&Vec::new(), 0.0, 1.0), vec![(0.0, 1.0)]);
     }
 }
+
+/// Words of the procedural solver's uniform block (`shaders/raycast.wgsl`, `PR`).
+pub const PROCEDURAL_WORDS: usize = 1000;
+
+/// Postfix opcodes of the procedural solver's set program.
+const OP_LEAF: f32 = 0.0;
+const OP_UNION: f32 = 1.0;
+const OP_INTER: f32 = 2.0;
+const OP_NOT: f32 = 3.0;
+
+impl Solver {
+    /// The model packed for the GPU's procedural solver: leaves as polynomials about the box centre
+    /// (small coordinates keep f32 honest), and the set operations as a postfix program. `None` when it
+    /// does not fit the uniform block or the shader's stack.
+    pub fn pack(&self, center: DVec3) -> Option<Vec<[f32; 4]>> {
+        let mut ops = Vec::new();
+        let mut depth = (0usize, 0usize);
+        postfix(&self.root, &mut ops, &mut depth);
+        if depth.1 > 16 {
+            return None;
+        }
+        let leaf_start = 2;
+        let term_start = leaf_start + self.leaves.len();
+        let mut words = vec![[0.0f32; 4]; term_start];
+        let mut terms = Vec::new();
+        for (i, l) in self.leaves.iter().enumerate() {
+            let p = l.poly.shifted(center);
+            let start = term_start + terms.len();
+            let before = terms.len();
+            terms.extend(p.terms().map(|(e, c)| [c as f32, f32::from(e[0]), f32::from(e[1]), f32::from(e[2])]));
+            words[leaf_start + i] = [start as f32, (terms.len() - before) as f32, l.degree as f32, 0.0];
+        }
+        let ops_start = term_start + terms.len();
+        words.extend(terms);
+        words.extend(ops);
+        words[0] = [self.leaves.len() as f32, (words.len() - ops_start) as f32, leaf_start as f32, ops_start as f32];
+        words[1] = [center.x as f32, center.y as f32, center.z as f32, 0.0];
+        (words.len() <= PROCEDURAL_WORDS).then_some(words)
+    }
+}
+
+/// Emits the set program in postfix order; `depth` tracks (current, maximum) stack depth.
+fn postfix(n: &Node, out: &mut Vec<[f32; 4]>, depth: &mut (usize, usize)) {
+    let push = |d: &mut (usize, usize), delta: isize| {
+        d.0 = (d.0 as isize + delta) as usize;
+        d.1 = d.1.max(d.0);
+    };
+    match n {
+        Node::Leaf(i) => {
+            out.push([OP_LEAF, *i as f32, 0.0, 0.0]);
+            push(depth, 1);
+        }
+        Node::Union(a, b) | Node::Inter(a, b) => {
+            postfix(a, out, depth);
+            postfix(b, out, depth);
+            let op = if matches!(n, Node::Union(..)) { OP_UNION } else { OP_INTER };
+            out.push([op, 0.0, 0.0, 0.0]);
+            push(depth, -1);
+        }
+        Node::Not(a) => {
+            postfix(a, out, depth);
+            out.push([OP_NOT, 0.0, 0.0, 0.0]);
+        }
+    }
+}

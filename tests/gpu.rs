@@ -373,19 +373,27 @@ fn procedural_solution_is_within_1e_4_of_the_exact_roots() {
         "m(x[3], a[1]) { array v[3]; v = [-1, -1.2, -0.8]; m = hfBlock(x, v, 2, 2.4, 1.6); }",
         "m(x[3], a[1]) { array v[3], c[3]; v = [-1, -1, -1]; c = [0.8, 0.8, 0.8]; m = (hfBlock(x, v, 2, 2, 2) \\ hfSphere(x, c, 1.1)) | hfSphere(x, v, 0.6); }",
     ];
-    let bbox = Aabb { min: DVec3::splat(-2.0), max: DVec3::splat(2.0) };
+    let bbox = Aabb {
+        min: DVec3::splat(-2.0),
+        max: DVec3::splat(2.0),
+    };
     let mut failures = Vec::new();
     for text in models {
         let program = compile(text, &Options::default()).program.unwrap();
         let solver = hypercast::roots::analyze(&program, &[]).unwrap();
         let s = Settings::new(96, 96, bbox, Camera::framing(&bbox));
         let exact = hypercast::roots::depths(&solver, &s);
-        let exact_depth: Vec<f64> = exact.iter().map(|e| e.map_or(f64::INFINITY, |e| e.0)).collect();
+        let exact_depth: Vec<f64> = exact
+            .iter()
+            .map(|e| e.map_or(f64::INFINITY, |e| e.0))
+            .collect();
         let near = near_silhouette(&exact_depth, 96, 96);
         let words = solver.pack(bbox.center()).unwrap();
         let model = wgsl::generate(&program);
         for (backend, gpu) in &gpus {
-            let f = gpu.render_procedural(&gpu.pipeline(&model).unwrap(), &s, &words, 1).unwrap();
+            let f = gpu
+                .render_procedural(&gpu.pipeline(&model).unwrap(), &s, &words, 1)
+                .unwrap();
             let mut worst = 0.0f64;
             let mut hits = 0;
             for (k, (&g, &e)) in f.depth.iter().zip(&exact_depth).enumerate() {

@@ -285,7 +285,7 @@ pub(crate) fn modes_line(text: &str, program: &Program) -> String {
         Ok(solver) => {
             let (leaves, degree) = solver.shape();
             let noun = if leaves == 1 { "leaf" } else { "leaves" };
-            format!("yes ({leaves} polynomial {noun}, degree up to {degree})")
+            format!("yes ({leaves} {noun}, degree up to {degree})")
         }
         Err(e) => {
             let lc = diag::LineIndex::new(text).line_col(text, e.span.start);

@@ -243,7 +243,7 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
     let mut cpu_roots_ms = None;
     let words = match (&exact, args.mode.as_str()) {
         (Some(solver), "procedural") => Some(solver.pack(s.bbox.center()).ok_or_else(|| {
-            anyhow!("{name}: the model is too large for the procedural solver (use --mode exact)")
+            anyhow!("{name}: the procedural solver takes polynomial leaves only (no soft objects), at most 1000 words of them; use --mode exact")
         })?),
         _ => None,
     };

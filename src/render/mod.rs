@@ -418,18 +418,18 @@ impl Gpu {
                     },
                 ],
             });
-        let procedural_layout = self
-            .device
-            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some("hypercast procedural"),
-                entries: &[
-                    uniform_entry,
-                    wgpu::BindGroupLayoutEntry {
-                        binding: 2,
-                        ..uniform_entry
-                    },
-                ],
-            });
+        let procedural_layout =
+            self.device
+                .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                    label: Some("hypercast procedural"),
+                    entries: &[
+                        uniform_entry,
+                        wgpu::BindGroupLayoutEntry {
+                            binding: 2,
+                            ..uniform_entry
+                        },
+                    ],
+                });
         let target = |format| {
             Some(wgpu::ColorTargetState {
                 format,
@@ -506,7 +506,9 @@ impl Gpu {
         frames: u32,
     ) -> Result<Frame, RenderError> {
         if words.len() > crate::roots::solve::PROCEDURAL_WORDS {
-            return Err(RenderError::Settings("the model is too large for the procedural solver".into()));
+            return Err(RenderError::Settings(
+                "the model is too large for the procedural solver".into(),
+            ));
         }
         self.draw(p, s, frames, Extra::Procedural(words))
     }

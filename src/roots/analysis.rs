@@ -16,10 +16,36 @@ use crate::ir::{self, Arg, ArrayRef, Expr, ExprId, Program, StmtKind};
 #[derive(Clone, Debug, PartialEq)]
 pub enum Csg {
     Leaf(Poly),
+    /// hfSoft: piecewise polynomial along a ray (degree 6 between the spheres of influence).
+    Soft(SoftLeaf),
     Union(Box<Csg>, Box<Csg>),
     Inter(Box<Csg>, Box<Csg>),
     /// The closure of the complement (`-F >= 0`).
     Not(Box<Csg>),
+}
+
+/// Wyvill's soft object: `Σ k(r²ᵢ/dᵢ²) - T` over the terms with `r²ᵢ <= dᵢ²`, with
+/// `k(u) = 1 - 22u/9 + 17u²/9 - 4u³/9`, which vanishes at u = 1, so the sum is continuous.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SoftLeaf {
+    /// Each term's squared distance to its centre (a quadratic in x, y, z) and its radius.
+    pub terms: Vec<(Poly, f64)>,
+    pub threshold: f64,
+}
+
+impl SoftLeaf {
+    pub fn eval(&self, p: glam::DVec3) -> f64 {
+        let mut s = 0.0;
+        for (r2, d) in &self.terms {
+            let r2 = r2.eval(p);
+            let d2 = d * d;
+            if r2 <= d2 {
+                let u = r2 / d2;
+                s += 1.0 - 22.0 * u / 9.0 + 17.0 * u * u / 9.0 - 4.0 * u * u * u / 9.0;
+            }
+        }
+        s - self.threshold
+    }
 }
 
 /// Why a model does not qualify, and where.
@@ -428,6 +454,7 @@ fn call(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId, func: Func, args
             | Func::EllConeY
             | Func::EllConeZ
             | Func::Block
+            | Func::Soft
     );
     if !is_primitive {
         let what = match group {
@@ -437,6 +464,9 @@ fn call(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId, func: Func, args
             _ => "is not a polynomial primitive",
         };
         return fail(o, id, format!("{name} {what}"));
+    }
+    if func == Func::Soft {
+        return soft(o, f, id, args, &vals);
     }
     if x_len != 3 {
         // The library returns its "far outside" sentinel for a point that is not 3-D.
@@ -557,6 +587,48 @@ fn call(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId, func: Func, args
         _ => unreachable!("is_primitive lists these"),
     };
     Ok(poly_or_const(leaf))
+}
+
+fn soft(o: &ir::Object, f: &mut Frame, id: ExprId, args: &[Arg], vals: &[Option<Av>]) -> R<Av> {
+    let arr = |f: &mut Frame, i: usize| match &args[i] {
+        Arg::Array(a) => (f.array(*a).clone(), o.array_len(*a) as usize),
+        _ => (Vec::new(), 0),
+    };
+    let (x, _) = arr(f, 0);
+    let x = point(o, id, &x)?;
+    if x.iter().any(|p| p.degree() > 1) {
+        return fail(
+            o,
+            id,
+            "hfSoft of a point that is not an affine function of x is not piecewise polynomial",
+        );
+    }
+    // N is the length of x0, as in the library.
+    let (x0, n) = arr(f, 1);
+    let x0 = consts(o, id, &x0, n)?;
+    let y0 = consts(o, id, &arr(f, 2).0, n)?;
+    let z0 = consts(o, id, &arr(f, 3).0, n)?;
+    let d = consts(o, id, &arr(f, 4).0, n)?;
+    let Some(threshold) = vals[5].as_ref().and_then(Av::constant) else {
+        return fail(o, id, "hfSoft needs a constant threshold here");
+    };
+    let mut terms = Vec::with_capacity(n);
+    for i in 0..n {
+        if d[i] <= 0.0 {
+            return fail(
+                o,
+                id,
+                "hfSoft with a radius <= 0 is not piecewise polynomial",
+            );
+        }
+        let c = [x0[i], y0[i], z0[i]];
+        let mut r2 = Poly::default();
+        for k in 0..3 {
+            r2 = r2.add(&sq(o, id, &x[k].sub(&Poly::constant(c[k])))?);
+        }
+        terms.push((r2, d[i]));
+    }
+    Ok(Av::Set(Csg::Soft(SoftLeaf { terms, threshold })))
 }
 
 fn space_map(

@@ -118,7 +118,9 @@ impl Poly {
             for axis in 0..3 {
                 for _ in 0..e[axis] {
                     // Degrees never grow: the shifted term has the same total degree.
-                    t = t.mul(&axes[axis]).expect("same degree as the original term");
+                    t = t
+                        .mul(&axes[axis])
+                        .expect("same degree as the original term");
                 }
             }
             out = out.add(&t);

@@ -1,7 +1,7 @@
 //! Exact first hits: per ray, each leaf's polynomial restricted to the ray, its real roots in the clipped
 //! interval, the inside intervals, combined by the set operations.
 
-use super::analysis::Csg;
+use super::analysis::{Csg, SoftLeaf};
 use super::poly::{chebyshev_nodes, interpolate, roots_in, Poly};
 use glam::DVec3;
 
@@ -66,6 +66,7 @@ struct Leaf {
 #[derive(Clone, Debug)]
 enum Node {
     Leaf(usize),
+    Soft(usize),
     Union(Box<Node>, Box<Node>),
     Inter(Box<Node>, Box<Node>),
     Not(Box<Node>),
@@ -75,21 +76,33 @@ enum Node {
 #[derive(Clone, Debug)]
 pub struct Solver {
     leaves: Vec<Leaf>,
+    softs: Vec<SoftLeaf>,
     root: Node,
 }
 
 impl Solver {
     pub fn new(csg: &Csg) -> Solver {
         let mut leaves = Vec::new();
-        let root = build(csg, &mut leaves);
-        Solver { leaves, root }
+        let mut softs = Vec::new();
+        let root = build(csg, &mut leaves, &mut softs);
+        Solver {
+            leaves,
+            softs,
+            root,
+        }
     }
 
-    /// The number of polynomial leaves and the highest degree.
+    /// The number of leaves and the highest degree (a soft object's pieces are of degree 6).
     pub fn shape(&self) -> (usize, usize) {
+        let soft = if self.softs.is_empty() { 0 } else { 6 };
         (
-            self.leaves.len(),
-            self.leaves.iter().map(|l| l.degree).max().unwrap_or(0),
+            self.leaves.len() + self.softs.len(),
+            self.leaves
+                .iter()
+                .map(|l| l.degree)
+                .max()
+                .unwrap_or(0)
+                .max(soft),
         )
     }
 
@@ -102,6 +115,7 @@ impl Solver {
     fn spans(&self, n: &Node, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
         match n {
             Node::Leaf(i) => leaf_spans(&self.leaves[*i], o, d, t0, t1),
+            Node::Soft(i) => soft_spans(&self.softs[*i], o, d, t0, t1),
             Node::Union(a, b) => union(&self.spans(a, o, d, t0, t1), &self.spans(b, o, d, t0, t1)),
             Node::Inter(a, b) => {
                 let x = self.spans(a, o, d, t0, t1);
@@ -115,8 +129,12 @@ impl Solver {
     }
 }
 
-fn build(c: &Csg, leaves: &mut Vec<Leaf>) -> Node {
+fn build(c: &Csg, leaves: &mut Vec<Leaf>, softs: &mut Vec<SoftLeaf>) -> Node {
     match c {
+        Csg::Soft(s) => {
+            softs.push(s.clone());
+            Node::Soft(softs.len() - 1)
+        }
         Csg::Leaf(p) => {
             let degree = p.degree() as usize;
             leaves.push(Leaf {
@@ -126,9 +144,15 @@ fn build(c: &Csg, leaves: &mut Vec<Leaf>) -> Node {
             });
             Node::Leaf(leaves.len() - 1)
         }
-        Csg::Union(a, b) => Node::Union(Box::new(build(a, leaves)), Box::new(build(b, leaves))),
-        Csg::Inter(a, b) => Node::Inter(Box::new(build(a, leaves)), Box::new(build(b, leaves))),
-        Csg::Not(a) => Node::Not(Box::new(build(a, leaves))),
+        Csg::Union(a, b) => Node::Union(
+            Box::new(build(a, leaves, softs)),
+            Box::new(build(b, leaves, softs)),
+        ),
+        Csg::Inter(a, b) => Node::Inter(
+            Box::new(build(a, leaves, softs)),
+            Box::new(build(b, leaves, softs)),
+        ),
+        Csg::Not(a) => Node::Not(Box::new(build(a, leaves, softs))),
     }
 }
 
@@ -185,6 +209,69 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
     out
 }
 
+/// Where the soft object is inside on [t0, t1]: the ray is cut where it enters and leaves each sphere of
+/// influence; on each piece the active terms sum to a polynomial of degree 6 in t, solved like a leaf.
+fn soft_spans(s: &SoftLeaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
+    let mut cuts = vec![t0, t1];
+    for (r2, rad) in &s.terms {
+        // r²(t) - d² is a quadratic in t: exact from three values.
+        let q = |t: f64| r2.eval(o + d * t) - rad * rad;
+        let (tm, hw) = (0.5 * (t0 + t1), 0.5 * (t1 - t0).max(1e-300));
+        let (m1, z, p1) = (q(tm - hw), q(tm), q(tm + hw));
+        let coeffs = [z, 0.5 * (p1 - m1), 0.5 * (p1 + m1) - z];
+        cuts.extend(
+            roots_in(&coeffs, -1.0, 1.0)
+                .into_iter()
+                .map(|x| tm + x * hw),
+        );
+    }
+    cuts.retain(|t| *t >= t0 && *t <= t1);
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    let nodes = chebyshev_nodes(6);
+    let at = |t: f64| s.eval(o + d * t);
+    let mut out: Spans = Vec::new();
+    for w in cuts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if b <= a {
+            continue;
+        }
+        let (tm, hw) = (0.5 * (a + b), 0.5 * (b - a));
+        // The active set is the one at the piece's middle; evaluate that polynomial everywhere on the piece.
+        let mid = o + d * tm;
+        let active: Vec<usize> = (0..s.terms.len())
+            .filter(|&i| s.terms[i].0.eval(mid) <= s.terms[i].1 * s.terms[i].1)
+            .collect();
+        let piece = |t: f64| {
+            let p = o + d * t;
+            let mut v = -s.threshold;
+            for &i in &active {
+                let (r2, rad) = &s.terms[i];
+                let u = r2.eval(p) / (rad * rad);
+                v += 1.0 - 22.0 * u / 9.0 + 17.0 * u * u / 9.0 - 4.0 * u * u * u / 9.0;
+            }
+            v
+        };
+        let values: Vec<f64> = nodes.iter().map(|&x| piece(tm + x * hw)).collect();
+        let mut pts = vec![a];
+        pts.extend(
+            roots_in(&interpolate(&values), -1.0, 1.0)
+                .into_iter()
+                .map(|x| polish(&piece, (tm + x * hw).clamp(a, b), hw)),
+        );
+        pts.push(b);
+        for q in pts.windows(2) {
+            if q[1] > q[0] && inside(at(0.5 * (q[0] + q[1]))) {
+                match out.last_mut() {
+                    Some(last) if last.1 >= q[0] => last.1 = q[1],
+                    _ => out.push((q[0], q[1])),
+                }
+            }
+        }
+    }
+    out
+}
+
 /// A few Newton steps on the true polynomial from an interpolated root, kept only if they improve |P|.
 fn polish(at: &impl Fn(f64) -> f64, t: f64, hw: f64) -> f64 {
     let mut best = t;
@@ -209,21 +296,6 @@ fn polish(at: &impl Fn(f64) -> f64, t: f64, hw: f64) -> f64 {
     best
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn interval_algebra() {
-        let a = vec![(0.0, 2.0), (5.0, 6.0)];
-        let b = vec![(1.0, 5.5)];
-        assert_eq!(union(&a, &b), vec![(0.0, 6.0)]);
-        assert_eq!(intersection(&a, &b), vec![(1.0, 2.0), (5.0, 5.5)]);
-        assert_eq!(complement(&a, 0.0, 10.0), vec![(2.0, 5.0), (6.0, 10.0)]);
-        assert_eq!(complement(&Vec::new(), 0.0, 1.0), vec![(0.0, 1.0)]);
-    }
-}
-
 /// Words of the procedural solver's uniform block (`shaders/raycast.wgsl`, `PR`).
 pub const PROCEDURAL_WORDS: usize = 1000;
 
@@ -238,6 +310,10 @@ impl Solver {
     /// (small coordinates keep f32 honest), and the set operations as a postfix program. `None` when it
     /// does not fit the uniform block or the shader's stack.
     pub fn pack(&self, center: DVec3) -> Option<Vec<[f32; 4]>> {
+        // Soft objects are piecewise: the procedural shader solves plain polynomial leaves only.
+        if !self.softs.is_empty() {
+            return None;
+        }
         let mut ops = Vec::new();
         let mut depth = (0usize, 0usize);
         postfix(&self.root, &mut ops, &mut depth);
@@ -252,13 +328,26 @@ impl Solver {
             let p = l.poly.shifted(center);
             let start = term_start + terms.len();
             let before = terms.len();
-            terms.extend(p.terms().map(|(e, c)| [c as f32, f32::from(e[0]), f32::from(e[1]), f32::from(e[2])]));
-            words[leaf_start + i] = [start as f32, (terms.len() - before) as f32, l.degree as f32, 0.0];
+            terms.extend(
+                p.terms()
+                    .map(|(e, c)| [c as f32, f32::from(e[0]), f32::from(e[1]), f32::from(e[2])]),
+            );
+            words[leaf_start + i] = [
+                start as f32,
+                (terms.len() - before) as f32,
+                l.degree as f32,
+                0.0,
+            ];
         }
         let ops_start = term_start + terms.len();
         words.extend(terms);
         words.extend(ops);
-        words[0] = [self.leaves.len() as f32, (words.len() - ops_start) as f32, leaf_start as f32, ops_start as f32];
+        words[0] = [
+            self.leaves.len() as f32,
+            (words.len() - ops_start) as f32,
+            leaf_start as f32,
+            ops_start as f32,
+        ];
         words[1] = [center.x as f32, center.y as f32, center.z as f32, 0.0];
         (words.len() <= PROCEDURAL_WORDS).then_some(words)
     }
@@ -275,10 +364,15 @@ fn postfix(n: &Node, out: &mut Vec<[f32; 4]>, depth: &mut (usize, usize)) {
             out.push([OP_LEAF, *i as f32, 0.0, 0.0]);
             push(depth, 1);
         }
+        Node::Soft(_) => unreachable!("pack refuses soft objects"),
         Node::Union(a, b) | Node::Inter(a, b) => {
             postfix(a, out, depth);
             postfix(b, out, depth);
-            let op = if matches!(n, Node::Union(..)) { OP_UNION } else { OP_INTER };
+            let op = if matches!(n, Node::Union(..)) {
+                OP_UNION
+            } else {
+                OP_INTER
+            };
             out.push([op, 0.0, 0.0, 0.0]);
             push(depth, -1);
         }
@@ -286,5 +380,20 @@ fn postfix(n: &Node, out: &mut Vec<[f32; 4]>, depth: &mut (usize, usize)) {
             postfix(a, out, depth);
             out.push([OP_NOT, 0.0, 0.0, 0.0]);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn interval_algebra() {
+        let a = vec![(0.0, 2.0), (5.0, 6.0)];
+        let b = vec![(1.0, 5.5)];
+        assert_eq!(union(&a, &b), vec![(0.0, 6.0)]);
+        assert_eq!(intersection(&a, &b), vec![(1.0, 2.0), (5.0, 5.5)]);
+        assert_eq!(complement(&a, 0.0, 10.0), vec![(2.0, 5.0), (6.0, 10.0)]);
+        assert_eq!(complement(&Vec::new(), 0.0, 1.0), vec![(0.0, 1.0)]);
     }
 }

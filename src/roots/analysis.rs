@@ -24,28 +24,12 @@ pub enum Csg {
     Not(Box<Csg>),
 }
 
-/// Wyvill's soft object: `Σ k(r²ᵢ/dᵢ²) - T` over the terms with `r²ᵢ <= dᵢ²`, with
-/// `k(u) = 1 - 22u/9 + 17u²/9 - 4u³/9`, which vanishes at u = 1, so the sum is continuous.
+/// Wyvill's soft object (hfSoft): `Σ k(r²ᵢ/dᵢ²) - T` over the terms with `r²ᵢ <= dᵢ²`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SoftLeaf {
     /// Each term's squared distance to its centre (a quadratic in x, y, z) and its radius.
     pub terms: Vec<(Poly, f64)>,
     pub threshold: f64,
-}
-
-impl SoftLeaf {
-    pub fn eval(&self, p: glam::DVec3) -> f64 {
-        let mut s = 0.0;
-        for (r2, d) in &self.terms {
-            let r2 = r2.eval(p);
-            let d2 = d * d;
-            if r2 <= d2 {
-                let u = r2 / d2;
-                s += 1.0 - 22.0 * u / 9.0 + 17.0 * u * u / 9.0 - 4.0 * u * u * u / 9.0;
-            }
-        }
-        s - self.threshold
-    }
 }
 
 /// Why a model does not qualify, and where.

@@ -133,15 +133,16 @@ impl Poly {
     }
 }
 
-/// Monomial coefficients (`c[k]` multiplies `s^k`) of the degree-`n` polynomial through the values at the
-/// Chebyshev points `cos(π(j+½)/(n+1))` of [-1, 1]. Interpolating there is well conditioned, so the
-/// restriction of a leaf to a ray is exact to rounding without expanding it symbolically.
+/// The Chebyshev points `cos(π(j+½)/(n+1))` of [-1, 1], j = 0..=n.
 pub fn chebyshev_nodes(n: usize) -> Vec<f64> {
     (0..=n)
         .map(|j| (std::f64::consts::PI * (j as f64 + 0.5) / (n as f64 + 1.0)).cos())
         .collect()
 }
 
+/// Monomial coefficients (`c[k]` multiplies `s^k`) of the degree-`n` polynomial through the values at the
+/// `n + 1` Chebyshev points. Interpolating there is well conditioned, so the restriction of a leaf to a ray
+/// is exact to rounding without expanding it symbolically.
 pub fn interpolate(values: &[f64]) -> Vec<f64> {
     let n = values.len() - 1;
     let m = (n + 1) as f64;
@@ -180,6 +181,73 @@ pub fn interpolate(values: &[f64]) -> Vec<f64> {
         }
     }
     out
+}
+
+/// A polynomial laid out for fast evaluation at many points: flat terms, powers only up to its degree.
+#[derive(Clone, Debug)]
+pub struct Flat {
+    terms: Vec<([usize; 3], f64)>,
+    degree: usize,
+}
+
+impl Flat {
+    pub fn new(p: &Poly) -> Flat {
+        Flat {
+            terms: p
+                .terms()
+                .map(|(e, c)| ([e[0] as usize, e[1] as usize, e[2] as usize], c))
+                .collect(),
+            degree: p.degree() as usize,
+        }
+    }
+
+    pub fn eval(&self, p: DVec3) -> f64 {
+        let mut pw = [[1.0f64; MAX_DEGREE as usize + 1]; 3];
+        for axis in 0..3 {
+            for k in 1..=self.degree {
+                pw[axis][k] = pw[axis][k - 1] * p[axis];
+            }
+        }
+        self.terms
+            .iter()
+            .map(|(e, c)| c * pw[0][e[0]] * pw[1][e[1]] * pw[2][e[2]])
+            .sum()
+    }
+}
+
+/// Interpolation at the Chebyshev points of one degree, as a precomputed matrix: values at the nodes in,
+/// monomial coefficients out. Built once per leaf, used for every ray.
+#[derive(Clone, Debug)]
+pub struct Interpolator {
+    pub nodes: Vec<f64>,
+    /// `matrix[k][j]`: the contribution of the value at node j to the coefficient of s^k.
+    matrix: Vec<Vec<f64>>,
+}
+
+impl Interpolator {
+    pub fn new(n: usize) -> Interpolator {
+        let columns: Vec<Vec<f64>> = (0..=n)
+            .map(|j| {
+                let mut e = vec![0.0; n + 1];
+                e[j] = 1.0;
+                interpolate(&e)
+            })
+            .collect();
+        let matrix = (0..=n)
+            .map(|k| columns.iter().map(|c| c[k]).collect())
+            .collect();
+        Interpolator {
+            nodes: chebyshev_nodes(n),
+            matrix,
+        }
+    }
+
+    pub fn coefficients(&self, values: &[f64]) -> Vec<f64> {
+        self.matrix
+            .iter()
+            .map(|row| row.iter().zip(values).map(|(m, v)| m * v).sum())
+            .collect()
+    }
 }
 
 fn horner(c: &[f64], s: f64) -> f64 {
@@ -290,6 +358,10 @@ mod tests {
         let got = interpolate(&vals);
         for (g, w) in got.iter().zip(c) {
             assert!((g - w).abs() < 1e-13, "{got:?}");
+        }
+        let pre = Interpolator::new(4).coefficients(&vals);
+        for (g, w) in pre.iter().zip(c) {
+            assert!((g - w).abs() < 1e-13, "{pre:?}");
         }
     }
 

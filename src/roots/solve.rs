@@ -2,7 +2,7 @@
 //! interval, the inside intervals, combined by the set operations.
 
 use super::analysis::{Csg, SoftLeaf};
-use super::poly::{chebyshev_nodes, interpolate, roots_in, Poly};
+use super::poly::{roots_in, Flat, Interpolator, Poly};
 use glam::DVec3;
 
 /// Closed intervals, sorted and disjoint.
@@ -58,9 +58,50 @@ fn complement(a: &Spans, t0: f64, t1: f64) -> Spans {
 /// A leaf ready for rays: its polynomial and degree.
 #[derive(Clone, Debug)]
 struct Leaf {
+    /// Kept for packing the model for the GPU.
     poly: Poly,
+    flat: Flat,
     degree: usize,
-    nodes: Vec<f64>,
+    interp: Interpolator,
+}
+
+/// A soft object compiled for rays.
+#[derive(Clone, Debug)]
+struct Soft {
+    terms: Vec<(Flat, f64)>,
+    threshold: f64,
+}
+
+/// Wyvill's kernel `k(u) = 1 - 22u/9 + 17u²/9 - 4u³/9`; it vanishes at u = 1, so a soft object's sum is
+/// continuous where a term switches on.
+fn wyvill(u: f64) -> f64 {
+    1.0 - 22.0 * u / 9.0 + 17.0 * u * u / 9.0 - 4.0 * u * u * u / 9.0
+}
+
+impl Soft {
+    fn new(s: &SoftLeaf) -> Soft {
+        Soft {
+            terms: s.terms.iter().map(|(p, d)| (Flat::new(p), *d)).collect(),
+            threshold: s.threshold,
+        }
+    }
+
+    /// The sum over the terms `active` says are on (all in range when `None`).
+    fn eval(&self, p: DVec3, active: Option<&[usize]>) -> f64 {
+        let mut v = -self.threshold;
+        let mut add = |i: usize| {
+            let (r2, d) = &self.terms[i];
+            let r2 = r2.eval(p);
+            if active.is_some() || r2 <= d * d {
+                v += wyvill(r2 / (d * d));
+            }
+        };
+        match active {
+            Some(a) => a.iter().for_each(|&i| add(i)),
+            None => (0..self.terms.len()).for_each(&mut add),
+        }
+        v
+    }
 }
 
 #[derive(Clone, Debug)]
@@ -76,7 +117,9 @@ enum Node {
 #[derive(Clone, Debug)]
 pub struct Solver {
     leaves: Vec<Leaf>,
-    softs: Vec<SoftLeaf>,
+    softs: Vec<Soft>,
+    /// Degree 6, for the pieces of soft objects.
+    soft_interp: Interpolator,
     root: Node,
 }
 
@@ -88,6 +131,7 @@ impl Solver {
         Solver {
             leaves,
             softs,
+            soft_interp: Interpolator::new(6),
             root,
         }
     }
@@ -115,7 +159,7 @@ impl Solver {
     fn spans(&self, n: &Node, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
         match n {
             Node::Leaf(i) => leaf_spans(&self.leaves[*i], o, d, t0, t1),
-            Node::Soft(i) => soft_spans(&self.softs[*i], o, d, t0, t1),
+            Node::Soft(i) => soft_spans(&self.softs[*i], &self.soft_interp, o, d, t0, t1),
             Node::Union(a, b) => union(&self.spans(a, o, d, t0, t1), &self.spans(b, o, d, t0, t1)),
             Node::Inter(a, b) => {
                 let x = self.spans(a, o, d, t0, t1);
@@ -129,18 +173,19 @@ impl Solver {
     }
 }
 
-fn build(c: &Csg, leaves: &mut Vec<Leaf>, softs: &mut Vec<SoftLeaf>) -> Node {
+fn build(c: &Csg, leaves: &mut Vec<Leaf>, softs: &mut Vec<Soft>) -> Node {
     match c {
         Csg::Soft(s) => {
-            softs.push(s.clone());
+            softs.push(Soft::new(s));
             Node::Soft(softs.len() - 1)
         }
         Csg::Leaf(p) => {
             let degree = p.degree() as usize;
             leaves.push(Leaf {
                 poly: p.clone(),
+                flat: Flat::new(p),
                 degree,
-                nodes: chebyshev_nodes(degree),
+                interp: Interpolator::new(degree),
             });
             Node::Leaf(leaves.len() - 1)
         }
@@ -162,7 +207,7 @@ fn inside(v: f64) -> bool {
 
 /// Where `P(o + t d) >= 0` on [t0, t1].
 fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
-    let at = |t: f64| l.poly.eval(o + d * t);
+    let at = |t: f64| l.flat.eval(o + d * t);
     if l.degree == 0 {
         return if inside(at(t0)) {
             vec![(t0, t1)]
@@ -179,8 +224,8 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
             Vec::new()
         };
     }
-    let values: Vec<f64> = l.nodes.iter().map(|&s| at(tm + s * hw)).collect();
-    let coeffs = interpolate(&values);
+    let values: Vec<f64> = l.interp.nodes.iter().map(|&s| at(tm + s * hw)).collect();
+    let coeffs = l.interp.coefficients(&values);
     let roots: Vec<f64> = roots_in(&coeffs, -1.0, 1.0)
         .into_iter()
         .map(|s| polish(&at, (tm + s * hw).clamp(t0, t1), hw))
@@ -201,7 +246,7 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
     }
     for &r in &roots {
         let covered = out.iter().any(|&(a, b)| a <= r && r <= b);
-        if !covered && at(r) >= -1e-12 * l.poly.eval(o).abs().max(1.0) {
+        if !covered && at(r) >= -1e-12 * l.flat.eval(o).abs().max(1.0) {
             out.push((r, r));
         }
     }
@@ -211,7 +256,7 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
 
 /// Where the soft object is inside on [t0, t1]: the ray is cut where it enters and leaves each sphere of
 /// influence; on each piece the active terms sum to a polynomial of degree 6 in t, solved like a leaf.
-fn soft_spans(s: &SoftLeaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
+fn soft_spans(s: &Soft, interp: &Interpolator, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
     let mut cuts = vec![t0, t1];
     for (r2, rad) in &s.terms {
         // r²(t) - d² is a quadratic in t: exact from three values.
@@ -228,8 +273,7 @@ fn soft_spans(s: &SoftLeaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
     cuts.retain(|t| *t >= t0 && *t <= t1);
     cuts.sort_by(f64::total_cmp);
     cuts.dedup();
-    let nodes = chebyshev_nodes(6);
-    let at = |t: f64| s.eval(o + d * t);
+    let at = |t: f64| s.eval(o + d * t, None);
     let mut out: Spans = Vec::new();
     for w in cuts.windows(2) {
         let (a, b) = (w[0], w[1]);
@@ -242,20 +286,11 @@ fn soft_spans(s: &SoftLeaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
         let active: Vec<usize> = (0..s.terms.len())
             .filter(|&i| s.terms[i].0.eval(mid) <= s.terms[i].1 * s.terms[i].1)
             .collect();
-        let piece = |t: f64| {
-            let p = o + d * t;
-            let mut v = -s.threshold;
-            for &i in &active {
-                let (r2, rad) = &s.terms[i];
-                let u = r2.eval(p) / (rad * rad);
-                v += 1.0 - 22.0 * u / 9.0 + 17.0 * u * u / 9.0 - 4.0 * u * u * u / 9.0;
-            }
-            v
-        };
-        let values: Vec<f64> = nodes.iter().map(|&x| piece(tm + x * hw)).collect();
+        let piece = |t: f64| s.eval(o + d * t, Some(&active));
+        let values: Vec<f64> = interp.nodes.iter().map(|&x| piece(tm + x * hw)).collect();
         let mut pts = vec![a];
         pts.extend(
-            roots_in(&interpolate(&values), -1.0, 1.0)
+            roots_in(&interp.coefficients(&values), -1.0, 1.0)
                 .into_iter()
                 .map(|x| polish(&piece, (tm + x * hw).clamp(a, b), hw)),
         );

@@ -6,6 +6,7 @@
 //! - [`codegen`]: WGSL for the GPU, with a source map back to HyperFun;
 //! - [`roots`]: exact-root analysis and solving for CSG of polynomial primitives;
 //! - [`scene`]: box, camera and settings shared by [`render`] (wgpu) and [`cpu_render`] (the reference);
+//! - [`ide`]: the editor's state and live reload (watcher → document → compiler);
 //! - [`cli`]: the `hypercast` command line.
 //!
 //! [`builtins`] is the one table of built-in and library functions that every stage reads.
@@ -16,6 +17,7 @@ pub mod codegen;
 pub mod cpu_render;
 pub mod eval;
 pub mod hyperfun;
+pub mod ide;
 pub mod ir;
 pub mod render;
 pub mod roots;

@@ -124,14 +124,18 @@ fn missing_files_and_bad_options_get_clear_messages() {
 }
 
 #[test]
-fn no_arguments_checks_and_evaluates_the_bundled_example() {
-    let out = hypercast(&[], "");
-    assert!(out.status.success(), "{}", text(&out.stderr));
-    let stdout = text(&out.stdout);
-    assert!(
-        stdout.contains("bundled example examples/torus.hf"),
-        "{stdout}"
-    );
-    // The torus of radii 2.5 and 1 around z: (2.5, 0, 0) is on its core circle, the origin is in the hole.
-    assert!(stdout.contains("F(0, 0, 0) = -5.25"), "{stdout}");
+fn without_a_display_the_ide_says_why() {
+    let out = Command::new(env!("CARGO_BIN_EXE_hypercast"))
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = text(&out.stderr);
+    assert!(err.contains("can't open the IDE window"), "{err}");
+    assert!(err.contains("`hypercast render`"), "{err}");
+
+    let out = hypercast(&["edit", "/nonexistent/model.hf"], "");
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stderr).contains("can't read `/nonexistent/model.hf`"));
 }

@@ -28,6 +28,8 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
+    /// Open the IDE on a model (with no command at all, on the bundled example).
+    Edit { file: PathBuf },
     /// Check models and print their diagnostics; exits with 1 if any has an error.
     Check {
         #[arg(required = true)]
@@ -187,7 +189,8 @@ pub fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<ExitCode> {
     match cli.command {
-        None => bundled_demo(),
+        None => ide(None),
+        Some(Command::Edit { file }) => ide(Some(file)),
         Some(Command::Check {
             files,
             object,
@@ -295,37 +298,16 @@ pub(crate) fn modes_line(text: &str, program: &Program) -> String {
     format!("general: yes; exact: {exact}")
 }
 
-/// Until the IDE lands, `hypercast` with no arguments checks and evaluates the bundled example.
-fn bundled_demo() -> Result<ExitCode> {
-    let (name, text) = BUNDLED_EXAMPLE;
-    println!(
-        "hypercast {}: no file given, so checking and evaluating the bundled example {name}.",
-        env!("CARGO_PKG_VERSION")
-    );
-    println!(
-        "(The IDE is not built yet; see README.md for `hypercast check` and `hypercast eval`.)\n"
-    );
-    let (ok, program) = check_text(name, text, None, false, false);
-    let Some(program) = program.filter(|_| ok) else {
-        bail!("the bundled example does not compile");
-    };
-    let tape = Tape::new(&program, &EvalOptions::default());
-    let mut ev = Evaluator::new(&tape);
-    println!(
-        "object `{}`: {} instructions",
-        program.root().name,
-        tape.len()
-    );
-    for p in [
-        [0.0, 0.0, 0.0],
-        [3.0, 0.0, 0.0],
-        [0.0, 3.0, 1.0],
-        [5.0, 5.0, 5.0],
-    ] {
-        let v = ev.eval(&p);
-        let side = if v >= 0.0 { "inside" } else { "outside" };
-        println!("  F({}, {}, {}) = {v:<24} {side}", p[0], p[1], p[2]);
+fn ide(file: Option<PathBuf>) -> Result<ExitCode> {
+    if let Some(f) = &file {
+        // A missing file is an error here, not an empty editor: a typo should not look like a new model.
+        read_model(f)?;
     }
+    crate::ide::app::run(file).map_err(|e| {
+        anyhow!(
+            "can't open the IDE window: {e}\n(no display? `hypercast render`, `check` and `eval` work without one)"
+        )
+    })?;
     Ok(ExitCode::SUCCESS)
 }
 

@@ -1,0 +1,15 @@
+//! The IDE's state and its live-reload pipeline, kept apart from any widget so that it can be tested
+//! without a window.
+//!
+//! Live reload runs in stages joined by channels:
+//! - watcher ([`watch::Watcher`], notify's thread): file-system events on the model's directory → the
+//!   file's new text;
+//! - document ([`document::Document`], UI thread): the editor's buffer beside the file, with conflicts
+//!   when both changed;
+//! - compiler ([`compile::Compiler`], the `hypercast-compile` thread): text → program, WGSL and GPU
+//!   pipeline; the newest good one is shown ([`compile::LastGood`]) and a failed one never replaces it.
+
+pub mod app;
+pub mod compile;
+pub mod document;
+pub mod watch;

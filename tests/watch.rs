@@ -1,0 +1,108 @@
+//! The file watcher on a real temporary directory: after each kind of save, exactly the final content is
+//! reported, and nothing keeps coming back (no reload loop).
+
+use hypercast::ide::watch::{FileEvent, Watcher};
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+fn dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("hypercast-watch-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Every event until the watcher has been quiet for `quiet`.
+fn settle(w: &Watcher, quiet: Duration) -> Vec<FileEvent> {
+    let mut out = Vec::new();
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while Instant::now() < deadline {
+        match w.events.recv_timeout(quiet) {
+            Ok(e) => out.push(e),
+            Err(_) => break,
+        }
+    }
+    out
+}
+
+fn changed(events: &[FileEvent]) -> Vec<&str> {
+    events
+        .iter()
+        .filter_map(|e| match e {
+            FileEvent::Changed(t) => Some(t.as_str()),
+            _ => None,
+        })
+        .collect()
+}
+
+const QUIET: Duration = Duration::from_millis(400);
+
+#[test]
+fn plain_write() {
+    let d = dir("plain");
+    let f = d.join("m.hf");
+    std::fs::write(&f, "v0").unwrap();
+    let w = Watcher::new(&f, Some("v0".into())).unwrap();
+    std::fs::write(&f, "v1").unwrap();
+    assert_eq!(changed(&settle(&w, QUIET)), vec!["v1"]);
+    assert!(settle(&w, QUIET).is_empty(), "no reload loop");
+}
+
+#[test]
+fn write_temp_then_rename() {
+    let d = dir("rename");
+    let f = d.join("m.hf");
+    std::fs::write(&f, "v0").unwrap();
+    let w = Watcher::new(&f, Some("v0".into())).unwrap();
+    let tmp = d.join(".m.hf.swp");
+    std::fs::write(&tmp, "v2").unwrap();
+    std::fs::rename(&tmp, &f).unwrap();
+    assert_eq!(changed(&settle(&w, QUIET)), vec!["v2"]);
+    // The watch survives the replaced inode.
+    std::fs::write(&f, "v3").unwrap();
+    assert_eq!(changed(&settle(&w, QUIET)), vec!["v3"]);
+}
+
+#[test]
+fn delete_and_recreate() {
+    let d = dir("recreate");
+    let f = d.join("m.hf");
+    std::fs::write(&f, "v0").unwrap();
+    let w = Watcher::new(&f, Some("v0".into())).unwrap();
+    std::fs::remove_file(&f).unwrap();
+    std::thread::sleep(Duration::from_millis(5));
+    std::fs::write(&f, "v4").unwrap();
+    let events = settle(&w, QUIET);
+    assert_eq!(events, vec![FileEvent::Changed("v4".into())]);
+    assert!(settle(&w, QUIET).is_empty());
+}
+
+#[test]
+fn twenty_saves_within_200_ms_end_with_the_last() {
+    let d = dir("burst");
+    let f = d.join("m.hf");
+    std::fs::write(&f, "s").unwrap();
+    let w = Watcher::new(&f, Some("s".into())).unwrap();
+    for i in 0..20 {
+        std::fs::write(&f, format!("save {i}")).unwrap();
+        std::thread::sleep(Duration::from_millis(9));
+    }
+    let events = settle(&w, QUIET);
+    // Only the final content comes out: no half-written or intermediate state.
+    assert_eq!(events, vec![FileEvent::Changed("save 19".into())]);
+    assert!(settle(&w, QUIET).is_empty(), "no reload loop");
+}
+
+#[test]
+fn our_own_save_is_not_reported() {
+    let d = dir("own");
+    let f = d.join("m.hf");
+    std::fs::write(&f, "v0").unwrap();
+    let w = Watcher::new(&f, Some("v0".into())).unwrap();
+    w.expect("mine");
+    std::fs::write(&f, "mine").unwrap();
+    assert!(settle(&w, QUIET).is_empty());
+    // Other files in the directory are not our business.
+    std::fs::write(d.join("other.hf"), "x").unwrap();
+    assert!(settle(&w, QUIET).is_empty());
+}

@@ -91,6 +91,7 @@ fn every_kind_of_error() {
         // Statements.
         ("missing_semicolon", body("  v = x[1] + 1\n  my_model = v;"), "4:3: Semicolon expected"),
         ("missing_assign", body("v 3;\nmy_model = 1;"), "3:3: Assign mark expected"),
+        ("missing_semicolon_before_a_statement", body("  v = x[1] + 1\n  w = v * 2;\n  my_model = w;"), "4:3: Semicolon expected"),
         ("undeclared_array_element", body("c[1] = 2;\nmy_model = 1;"), "3:2: Assign mark expected"),
         ("array_without_index", body("array c[2];\nc 1;\nmy_model = 1;"), "4:3: Left bracket or assign mark expected"),
         ("literal_array_expression", body("array c[3];\nc = [1, 2, 1+1];\nmy_model = 1;"), "4:13: Right bracket expected"),

@@ -783,10 +783,27 @@ impl<'t> Parser<'t> {
             return Ok(());
         }
         let found = self.found();
-        Err(self.error_here(
+        let fail = self.error_here(
             format!("expected `;` after {after}, found {found}"),
             "Semicolon expected",
-        ))
+        );
+        // A `;` forgotten at the end of a line: the next line's statement is fine, so parse it rather
+        // than skip it and report errors it does not have.
+        let prev = self.tokens[self.pos.saturating_sub(1)].span.end as usize;
+        let here = self.peek().span.start as usize;
+        let new_line = self
+            .text
+            .get(prev..here)
+            .is_some_and(|gap| gap.contains('\n'));
+        if new_line && (self.starts_statement() || self.is_body_name()) {
+            return Ok(());
+        }
+        Err(fail)
+    }
+
+    fn is_body_name(&mut self) -> bool {
+        let body = self.scope.body_name.clone();
+        !body.is_empty() && self.is_ident(&body)
     }
 
     fn array_named(&self, lower: &str) -> Option<(ArrayName, u32)> {

@@ -95,8 +95,13 @@ impl std::fmt::Debug for IdeApp {
 }
 
 impl IdeApp {
-    /// The IDE on a file, or on the bundled example when `path` is `None`.
-    pub fn new(path: Option<PathBuf>) -> IdeApp {
+    /// The IDE on a file, or on the bundled example when `path` is `None`. With a `ctx`, the watcher and
+    /// the compile thread wake the UI when they have news; without, the UI polls.
+    pub fn new(path: Option<PathBuf>, ctx: Option<&egui::Context>) -> IdeApp {
+        let wake: Option<super::compile::Waker> = ctx.map(|c| {
+            let c = c.clone();
+            std::sync::Arc::new(move || c.request_repaint()) as super::compile::Waker
+        });
         let (doc, name) = match &path {
             Some(p) => match Document::open(p) {
                 Ok(d) => (d, p.display().to_string()),
@@ -104,7 +109,7 @@ impl IdeApp {
                     let mut d = Document::scratch("");
                     d.path = Some(p.clone());
                     let name = p.display().to_string();
-                    let mut app = IdeApp::with_document(d, name);
+                    let mut app = IdeApp::with_document(d, name, wake);
                     app.status = format!("can't read `{}`: {e}", p.display());
                     return app;
                 }
@@ -114,10 +119,10 @@ impl IdeApp {
                 (Document::scratch(text), name.to_string())
             }
         };
-        IdeApp::with_document(doc, name)
+        IdeApp::with_document(doc, name, wake)
     }
 
-    fn with_document(doc: Document, name: String) -> IdeApp {
+    fn with_document(doc: Document, name: String, wake: Option<super::compile::Waker>) -> IdeApp {
         let (gpu, gpu_error) = match Gpu::new() {
             Ok(g) => (Some(Arc::new(g)), None),
             Err(e) => (None, Some(e.to_string())),
@@ -125,8 +130,8 @@ impl IdeApp {
         let watcher = doc
             .path
             .as_ref()
-            .and_then(|p| Watcher::new(p, Some(doc.text().to_string())).ok());
-        let compiler = Compiler::spawn(gpu.clone()).expect("the compile thread starts");
+            .and_then(|p| Watcher::with_waker(p, Some(doc.text().to_string()), wake.clone()).ok());
+        let compiler = Compiler::spawn(gpu.clone(), wake).expect("the compile thread starts");
         let mut app = IdeApp {
             doc,
             name,
@@ -241,13 +246,17 @@ impl IdeApp {
         }
         if self.needs_render {
             self.needs_render = false;
+            let start = Instant::now();
             self.render_panes(ctx);
             if let Some(t) = self.change_at.take() {
                 let ms = t.elapsed().as_secs_f64() * 1e3;
                 self.swap_latency_ms = Some(ms);
+                let compile = self.shown.good.as_ref().map_or(0.0, |g| g.compile_ms);
                 eprintln!(
-                    "hypercast: hot swap of {} took {ms:.1} ms (change to new frame)",
-                    self.name
+                    "hypercast: hot swap of {} took {ms:.1} ms from the change to the new frames \
+                     (compiling and pipelines {compile:.1} ms, rendering the panes {:.1} ms)",
+                    self.name,
+                    start.elapsed().as_secs_f64() * 1e3
                 );
             }
         }
@@ -588,8 +597,8 @@ impl eframe::App for IdeApp {
         if self.needs_render || self.typed.is_some() {
             ctx.request_repaint();
         }
-        // Poll the watcher and the compiler now and then, without spending frames when idle.
-        ctx.request_repaint_after(Duration::from_millis(100));
+        // The watcher and the compile thread wake the UI; this is only a safety net.
+        ctx.request_repaint_after(Duration::from_secs(1));
     }
 }
 
@@ -604,6 +613,6 @@ pub fn run(path: Option<PathBuf>) -> eframe::Result {
     eframe::run_native(
         "hypercast",
         options,
-        Box::new(move |_cc| Ok(Box::new(IdeApp::new(path)))),
+        Box::new(move |cc| Ok(Box::new(IdeApp::new(path, Some(&cc.egui_ctx))))),
     )
 }

@@ -43,6 +43,9 @@ impl Outcome {
     }
 }
 
+/// Called from a worker thread when it has something for the UI.
+pub type Waker = Arc<dyn Fn() + Send + Sync>;
+
 /// The handle to the compile thread. Dropping it ends the thread.
 #[derive(Debug)]
 pub struct Compiler {
@@ -52,7 +55,9 @@ pub struct Compiler {
 }
 
 impl Compiler {
-    pub fn spawn(gpu: Option<Arc<Gpu>>) -> std::io::Result<Compiler> {
+    /// Starts the compile thread. `wake` is called after each outcome is sent (the UI requests a repaint
+    /// there, so that it doesn't have to poll).
+    pub fn spawn(gpu: Option<Arc<Gpu>>, wake: Option<Waker>) -> std::io::Result<Compiler> {
         let (jobs, job_rx) = channel::<Job>();
         let (out_tx, outcomes) = channel();
         std::thread::Builder::new()
@@ -65,6 +70,9 @@ impl Compiler {
                     }
                     if out_tx.send(compile(&job, gpu.as_deref())).is_err() {
                         return;
+                    }
+                    if let Some(w) = &wake {
+                        w();
                     }
                 }
             })?;
@@ -151,7 +159,7 @@ mod tests {
 
     #[test]
     fn a_failed_compile_keeps_the_last_good_program() {
-        let mut c = Compiler::spawn(None).unwrap();
+        let mut c = Compiler::spawn(None, None).unwrap();
         let mut shown = LastGood::default();
         let g1 = c.submit(GOOD, None, Instant::now());
         assert!(shown.accept(c.outcomes.recv().unwrap()));
@@ -172,7 +180,7 @@ mod tests {
 
     #[test]
     fn a_burst_of_jobs_ends_with_the_newest() {
-        let mut c = Compiler::spawn(None).unwrap();
+        let mut c = Compiler::spawn(None, None).unwrap();
         let mut last = 0;
         for i in 0..20 {
             last = c.submit(

@@ -57,6 +57,15 @@ impl Watcher {
     /// Watches `path` (which need not exist yet). `initial` is the content already loaded, which is not
     /// reported again.
     pub fn new(path: &Path, initial: Option<String>) -> Result<Watcher, WatchError> {
+        Watcher::with_waker(path, initial, None)
+    }
+
+    /// Like [`Watcher::new`]; `wake` is called after each event is sent.
+    pub fn with_waker(
+        path: &Path,
+        initial: Option<String>,
+        wake: Option<super::compile::Waker>,
+    ) -> Result<Watcher, WatchError> {
         let path = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
         let dir = path
             .parent()
@@ -116,6 +125,9 @@ impl Watcher {
                 Err(e) => FileEvent::Unreadable(e.to_string()),
             };
             let _ = tx.send(event);
+            if let Some(w) = &wake {
+                w();
+            }
         })
         .map_err(|source| WatchError::Notify {
             path: path.clone(),

@@ -64,15 +64,21 @@ struct Hit {
     found: bool,
 }
 
-fn rc_march(o: vec3<f32>, d: vec3<f32>) -> Hit {
-    var hit = Hit(0.0, vec3<f32>(0.0), false);
+// The ray's parameter range inside the box (slab method); empty when x > y.
+fn rc_clip(o: vec3<f32>, d: vec3<f32>) -> vec2<f32> {
     let inv = 1.0 / d;
     let a = (P.box_min.xyz - o) * inv;
     let b = (P.box_max.xyz - o) * inv;
     let lo = min(a, b);
     let hi = max(a, b);
-    let t0 = max(max(max(lo.x, lo.y), lo.z), 0.0);
-    let t1 = min(min(hi.x, hi.y), hi.z);
+    return vec2<f32>(max(max(max(lo.x, lo.y), lo.z), 0.0), min(min(hi.x, hi.y), hi.z));
+}
+
+fn rc_march(o: vec3<f32>, d: vec3<f32>) -> Hit {
+    var hit = Hit(0.0, vec3<f32>(0.0), false);
+    let clip = rc_clip(o, d);
+    let t0 = clip.x;
+    let t1 = clip.y;
     if !(t0 <= t1) {
         return hit;
     }
@@ -80,14 +86,7 @@ fn rc_march(o: vec3<f32>, d: vec3<f32>) -> Hit {
     if rc_inside(f0) {
         hit.t = t0;
         hit.found = true;
-        // The face the ray enters through: the slab whose entry is t0.
-        if t0 == lo.x {
-            hit.face = vec3<f32>(-sign(d.x), 0.0, 0.0);
-        } else if t0 == lo.y {
-            hit.face = vec3<f32>(0.0, -sign(d.y), 0.0);
-        } else {
-            hit.face = vec3<f32>(0.0, 0.0, -sign(d.z));
-        }
+        hit.face = rc_entry_face(o, d);
         return hit;
     }
     let step = P.box_min.w;
@@ -443,13 +442,9 @@ fn pr_roots(c: array<f32, 9>, n: u32) -> PrRoots {
 // The first hit along the ray from the procedural solution.
 fn pr_march(o: vec3<f32>, d: vec3<f32>) -> Hit {
     var hit = Hit(0.0, vec3<f32>(0.0), false);
-    let inv = 1.0 / d;
-    let a = (P.box_min.xyz - o) * inv;
-    let b = (P.box_max.xyz - o) * inv;
-    let lo = min(a, b);
-    let hi = max(a, b);
-    let t0 = max(max(max(lo.x, lo.y), lo.z), 0.0);
-    let t1 = min(min(hi.x, hi.y), hi.z);
+    let clip = rc_clip(o, d);
+    let t0 = clip.x;
+    let t1 = clip.y;
     if !(t0 <= t1) {
         return hit;
     }

@@ -9,8 +9,6 @@
 //! same order, only interleaved across points.
 
 use super::{dispatch, index, math, Code, LibArg, Op, Slot, Tape};
-use crate::hyperfun::ast::CmpOp;
-use crate::ir;
 
 pub(super) const LANES: usize = 16;
 
@@ -117,16 +115,7 @@ impl Lanes {
                 Op::Diff { dst, a, b } => bin(m, dst, a, b, math::subtraction),
                 Op::Math1 { f, dst, a } => un(m, dst, a, |a| math::call1(f, a)),
                 Op::Math2 { f, dst, a, b } => bin(m, dst, a, b, |a, b| math::call2(f, a, b)),
-                Op::Cmp { op, dst, a, b } => bin(m, dst, a, b, |a, b| {
-                    math::bool_value(match op {
-                        CmpOp::Lt => a < b,
-                        CmpOp::Gt => a > b,
-                        CmpOp::Le => a <= b,
-                        CmpOp::Ge => a >= b,
-                        CmpOp::Eq => (a - b).abs() < ir::EPS,
-                        CmpOp::Ne => (a - b).abs() >= ir::EPS,
-                    })
-                }),
+                Op::Cmp { op, dst, a, b } => bin(m, dst, a, b, |a, b| math::compare(op, a, b)),
                 Op::And { dst, a, b } => bin(m, dst, a, b, |a, b| {
                     math::bool_value(math::truth(a) && math::truth(b))
                 }),

@@ -70,6 +70,21 @@ pub fn bool_value(b: bool) -> f64 {
     }
 }
 
+/// A comparison as a value: 1 or 0. `<`, `>`, `<=`, `>=` are plain IEEE comparisons; `=` and `/=` use EPS
+/// (LANGUAGE.md §6.2). Any comparison with NaN is 0.
+#[inline]
+pub fn compare(op: crate::hyperfun::ast::CmpOp, a: f64, b: f64) -> f64 {
+    use crate::hyperfun::ast::CmpOp;
+    bool_value(match op {
+        CmpOp::Lt => a < b,
+        CmpOp::Gt => a > b,
+        CmpOp::Le => a <= b,
+        CmpOp::Ge => a >= b,
+        CmpOp::Eq => (a - b).abs() < EPS,
+        CmpOp::Ne => (a - b).abs() >= EPS,
+    })
+}
+
 /// `sign` as hypercast defines it: -1, 0 or 1 (the original always returns 1), NaN for NaN.
 fn sign(v: f64) -> f64 {
     if v > 0.0 {

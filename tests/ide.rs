@@ -123,3 +123,68 @@ fn edit_break_and_fix_a_model() {
         .expect("exact pane rendered");
     assert!(exact.depth[centre].is_finite());
 }
+
+#[test]
+fn exported_screenshots_match_hypercast_render() {
+    if hypercast::render::Gpu::new().is_err() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "no GPU adapter, and CI is set"
+        );
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("hypercast-export-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("ball.hf");
+    std::fs::write(&path, MODEL).unwrap();
+    let ctx = eframe::egui::Context::default();
+    let mut app = IdeApp::new(Some(path.clone()), None);
+    app.azimuth = 40.0;
+    app.zoom = 1.3;
+    let start = Instant::now();
+    while app.shown.good.is_none() {
+        assert!(start.elapsed() < Duration::from_secs(60));
+        app.tick(&ctx);
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    let message = app.export(96).unwrap();
+    let exported = path.with_extension("png");
+    assert!(
+        message.contains(&exported.display().to_string()),
+        "{message}"
+    );
+    let (az, el, dist) = app.orbit();
+    let cli = dir.join("cli.png");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hypercast"))
+        .args([
+            "render",
+            path.to_str().unwrap(),
+            "-o",
+            cli.to_str().unwrap(),
+            "--size",
+            "96x96",
+        ])
+        .arg(format!("--orbit={az},{el},{dist}"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let a = image::open(&exported).unwrap().to_rgba8();
+    let b = image::open(&cli).unwrap().to_rgba8();
+    assert_eq!(a.dimensions(), (96, 96));
+    assert_eq!(a.dimensions(), b.dimensions());
+    let worst = a
+        .as_raw()
+        .iter()
+        .zip(b.as_raw())
+        .map(|(x, y)| x.abs_diff(*y))
+        .max()
+        .unwrap();
+    assert!(
+        worst <= 2,
+        "the export differs from `hypercast render` by {worst}"
+    );
+}

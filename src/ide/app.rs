@@ -57,6 +57,7 @@ pub enum Command {
     Zoom(f32),
     Fit,
     SetSteps(Option<u32>),
+    SetParam(usize, f64),
 }
 
 /// The IDE's runtime state.
@@ -84,6 +85,10 @@ pub struct IdeApp {
     pub swap_latency_ms: Option<f64>,
     pub status: String,
     pub show_diff: bool,
+    /// Recompile only on save, not after a pause in typing.
+    pub on_save_only: bool,
+    /// The model's a[] values, kept across reloads.
+    pub params: Vec<f64>,
 }
 
 impl std::fmt::Debug for IdeApp {
@@ -162,6 +167,8 @@ impl IdeApp {
             swap_latency_ms: None,
             status: String::new(),
             show_diff: false,
+            on_save_only: false,
+            params: Vec::new(),
         };
         if let Ok(d) = scene::directives(app.doc.text()) {
             if let Some((az, el, _)) = d.orbit {
@@ -178,7 +185,8 @@ impl IdeApp {
     }
 
     /// The render settings for the current model and view, at `size`².
-    pub fn settings(&self, size: u32) -> Settings {
+    /// The view as `hypercast render --orbit` takes it: azimuth, elevation, distance.
+    pub fn orbit(&self) -> (f64, f64, f64) {
         let d = scene::directives(self.doc.text()).unwrap_or_default();
         let bbox = d.bbox.unwrap_or_default();
         let base = Camera::framing(&bbox);
@@ -186,17 +194,23 @@ impl IdeApp {
             Some((_, _, dist)) => dist,
             None => (base.eye - base.target).length(),
         };
-        let camera = Camera::orbit(
-            bbox.center(),
+        (
             f64::from(self.azimuth),
             f64::from(self.elevation),
             dist / f64::from(self.zoom),
-            Projection::Perspective(35.0),
-        );
+        )
+    }
+
+    pub fn settings(&self, size: u32) -> Settings {
+        let d = scene::directives(self.doc.text()).unwrap_or_default();
+        let bbox = d.bbox.unwrap_or_default();
+        let (az, el, dist) = self.orbit();
+        let camera = Camera::orbit(bbox.center(), az, el, dist, Projection::Perspective(35.0));
         let mut s = Settings::new(size, size, bbox, camera);
         if let Some(n) = self.steps {
             s.sampling = Sampling::Steps(n);
         }
+        s.params = self.params.clone();
         s
     }
 
@@ -228,7 +242,7 @@ impl IdeApp {
                 FileEvent::Unreadable(e) => self.status = format!("can't read the file: {e}"),
             }
         }
-        if let Some(t) = self.typed {
+        if let Some(t) = self.typed.filter(|_| !self.on_save_only) {
             if t.elapsed() >= TYPING_PAUSE {
                 self.typed = None;
                 self.submit(t);
@@ -241,6 +255,13 @@ impl IdeApp {
             if self.shown.accept(o) {
                 self.needs_render = true;
                 self.change_at = Some(since);
+                let a_dim = self
+                    .shown
+                    .good
+                    .as_ref()
+                    .and_then(|g| g.program.as_ref())
+                    .map_or(0, |p| p.root().a_dim);
+                self.params.resize(a_dim as usize, 0.0);
             }
             ctx.request_repaint();
         }
@@ -332,6 +353,9 @@ impl IdeApp {
                     Ok(()) => format!("saved {}", self.name),
                     Err(e) => format!("can't save: {e}"),
                 };
+                if self.typed.take().is_some() {
+                    self.submit(Instant::now());
+                }
             }
             Command::Reload => {
                 if let Some(p) = self.doc.path.clone() {
@@ -367,6 +391,12 @@ impl IdeApp {
             Command::SetSteps(s) => {
                 self.steps = s;
                 self.needs_render = true;
+            }
+            Command::SetParam(i, v) => {
+                if let Some(p) = self.params.get_mut(i) {
+                    *p = v;
+                    self.needs_render = true;
+                }
             }
         }
     }
@@ -409,6 +439,11 @@ impl IdeApp {
         if ctx.input_mut(|i| i.consume_key(egui::Modifiers::COMMAND, egui::Key::E)) {
             out.push(Command::Export);
         }
+        // F fits the view, unless the editor (or any text field) has the keyboard.
+        let typing = ctx.memory(|m| m.focused().is_some());
+        if !typing && ctx.input_mut(|i| i.consume_key(egui::Modifiers::NONE, egui::Key::F)) {
+            out.push(Command::Fit);
+        }
         egui::Panel::top("menu").show(ui, |ui| {
             ui.horizontal(|ui| {
                 if ui.button("Save").clicked() {
@@ -435,6 +470,20 @@ impl IdeApp {
                 }
                 if ui.button("Fit").clicked() {
                     out.push(Command::Fit);
+                }
+                ui.checkbox(&mut self.on_save_only, "on save only");
+                for (i, v) in self.params.iter().enumerate() {
+                    let mut x = *v;
+                    if ui
+                        .add(
+                            egui::DragValue::new(&mut x)
+                                .speed(0.05)
+                                .prefix(format!("a[{}] ", i + 1)),
+                        )
+                        .changed()
+                    {
+                        out.push(Command::SetParam(i, x));
+                    }
                 }
             });
         });

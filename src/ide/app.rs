@@ -58,6 +58,8 @@ pub enum Command {
     Fit,
     SetSteps(Option<u32>),
     SetParam(usize, f64),
+    /// Put the editor's cursor at this byte offset.
+    Jump(u32),
 }
 
 /// The IDE's runtime state.
@@ -89,6 +91,8 @@ pub struct IdeApp {
     pub on_save_only: bool,
     /// The model's a[] values, kept across reloads.
     pub params: Vec<f64>,
+    /// A cursor position (byte offset) the editor should move to on its next frame.
+    jump: Option<u32>,
 }
 
 impl std::fmt::Debug for IdeApp {
@@ -169,6 +173,7 @@ impl IdeApp {
             show_diff: false,
             on_save_only: false,
             params: Vec::new(),
+            jump: None,
         };
         if let Ok(d) = scene::directives(app.doc.text()) {
             if let Some((az, el, _)) = d.orbit {
@@ -392,6 +397,7 @@ impl IdeApp {
                 self.steps = s;
                 self.needs_render = true;
             }
+            Command::Jump(offset) => self.jump = Some(offset),
             Command::SetParam(i, v) => {
                 if let Some(p) = self.params.get_mut(i) {
                     *p = v;
@@ -524,7 +530,15 @@ impl IdeApp {
                             Severity::Error => egui::Color32::from_rgb(230, 90, 80),
                             Severity::Warning => egui::Color32::from_rgb(220, 180, 60),
                         };
-                        let r = ui.colored_label(color, format!("{lc}: {}", d.message));
+                        let r = ui.add(
+                            egui::Label::new(
+                                egui::RichText::new(format!("{lc}: {}", d.message)).color(color),
+                            )
+                            .sense(egui::Sense::click()),
+                        );
+                        if r.clicked() {
+                            out.push(Command::Jump(d.span.start));
+                        }
                         if let Some(h) = &d.hint {
                             r.on_hover_text(h);
                         }
@@ -557,12 +571,25 @@ impl IdeApp {
             .default_size(420.0)
             .show(ui, |ui| {
                 let mut text = self.doc.text().to_string();
-                egui_code_editor::CodeEditor::default()
+                let (output, _) = egui_code_editor::CodeEditor::default()
                     .id_source("hyperfun")
                     .with_fontsize(13.0)
                     .with_numlines(true)
                     .vscroll(true)
                     .show(ui, &mut text, &syntax());
+                let id = output.response.response.id;
+                if let Some(offset) = self.jump.take() {
+                    let ci = char_index(&text, offset);
+                    let mut state = output.state.clone();
+                    state
+                        .cursor
+                        .set_char_range(Some(egui::text::CCursorRange::one(
+                            egui::text::CCursor::new(ci),
+                        )));
+                    state.store(ui.ctx(), id);
+                    ui.ctx().memory_mut(|m| m.request_focus(id));
+                }
+                self.squiggles(ui, &output, &text);
                 self.type_text(&text);
             });
         egui::CentralPanel::default().show(ui, |ui| {
@@ -613,6 +640,72 @@ impl IdeApp {
             });
         });
         out
+    }
+}
+
+/// The character index of a byte offset (egui's cursors count characters).
+fn char_index(text: &str, offset: u32) -> usize {
+    text.get(..(offset as usize).min(text.len()))
+        .map_or(0, |t| t.chars().count())
+}
+
+impl IdeApp {
+    /// Wavy underlines at the diagnostics' spans, a marker in the gutter, and the message on hover. While
+    /// the user is typing they are drawn faintly, and they never move the text.
+    fn squiggles(&self, ui: &egui::Ui, output: &egui::text_edit::TextEditOutput, text: &str) {
+        let painter = ui
+            .painter()
+            .with_clip_rect(output.text_clip_rect.expand2(egui::vec2(12.0, 2.0)));
+        let soft = self.typed.is_some();
+        for (k, d) in self.shown.diagnostics.iter().enumerate() {
+            let (a, b) = (char_index(text, d.span.start), char_index(text, d.span.end));
+            let at = |c: usize| {
+                output
+                    .galley
+                    .pos_from_cursor(egui::text::CCursor::new(c))
+                    .translate(output.galley_pos.to_vec2())
+            };
+            let (ra, rb) = (at(a), at(b.max(a + 1)));
+            let x1 = if (rb.min.y - ra.min.y).abs() < 1.0 {
+                rb.min.x
+            } else {
+                ra.min.x + 8.0
+            };
+            let x1 = x1.max(ra.min.x + 6.0);
+            let base = match d.severity {
+                Severity::Error => egui::Color32::from_rgb(235, 80, 70),
+                Severity::Warning => egui::Color32::from_rgb(225, 185, 60),
+            };
+            let color = if soft {
+                base.gamma_multiply(0.35)
+            } else {
+                base
+            };
+            let y = ra.max.y - 1.0;
+            let mut points = Vec::new();
+            let mut x = ra.min.x;
+            let mut up = true;
+            while x <= x1 {
+                points.push(egui::pos2(x, if up { y - 1.5 } else { y + 1.0 }));
+                up = !up;
+                x += 2.5;
+            }
+            painter.add(egui::Shape::line(points, egui::Stroke::new(1.2, color)));
+            // The gutter marker, just left of the text.
+            painter.circle_filled(
+                egui::pos2(output.galley_pos.x - 5.0, ra.center().y),
+                3.0,
+                color,
+            );
+            let rect =
+                egui::Rect::from_min_max(egui::pos2(ra.min.x, ra.min.y), egui::pos2(x1, ra.max.y));
+            let r = ui.interact(
+                rect,
+                ui.scope_id().with(("diagnostic", k)),
+                egui::Sense::hover(),
+            );
+            r.on_hover_text(&d.message);
+        }
     }
 }
 

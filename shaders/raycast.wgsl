@@ -267,13 +267,18 @@ fn rc_finish(r: Ray, hit: Hit) -> FsOut {
     return out;
 }
 
-// General mode: interval walk, Newton, central differences.
-@fragment
-fn fs_main(@builtin(position) pos: vec4<f32>) -> FsOut {
+// What every entry point does first: the per-invocation state, and the pixel's ray.
+fn rc_begin(pos: vec4<f32>) -> Ray {
     hf_nan_v = bitcast<f32>(P.counts.z);
     rc_evals = 0u;
     rc_flags = 0u;
-    let r = rc_ray(pos);
+    return rc_ray(pos);
+}
+
+// General mode: interval walk, Newton, central differences.
+@fragment
+fn fs_main(@builtin(position) pos: vec4<f32>) -> FsOut {
+    let r = rc_begin(pos);
     return rc_finish(r, rc_march(r.o, r.d));
 }
 
@@ -283,10 +288,7 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> FsOut {
 
 @fragment
 fn fs_exact(@builtin(position) pos: vec4<f32>) -> FsOut {
-    hf_nan_v = bitcast<f32>(P.counts.z);
-    rc_evals = 0u;
-    rc_flags = 0u;
-    let r = rc_ray(pos);
+    let r = rc_begin(pos);
     let t = textureLoad(exact_t, vec2<i32>(pos.xy), 0).x;
     var hit = Hit(0.0, vec3<f32>(0.0), false);
     if t >= 0.0 {
@@ -541,9 +543,6 @@ fn pr_march(o: vec3<f32>, d: vec3<f32>) -> Hit {
 
 @fragment
 fn fs_procedural(@builtin(position) pos: vec4<f32>) -> FsOut {
-    hf_nan_v = bitcast<f32>(P.counts.z);
-    rc_evals = 0u;
-    rc_flags = 0u;
-    let r = rc_ray(pos);
+    let r = rc_begin(pos);
     return rc_finish(r, pr_march(r.o, r.d));
 }

@@ -116,13 +116,9 @@ impl Lanes {
                 Op::Math1 { f, dst, a } => un(m, dst, a, |a| math::call1(f, a)),
                 Op::Math2 { f, dst, a, b } => bin(m, dst, a, b, |a, b| math::call2(f, a, b)),
                 Op::Cmp { op, dst, a, b } => bin(m, dst, a, b, |a, b| math::compare(op, a, b)),
-                Op::And { dst, a, b } => bin(m, dst, a, b, |a, b| {
-                    math::bool_value(math::truth(a) && math::truth(b))
-                }),
-                Op::Or { dst, a, b } => bin(m, dst, a, b, |a, b| {
-                    math::bool_value(math::truth(a) || math::truth(b))
-                }),
-                Op::Not { dst, a } => un(m, dst, a, |a| math::bool_value(!math::truth(a))),
+                Op::And { dst, a, b } => bin(m, dst, a, b, math::and),
+                Op::Or { dst, a, b } => bin(m, dst, a, b, math::or),
+                Op::Not { dst, a } => un(m, dst, a, math::not),
                 Op::Load {
                     dst,
                     base,

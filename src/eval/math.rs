@@ -70,6 +70,23 @@ pub fn bool_value(b: bool) -> f64 {
     }
 }
 
+/// `a and b`, `a or b`, `not a` as values 1 or 0, on the truth of their operands (no short circuit: the
+/// evaluators have computed both operands already, as the original does).
+#[inline]
+pub fn and(a: f64, b: f64) -> f64 {
+    bool_value(truth(a) && truth(b))
+}
+
+#[inline]
+pub fn or(a: f64, b: f64) -> f64 {
+    bool_value(truth(a) || truth(b))
+}
+
+#[inline]
+pub fn not(a: f64) -> f64 {
+    bool_value(!truth(a))
+}
+
 /// A comparison as a value: 1 or 0. `<`, `>`, `<=`, `>=` are plain IEEE comparisons; `=` and `/=` use EPS
 /// (LANGUAGE.md §6.2). Any comparison with NaN is 0.
 #[inline]

@@ -702,15 +702,9 @@ fn run(tape: &Tape, m: &mut [f64], code_index: usize) -> Result<f64, LoopCapHit>
                     CmpOp::Ne => (a - b).abs() >= ir::EPS,
                 });
             }
-            Op::And { dst, a, b } => {
-                m[dst as usize] =
-                    math::bool_value(math::truth(m[a as usize]) && math::truth(m[b as usize]))
-            }
-            Op::Or { dst, a, b } => {
-                m[dst as usize] =
-                    math::bool_value(math::truth(m[a as usize]) || math::truth(m[b as usize]))
-            }
-            Op::Not { dst, a } => m[dst as usize] = math::bool_value(!math::truth(m[a as usize])),
+            Op::And { dst, a, b } => m[dst as usize] = math::and(m[a as usize], m[b as usize]),
+            Op::Or { dst, a, b } => m[dst as usize] = math::or(m[a as usize], m[b as usize]),
+            Op::Not { dst, a } => m[dst as usize] = math::not(m[a as usize]),
             Op::Load {
                 dst,
                 base,

@@ -190,15 +190,23 @@ impl IdeApp {
     }
 
     /// The render settings for the current model and view, at `size`².
-    /// The view as `hypercast render --orbit` takes it: azimuth, elevation, distance.
-    pub fn orbit(&self) -> (f64, f64, f64) {
+    /// The model's box and the orbit distance of its default view, from its directives.
+    fn frame(&self) -> (crate::scene::Aabb, f64) {
         let d = scene::directives(self.doc.text()).unwrap_or_default();
         let bbox = d.bbox.unwrap_or_default();
-        let base = Camera::framing(&bbox);
         let dist = match d.orbit {
             Some((_, _, dist)) => dist,
-            None => (base.eye - base.target).length(),
+            None => {
+                let base = Camera::framing(&bbox);
+                (base.eye - base.target).length()
+            }
         };
+        (bbox, dist)
+    }
+
+    /// The view as `hypercast render --orbit` takes it: azimuth, elevation, distance.
+    pub fn orbit(&self) -> (f64, f64, f64) {
+        let (_, dist) = self.frame();
         (
             f64::from(self.azimuth),
             f64::from(self.elevation),
@@ -207,10 +215,14 @@ impl IdeApp {
     }
 
     pub fn settings(&self, size: u32) -> Settings {
-        let d = scene::directives(self.doc.text()).unwrap_or_default();
-        let bbox = d.bbox.unwrap_or_default();
-        let (az, el, dist) = self.orbit();
-        let camera = Camera::orbit(bbox.center(), az, el, dist, Projection::Perspective(35.0));
+        let (bbox, dist) = self.frame();
+        let camera = Camera::orbit(
+            bbox.center(),
+            f64::from(self.azimuth),
+            f64::from(self.elevation),
+            dist / f64::from(self.zoom),
+            Projection::Perspective(35.0),
+        );
         let mut s = Settings::new(size, size, bbox, camera);
         if let Some(n) = self.steps {
             s.sampling = Sampling::Steps(n);

@@ -22,3 +22,4 @@ pub mod ir;
 pub mod render;
 pub mod roots;
 pub mod scene;
+pub mod shot;

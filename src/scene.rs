@@ -194,6 +194,34 @@ pub enum Sampling {
     Length(f64),
 }
 
+/// How a pane or a render finds the surface.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Mode {
+    /// The paper's method: an interval walk along the ray, a sign change, Newton, on the GPU.
+    General,
+    /// Exact roots of polynomial CSG found on the CPU; normals and shading on the GPU.
+    Exact,
+    /// The same exact solution, solved per pixel on the GPU.
+    Procedural,
+}
+
+impl Mode {
+    pub const ALL: [Mode; 3] = [Mode::General, Mode::Exact, Mode::Procedural];
+
+    /// The name used on the command line, in PNG metadata and in saved sessions.
+    pub fn name(self) -> &'static str {
+        match self {
+            Mode::General => "general",
+            Mode::Exact => "exact",
+            Mode::Procedural => "procedural",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Mode> {
+        Mode::ALL.into_iter().find(|m| m.name() == s.trim())
+    }
+}
+
 /// Everything a render needs besides the model.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Settings {
@@ -264,6 +292,53 @@ impl Settings {
     pub fn eps(&self) -> f64 {
         // Small enough for detail, large enough that f32 cancellation in F(p+e) - F(p-e) stays invisible.
         self.normal_eps.unwrap_or(self.bbox.diagonal() * 1e-3)
+    }
+
+    /// `hypercast render` flags that reproduce these settings exactly (f64 values print in their shortest
+    /// round-tripping form). Screenshots carry them, so any image can be rendered again headless.
+    pub fn to_args(&self) -> Vec<String> {
+        let v = |d: DVec3| format!("{},{},{}", d.x, d.y, d.z);
+        let b = &self.bbox;
+        let mut a = vec![
+            format!("--size={}x{}", self.width, self.height),
+            format!("--bbox={},{}", v(b.min), v(b.max)),
+            format!("--eye={}", v(self.camera.eye)),
+            format!("--target={}", v(self.camera.target)),
+            format!("--up={}", v(self.camera.up)),
+            match self.camera.projection {
+                Projection::Ortho(h) => format!("--ortho={h}"),
+                Projection::Perspective(f) => format!("--fov={f}"),
+            },
+        ];
+        match self.sampling {
+            Sampling::Auto => {}
+            Sampling::Steps(n) => a.push(format!("--steps={n}")),
+            Sampling::Length(l) => a.push(format!("--step={l}")),
+        }
+        a.push(format!("--newton={}", self.newton_iterations));
+        a.push(format!("--tol={}", self.tolerance));
+        if let Some(e) = self.normal_eps {
+            a.push(format!("--eps={e}"));
+        }
+        a.push(format!("--background={}", v(self.background)));
+        if self.transparent {
+            a.push("--transparent".into());
+        }
+        for (k, l) in self.lights.iter().enumerate() {
+            a.push(format!("--light{k}={},{}", v(l.position), v(l.color)));
+        }
+        let m = &self.material;
+        a.push(format!("--color={}", v(m.color)));
+        a.push(format!("--ambient={}", m.ambient));
+        a.push(format!("--diffuse={}", m.diffuse));
+        a.push(format!("--specular={}", m.specular));
+        a.push(format!("--shininess={}", m.shininess));
+        if !self.params.is_empty() {
+            let p: Vec<String> = self.params.iter().map(f64::to_string).collect();
+            a.push(format!("--params={}", p.join(",")));
+        }
+        a.push(format!("--loop-cap={}", self.loop_cap));
+        a
     }
 }
 

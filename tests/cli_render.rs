@@ -173,3 +173,91 @@ fn absurd_options_get_clear_messages() {
         assert!(!png.exists(), "{args:?} wrote an image");
     }
 }
+
+#[test]
+fn panes_side_by_side_with_metadata() {
+    if !gpu_available() {
+        eprintln!("skipped: no GPU adapter");
+        return;
+    }
+    let model = tmp("panes.hf");
+    std::fs::write(&model, SPHERE).unwrap();
+    let (both, general, exact) = (tmp("both.png"), tmp("general.png"), tmp("exact.png"));
+    let common = [
+        "--size",
+        "64x48",
+        "--bbox",
+        "-2,-2,-2,2,2,2",
+        "--frames",
+        "0",
+    ];
+    let run = |out: &std::path::Path, extra: &[&str]| {
+        let mut args = vec![
+            "render",
+            model.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ];
+        args.extend(common);
+        args.extend(extra);
+        let o = hypercast(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    run(&both, &["--panes", "general,exact"]);
+    run(&general, &["--mode", "general"]);
+    run(&exact, &["--mode", "exact"]);
+    let b = image::open(&both).unwrap().to_rgba8();
+    assert_eq!(b.dimensions(), (128, 48));
+    let (g, e) = (
+        image::open(&general).unwrap().to_rgba8(),
+        image::open(&exact).unwrap().to_rgba8(),
+    );
+    for y in 0..48 {
+        for x in 0..64 {
+            assert_eq!(b.get_pixel(x, y), g.get_pixel(x, y), "general at {x},{y}");
+            assert_eq!(
+                b.get_pixel(x + 64, y),
+                e.get_pixel(x, y),
+                "exact at {x},{y}"
+            );
+        }
+    }
+    let text = hypercast::shot::read_png_text(&std::fs::read(&both).unwrap()).unwrap();
+    let get = |k: &str| {
+        text.iter()
+            .find(|(key, _)| key == k)
+            .map(|(_, v)| v.clone())
+            .unwrap_or_else(|| panic!("no {k} chunk in {text:?}"))
+    };
+    assert_eq!(get("Source"), model.display().to_string());
+    assert_eq!(get("hypercast:modes"), "general,exact");
+    assert!(get("hypercast:settings").contains("--size=64x48"));
+    assert!(get("hypercast:command").starts_with("hypercast render "));
+
+    // A mode the model can't take is refused with its reason, at the model's line and column.
+    let soft = tmp("soft.hf");
+    std::fs::write(&soft, "m(x[3], a[1]) {\n  m = 1 - sin(x[1]);\n}\n").unwrap();
+    let o = hypercast(&[
+        "render",
+        soft.to_str().unwrap(),
+        "-o",
+        both.to_str().unwrap(),
+        "--panes",
+        "general,exact",
+    ]);
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("soft.hf:2:") && err.contains("exact mode is not available"),
+        "{err}"
+    );
+    let o = hypercast(&[
+        "render",
+        soft.to_str().unwrap(),
+        "-o",
+        both.to_str().unwrap(),
+        "--panes",
+        "general,sideways",
+    ]);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("`sideways` is not a mode"));
+}

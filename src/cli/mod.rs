@@ -53,7 +53,7 @@ enum Command {
         #[arg(long)]
         object: Option<String>,
         /// Values of the a[] array, comma separated; missing entries are 0.
-        #[arg(short = 'a', value_name = "V1,V2,...")]
+        #[arg(short = 'a', long = "params", value_name = "V1,V2,...")]
         params: Option<String>,
         /// The file of points, or `-` for standard input (the default).
         #[arg(long, value_name = "FILE|-")]
@@ -88,7 +88,7 @@ pub struct RenderArgs {
     #[arg(long)]
     pub object: Option<String>,
     /// Values of the a[] array, comma separated.
-    #[arg(short = 'a', value_name = "V1,V2,...")]
+    #[arg(short = 'a', long = "params", value_name = "V1,V2,...")]
     pub params: Option<String>,
     /// The bounding box: xmin,ymin,zmin,xmax,ymax,zmax (or hfp's 1-, 2- and 3-value forms). Default: the
     /// model's `-- @bbox`, else [-10,10]³.
@@ -164,6 +164,10 @@ pub struct RenderArgs {
     /// primitives; shading on the GPU) or `procedural` (the same leaves solved per pixel on the GPU).
     #[arg(long, default_value = "general", value_parser = ["general", "exact", "procedural"])]
     pub mode: String,
+    /// Draw these modes side by side in one image (each at --size), e.g. `general,exact`; overrides
+    /// --mode.
+    #[arg(long, value_name = "MODE,MODE,...", conflicts_with = "cpu")]
+    pub panes: Option<String>,
 }
 
 pub fn main() -> ExitCode {

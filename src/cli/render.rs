@@ -7,7 +7,8 @@ use crate::cpu_render;
 use crate::eval::{EvalOptions, Tape};
 use crate::render::{self, Gpu, RenderError};
 use crate::roots;
-use crate::scene::{self, bbox_from, numbers, Camera, Light, Projection, Sampling, Settings};
+use crate::scene::{self, bbox_from, numbers, Camera, Light, Mode, Projection, Sampling, Settings};
+use crate::shot;
 use anyhow::{anyhow, bail, Context, Result};
 use glam::DVec3;
 use std::fmt::Write as _;
@@ -216,20 +217,40 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
         );
         return Ok(ExitCode::SUCCESS);
     }
-    let model = wgsl::generate(&program);
-    // Exact mode's roots come first: a model that does not qualify is reported before any GPU work.
-    let exact = if args.mode != "general" {
-        let solver = roots::analyze(&program, &s.params).map_err(|e| {
-            let lc = crate::hyperfun::diag::LineIndex::new(&text).line_col(&text, e.span.start);
-            anyhow!(
-                "{name}:{lc}: exact-root mode is not available: {}",
-                e.reason
-            )
-        })?;
-        Some(solver)
-    } else {
-        None
+    let modes = match &args.panes {
+        Some(list) => list
+            .split(',')
+            .map(|m| {
+                Mode::parse(m).ok_or_else(|| {
+                    anyhow!(
+                        "--panes: `{}` is not a mode (general, exact, procedural)",
+                        m.trim()
+                    )
+                })
+            })
+            .collect::<Result<Vec<Mode>>>()?,
+        None => vec![Mode::parse(&args.mode).expect("clap checks the mode")],
     };
+    let unavailable = |e: shot::ShotError| match e {
+        shot::ShotError::Unavailable { span, .. } => {
+            let lc = crate::hyperfun::diag::LineIndex::new(&text).line_col(&text, span.start);
+            anyhow!("{name}:{lc}: {e}")
+        }
+        e => e.into(),
+    };
+    // A model that does not qualify for exact mode is reported before any GPU work.
+    for m in &modes {
+        if *m != Mode::General {
+            roots::analyze(&program, &s.params).map_err(|e| {
+                unavailable(shot::ShotError::Unavailable {
+                    mode: *m,
+                    span: e.span,
+                    reason: e.reason,
+                })
+            })?;
+        }
+    }
+    let model = wgsl::generate(&program);
     let gpu = Gpu::new()?;
     let start = Instant::now();
     let pipeline = match gpu.pipeline(&model) {
@@ -240,58 +261,112 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
         }
         Err(e) => return Err(e.into()),
     };
-    let mut cpu_roots_ms = None;
-    let words = match (&exact, args.mode.as_str()) {
-        (Some(solver), "procedural") => Some(solver.pack(s.bbox.center()).ok_or_else(|| {
-            anyhow!("{name}: the procedural solver takes polynomial leaves only (no soft objects), at most 1000 words of them; use --mode exact")
-        })?),
-        _ => None,
-    };
-    let t = exact.as_ref().filter(|_| words.is_none()).map(|solver| {
-        let start = Instant::now();
-        let t = roots::encode(&roots::depths(solver, &s));
-        cpu_roots_ms = Some(start.elapsed().as_secs_f64() * 1e3);
-        t
-    });
-    let draw = |frames: u32| match (&t, &words) {
-        (Some(t), _) => gpu.render_exact(&pipeline, &s, t, frames),
-        (None, Some(w)) => gpu.render_procedural(&pipeline, &s, w, frames),
-        (None, None) => gpu.render(&pipeline, &s, frames),
-    };
-    // The first frame includes the driver's shader compilation (llvmpipe compiles at the first draw).
-    let first = draw(1)?;
-    let compile_ms = start.elapsed().as_secs_f64() * 1e3 - cpu_roots_ms.unwrap_or(0.0);
-    let frame = if args.frames > 0 {
-        draw(args.frames)?
-    } else {
-        first
-    };
-    write_png(&args.output, s.width, s.height, &frame.rgba)?;
+    let mut panes = Vec::new();
+    let mut compile_ms = Vec::new();
+    for &m in &modes {
+        // The first frame includes the driver's shader compilation (llvmpipe compiles at the first draw).
+        let begin = Instant::now();
+        let first = shot::render_mode(&gpu, &pipeline, &program, &s, m, 1).map_err(unavailable)?;
+        let since = if panes.is_empty() { start } else { begin };
+        compile_ms.push(since.elapsed().as_secs_f64() * 1e3 - first.cpu_roots_ms.unwrap_or(0.0));
+        panes.push(if args.frames > 0 {
+            shot::render_mode(&gpu, &pipeline, &program, &s, m, args.frames).map_err(unavailable)?
+        } else {
+            first
+        });
+    }
+    let frames: Vec<&render::Frame> = panes.iter().map(|p| &p.frame).collect();
+    let (w, h, rgba) = shot::side_by_side(&frames);
+    let png = shot::encode_png(w, h, &rgba, &shot::metadata(&name, &modes, &s))
+        .map_err(|e| anyhow!("can't encode the PNG: {e}"))?;
+    std::fs::write(&args.output, png)
+        .with_context(|| format!("can't write `{}`", args.output.display()))?;
     if let Some(d) = &args.depth {
-        write_pfm(d, s.width, s.height, &frame.depth)?;
+        let depth: Vec<f32> = (0..h as usize)
+            .flat_map(|y| {
+                frames
+                    .iter()
+                    .flat_map(move |f| &f.depth[y * f.width as usize..(y + 1) * f.width as usize])
+            })
+            .copied()
+            .collect();
+        write_pfm(d, w, h, &depth)?;
     }
-    let hits = frame.count(render::HIT);
-    let nan = frame.count(render::NON_FINITE);
-    let capped = frame.count(render::LOOP_CAP);
-    if capped > 0 {
-        eprintln!("warning: {name}: on {capped} pixels a while loop ran past {} iterations (shown in magenta)", s.loop_cap);
-    }
-    if let Some(path) = &args.stats {
-        let roots = cpu_roots_ms.map_or(String::new(), |ms| {
+    let mut json = Vec::new();
+    for (p, compile) in panes.iter().zip(&compile_ms) {
+        let frame = &p.frame;
+        let (hits, nan) = (frame.count(render::HIT), frame.count(render::NON_FINITE));
+        let capped = frame.count(render::LOOP_CAP);
+        if capped > 0 {
+            eprintln!("warning: {name}: on {capped} pixels of the {} pane a while loop ran past {} iterations (shown in magenta)", p.mode.name(), s.loop_cap);
+        }
+        let roots = p.cpu_roots_ms.map_or(String::new(), |ms| {
             format!("  \"cpu_roots_ms\": {ms:.3},\n")
         });
-        let json = format!(
-            "{{\n  \"mode\": {},\n{roots}  \"adapter\": {},\n  \"backend\": {},\n  \"wgsl_bytes\": {},\n  \"compile_ms\": {:.3},\n  \"frame_ms\": {:.3},\n  \"pixels\": {},\n  \"hits\": {hits},\n  \"nan_pixels\": {nan},\n  \"loop_cap_pixels\": {capped},\n  \"evals_per_pixel\": {:.3}\n}}\n",
-            json_string(&args.mode),
+        json.push(format!(
+            "{{\n  \"mode\": {},\n{roots}  \"adapter\": {},\n  \"backend\": {},\n  \"wgsl_bytes\": {},\n  \"compile_ms\": {compile:.3},\n  \"frame_ms\": {:.3},\n  \"pixels\": {},\n  \"hits\": {hits},\n  \"nan_pixels\": {nan},\n  \"loop_cap_pixels\": {capped},\n  \"evals_per_pixel\": {:.3}\n}}",
+            json_string(p.mode.name()),
             json_string(&gpu.info.name),
             json_string(&gpu.backend()),
             pipeline.wgsl_bytes,
-            compile_ms,
             frame.median_frame_ms(),
             frame.rgba.len() / 4,
             frame.mean_evals(),
-        );
-        std::fs::write(path, json).with_context(|| format!("can't write `{}`", path.display()))?;
+        ));
+    }
+    if let Some(path) = &args.stats {
+        // One object for one mode (as before --panes existed), an array for several.
+        let text = if json.len() == 1 {
+            format!("{}\n", json[0])
+        } else {
+            format!("[\n{}\n]\n", json.join(",\n"))
+        };
+        std::fs::write(path, text).with_context(|| format!("can't write `{}`", path.display()))?;
     }
     Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    /// A screenshot's `hypercast:settings` must give back exactly the settings it was rendered with.
+    #[test]
+    fn settings_survive_the_command_line() {
+        let bbox = bbox_from(&[-1.5, -2.0, -0.25, 3.0, 2.0, 1.0 / 3.0]).unwrap();
+        let camera = Camera::orbit(
+            bbox.center(),
+            37.3,
+            -12.1,
+            7.25,
+            Projection::Perspective(41.0),
+        );
+        let mut want = Settings::new(96, 64, bbox, camera);
+        want.sampling = Sampling::Length(0.0123);
+        want.newton_iterations = 3;
+        want.tolerance = 1e-5;
+        want.normal_eps = Some(0.002);
+        want.background = DVec3::new(0.1, 0.2, 0.3);
+        want.transparent = true;
+        want.lights[1].color = DVec3::new(0.5, 0.25, 0.0);
+        want.material.color = DVec3::new(0.9, 0.1, 1.0 / 7.0);
+        want.material.shininess = 12.5;
+        want.params = vec![-1.5, 0.1, 2.0];
+        want.loop_cap = 500;
+        for projection in [Projection::Perspective(41.0), Projection::Ortho(2.5)] {
+            want.camera.projection = projection;
+            let mut argv = vec!["hypercast", "render", "m.hf", "-o", "m.png"]
+                .into_iter()
+                .map(String::from)
+                .collect::<Vec<_>>();
+            argv.extend(want.to_args());
+            let cli = super::super::Cli::try_parse_from(&argv).unwrap();
+            let Some(super::super::Command::Render(args)) = cli.command else {
+                panic!("not a render command")
+            };
+            let got = settings(&args, "m(x[3], a[1]) { m = 1; }").unwrap();
+            assert_eq!(got, want, "{argv:?}");
+        }
+    }
 }

@@ -7,8 +7,9 @@
 
 use crate::codegen::{self, wgsl::ModelWgsl};
 use crate::hyperfun::diag::Diagnostic;
+use crate::scene::Mode;
 use crate::scene::{Projection, Settings, MAX_STEPS};
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 use std::time::Instant;
 
 pub const RAYCAST: &str = include_str!("../../shaders/raycast.wgsl");
@@ -40,19 +41,25 @@ pub struct Gpu {
 }
 
 /// A model's compiled ray-casting pipeline.
+///
+/// The general-mode pipeline is built with the module; the exact and procedural ones on their first use
+/// (or by [`Gpu::prepare`]), because each costs a full shader compile on a software driver and most edits
+/// are looked at in one or two modes only.
 #[derive(Debug)]
 pub struct ModelPipeline {
-    /// General mode (`fs_main`) and exact-root mode (`fs_exact`, which reads t from a texture).
+    module: wgpu::ShaderModule,
+    /// General mode (`fs_main`).
     general: wgpu::RenderPipeline,
-    exact: wgpu::RenderPipeline,
+    /// Exact-root mode (`fs_exact`, which reads t from a texture).
+    exact: OnceLock<wgpu::RenderPipeline>,
     /// Procedural exact roots (`fs_procedural`, which solves the leaves per pixel).
-    procedural: wgpu::RenderPipeline,
+    procedural: OnceLock<wgpu::RenderPipeline>,
     layout: wgpu::BindGroupLayout,
     exact_layout: wgpu::BindGroupLayout,
     procedural_layout: wgpu::BindGroupLayout,
     /// Size of the whole shader text.
     pub wgsl_bytes: usize,
-    /// Shader module and pipeline creation.
+    /// Shader module and general pipeline creation.
     pub create_ms: f64,
 }
 
@@ -430,6 +437,29 @@ impl Gpu {
                         },
                     ],
                 });
+        let general = self.entry_pipeline(&module, &layout, "fs_main");
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(e.to_string()));
+        }
+        Ok(ModelPipeline {
+            module,
+            general,
+            exact: OnceLock::new(),
+            procedural: OnceLock::new(),
+            layout,
+            exact_layout,
+            procedural_layout,
+            wgsl_bytes: source.len(),
+            create_ms: start.elapsed().as_secs_f64() * 1e3,
+        })
+    }
+
+    fn entry_pipeline(
+        &self,
+        module: &wgpu::ShaderModule,
+        layout: &wgpu::BindGroupLayout,
+        entry: &str,
+    ) -> wgpu::RenderPipeline {
         let target = |format| {
             Some(wgpu::ColorTargetState {
                 format,
@@ -437,53 +467,64 @@ impl Gpu {
                 write_mask: wgpu::ColorWrites::ALL,
             })
         };
-        let make = |layout: &wgpu::BindGroupLayout, entry: &str| {
-            let pl = self
-                .device
-                .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                    label: Some("hypercast"),
-                    bind_group_layouts: &[Some(layout)],
-                    immediate_size: 0,
-                });
-            self.device
-                .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                    label: Some(entry),
-                    layout: Some(&pl),
-                    vertex: wgpu::VertexState {
-                        module: &module,
-                        entry_point: Some("vs_main"),
-                        compilation_options: Default::default(),
-                        buffers: &[],
-                    },
-                    primitive: wgpu::PrimitiveState::default(),
-                    depth_stencil: None,
-                    multisample: wgpu::MultisampleState::default(),
-                    fragment: Some(wgpu::FragmentState {
-                        module: &module,
-                        entry_point: Some(entry),
-                        compilation_options: Default::default(),
-                        targets: &[target(COLOR_FORMAT), target(STATS_FORMAT)],
-                    }),
-                    multiview_mask: None,
-                    cache: None,
-                })
+        let pl = self
+            .device
+            .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("hypercast"),
+                bind_group_layouts: &[Some(layout)],
+                immediate_size: 0,
+            });
+        self.device
+            .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(entry),
+                layout: Some(&pl),
+                vertex: wgpu::VertexState {
+                    module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module,
+                    entry_point: Some(entry),
+                    compilation_options: Default::default(),
+                    targets: &[target(COLOR_FORMAT), target(STATS_FORMAT)],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+    }
+
+    /// The pipeline of one mode, built on first use.
+    fn mode_pipeline<'p>(
+        &self,
+        p: &'p ModelPipeline,
+        mode: Mode,
+    ) -> Result<&'p wgpu::RenderPipeline, RenderError> {
+        let (cell, layout, entry) = match mode {
+            Mode::General => return Ok(&p.general),
+            Mode::Exact => (&p.exact, &p.exact_layout, "fs_exact"),
+            Mode::Procedural => (&p.procedural, &p.procedural_layout, "fs_procedural"),
         };
-        let general = make(&layout, "fs_main");
-        let exact = make(&exact_layout, "fs_exact");
-        let procedural = make(&procedural_layout, "fs_procedural");
+        if let Some(done) = cell.get() {
+            return Ok(done);
+        }
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let made = self.entry_pipeline(&p.module, layout, entry);
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Gpu(e.to_string()));
         }
-        Ok(ModelPipeline {
-            general,
-            exact,
-            procedural,
-            layout,
-            exact_layout,
-            procedural_layout,
-            wgsl_bytes: source.len(),
-            create_ms: start.elapsed().as_secs_f64() * 1e3,
-        })
+        // Two threads may race to build it; either result is the same pipeline.
+        Ok(cell.get_or_init(|| made))
+    }
+
+    /// Builds a mode's pipeline ahead of its first draw (the compile thread does this, so that the UI
+    /// thread doesn't wait for a shader compile).
+    pub fn prepare(&self, p: &ModelPipeline, mode: Mode) -> Result<(), RenderError> {
+        self.mode_pipeline(p, mode).map(|_| ())
     }
 
     /// Renders `frames` frames (at least one) in general mode and reads the last one back.
@@ -574,7 +615,7 @@ impl Gpu {
                     },
                 );
                 (
-                    &p.procedural,
+                    self.mode_pipeline(p, Mode::Procedural)?,
                     self.device.create_bind_group(&wgpu::BindGroupDescriptor {
                         label: Some("hypercast procedural"),
                         layout: &p.procedural_layout,
@@ -621,7 +662,7 @@ impl Gpu {
                 );
                 let view = tex.create_view(&Default::default());
                 (
-                    &p.exact,
+                    self.mode_pipeline(p, Mode::Exact)?,
                     self.device.create_bind_group(&wgpu::BindGroupDescriptor {
                         label: Some("hypercast exact"),
                         layout: &p.exact_layout,

@@ -10,7 +10,7 @@
 use glam::DVec3;
 
 /// An axis-aligned box, hfp's `[-10,10]³` by default.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Aabb {
     pub min: DVec3,
     pub max: DVec3,
@@ -55,7 +55,7 @@ impl Aabb {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Projection {
     /// Parallel rays (the paper's); the half height of the view.
     Ortho(f64),
@@ -155,14 +155,14 @@ impl Camera {
 }
 
 /// A point light.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Light {
     pub position: DVec3,
     pub color: DVec3,
 }
 
 /// Phong material.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Material {
     pub color: DVec3,
     pub ambient: f64,
@@ -184,7 +184,7 @@ impl Default for Material {
 }
 
 /// The interval walk along each ray.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Sampling {
     /// One interval per pixel footprint (the default).
     Auto,
@@ -195,7 +195,8 @@ pub enum Sampling {
 }
 
 /// How a pane or a render finds the surface.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Mode {
     /// The paper's method: an interval walk along the ray, a sign change, Newton, on the GPU.
     General,

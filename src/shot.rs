@@ -93,27 +93,41 @@ pub fn side_by_side(frames: &[&Frame]) -> (u32, u32, Vec<u8>) {
     (w, h, out)
 }
 
-/// The tEXt chunks of a screenshot: the model, the modes, every setting, and the command that renders
-/// the same image again.
-pub fn metadata(model: &str, modes: &[Mode], s: &Settings) -> Vec<(String, String)> {
-    let names: Vec<&str> = modes.iter().map(|m| m.name()).collect();
-    let mut command = vec![
-        "hypercast".to_string(),
-        "render".into(),
-        model.to_string(),
-        format!("--panes={}", names.join(",")),
-    ];
-    command.extend(s.to_args());
-    vec![
+/// The tEXt chunks of a screenshot of `panes` (left to right): the model, the modes, every setting, and
+/// the command that renders the same image again. Panes with settings of their own (an unlinked camera, a
+/// material) get one command each.
+pub fn metadata(model: &str, panes: &[(Mode, &Settings)]) -> Vec<(String, String)> {
+    let names: Vec<&str> = panes.iter().map(|(m, _)| m.name()).collect();
+    let command = |modes: &str, s: &Settings| {
+        let mut c = vec![
+            "hypercast".to_string(),
+            "render".into(),
+            model.to_string(),
+            format!("--panes={modes}"),
+        ];
+        c.extend(s.to_args());
+        c.join(" ")
+    };
+    let mut out = vec![
         (
-            "Software".into(),
-            concat!("hypercast ", env!("CARGO_PKG_VERSION")).into(),
+            "Software".to_string(),
+            concat!("hypercast ", env!("CARGO_PKG_VERSION")).to_string(),
         ),
         ("Source".into(), model.to_string()),
         ("hypercast:modes".into(), names.join(",")),
-        ("hypercast:settings".into(), s.to_args().join(" ")),
-        ("hypercast:command".into(), command.join(" ")),
-    ]
+    ];
+    match panes {
+        [(_, first), rest @ ..] if rest.iter().all(|(_, s)| s == first) => {
+            out.push(("hypercast:settings".into(), first.to_args().join(" ")));
+            out.push(("hypercast:command".into(), command(&names.join(","), first)));
+        }
+        _ => {
+            for (k, (m, s)) in panes.iter().enumerate() {
+                out.push((format!("hypercast:command:{}", k + 1), command(m.name(), s)));
+            }
+        }
+    }
+    out
 }
 
 /// An RGBA PNG with tEXt chunks.

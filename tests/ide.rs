@@ -1,9 +1,10 @@
 //! The IDE in egui_kittest with the wgpu renderer: the viewport really shows the model, an error appears
 //! at its line and column while the old image stays, and fixing it brings the image back.
 
+use eframe::egui;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
-use hypercast::ide::app::IdeApp;
+use hypercast::ide::app::{Command, IdeApp};
 use std::time::{Duration, Instant};
 
 const MODEL: &str = "-- @bbox -2,-2,-2,2,2,2\nball(x[3], a[1])\n{\n  array c[3];\n  c = [0, 0, 0];\n  ball = hfSphere(x, c, 1.5);\n}\n";
@@ -93,9 +94,21 @@ fn edit_break_and_fix_a_model() {
     assert!(pane_matches(&mut h) > 0.95);
     assert!(h.state().swap_latency_ms.is_some());
 
-    // Type an error: the diagnostic appears at its line and column.
-    let broken = MODEL.replace("ball = hfSphere(x, c, 1.5);", "ball = hfSphere(x, c, );");
-    h.state_mut().type_text(&broken);
+    // Type an error with the keyboard: put the cursor after `1.5` and delete it. The diagnostic appears
+    // at its line and column.
+    let after = MODEL.find("1.5").unwrap() + 3;
+    h.state_mut().apply(Command::Jump(after as u32));
+    h.step();
+    h.step();
+    for _ in 0..3 {
+        h.key_press(egui::Key::Backspace);
+        h.step();
+    }
+    assert_eq!(
+        h.state().doc.text(),
+        MODEL.replace("1.5", ""),
+        "the keys reached the editor"
+    );
     step_until(&mut h, "the diagnostic", |a| {
         !a.shown.diagnostics.is_empty()
     });
@@ -105,8 +118,10 @@ fn edit_break_and_fix_a_model() {
     assert!(pane_matches(&mut h) > 0.95);
     let old_generation = h.state().shown.good.as_ref().unwrap().generation;
 
-    // Fix it: the image comes back from the new program.
-    h.state_mut().type_text(&MODEL.replace("1.5", "1.2"));
+    // Fix it by typing: the image comes back from the new program.
+    h.event(egui::Event::Text("1.2".into()));
+    h.step();
+    assert_eq!(h.state().doc.text(), MODEL.replace("1.5", "1.2"));
     step_until(&mut h, "the fixed frame", |a| {
         a.shown.diagnostics.is_empty()
             && a.shown
@@ -114,7 +129,16 @@ fn edit_break_and_fix_a_model() {
                 .as_ref()
                 .is_some_and(|g| g.generation > old_generation)
     });
-    step_until(&mut h, "the new render", |a| a.swap_latency_ms.is_some());
+    // The new, smaller ball is drawn in every pane.
+    let hits = frame.count(hypercast::render::HIT);
+    step_until(&mut h, "the new render", |a| {
+        a.idle()
+            && a.panes.iter().all(|p| {
+                p.frame
+                    .as_ref()
+                    .is_some_and(|f| f.count(hypercast::render::HIT) < hits)
+            })
+    });
     assert!(pane_matches(&mut h) > 0.95);
     // The exact-roots pane is available for this model and shows the same ball.
     let exact = h.state().panes[1]
@@ -124,67 +148,265 @@ fn edit_break_and_fix_a_model() {
     assert!(exact.depth[centre].is_finite());
 }
 
-#[test]
-fn exported_screenshots_match_hypercast_render() {
+fn gpu_or_skip() -> bool {
     if hypercast::render::Gpu::new().is_err() {
         assert!(
             std::env::var_os("CI").is_none(),
             "no GPU adapter, and CI is set"
         );
-        return;
+        eprintln!("skipped: no GPU adapter");
+        return false;
     }
-    let dir = std::env::temp_dir().join(format!("hypercast-export-{}", std::process::id()));
+    true
+}
+
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("hypercast-{name}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("ball.hf");
-    std::fs::write(&path, MODEL).unwrap();
-    let ctx = eframe::egui::Context::default();
-    let mut app = IdeApp::new(Some(path.clone()), None);
-    app.azimuth = 40.0;
-    app.zoom = 1.3;
+    dir
+}
+
+/// Ticks a window-less app until `done`.
+fn tick_until(app: &mut IdeApp, what: &str, done: impl Fn(&IdeApp) -> bool) {
+    let ctx = egui::Context::default();
     let start = Instant::now();
-    while app.shown.good.is_none() {
-        assert!(start.elapsed() < Duration::from_secs(60));
+    while !done(app) {
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "timed out waiting for {what}"
+        );
         app.tick(&ctx);
-        std::thread::sleep(Duration::from_millis(10));
+        std::thread::sleep(Duration::from_millis(5));
     }
-    let message = app.export(96).unwrap();
-    let exported = path.with_extension("png");
-    assert!(
-        message.contains(&exported.display().to_string()),
-        "{message}"
-    );
-    let (az, el, dist) = app.orbit();
+}
+
+fn all_drawn(app: &IdeApp) -> bool {
+    app.panes
+        .iter()
+        .all(|p| p.frame.as_ref().is_some_and(|f| f.width == app.preview))
+}
+
+/// Renders the command a screenshot records and compares the pixels.
+fn rerender_matches(command: &str, exported: &image::RgbaImage, dir: &std::path::Path) {
     let cli = dir.join("cli.png");
+    let mut args = command.split(' ');
+    assert_eq!(args.next(), Some("hypercast"));
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_hypercast"))
-        .args([
-            "render",
-            path.to_str().unwrap(),
-            "-o",
-            cli.to_str().unwrap(),
-            "--size",
-            "96x96",
-        ])
-        .arg(format!("--orbit={az},{el},{dist}"))
+        .args(args)
+        .arg("-o")
+        .arg(&cli)
+        .arg("--frames=0")
         .output()
         .unwrap();
     assert!(
         out.status.success(),
-        "{}",
+        "{command}: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let a = image::open(&exported).unwrap().to_rgba8();
     let b = image::open(&cli).unwrap().to_rgba8();
-    assert_eq!(a.dimensions(), (96, 96));
-    assert_eq!(a.dimensions(), b.dimensions());
-    let worst = a
+    assert_eq!(exported.dimensions(), b.dimensions());
+    let worst = exported
         .as_raw()
         .iter()
         .zip(b.as_raw())
         .map(|(x, y)| x.abs_diff(*y))
         .max()
         .unwrap();
-    assert!(
-        worst <= 2,
-        "the export differs from `hypercast render` by {worst}"
+    assert!(worst <= 2, "the export differs from `{command}` by {worst}");
+}
+
+#[test]
+fn exported_screenshots_match_hypercast_render() {
+    if !gpu_or_skip() {
+        return;
+    }
+    let dir = temp_dir("export");
+    let path = dir.join("ball.hf");
+    std::fs::write(&path, MODEL).unwrap();
+    let mut app = IdeApp::new(Some(path.clone()), None);
+    app.preview = 64;
+    app.apply(Command::Orbit(0, 25.0, -10.0));
+    app.apply(Command::Zoom(0, 1.3));
+    app.apply(Command::Pan(0, 10.0, 5.0, 200.0));
+    let mut look = app.look.clone();
+    look.material.color = glam::DVec3::new(0.2, 0.6, 0.9);
+    look.newton_iterations = 5;
+    app.apply(Command::SetLook(Box::new(look)));
+    tick_until(&mut app, "the panes", all_drawn);
+
+    // Both panes side by side, at a size unlike the preview's.
+    app.export.width = 96;
+    app.export.height = 64;
+    app.export.all_panes = true;
+    let exported = dir.join("both.png");
+    let message = app.export_to(&exported).unwrap();
+    assert!(message.contains("192x64"), "{message}");
+    let bytes = std::fs::read(&exported).unwrap();
+    let text = hypercast::shot::read_png_text(&bytes).unwrap();
+    let get = |k: &str| {
+        text.iter()
+            .find(|(key, _)| key == k)
+            .map(|(_, v)| v.clone())
+            .unwrap_or_else(|| panic!("no {k} in {text:?}"))
+    };
+    assert_eq!(get("Source"), path.display().to_string());
+    assert_eq!(get("hypercast:modes"), "general,exact");
+    let img = image::load_from_memory(&bytes).unwrap().to_rgba8();
+    assert_eq!(img.dimensions(), (192, 64));
+    rerender_matches(&get("hypercast:command"), &img, &dir);
+
+    // An unlinked pane with its own camera: one command per pane, and each reproduces its half.
+    app.apply(Command::SetLinked(1, false));
+    app.apply(Command::Orbit(1, -60.0, 0.0));
+    let message = app.export_to(&exported).unwrap();
+    assert!(message.contains("192x64"), "{message}");
+    let bytes = std::fs::read(&exported).unwrap();
+    let text = hypercast::shot::read_png_text(&bytes).unwrap();
+    let img = image::load_from_memory(&bytes).unwrap().to_rgba8();
+    for (k, x0) in [(1, 0), (2, 96)] {
+        let command = text
+            .iter()
+            .find(|(key, _)| *key == format!("hypercast:command:{k}"))
+            .map(|(_, v)| v.clone())
+            .unwrap_or_else(|| panic!("no command for pane {k} in {text:?}"));
+        let half = image::imageops::crop_imm(&img, x0, 0, 96, 64).to_image();
+        rerender_matches(&command, &half, &dir);
+    }
+
+    // The focused pane alone, to the default file beside the model (the Ctrl+E path).
+    app.export.all_panes = false;
+    app.apply(Command::Focus(1));
+    app.apply(Command::Export);
+    let single = image::open(path.with_extension("png")).unwrap().to_rgba8();
+    assert_eq!(single.dimensions(), (96, 64));
+    assert!(app.status.contains("exported 96x64"), "{}", app.status);
+}
+
+#[test]
+fn unlinked_panes_move_alone_and_dragging_draws_small_on_software() {
+    if !gpu_or_skip() {
+        return;
+    }
+    let dir = temp_dir("panes");
+    let path = dir.join("ball.hf");
+    std::fs::write(&path, MODEL).unwrap();
+    let mut app = IdeApp::new(Some(path), None);
+    app.preview = 160;
+    app.apply(Command::AddPane);
+    assert_eq!(app.panes.len(), 3);
+    assert_eq!(app.panes[2].state.mode, hypercast::scene::Mode::Procedural);
+    tick_until(&mut app, "three panes", all_drawn);
+    let before: Vec<_> = (0..3).map(|i| app.pane_settings(i, 8, 8).camera).collect();
+
+    app.apply(Command::SetLinked(2, false));
+    app.apply(Command::Orbit(2, 40.0, 0.0));
+    let after: Vec<_> = (0..3).map(|i| app.pane_settings(i, 8, 8).camera).collect();
+    assert_eq!(after[..2], before[..2], "the linked panes stay");
+    assert_ne!(after[2], before[2], "the unlinked pane moved");
+    app.apply(Command::Orbit(0, 40.0, 0.0));
+    let moved: Vec<_> = (0..3).map(|i| app.pane_settings(i, 8, 8).camera).collect();
+    assert_eq!(moved[0], moved[1], "linked panes share the camera");
+    assert_ne!(moved[0], before[0]);
+    assert_eq!(
+        moved[2], after[2],
+        "the unlinked pane ignores the shared camera"
     );
+
+    // While the user drags, a software adapter draws at half size; after the pause, at full size.
+    if app.software() {
+        tick_until(&mut app, "every pane", |a| a.idle() && all_drawn(a));
+        app.apply(Command::Orbit(0, 5.0, 0.0));
+        assert_eq!(app.render_size(), 80);
+        app.tick(&egui::Context::default());
+        assert_eq!(app.panes[0].frame.as_ref().unwrap().width, 80);
+        tick_until(&mut app, "full size again", |a| a.idle() && all_drawn(a));
+        assert_eq!(app.render_size(), 160);
+    }
+    app.apply(Command::RemovePane(0));
+    assert_eq!(app.panes.len(), 2);
+    assert!(
+        !app.panes[1].state.linked,
+        "the right panes kept their state"
+    );
+}
+
+#[test]
+fn opening_another_model_never_loses_an_edit() {
+    let dir = temp_dir("open");
+    let (a, b, c) = (dir.join("a.hf"), dir.join("b.hf"), dir.join("c.hf"));
+    std::fs::write(&a, MODEL).unwrap();
+    std::fs::write(&b, MODEL.replace("1.5", "0.5")).unwrap();
+    let mut app = IdeApp::new(Some(a.clone()), None);
+    let edited = MODEL.replace("1.5", "1.25");
+    app.type_text(&edited);
+    assert!(app.doc.dirty());
+
+    app.apply(Command::Open(b.clone()));
+    assert!(app.pending.is_some(), "the open waits for an answer");
+    assert_eq!(app.doc.text(), edited);
+    app.apply(Command::CancelOpen);
+    assert_eq!(
+        (app.pending.clone(), app.doc.text()),
+        (None, edited.as_str())
+    );
+
+    // Saving first writes the edit, then opens.
+    app.apply(Command::Open(b.clone()));
+    app.apply(Command::SaveThenOpen);
+    assert_eq!(std::fs::read_to_string(&a).unwrap(), edited);
+    assert_eq!(app.doc.path.as_deref(), Some(b.as_path()));
+    assert_eq!(app.doc.text(), MODEL.replace("1.5", "0.5"));
+
+    // Discarding is explicit.
+    app.type_text("broken(");
+    app.apply(Command::OpenExample(0));
+    assert!(app.pending.is_some());
+    app.apply(Command::Discard);
+    assert!(app.name.ends_with("(example)"), "{}", app.name);
+    assert_eq!(
+        std::fs::read_to_string(&b).unwrap(),
+        MODEL.replace("1.5", "0.5")
+    );
+
+    // Save As gives the example a file, which is then watched, saved and listed as recent.
+    app.apply(Command::SaveAs(c.clone()));
+    assert_eq!(std::fs::read_to_string(&c).unwrap(), app.doc.text());
+    assert!(!app.doc.dirty());
+    assert!(app.recent[0].ends_with("c.hf"), "{:?}", app.recent);
+    assert!(app.recent.iter().any(|f| f.ends_with("b.hf")));
+
+    // A file that can't be read changes nothing.
+    app.apply(Command::Open(dir.clone()));
+    assert!(app.status.contains("can't open"), "{}", app.status);
+    assert_eq!(app.doc.path.as_deref(), Some(c.as_path()));
+}
+
+#[test]
+fn the_session_is_kept_across_runs() {
+    let dir = temp_dir("session");
+    let (model, session) = (dir.join("m.hf"), dir.join("state/session.json"));
+    std::fs::write(&model, MODEL).unwrap();
+    let mut app = IdeApp::with_session(Some(model.clone()), None, Some(session.clone()));
+    app.apply(Command::Orbit(0, 30.0, 12.0));
+    app.apply(Command::SetLinked(1, false));
+    app.apply(Command::Zoom(1, 2.0));
+    let mut look = app.look.clone();
+    look.background = glam::DVec3::new(1.0, 1.0, 1.0);
+    look.sampling = hypercast::scene::Sampling::Steps(77);
+    app.apply(Command::SetLook(Box::new(look)));
+    app.apply(Command::SetOnSaveOnly(true));
+    let saved = app.session();
+    app.keep_session(true);
+    drop(app);
+
+    // No file on the command line: the last one comes back, as it was left.
+    let again = IdeApp::with_session(None, None, Some(session.clone()));
+    assert_eq!(
+        again.doc.path.as_deref().map(|p| p.canonicalize().unwrap()),
+        Some(model.canonicalize().unwrap())
+    );
+    assert_eq!(again.session(), saved);
+    assert_eq!(again.pane_view(1).zoom, 2.0);
+    assert!(again.on_save_only);
+    assert!(!again.panes[1].state.linked);
 }

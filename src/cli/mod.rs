@@ -15,10 +15,6 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
-/// The model `hypercast` opens when it is given no file.
-pub const BUNDLED_EXAMPLE: (&str, &str) =
-    ("examples/torus.hf", include_str!("../../examples/torus.hf"));
-
 #[derive(Parser, Debug)]
 #[command(name = "hypercast", version, about = "Ray cast HyperFun (FRep) models", long_about = None)]
 struct Cli {

@@ -277,8 +277,13 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
     }
     let frames: Vec<&render::Frame> = panes.iter().map(|p| &p.frame).collect();
     let (w, h, rgba) = shot::side_by_side(&frames);
-    let png = shot::encode_png(w, h, &rgba, &shot::metadata(&name, &modes, &s))
-        .map_err(|e| anyhow!("can't encode the PNG: {e}"))?;
+    let png = shot::encode_png(
+        w,
+        h,
+        &rgba,
+        &shot::metadata(&name, &modes.iter().map(|m| (*m, &s)).collect::<Vec<_>>()),
+    )
+    .map_err(|e| anyhow!("can't encode the PNG: {e}"))?;
     std::fs::write(&args.output, png)
         .with_context(|| format!("can't write `{}`", args.output.display()))?;
     if let Some(d) = &args.depth {

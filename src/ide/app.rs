@@ -1,32 +1,35 @@
-//! The eframe app: a thin layer of widgets over the IDE's state.
-//!
-//! Panels draw the state and return [`Command`]s; [`IdeApp::apply`] carries them out once per frame, so no
-//! widget mutates deep state. Renders use hypercast's own offscreen renderer and are shown as textures.
+//! The IDE's state and what it does, without widgets: [`IdeApp::tick`] takes in file events, compile
+//! outcomes and typing and renders what changed; [`IdeApp::apply`] carries out the [`Command`]s that the
+//! panels ([`super::ui`]) return. Tests drive both without a window.
 
-use super::compile::{Compiler, LastGood};
-use super::document::{diff, Document, External, Resolution};
+use super::compile::{Compiler, LastGood, Waker};
+use super::document::{Document, External, Resolution};
+use super::examples;
+use super::session::{ExportChoice, PaneState, Session};
+use super::view::{Look, View};
 use super::watch::{FileEvent, Watcher};
-use crate::hyperfun::diag::{LineIndex, Severity};
-use crate::render::{Frame, Gpu, RenderError};
-use crate::roots;
-use crate::scene::{self, Camera, Projection, Sampling, Settings};
+use crate::hyperfun::diag::LineIndex;
+use crate::render::{Frame, Gpu};
+use crate::scene::{self, Aabb, Camera, Material, Mode, Settings};
+use crate::shot::{self, ShotError};
 use eframe::egui;
-use std::path::PathBuf;
+use std::collections::VecDeque;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 /// How long typing must pause before the buffer is recompiled.
 const TYPING_PAUSE: Duration = Duration::from_millis(300);
+/// How long after the last drag or wheel step the panes are drawn at full resolution again.
+const INTERACTION_PAUSE: Duration = Duration::from_millis(250);
+/// How often a changed session is written while the IDE runs (it is also written on exit).
+const SESSION_SAVE: Duration = Duration::from_secs(2);
+/// The most panes side by side.
+pub const MAX_PANES: usize = 3;
 
-/// A viewport's render mode.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum PaneMode {
-    General,
-    Exact,
-}
-
+/// One viewport.
 pub struct Pane {
-    pub mode: PaneMode,
+    pub state: PaneState,
     pub texture: Option<egui::TextureHandle>,
     /// The last frame shown, kept while a newer compile fails.
     pub frame: Option<Frame>,
@@ -37,10 +40,23 @@ pub struct Pane {
     pub rect: Option<egui::Rect>,
 }
 
+impl Pane {
+    fn new(state: PaneState) -> Pane {
+        Pane {
+            state,
+            texture: None,
+            frame: None,
+            unavailable: None,
+            cpu_roots_ms: None,
+            rect: None,
+        }
+    }
+}
+
 impl std::fmt::Debug for Pane {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Pane")
-            .field("mode", &self.mode)
+            .field("state", &self.state)
             .finish_non_exhaustive()
     }
 }
@@ -50,16 +66,53 @@ impl std::fmt::Debug for Pane {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Command {
     Save,
+    /// Save, asking for a file name with the system's dialog.
+    SaveAsDialog,
+    SaveAs(PathBuf),
+    OpenDialog,
+    Open(PathBuf),
+    /// Open a bundled example (index into [`examples::EXAMPLES`]).
+    OpenExample(usize),
+    /// Go on with the open that waits because the buffer has unsaved edits, dropping them.
+    Discard,
+    /// Save the buffer, then go on with the waiting open.
+    SaveThenOpen,
+    CancelOpen,
     Reload,
+    /// Export with the last choices to the default file beside the model (the shortcut).
     Export,
+    ExportDialog(bool),
+    SetExport(ExportChoice),
+    /// Export with the current choices, asking for the file with the system's dialog.
+    ExportPick,
+    ExportTo(PathBuf),
     Resolve(Resolution),
-    Orbit(f32, f32),
-    Zoom(f32),
+    Orbit(usize, f32, f32),
+    Zoom(usize, f32),
+    /// Pan a pane by a drag of (dx, dy) in a pane of the given side, all in points.
+    Pan(usize, f32, f32, f32),
     Fit,
-    SetSteps(Option<u32>),
+    ResetView,
+    SetLook(Box<Look>),
+    SetPaneMode(usize, Mode),
+    SetLinked(usize, bool),
+    SetPaneMaterial(usize, Option<Material>),
+    AddPane,
+    RemovePane(usize),
+    Focus(usize),
     SetParam(usize, f64),
+    SetPreview(u32),
+    SetOnSaveOnly(bool),
+    ShowSettings(bool),
     /// Put the editor's cursor at this byte offset.
     Jump(u32),
+}
+
+/// An open that waits for the user to say what happens to unsaved edits.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Pending {
+    File(PathBuf),
+    Example(usize),
 }
 
 /// The IDE's runtime state.
@@ -69,22 +122,28 @@ pub struct IdeApp {
     pub name: String,
     watcher: Option<Watcher>,
     compiler: Compiler,
+    wake: Option<Waker>,
     pub shown: LastGood,
     gpu: Option<Arc<Gpu>>,
     pub gpu_error: Option<String>,
     pub panes: Vec<Pane>,
-    pub azimuth: f32,
-    pub elevation: f32,
-    pub zoom: f32,
-    pub steps: Option<u32>,
+    /// The pane that exports and keyboard commands act on.
+    pub focused: usize,
+    /// The camera of the linked panes.
+    pub view: View,
+    pub look: Look,
+    /// The side of preview renders in pixels.
     pub preview: u32,
     /// When the buffer last changed by typing, if not yet compiled.
-    typed: Option<Instant>,
-    /// A new program or view waits to be rendered.
-    needs_render: bool,
-    /// The change behind the program being rendered, for the hot-swap latency.
+    pub(super) typed: Option<Instant>,
+    /// Panes waiting to be drawn, in order: one is drawn per frame, so the first appears as soon as it
+    /// can.
+    queue: VecDeque<usize>,
+    /// The change behind the program being drawn, for the hot-swap latency.
     change_at: Option<Instant>,
     pub swap_latency_ms: Option<f64>,
+    /// Until when the user counts as interacting (dragging, zooming): panes render at reduced size.
+    interacting_until: Option<Instant>,
     pub status: String,
     pub show_diff: bool,
     /// Recompile only on save, not after a pause in typing.
@@ -92,7 +151,21 @@ pub struct IdeApp {
     /// The model's a[] values, kept across reloads.
     pub params: Vec<f64>,
     /// A cursor position (byte offset) the editor should move to on its next frame.
-    jump: Option<u32>,
+    pub(super) jump: Option<u32>,
+    pub pending: Option<Pending>,
+    pub export: ExportChoice,
+    pub show_export: bool,
+    pub show_settings: bool,
+    /// The path typed into the File menu's open field.
+    pub open_path: String,
+    pub recent: Vec<PathBuf>,
+    /// Where the session is saved; `None` keeps nothing (tests).
+    session_path: Option<PathBuf>,
+    session_saved: Option<Session>,
+    session_checked: Instant,
+    /// The window's inner size and the editor's width, as last drawn.
+    pub(super) window: Option<[f32; 2]>,
+    pub(super) editor_width: Option<f32>,
 }
 
 impl std::fmt::Debug for IdeApp {
@@ -104,99 +177,182 @@ impl std::fmt::Debug for IdeApp {
 }
 
 impl IdeApp {
-    /// The IDE on a file, or on the bundled example when `path` is `None`. With a `ctx`, the watcher and
-    /// the compile thread wake the UI when they have news; without, the UI polls.
+    /// The IDE on a file, or on the bundled example when `path` is `None`, with default settings and no
+    /// saved session. With a `ctx`, the watcher and the compile thread wake the UI when they have news;
+    /// without, the UI polls.
     pub fn new(path: Option<PathBuf>, ctx: Option<&egui::Context>) -> IdeApp {
-        let wake: Option<super::compile::Waker> = ctx.map(|c| {
-            let c = c.clone();
-            std::sync::Arc::new(move || c.request_repaint()) as super::compile::Waker
-        });
-        let (doc, name) = match &path {
-            Some(p) => match Document::open(p) {
-                Ok(d) => (d, p.display().to_string()),
-                Err(e) => {
-                    let mut d = Document::scratch("");
-                    d.path = Some(p.clone());
-                    let name = p.display().to_string();
-                    let mut app = IdeApp::with_document(d, name, wake);
-                    app.status = format!("can't read `{}`: {e}", p.display());
-                    return app;
-                }
-            },
-            None => {
-                let (name, text) = crate::cli::BUNDLED_EXAMPLE;
-                (Document::scratch(text), name.to_string())
-            }
-        };
-        IdeApp::with_document(doc, name, wake)
+        IdeApp::with_session(path, ctx, None)
     }
 
-    fn with_document(doc: Document, name: String, wake: Option<super::compile::Waker>) -> IdeApp {
+    /// The IDE with the session saved at `session_path` (read now, written while it runs and on exit).
+    /// Without a `path`, it reopens the session's last file if it is still there.
+    pub fn with_session(
+        path: Option<PathBuf>,
+        ctx: Option<&egui::Context>,
+        session_path: Option<PathBuf>,
+    ) -> IdeApp {
+        let wake: Option<Waker> = ctx.map(|c| {
+            let c = c.clone();
+            Arc::new(move || c.request_repaint()) as Waker
+        });
+        let (session, session_message) = match &session_path {
+            Some(p) => Session::load(p),
+            None => (Session::default(), None),
+        };
         let (gpu, gpu_error) = match Gpu::new() {
             Ok(g) => (Some(Arc::new(g)), None),
             Err(e) => (None, Some(e.to_string())),
         };
-        let watcher = doc
-            .path
+        let software = gpu
             .as_ref()
-            .and_then(|p| Watcher::with_waker(p, Some(doc.text().to_string()), wake.clone()).ok());
-        let compiler = Compiler::spawn(gpu.clone(), wake).expect("the compile thread starts");
+            .is_some_and(|g| g.info.device_type == wgpu::DeviceType::Cpu);
+        let compiler =
+            Compiler::spawn(gpu.clone(), wake.clone()).expect("the compile thread starts");
+        let (example_name, example_text) = examples::default_example();
         let mut app = IdeApp {
-            doc,
-            name,
-            watcher,
+            doc: Document::scratch(example_text),
+            name: format!("{example_name} (example)"),
+            watcher: None,
             compiler,
+            wake,
             shown: LastGood::default(),
             gpu,
             gpu_error,
-            panes: [PaneMode::General, PaneMode::Exact]
-                .into_iter()
-                .map(|mode| Pane {
-                    mode,
-                    texture: None,
-                    frame: None,
-                    unavailable: None,
-                    cpu_roots_ms: None,
-                    rect: None,
-                })
-                .collect(),
-            azimuth: 30.0,
-            elevation: 25.0,
-            zoom: 1.0,
-            steps: None,
-            preview: 256,
+            panes: session.panes.iter().cloned().map(Pane::new).collect(),
+            focused: 0,
+            view: session.view,
+            look: session.look.clone(),
+            // A software rasteriser shares the CPU with the UI: small previews keep it responsive.
+            preview: session.preview.unwrap_or(if software { 256 } else { 512 }),
             typed: None,
-            needs_render: false,
+            queue: VecDeque::new(),
             change_at: None,
             swap_latency_ms: None,
-            status: String::new(),
+            interacting_until: None,
+            status: session_message.unwrap_or_default(),
             show_diff: false,
-            on_save_only: false,
+            on_save_only: session.on_save_only,
             params: Vec::new(),
             jump: None,
+            pending: None,
+            export: session.export,
+            show_export: false,
+            show_settings: session.settings_open,
+            open_path: String::new(),
+            recent: session.recent.clone(),
+            session_path,
+            session_saved: Some(session.clone()),
+            session_checked: Instant::now(),
+            window: session.window,
+            editor_width: session.editor_width,
         };
-        if let Ok(d) = scene::directives(app.doc.text()) {
-            if let Some((az, el, _)) = d.orbit {
-                app.azimuth = az as f32;
-                app.elevation = el as f32;
+        let reopen = path.is_none();
+        match path.or_else(|| session.last_file.clone().filter(|p| p.is_file())) {
+            Some(p) => {
+                let keep_view = reopen || session.last_file.as_deref() == Some(p.as_path());
+                app.load_file(&p, keep_view);
             }
+            None => app.load_text(app.doc.clone(), app.name.clone(), false),
         }
-        app.submit(Instant::now());
         app
     }
 
-    fn submit(&mut self, since: Instant) {
-        self.compiler.submit(self.doc.text(), None, since);
+    /// Nothing waits to be compiled or drawn.
+    pub fn idle(&self) -> bool {
+        self.queue.is_empty() && self.typed.is_none()
     }
 
-    /// The render settings for the current model and view, at `size`².
-    /// The model's box and the orbit distance of its default view, from its directives.
-    fn frame(&self) -> (crate::scene::Aabb, f64) {
+    /// Whether the adapter is a software rasteriser (llvmpipe, lavapipe).
+    pub fn software(&self) -> bool {
+        self.gpu
+            .as_ref()
+            .is_some_and(|g| g.info.device_type == wgpu::DeviceType::Cpu)
+    }
+
+    /// Opens a file in place of the current document (the caller has dealt with unsaved edits).
+    fn load_file(&mut self, path: &Path, keep_view: bool) {
+        let (doc, message) = match Document::open(path) {
+            Ok(d) => (d, None),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                // A new model: the first save creates the file.
+                let mut d = Document::scratch("");
+                d.path = Some(path.to_path_buf());
+                (d, Some(format!("`{}` is a new file", path.display())))
+            }
+            Err(e) => {
+                self.status = format!("can't open `{}`: {e}", path.display());
+                return;
+            }
+        };
+        self.load_text(doc, path.display().to_string(), keep_view);
+        if let Some(m) = message {
+            self.status = m;
+        }
+        self.remember(path);
+    }
+
+    fn load_text(&mut self, doc: Document, name: String, keep_view: bool) {
+        self.watcher = doc.path.as_ref().and_then(|p| {
+            match Watcher::with_waker(p, Some(doc.text().to_string()), self.wake.clone()) {
+                Ok(w) => Some(w),
+                Err(e) => {
+                    self.status = format!("live reload is off: can't watch `{}`: {e}", p.display());
+                    None
+                }
+            }
+        });
+        self.doc = doc;
+        self.name = name;
+        self.shown = LastGood::default();
+        self.params.clear();
+        self.typed = None;
+        self.queue.clear();
+        for p in &mut self.panes {
+            p.frame = None;
+            p.texture = None;
+            p.unavailable = None;
+        }
+        if !keep_view {
+            let orbit = scene::directives(self.doc.text())
+                .ok()
+                .and_then(|d| d.orbit);
+            self.view = View::of_model(orbit);
+            for p in &mut self.panes {
+                p.state.view = self.view;
+            }
+            self.look.bbox = None;
+        }
+        self.submit(Instant::now());
+    }
+
+    fn remember(&mut self, path: &Path) {
+        let mut s = Session {
+            recent: std::mem::take(&mut self.recent),
+            ..Session::default()
+        };
+        s.remember(path);
+        self.recent = s.recent;
+    }
+
+    fn submit(&mut self, since: Instant) {
+        let mut prepare: Vec<Mode> = self
+            .panes
+            .iter()
+            .map(|p| p.state.mode)
+            .filter(|m| *m != Mode::General)
+            .collect();
+        prepare.dedup();
+        self.compiler.submit(self.doc.text(), None, since, prepare);
+    }
+
+    /// The box of the current model (the settings' override, its `-- @bbox`, else [-10,10]³) and the
+    /// distance that frames it.
+    fn frame(&self) -> (Aabb, f64) {
         let d = scene::directives(self.doc.text()).unwrap_or_default();
-        let bbox = d.bbox.unwrap_or_default();
+        let bbox = self.look.bbox.or(d.bbox).unwrap_or_default();
         let dist = match d.orbit {
-            Some((_, _, dist)) => dist,
-            None => {
+            Some((_, _, dist)) if self.look.bbox.is_none() => dist,
+            _ => {
                 let base = Camera::framing(&bbox);
                 (base.eye - base.target).length()
             }
@@ -204,34 +360,66 @@ impl IdeApp {
         (bbox, dist)
     }
 
-    /// The view as `hypercast render --orbit` takes it: azimuth, elevation, distance.
-    pub fn orbit(&self) -> (f64, f64, f64) {
-        let (_, dist) = self.frame();
-        (
-            f64::from(self.azimuth),
-            f64::from(self.elevation),
-            dist / f64::from(self.zoom),
-        )
+    /// The camera a pane uses: the shared one, or its own while unlinked.
+    pub fn pane_view(&self, pane: usize) -> View {
+        match self.panes.get(pane) {
+            Some(p) if !p.state.linked => p.state.view,
+            _ => self.view,
+        }
     }
 
-    pub fn settings(&self, size: u32) -> Settings {
+    /// The render settings of a pane at `width`×`height`.
+    pub fn pane_settings(&self, pane: usize, width: u32, height: u32) -> Settings {
         let (bbox, dist) = self.frame();
-        let camera = Camera::orbit(
-            bbox.center(),
-            f64::from(self.azimuth),
-            f64::from(self.elevation),
-            dist / f64::from(self.zoom),
-            Projection::Perspective(35.0),
-        );
-        let mut s = Settings::new(size, size, bbox, camera);
-        if let Some(n) = self.steps {
-            s.sampling = Sampling::Steps(n);
-        }
-        s.params = self.params.clone();
+        let camera = self.pane_view(pane).camera(&bbox, dist);
+        let material = self.panes.get(pane).and_then(|p| p.state.material.as_ref());
+        let mut s = self
+            .look
+            .settings(width, bbox, camera, material, &self.params);
+        s.height = height;
         s
     }
 
-    /// Takes in file events, compile outcomes and typing; renders when something changed. Called once per
+    fn interacting(&self) -> bool {
+        self.interacting_until.is_some_and(|t| Instant::now() < t)
+    }
+
+    /// The side panes are drawn at now: reduced while the user drags on a software adapter.
+    pub fn render_size(&self) -> u32 {
+        if self.software() && self.interacting() {
+            (self.preview / 2).max(64)
+        } else {
+            self.preview
+        }
+    }
+
+    fn redraw_all(&mut self) {
+        for i in 0..self.panes.len() {
+            self.redraw(i);
+        }
+    }
+
+    fn redraw(&mut self, pane: usize) {
+        if !self.queue.contains(&pane) {
+            self.queue.push_back(pane);
+        }
+    }
+
+    /// Redraws the panes that follow the shared camera (or the one pane that moved on its own).
+    fn view_changed(&mut self, pane: usize) {
+        self.interacting_until = Some(Instant::now() + INTERACTION_PAUSE);
+        if self.panes.get(pane).is_some_and(|p| !p.state.linked) {
+            self.redraw(pane);
+        } else {
+            for i in 0..self.panes.len() {
+                if self.panes[i].state.linked {
+                    self.redraw(i);
+                }
+            }
+        }
+    }
+
+    /// Takes in file events, compile outcomes and typing, and draws one waiting pane. Called once per
     /// frame; also the whole app logic for tests.
     pub fn tick(&mut self, ctx: &egui::Context) {
         let mut events = Vec::new();
@@ -270,7 +458,6 @@ impl IdeApp {
         while let Ok(o) = self.compiler.outcomes.try_recv() {
             let since = o.since;
             if self.shown.accept(o) {
-                self.needs_render = true;
                 self.change_at = Some(since);
                 let a_dim = self
                     .shown
@@ -279,76 +466,91 @@ impl IdeApp {
                     .and_then(|g| g.program.as_ref())
                     .map_or(0, |p| p.root().a_dim);
                 self.params.resize(a_dim as usize, 0.0);
+                self.redraw_all();
             }
             ctx.request_repaint();
         }
-        if self.needs_render {
-            self.needs_render = false;
+        match self.interacting_until {
+            Some(t) if Instant::now() >= t => {
+                self.interacting_until = None;
+                // Back to full resolution once the user lets go.
+                for i in 0..self.panes.len() {
+                    if self.panes[i]
+                        .frame
+                        .as_ref()
+                        .is_some_and(|f| f.width != self.preview)
+                    {
+                        self.redraw(i);
+                    }
+                }
+            }
+            Some(t) => ctx.request_repaint_after(t - Instant::now()),
+            None => {}
+        }
+        if let Some(i) = self.queue.pop_front() {
             let start = Instant::now();
-            self.render_panes(ctx);
+            self.render_pane(i, ctx);
             if let Some(t) = self.change_at.take() {
                 let ms = t.elapsed().as_secs_f64() * 1e3;
                 self.swap_latency_ms = Some(ms);
                 let compile = self.shown.good.as_ref().map_or(0.0, |g| g.compile_ms);
                 eprintln!(
-                    "hypercast: hot swap of {} took {ms:.1} ms from the change to the new frames \
-                     (compiling and pipelines {compile:.1} ms, rendering the panes {:.1} ms)",
+                    "hypercast: hot swap of {} took {ms:.1} ms from the change to the first new frame \
+                     (compiling and pipeline {compile:.1} ms, drawing pane {} {:.1} ms)",
                     self.name,
+                    i + 1,
                     start.elapsed().as_secs_f64() * 1e3
                 );
             }
+            if !self.queue.is_empty() {
+                ctx.request_repaint();
+            }
         }
+        self.keep_session(false);
     }
 
-    fn render_panes(&mut self, ctx: &egui::Context) {
+    fn render_pane(&mut self, i: usize, ctx: &egui::Context) {
         let (Some(gpu), Some(good)) = (&self.gpu, &self.shown.good) else {
             return;
         };
-        let Some(Ok(pipeline)) = &good.pipeline else {
+        let (Some(Ok(pipeline)), Some(program)) = (&good.pipeline, &good.program) else {
             return;
         };
-        let s = self.settings(self.preview);
-        let program = good.program.as_ref().expect("good outcomes have programs");
-        for pane in &mut self.panes {
-            let result: Result<Frame, RenderError> = match pane.mode {
-                PaneMode::General => {
-                    pane.unavailable = None;
-                    gpu.render(pipeline, &s, 1)
+        if i >= self.panes.len() {
+            return;
+        }
+        let size = self.render_size();
+        let s = self.pane_settings(i, size, size);
+        let mode = self.panes[i].state.mode;
+        let result = shot::render_mode(gpu, pipeline, program, &s, mode, 1);
+        let text = self.doc.text();
+        let pane = &mut self.panes[i];
+        match result {
+            Ok(shot) => {
+                pane.unavailable = None;
+                pane.cpu_roots_ms = shot.cpu_roots_ms;
+                let f = shot.frame;
+                let image = egui::ColorImage::from_rgba_unmultiplied(
+                    [f.width as usize, f.height as usize],
+                    &f.rgba,
+                );
+                match &mut pane.texture {
+                    Some(t) => t.set(image, egui::TextureOptions::LINEAR),
+                    None => {
+                        pane.texture = Some(ctx.load_texture(
+                            format!("pane-{i}"),
+                            image,
+                            egui::TextureOptions::LINEAR,
+                        ))
+                    }
                 }
-                PaneMode::Exact => match roots::analyze(program, &s.params) {
-                    Ok(solver) => {
-                        pane.unavailable = None;
-                        let start = Instant::now();
-                        let t = roots::encode(&roots::depths(&solver, &s));
-                        pane.cpu_roots_ms = Some(start.elapsed().as_secs_f64() * 1e3);
-                        gpu.render_exact(pipeline, &s, &t, 1)
-                    }
-                    Err(e) => {
-                        let lc =
-                            LineIndex::new(self.doc.text()).line_col(self.doc.text(), e.span.start);
-                        pane.unavailable = Some(format!("{} at {lc}", e.reason));
-                        continue;
-                    }
-                },
-            };
-            match result {
-                Ok(f) => {
-                    let image = egui::ColorImage::from_rgba_unmultiplied(
-                        [f.width as usize, f.height as usize],
-                        &f.rgba,
-                    );
-                    let name = format!("pane-{:?}", pane.mode);
-                    match &mut pane.texture {
-                        Some(t) => t.set(image, egui::TextureOptions::LINEAR),
-                        None => {
-                            pane.texture =
-                                Some(ctx.load_texture(name, image, egui::TextureOptions::LINEAR))
-                        }
-                    }
-                    pane.frame = Some(f);
-                }
-                Err(e) => self.status = format!("render failed: {e}"),
+                pane.frame = Some(f);
             }
+            Err(ShotError::Unavailable { span, reason, .. }) => {
+                let lc = LineIndex::new(text).line_col(text, span.start);
+                pane.unavailable = Some(format!("{reason} (at {lc})"));
+            }
+            Err(e) => self.status = format!("pane {}: render failed: {e}", i + 1),
         }
     }
 
@@ -360,413 +562,423 @@ impl IdeApp {
         }
     }
 
+    /// The session as it stands.
+    pub fn session(&self) -> Session {
+        Session {
+            last_file: self
+                .doc
+                .path
+                .as_ref()
+                .map(|p| p.canonicalize().unwrap_or_else(|_| p.clone())),
+            recent: self.recent.clone(),
+            window: self.window,
+            editor_width: self.editor_width,
+            settings_open: self.show_settings,
+            view: self.view,
+            look: self.look.clone(),
+            panes: self.panes.iter().map(|p| p.state.clone()).collect(),
+            on_save_only: self.on_save_only,
+            preview: Some(self.preview),
+            export: self.export,
+        }
+    }
+
+    /// Writes the session if it changed (at most every [`SESSION_SAVE`] unless `now`).
+    pub fn keep_session(&mut self, now: bool) {
+        let Some(path) = &self.session_path else {
+            return;
+        };
+        if !now && self.session_checked.elapsed() < SESSION_SAVE {
+            return;
+        }
+        self.session_checked = Instant::now();
+        let s = self.session();
+        if self.session_saved.as_ref() != Some(&s) {
+            if let Err(e) = s.save(path) {
+                self.status = format!("can't save the session to `{}`: {e}", path.display());
+            }
+            self.session_saved = Some(s);
+        }
+    }
+
+    fn open(&mut self, target: Pending) {
+        if self.doc.dirty() {
+            self.pending = Some(target);
+            return;
+        }
+        self.pending = None;
+        match target {
+            Pending::File(p) => self.load_file(&p, false),
+            Pending::Example(i) => {
+                if let Some((name, text)) = examples::EXAMPLES.get(i) {
+                    self.load_text(Document::scratch(text), format!("{name} (example)"), false);
+                }
+            }
+        }
+    }
+
+    fn save(&mut self) -> bool {
+        if self.doc.path.is_none() {
+            self.apply(Command::SaveAsDialog);
+            return false;
+        }
+        if let Some(w) = &self.watcher {
+            w.expect(self.doc.text());
+        }
+        let ok = match self.doc.save() {
+            Ok(()) => {
+                self.status = format!("saved {}", self.name);
+                true
+            }
+            Err(e) => {
+                self.status = format!("can't save `{}`: {e}", self.name);
+                false
+            }
+        };
+        if self.typed.take().is_some() {
+            self.submit(Instant::now());
+        }
+        ok
+    }
+
     pub fn apply(&mut self, c: Command) {
         match c {
             Command::Save => {
-                if let Some(w) = &self.watcher {
-                    w.expect(self.doc.text());
+                self.save();
+            }
+            Command::SaveAsDialog => {
+                let mut d = rfd::FileDialog::new().add_filter("HyperFun", &["hf"]);
+                if let Some(p) = &self.doc.path {
+                    if let (Some(dir), Some(file)) = (p.parent(), p.file_name()) {
+                        d = d.set_directory(dir).set_file_name(file.to_string_lossy());
+                    }
                 }
-                self.status = match self.doc.save() {
-                    Ok(()) => format!("saved {}", self.name),
-                    Err(e) => format!("can't save: {e}"),
-                };
-                if self.typed.take().is_some() {
-                    self.submit(Instant::now());
+                if let Some(p) = d.save_file() {
+                    self.apply(Command::SaveAs(p));
                 }
             }
+            Command::SaveAs(p) => match self.doc.save_as(&p) {
+                Ok(()) => {
+                    self.name = p.display().to_string();
+                    self.watcher = Watcher::with_waker(
+                        &p,
+                        Some(self.doc.text().to_string()),
+                        self.wake.clone(),
+                    )
+                    .ok();
+                    self.remember(&p);
+                    self.status = format!("saved {}", self.name);
+                }
+                Err(e) => self.status = format!("can't save `{}`: {e}", p.display()),
+            },
+            Command::OpenDialog => {
+                let mut d = rfd::FileDialog::new().add_filter("HyperFun", &["hf"]);
+                if let Some(dir) = self.doc.path.as_ref().and_then(|p| p.parent()) {
+                    d = d.set_directory(dir);
+                }
+                match d.pick_file() {
+                    Some(p) => self.apply(Command::Open(p)),
+                    None => {
+                        self.status =
+                            "no file chosen (without a desktop portal, type a path in File > Open)"
+                                .into()
+                    }
+                }
+            }
+            Command::Open(p) => self.open(Pending::File(p)),
+            Command::OpenExample(i) => self.open(Pending::Example(i)),
+            Command::Discard => {
+                if let Some(p) = self.pending.take() {
+                    let text = self.doc.text().to_string();
+                    self.doc.saved(&text);
+                    self.open(p);
+                }
+            }
+            Command::SaveThenOpen => {
+                if let Some(p) = self.pending.take() {
+                    if self.doc.path.is_some() && self.save() {
+                        self.open(p);
+                    }
+                }
+            }
+            Command::CancelOpen => self.pending = None,
             Command::Reload => {
                 if let Some(p) = self.doc.path.clone() {
                     match std::fs::read_to_string(&p) {
                         Ok(t) => {
                             self.doc.edit(&t);
                             self.doc.saved(&t);
+                            self.typed = None;
                             self.submit(Instant::now());
                         }
                         Err(e) => self.status = format!("can't read `{}`: {e}", p.display()),
                     }
                 }
             }
-            Command::Export => self.status = self.export(1024).unwrap_or_else(|e| e),
+            Command::Export => {
+                let path = self.default_export_path();
+                self.status = self.export_to(&path).unwrap_or_else(|e| e);
+            }
+            Command::ExportDialog(open) => self.show_export = open,
+            Command::SetExport(e) => self.export = e,
+            Command::ExportPick => {
+                let path = self.default_export_path();
+                let mut d = rfd::FileDialog::new().add_filter("PNG", &["png"]);
+                if let (Some(dir), Some(file)) = (path.parent(), path.file_name()) {
+                    d = d.set_file_name(file.to_string_lossy());
+                    if !dir.as_os_str().is_empty() {
+                        d = d.set_directory(dir);
+                    }
+                }
+                if let Some(p) = d.save_file() {
+                    self.apply(Command::ExportTo(p));
+                }
+            }
+            Command::ExportTo(p) => {
+                self.status = self.export_to(&p).unwrap_or_else(|e| e);
+                self.show_export = false;
+            }
             Command::Resolve(r) => {
                 self.doc.resolve(r);
                 self.show_diff = false;
                 self.submit(Instant::now());
             }
-            Command::Orbit(dx, dy) => {
-                self.azimuth -= dx * 0.4;
-                self.elevation = (self.elevation + dy * 0.4).clamp(-89.0, 89.0);
-                self.needs_render = true;
+            Command::Orbit(i, dx, dy) => {
+                self.view_mut(i).orbit(dx, dy);
+                self.view_changed(i);
             }
-            Command::Zoom(f) => {
-                self.zoom = (self.zoom * f).clamp(0.05, 50.0);
-                self.needs_render = true;
+            Command::Zoom(i, f) => {
+                self.view_mut(i).zoom_by(f);
+                self.view_changed(i);
+            }
+            Command::Pan(i, dx, dy, side) => {
+                self.view_mut(i).pan_by(dx, dy, side);
+                self.view_changed(i);
             }
             Command::Fit => {
-                self.zoom = 1.0;
-                self.needs_render = true;
+                let i = self.focused;
+                self.view_mut(i).fit();
+                self.view_changed(i);
             }
-            Command::SetSteps(s) => {
-                self.steps = s;
-                self.needs_render = true;
+            Command::ResetView => {
+                let orbit = scene::directives(self.doc.text())
+                    .ok()
+                    .and_then(|d| d.orbit);
+                let i = self.focused;
+                *self.view_mut(i) = View::of_model(orbit);
+                self.view_changed(i);
             }
-            Command::Jump(offset) => self.jump = Some(offset),
-            Command::SetParam(i, v) => {
-                if let Some(p) = self.params.get_mut(i) {
-                    *p = v;
-                    self.needs_render = true;
+            Command::SetLook(l) => {
+                if *l != self.look {
+                    self.look = *l;
+                    self.redraw_all();
                 }
             }
+            Command::SetPaneMode(i, m) => {
+                if let Some(p) = self.panes.get_mut(i) {
+                    p.state.mode = m;
+                    p.unavailable = None;
+                    self.redraw(i);
+                }
+            }
+            Command::SetLinked(i, linked) => {
+                let shared = self.view;
+                if let Some(p) = self.panes.get_mut(i) {
+                    if !linked && p.state.linked {
+                        // Unlinking starts from where the shared camera is.
+                        p.state.view = shared;
+                    }
+                    p.state.linked = linked;
+                    self.redraw(i);
+                }
+            }
+            Command::SetPaneMaterial(i, m) => {
+                if let Some(p) = self.panes.get_mut(i) {
+                    p.state.material = m;
+                    self.redraw(i);
+                }
+            }
+            Command::AddPane => {
+                if self.panes.len() < MAX_PANES {
+                    let used: Vec<Mode> = self.panes.iter().map(|p| p.state.mode).collect();
+                    let mode = Mode::ALL
+                        .into_iter()
+                        .find(|m| !used.contains(m))
+                        .unwrap_or(Mode::General);
+                    self.panes.push(Pane::new(PaneState {
+                        mode,
+                        view: self.view,
+                        ..PaneState::default()
+                    }));
+                    self.redraw(self.panes.len() - 1);
+                    self.submit_prepare();
+                }
+            }
+            Command::RemovePane(i) => {
+                if self.panes.len() > 1 && i < self.panes.len() {
+                    self.panes.remove(i);
+                    self.focused = self.focused.min(self.panes.len() - 1);
+                    self.queue.clear();
+                    self.redraw_all();
+                }
+            }
+            Command::Focus(i) => self.focused = i.min(self.panes.len().saturating_sub(1)),
+            Command::SetParam(i, v) => {
+                if let Some(p) = self.params.get_mut(i) {
+                    if *p != v {
+                        *p = v;
+                        self.interacting_until = Some(Instant::now() + INTERACTION_PAUSE);
+                        self.redraw_all();
+                    }
+                }
+            }
+            Command::SetPreview(n) => {
+                self.preview = n.clamp(64, 2048);
+                self.redraw_all();
+            }
+            Command::SetOnSaveOnly(b) => self.on_save_only = b,
+            Command::ShowSettings(b) => self.show_settings = b,
+            Command::Jump(offset) => self.jump = Some(offset),
         }
     }
 
-    /// Renders the general pane at `size`² and writes a PNG beside the model; returns a message.
-    pub fn export(&self, size: u32) -> Result<String, String> {
+    /// A new pane's mode may need a pipeline the compile thread has not built.
+    fn submit_prepare(&mut self) {
+        if let (Some(gpu), Some(Some(Ok(p)))) = (
+            self.gpu.clone(),
+            self.shown.good.as_ref().map(|g| g.pipeline.as_ref()),
+        ) {
+            let p = p.clone();
+            let modes: Vec<Mode> = self.panes.iter().map(|p| p.state.mode).collect();
+            // Off the UI thread; the pane's draw waits for it if it comes first.
+            std::thread::spawn(move || {
+                for m in modes {
+                    let _ = gpu.prepare(&p, m);
+                }
+            });
+        }
+    }
+
+    fn view_mut(&mut self, pane: usize) -> &mut View {
+        match self.panes.get_mut(pane) {
+            Some(p) if !p.state.linked => &mut p.state.view,
+            _ => &mut self.view,
+        }
+    }
+
+    /// `model.png` beside the model, or in the current folder for an example.
+    pub fn default_export_path(&self) -> PathBuf {
+        match &self.doc.path {
+            Some(p) => p.with_extension("png"),
+            None => PathBuf::from(
+                self.name
+                    .split_whitespace()
+                    .next()
+                    .unwrap_or("hypercast")
+                    .replace(".hf", ".png"),
+            ),
+        }
+    }
+
+    /// Renders the focused pane, or every available pane side by side, at the export choice's size, and
+    /// writes a PNG with the model, modes and settings in tEXt chunks. Returns a message for the status
+    /// bar.
+    pub fn export_to(&self, path: &Path) -> Result<String, String> {
         let (Some(gpu), Some(good)) = (&self.gpu, &self.shown.good) else {
             return Err("nothing to export yet".into());
         };
-        let Some(Ok(pipeline)) = &good.pipeline else {
+        let (Some(Ok(pipeline)), Some(program)) = (&good.pipeline, &good.program) else {
             return Err("nothing to export yet".into());
         };
-        let f = gpu
-            .render(pipeline, &self.settings(size), 1)
-            .map_err(|e| e.to_string())?;
-        let path = match &self.doc.path {
-            Some(p) => p.with_extension("png"),
-            None => PathBuf::from("hypercast-screenshot.png"),
+        let (w, h) = (self.export.width, self.export.height);
+        let which: Vec<usize> = if self.export.all_panes {
+            (0..self.panes.len()).collect()
+        } else {
+            vec![self.focused.min(self.panes.len() - 1)]
         };
-        image::save_buffer(
-            &path,
-            &f.rgba,
-            f.width,
-            f.height,
-            image::ExtendedColorType::Rgba8,
-        )
-        .map_err(|e| format!("can't write `{}`: {e}", path.display()))?;
-        Ok(format!("exported {}", path.display()))
-    }
-
-    fn ui_panels(&mut self, ui: &mut egui::Ui) -> Vec<Command> {
-        let mut out = Vec::new();
-        let ctx = ui.ctx().clone();
-        if ctx.input_mut(|i| i.consume_key(egui::Modifiers::COMMAND, egui::Key::S)) {
-            out.push(Command::Save);
-        }
-        if ctx.input_mut(|i| i.consume_key(egui::Modifiers::COMMAND, egui::Key::R)) {
-            out.push(Command::Reload);
-        }
-        if ctx.input_mut(|i| i.consume_key(egui::Modifiers::COMMAND, egui::Key::E)) {
-            out.push(Command::Export);
-        }
-        // F fits the view, unless the editor (or any text field) has the keyboard.
-        let typing = ctx.memory(|m| m.focused().is_some());
-        if !typing && ctx.input_mut(|i| i.consume_key(egui::Modifiers::NONE, egui::Key::F)) {
-            out.push(Command::Fit);
-        }
-        egui::Panel::top("menu").show(ui, |ui| {
-            ui.horizontal(|ui| {
-                if ui.button("Save").clicked() {
-                    out.push(Command::Save);
+        let mut frames = Vec::new();
+        let mut info = Vec::new();
+        let mut skipped = Vec::new();
+        for i in which {
+            let s = self.pane_settings(i, w, h);
+            let mode = self.panes[i].state.mode;
+            match shot::render_mode(gpu, pipeline, program, &s, mode, 1) {
+                Ok(p) => {
+                    frames.push(p.frame);
+                    info.push((mode, s));
                 }
-                if ui.button("Reload").clicked() {
-                    out.push(Command::Reload);
+                Err(ShotError::Unavailable { .. }) if self.export.all_panes => {
+                    skipped.push(mode.name())
                 }
-                if ui.button("Export screenshot").clicked() {
-                    out.push(Command::Export);
-                }
-                ui.separator();
-                let mut auto = self.steps.is_none();
-                if ui.checkbox(&mut auto, "auto intervals").changed() {
-                    out.push(Command::SetSteps(if auto { None } else { Some(64) }));
-                }
-                if let Some(mut n) = self.steps {
-                    if ui
-                        .add(egui::Slider::new(&mut n, 4..=1024).text("intervals"))
-                        .changed()
-                    {
-                        out.push(Command::SetSteps(Some(n)));
-                    }
-                }
-                if ui.button("Fit").clicked() {
-                    out.push(Command::Fit);
-                }
-                ui.checkbox(&mut self.on_save_only, "on save only");
-                for (i, v) in self.params.iter().enumerate() {
-                    let mut x = *v;
-                    if ui
-                        .add(
-                            egui::DragValue::new(&mut x)
-                                .speed(0.05)
-                                .prefix(format!("a[{}] ", i + 1)),
-                        )
-                        .changed()
-                    {
-                        out.push(Command::SetParam(i, x));
-                    }
-                }
-            });
-        });
-        egui::Panel::bottom("status").show(ui, |ui| {
-            ui.horizontal(|ui| {
-                let dirty = if self.doc.dirty() { " (modified)" } else { "" };
-                ui.label(format!("{}{dirty}", self.name));
-                ui.separator();
-                if let Some(ms) = self.swap_latency_ms {
-                    ui.label(format!("hot swap {ms:.0} ms"));
-                }
-                if let Some(e) = &self.gpu_error {
-                    ui.colored_label(egui::Color32::RED, e);
-                }
-                if self
-                    .gpu
-                    .as_ref()
-                    .is_some_and(|g| g.info.device_type == wgpu::DeviceType::Cpu)
-                {
-                    ui.label("software renderer");
-                }
-                ui.label(&self.status);
-            });
-        });
-        egui::Panel::bottom("diagnostics")
-            .resizable(true)
-            .default_size(110.0)
-            .show(ui, |ui| {
-                let text = self.doc.text().to_string();
-                let index = LineIndex::new(&text);
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    if self.shown.diagnostics.is_empty() {
-                        ui.label("no problems");
-                    }
-                    for d in &self.shown.diagnostics {
-                        let lc = index.line_col(&text, d.span.start);
-                        let color = match d.severity {
-                            Severity::Error => egui::Color32::from_rgb(230, 90, 80),
-                            Severity::Warning => egui::Color32::from_rgb(220, 180, 60),
-                        };
-                        let r = ui.add(
-                            egui::Label::new(
-                                egui::RichText::new(format!("{lc}: {}", d.message)).color(color),
-                            )
-                            .sense(egui::Sense::click()),
-                        );
-                        if r.clicked() {
-                            out.push(Command::Jump(d.span.start));
-                        }
-                        if let Some(h) = &d.hint {
-                            r.on_hover_text(h);
-                        }
-                    }
-                });
-            });
-        if let Some(c) = self.doc.conflict.clone() {
-            egui::Window::new("The file changed on disk").show(&ctx, |ui| {
-                ui.label("You have unsaved edits, and the file changed on disk.");
-                ui.horizontal(|ui| {
-                    if ui.button("Keep mine").clicked() {
-                        out.push(Command::Resolve(Resolution::KeepMine));
-                    }
-                    if ui.button("Load theirs").clicked() {
-                        out.push(Command::Resolve(Resolution::LoadTheirs));
-                    }
-                    ui.toggle_value(&mut self.show_diff, "Show the difference");
-                });
-                if self.show_diff {
-                    egui::ScrollArea::vertical()
-                        .max_height(300.0)
-                        .show(ui, |ui| {
-                            ui.monospace(diff(self.doc.text(), &c.theirs));
-                        });
-                }
-            });
-        }
-        egui::Panel::left("editor")
-            .resizable(true)
-            .default_size(420.0)
-            .show(ui, |ui| {
-                let mut text = self.doc.text().to_string();
-                let (output, _) = egui_code_editor::CodeEditor::default()
-                    .id_source("hyperfun")
-                    .with_fontsize(13.0)
-                    .with_numlines(true)
-                    .vscroll(true)
-                    .show(ui, &mut text, &syntax());
-                let id = output.response.response.id;
-                if let Some(offset) = self.jump.take() {
-                    let ci = char_index(&text, offset);
-                    let mut state = output.state.clone();
-                    state
-                        .cursor
-                        .set_char_range(Some(egui::text::CCursorRange::one(
-                            egui::text::CCursor::new(ci),
-                        )));
-                    state.store(ui.ctx(), id);
-                    ui.ctx().memory_mut(|m| m.request_focus(id));
-                }
-                self.squiggles(ui, &output, &text);
-                self.type_text(&text);
-            });
-        egui::CentralPanel::default().show(ui, |ui| {
-            ui.columns(self.panes.len(), |cols| {
-                for (pane, ui) in self.panes.iter_mut().zip(cols.iter_mut()) {
-                    let title = match pane.mode {
-                        PaneMode::General => "general",
-                        PaneMode::Exact => "exact roots",
-                    };
-                    ui.heading(title);
-                    if let Some(why) = &pane.unavailable {
-                        ui.add_enabled(false, egui::Label::new(format!("unavailable: {why}")));
-                        continue;
-                    }
-                    if let Some(t) = &pane.texture {
-                        let side = ui
-                            .available_width()
-                            .min(ui.available_height() - 30.0)
-                            .max(64.0);
-                        let r = ui.add(
-                            egui::Image::new(t)
-                                .fit_to_exact_size(egui::vec2(side, side))
-                                .sense(egui::Sense::click_and_drag()),
-                        );
-                        pane.rect = Some(r.rect);
-                        if r.dragged() {
-                            let d = r.drag_delta();
-                            out.push(Command::Orbit(d.x, d.y));
-                        }
-                        if r.hovered() {
-                            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
-                            if scroll != 0.0 {
-                                out.push(Command::Zoom((scroll * 0.01).exp()));
-                            }
-                        }
-                    }
-                    if let Some(f) = &pane.frame {
-                        let roots = pane
-                            .cpu_roots_ms
-                            .map_or(String::new(), |ms| format!(" + {ms:.1} ms CPU roots"));
-                        ui.label(format!(
-                            "{:.1} ms{roots}, {:.1} F-evaluations per pixel",
-                            f.median_frame_ms(),
-                            f.mean_evals()
-                        ));
-                    }
-                }
-            });
-        });
-        out
-    }
-}
-
-/// The character index of a byte offset (egui's cursors count characters).
-fn char_index(text: &str, offset: u32) -> usize {
-    text.get(..(offset as usize).min(text.len()))
-        .map_or(0, |t| t.chars().count())
-}
-
-impl IdeApp {
-    /// Wavy underlines at the diagnostics' spans, a marker in the gutter, and the message on hover. While
-    /// the user is typing they are drawn faintly, and they never move the text.
-    fn squiggles(&self, ui: &egui::Ui, output: &egui::text_edit::TextEditOutput, text: &str) {
-        let painter = ui
-            .painter()
-            .with_clip_rect(output.text_clip_rect.expand2(egui::vec2(12.0, 2.0)));
-        let soft = self.typed.is_some();
-        for (k, d) in self.shown.diagnostics.iter().enumerate() {
-            let (a, b) = (char_index(text, d.span.start), char_index(text, d.span.end));
-            let at = |c: usize| {
-                output
-                    .galley
-                    .pos_from_cursor(egui::text::CCursor::new(c))
-                    .translate(output.galley_pos.to_vec2())
-            };
-            let (ra, rb) = (at(a), at(b.max(a + 1)));
-            let x1 = if (rb.min.y - ra.min.y).abs() < 1.0 {
-                rb.min.x
-            } else {
-                ra.min.x + 8.0
-            };
-            let x1 = x1.max(ra.min.x + 6.0);
-            let base = match d.severity {
-                Severity::Error => egui::Color32::from_rgb(235, 80, 70),
-                Severity::Warning => egui::Color32::from_rgb(225, 185, 60),
-            };
-            let color = if soft {
-                base.gamma_multiply(0.35)
-            } else {
-                base
-            };
-            let y = ra.max.y - 1.0;
-            let mut points = Vec::new();
-            let mut x = ra.min.x;
-            let mut up = true;
-            while x <= x1 {
-                points.push(egui::pos2(x, if up { y - 1.5 } else { y + 1.0 }));
-                up = !up;
-                x += 2.5;
+                Err(e) => return Err(format!("export failed: {e}")),
             }
-            painter.add(egui::Shape::line(points, egui::Stroke::new(1.2, color)));
-            // The gutter marker, just left of the text.
-            painter.circle_filled(
-                egui::pos2(output.galley_pos.x - 5.0, ra.center().y),
-                3.0,
-                color,
-            );
-            let rect =
-                egui::Rect::from_min_max(egui::pos2(ra.min.x, ra.min.y), egui::pos2(x1, ra.max.y));
-            let r = ui.interact(
-                rect,
-                ui.scope_id().with(("diagnostic", k)),
-                egui::Sense::hover(),
-            );
-            r.on_hover_text(&d.message);
         }
+        if frames.is_empty() {
+            return Err("no pane can be exported for this model".into());
+        }
+        let refs: Vec<&Frame> = frames.iter().collect();
+        let (iw, ih, rgba) = shot::side_by_side(&refs);
+        let source = self
+            .doc
+            .path
+            .as_ref()
+            .map_or(self.name.clone(), |p| p.display().to_string());
+        let panes: Vec<(Mode, &Settings)> = info.iter().map(|(m, s)| (*m, s)).collect();
+        let png = shot::encode_png(iw, ih, &rgba, &shot::metadata(&source, &panes))
+            .map_err(|e| format!("can't encode the PNG: {e}"))?;
+        std::fs::write(path, png).map_err(|e| format!("can't write `{}`: {e}", path.display()))?;
+        let skipped = if skipped.is_empty() {
+            String::new()
+        } else {
+            format!(" (left out, unavailable: {})", skipped.join(", "))
+        };
+        Ok(format!("exported {iw}x{ih} to {}{skipped}", path.display()))
     }
-}
-
-/// HyperFun highlighting: keywords, built-ins and library names.
-pub fn syntax() -> egui_code_editor::Syntax {
-    let mut s = egui_code_editor::Syntax {
-        language: "HyperFun",
-        case_sensitive: false,
-        comment: "--",
-        comment_multiline: ["--[[", "]]--"],
-        ..Default::default()
-    };
-    s.keywords = [
-        "array", "if", "then", "else", "endif", "while", "loop", "endloop", "and", "or", "not",
-        "xor",
-    ]
-    .into_iter()
-    .collect();
-    s.types = ["x", "a", "s"].into_iter().collect();
-    s.special = crate::builtins::FUNCS.iter().map(|f| f.name).collect();
-    s
 }
 
 impl eframe::App for IdeApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         self.tick(&ctx);
-        for c in self.ui_panels(ui) {
+        for c in super::ui::panels(self, ui) {
             self.apply(c);
         }
-        if self.needs_render || self.typed.is_some() {
+        if !self.queue.is_empty() || self.typed.is_some() {
             ctx.request_repaint();
         }
-        // The watcher and the compile thread wake the UI; this is only a safety net.
-        ctx.request_repaint_after(Duration::from_secs(1));
+    }
+
+    fn on_exit(&mut self) {
+        self.keep_session(true);
     }
 }
 
-/// Opens the IDE window.
+/// Opens the IDE window, with the session in the user's state directory.
 pub fn run(path: Option<PathBuf>) -> eframe::Result {
+    let session = Session::default_path();
+    // Only a peek: the app reads the session properly (and reports a broken one).
+    let size = session
+        .as_ref()
+        .and_then(|p| std::fs::read_to_string(p).ok())
+        .and_then(|t| serde_json::from_str::<Session>(&t).ok())
+        .and_then(|s| s.window)
+        .filter(|[w, h]| *w >= 200.0 && *h >= 150.0)
+        .unwrap_or([1280.0, 760.0]);
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
-            .with_inner_size([1200.0, 720.0])
+            .with_inner_size(size)
             .with_title("hypercast"),
         ..Default::default()
     };
     eframe::run_native(
         "hypercast",
         options,
-        Box::new(move |cc| Ok(Box::new(IdeApp::new(path, Some(&cc.egui_ctx))))),
+        Box::new(move |cc| {
+            Ok(Box::new(IdeApp::with_session(
+                path,
+                Some(&cc.egui_ctx),
+                session,
+            )))
+        }),
     )
 }

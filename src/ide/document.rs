@@ -38,12 +38,12 @@ pub struct Document {
 }
 
 impl Document {
-    /// A document not backed by a file (a bundled example).
+    /// A document not backed by a file (a bundled example). It counts as modified once edited.
     pub fn scratch(text: &str) -> Document {
         Document {
             path: None,
             buffer: text.to_string(),
-            disk: None,
+            disk: Some(text.to_string()),
             conflict: None,
         }
     }
@@ -105,6 +105,15 @@ impl Document {
     pub fn saved(&mut self, text: &str) {
         self.disk = Some(text.to_string());
         self.conflict = None;
+    }
+
+    /// Writes the buffer to `path`, which becomes the document's file.
+    pub fn save_as(&mut self, path: &Path) -> std::io::Result<()> {
+        let text = self.buffer.clone();
+        std::fs::write(path, &text)?;
+        self.path = Some(path.to_path_buf());
+        self.saved(&text);
+        Ok(())
     }
 
     /// Saves the buffer to its file.

@@ -12,4 +12,8 @@
 pub mod app;
 pub mod compile;
 pub mod document;
+pub mod examples;
+pub mod session;
+pub mod ui;
+pub mod view;
 pub mod watch;

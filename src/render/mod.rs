@@ -54,6 +54,9 @@ pub struct ModelPipeline {
     exact: OnceLock<wgpu::RenderPipeline>,
     /// Procedural exact roots (`fs_procedural`, which solves the leaves per pixel).
     procedural: OnceLock<wgpu::RenderPipeline>,
+    /// Held while a lazy pipeline is built, so that a second thread waits for it instead of compiling
+    /// the same shader again.
+    building: std::sync::Mutex<()>,
     layout: wgpu::BindGroupLayout,
     exact_layout: wgpu::BindGroupLayout,
     procedural_layout: wgpu::BindGroupLayout,
@@ -446,6 +449,7 @@ impl Gpu {
             general,
             exact: OnceLock::new(),
             procedural: OnceLock::new(),
+            building: std::sync::Mutex::new(()),
             layout,
             exact_layout,
             procedural_layout,
@@ -512,12 +516,15 @@ impl Gpu {
         if let Some(done) = cell.get() {
             return Ok(done);
         }
+        let _guard = p.building.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(done) = cell.get() {
+            return Ok(done);
+        }
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let made = self.entry_pipeline(&p.module, layout, entry);
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Gpu(e.to_string()));
         }
-        // Two threads may race to build it; either result is the same pipeline.
         Ok(cell.get_or_init(|| made))
     }
 

@@ -396,7 +396,7 @@ fn the_session_is_kept_across_runs() {
     app.apply(Command::SetLook(Box::new(look)));
     app.apply(Command::SetOnSaveOnly(true));
     let saved = app.session();
-    app.keep_session(true);
+    let _ = app.keep_session(true);
     drop(app);
 
     // No file on the command line: the last one comes back, as it was left.

@@ -17,7 +17,7 @@ fn settle(w: &Watcher, quiet: Duration) -> Vec<FileEvent> {
     let mut out = Vec::new();
     let deadline = Instant::now() + Duration::from_secs(10);
     while Instant::now() < deadline {
-        match w.events.recv_timeout(quiet) {
+        match w.events.recv_timeout(quiet).map(|s| s.event) {
             Ok(e) => out.push(e),
             Err(_) => break,
         }

@@ -7,7 +7,7 @@ use super::document::{Document, External, Resolution};
 use super::examples;
 use super::session::{ExportChoice, PaneState, Session};
 use super::view::{Look, View};
-use super::watch::{FileEvent, Watcher};
+use super::watch::{FileEvent, Seen, Watcher};
 use crate::hyperfun::diag::LineIndex;
 use crate::render::{Frame, Gpu};
 use crate::scene::{self, Aabb, Camera, Material, Mode, Settings};
@@ -142,6 +142,14 @@ pub struct IdeApp {
     /// The change behind the program being drawn, for the hot-swap latency.
     change_at: Option<Instant>,
     pub swap_latency_ms: Option<f64>,
+    /// A hot swap whose first pane is drawn and waits to be on screen: (change, compile ms, draw ms,
+    /// pane).
+    swap_shown: Option<(Instant, f64, f64, usize)>,
+    /// The worker building pipelines for queued panes, and for which model.
+    preparing: Option<(
+        Arc<crate::render::ModelPipeline>,
+        std::thread::JoinHandle<()>,
+    )>,
     /// Until when the user counts as interacting (dragging, zooming): panes render at reduced size.
     interacting_until: Option<Instant>,
     pub status: String,
@@ -228,6 +236,8 @@ impl IdeApp {
             queue: VecDeque::new(),
             change_at: None,
             swap_latency_ms: None,
+            swap_shown: None,
+            preparing: None,
             interacting_until: None,
             status: session_message.unwrap_or_default(),
             show_diff: false,
@@ -335,14 +345,7 @@ impl IdeApp {
     }
 
     fn submit(&mut self, since: Instant) {
-        let mut prepare: Vec<Mode> = self
-            .panes
-            .iter()
-            .map(|p| p.state.mode)
-            .filter(|m| *m != Mode::General)
-            .collect();
-        prepare.dedup();
-        self.compiler.submit(self.doc.text(), None, since, prepare);
+        self.compiler.submit(self.doc.text(), None, since);
     }
 
     /// The box of the current model (the settings' override, its `-- @bbox`, else [-10,10]³) and the
@@ -428,12 +431,12 @@ impl IdeApp {
                 events.push(e);
             }
         }
-        for e in events {
-            match e {
+        for Seen { event, at } in events {
+            match event {
                 FileEvent::Changed(text) => match self.doc.external(&text) {
                     External::Reloaded => {
                         self.status = "reloaded from disk".into();
-                        self.submit(Instant::now());
+                        self.submit(at);
                     }
                     External::Conflict => {
                         self.status =
@@ -487,26 +490,79 @@ impl IdeApp {
             Some(t) => ctx.request_repaint_after(t - Instant::now()),
             None => {}
         }
-        if let Some(i) = self.queue.pop_front() {
+        // The frame that showed the first new pane has been painted by the time the next tick runs, so
+        // the latency counts the UI's paint too.
+        if let Some((t, compile, draw, pane)) = self.swap_shown.take() {
+            let ms = t.elapsed().as_secs_f64() * 1e3;
+            self.swap_latency_ms = Some(ms);
+            eprintln!(
+                "hypercast: hot swap of {} took {ms:.1} ms from the change to the first new frame on \
+                 screen (compiling and pipeline {compile:.1} ms, drawing pane {pane} {draw:.1} ms)",
+                self.name
+            );
+        }
+        if let Some(i) = self.next_pane() {
             let start = Instant::now();
             self.render_pane(i, ctx);
             if let Some(t) = self.change_at.take() {
-                let ms = t.elapsed().as_secs_f64() * 1e3;
-                self.swap_latency_ms = Some(ms);
                 let compile = self.shown.good.as_ref().map_or(0.0, |g| g.compile_ms);
-                eprintln!(
-                    "hypercast: hot swap of {} took {ms:.1} ms from the change to the first new frame \
-                     (compiling and pipeline {compile:.1} ms, drawing pane {} {:.1} ms)",
-                    self.name,
-                    i + 1,
-                    start.elapsed().as_secs_f64() * 1e3
-                );
+                let draw = start.elapsed().as_secs_f64() * 1e3;
+                self.swap_shown = Some((t, compile, draw, i + 1));
             }
-            if !self.queue.is_empty() {
-                ctx.request_repaint();
-            }
+            ctx.request_repaint();
         }
-        self.keep_session(false);
+        if let Some(later) = self.keep_session(false) {
+            ctx.request_repaint_after(later);
+        }
+    }
+
+    /// The next queued pane whose pipeline is built. When the rest wait for pipelines, a worker builds
+    /// them (once the last hot swap is on screen, so that it doesn't compete with the first frame) and
+    /// wakes the UI when done; the UI never blocks on a shader compile.
+    fn next_pane(&mut self) -> Option<usize> {
+        let (gpu, pipeline) = match (&self.gpu, &self.shown.good) {
+            (Some(gpu), Some(good)) => match &good.pipeline {
+                Some(Ok(p)) => (gpu.clone(), p.clone()),
+                _ => return self.queue.pop_front(),
+            },
+            _ => return self.queue.pop_front(),
+        };
+        let mode = |i: usize| self.panes.get(i).map_or(Mode::General, |p| p.state.mode);
+        if let Some(k) = self
+            .queue
+            .iter()
+            .position(|&i| gpu.ready(&pipeline, mode(i)))
+        {
+            return self.queue.remove(k);
+        }
+        let (busy, tried) = match &self.preparing {
+            Some((p, h)) if Arc::ptr_eq(p, &pipeline) => (!h.is_finished(), h.is_finished()),
+            _ => (false, false),
+        };
+        if tried {
+            // The worker is done and a pipeline is still missing: it failed, and the draw says why.
+            return self.queue.pop_front();
+        }
+        if self.queue.is_empty() || busy || self.swap_shown.is_some() {
+            return None;
+        }
+        let modes: Vec<Mode> = self.queue.iter().map(|&i| mode(i)).collect();
+        let wake = self.wake.clone();
+        let p = pipeline.clone();
+        let handle = std::thread::spawn(move || {
+            for m in modes {
+                // A failure shows up again, with its message, when the pane draws.
+                if gpu.prepare(&p, m).is_err() {
+                    break;
+                }
+            }
+            if let Some(w) = wake {
+                w();
+            }
+        });
+        self.preparing = Some((pipeline, handle));
+        // Without a waker (tests), the next tick looks again.
+        None
     }
 
     fn render_pane(&mut self, i: usize, ctx: &egui::Context) {
@@ -565,11 +621,12 @@ impl IdeApp {
     /// The session as it stands.
     pub fn session(&self) -> Session {
         Session {
+            // Absolute, so that the next run finds it from any folder.
             last_file: self
                 .doc
                 .path
                 .as_ref()
-                .map(|p| p.canonicalize().unwrap_or_else(|_| p.clone())),
+                .map(|p| std::path::absolute(p).unwrap_or_else(|_| p.clone())),
             recent: self.recent.clone(),
             window: self.window,
             editor_width: self.editor_width,
@@ -583,13 +640,13 @@ impl IdeApp {
         }
     }
 
-    /// Writes the session if it changed (at most every [`SESSION_SAVE`] unless `now`).
-    pub fn keep_session(&mut self, now: bool) {
-        let Some(path) = &self.session_path else {
-            return;
-        };
-        if !now && self.session_checked.elapsed() < SESSION_SAVE {
-            return;
+    /// Writes the session if it changed (at most every [`SESSION_SAVE`] unless `now`). Returns when to
+    /// look again, if a change waits.
+    pub fn keep_session(&mut self, now: bool) -> Option<Duration> {
+        let path = self.session_path.as_ref()?;
+        let due = SESSION_SAVE.saturating_sub(self.session_checked.elapsed());
+        if !now && !due.is_zero() {
+            return (self.session_saved.as_ref() != Some(&self.session())).then_some(due);
         }
         self.session_checked = Instant::now();
         let s = self.session();
@@ -599,6 +656,7 @@ impl IdeApp {
             }
             self.session_saved = Some(s);
         }
+        None
     }
 
     fn open(&mut self, target: Pending) {
@@ -811,7 +869,6 @@ impl IdeApp {
                         ..PaneState::default()
                     }));
                     self.redraw(self.panes.len() - 1);
-                    self.submit_prepare();
                 }
             }
             Command::RemovePane(i) => {
@@ -839,23 +896,6 @@ impl IdeApp {
             Command::SetOnSaveOnly(b) => self.on_save_only = b,
             Command::ShowSettings(b) => self.show_settings = b,
             Command::Jump(offset) => self.jump = Some(offset),
-        }
-    }
-
-    /// A new pane's mode may need a pipeline the compile thread has not built.
-    fn submit_prepare(&mut self) {
-        if let (Some(gpu), Some(Some(Ok(p)))) = (
-            self.gpu.clone(),
-            self.shown.good.as_ref().map(|g| g.pipeline.as_ref()),
-        ) {
-            let p = p.clone();
-            let modes: Vec<Mode> = self.panes.iter().map(|p| p.state.mode).collect();
-            // Off the UI thread; the pane's draw waits for it if it comes first.
-            std::thread::spawn(move || {
-                for m in modes {
-                    let _ = gpu.prepare(&p, m);
-                }
-            });
         }
     }
 
@@ -949,7 +989,7 @@ impl eframe::App for IdeApp {
     }
 
     fn on_exit(&mut self) {
-        self.keep_session(true);
+        let _ = self.keep_session(true);
     }
 }
 

@@ -9,7 +9,6 @@ use crate::codegen::wgsl;
 use crate::hyperfun::{self, diag::Diagnostic, Options};
 use crate::ir::Program;
 use crate::render::{Gpu, ModelPipeline, RenderError};
-use crate::scene::Mode;
 use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::Arc;
 use std::time::Instant;
@@ -22,9 +21,6 @@ pub struct Job {
     pub object: Option<String>,
     /// When the change that caused this job happened (a file write, a keystroke), for the hot-swap latency.
     pub since: Instant,
-    /// Modes besides general whose pipelines to build after the outcome is sent, so that the UI thread
-    /// does not wait for their shader compiles.
-    pub prepare: Vec<Mode>,
 }
 
 /// What compiling one job gave.
@@ -72,22 +68,11 @@ impl Compiler {
                     while let Ok(newer) = job_rx.try_recv() {
                         job = newer;
                     }
-                    let outcome = compile(&job, gpu.as_deref());
-                    let built = match &outcome.pipeline {
-                        Some(Ok(p)) => Some(p.clone()),
-                        _ => None,
-                    };
-                    if out_tx.send(outcome).is_err() {
+                    if out_tx.send(compile(&job, gpu.as_deref())).is_err() {
                         return;
                     }
                     if let Some(w) = &wake {
                         w();
-                    }
-                    // A failure here shows up again, with its message, when the pane draws.
-                    if let (Some(gpu), Some(p)) = (&gpu, built) {
-                        for &m in &job.prepare {
-                            let _ = gpu.prepare(&p, m);
-                        }
                     }
                 }
             })?;
@@ -99,20 +84,13 @@ impl Compiler {
     }
 
     /// Queues a text; returns its generation.
-    pub fn submit(
-        &mut self,
-        text: &str,
-        object: Option<String>,
-        since: Instant,
-        prepare: Vec<Mode>,
-    ) -> u64 {
+    pub fn submit(&mut self, text: &str, object: Option<String>, since: Instant) -> u64 {
         self.next += 1;
         let _ = self.jobs.send(Job {
             generation: self.next,
             text: text.to_string(),
             object,
             since,
-            prepare,
         });
         self.next
     }
@@ -183,10 +161,10 @@ mod tests {
     fn a_failed_compile_keeps_the_last_good_program() {
         let mut c = Compiler::spawn(None, None).unwrap();
         let mut shown = LastGood::default();
-        let g1 = c.submit(GOOD, None, Instant::now(), Vec::new());
+        let g1 = c.submit(GOOD, None, Instant::now());
         assert!(shown.accept(c.outcomes.recv().unwrap()));
         assert_eq!(shown.good.as_ref().unwrap().generation, g1);
-        c.submit("m(x[3], a[1]) { m = ; }", None, Instant::now(), Vec::new());
+        c.submit("m(x[3], a[1]) { m = ; }", None, Instant::now());
         assert!(!shown.accept(c.outcomes.recv().unwrap()));
         assert_eq!(
             shown.good.as_ref().unwrap().generation,
@@ -194,7 +172,7 @@ mod tests {
             "the old program stays"
         );
         assert_eq!(shown.diagnostics.len(), 1);
-        let g3 = c.submit(GOOD, None, Instant::now(), Vec::new());
+        let g3 = c.submit(GOOD, None, Instant::now());
         assert!(shown.accept(c.outcomes.recv().unwrap()));
         assert_eq!(shown.good.as_ref().unwrap().generation, g3);
         assert!(shown.diagnostics.is_empty());
@@ -209,7 +187,6 @@ mod tests {
                 &GOOD.replace("1 -", &format!("{i} -")),
                 None,
                 Instant::now(),
-                Vec::new(),
             );
         }
         let mut seen = Vec::new();

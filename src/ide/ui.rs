@@ -540,7 +540,9 @@ fn viewports(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>) {
 /// Draws one pane; returns where its image is.
 fn pane(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) -> Option<egui::Rect> {
     let p = &app.panes[i];
-    ui.horizontal(|ui| {
+    // Measured before the header, which may wrap but must not widen the column.
+    let width = ui.available_width();
+    ui.horizontal_wrapped(|ui| {
         let mut mode = p.state.mode;
         egui::ComboBox::from_id_salt(("mode", i))
             .selected_text(mode_title(mode))
@@ -555,26 +557,26 @@ fn pane(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) -> Op
         let mut linked = p.state.linked;
         if ui
             .toggle_value(&mut linked, "linked")
-            .on_hover_text("follow the shared camera")
+            .on_hover_text("follow the shared camera; off, this pane has its own")
             .changed()
         {
             out.push(Command::SetLinked(i, linked));
         }
-        let mut own = p.state.material.is_some();
-        if ui.toggle_value(&mut own, "own material").changed() {
-            out.push(Command::SetPaneMaterial(
-                i,
-                own.then_some(app.look.material),
-            ));
-        }
-        if app.panes.len() > 1
-            && ui
-                .small_button("close")
-                .on_hover_text("close the pane")
+        ui.menu_button("...", |ui| {
+            let mut own = p.state.material.is_some();
+            if ui.checkbox(&mut own, "own material").changed() {
+                out.push(Command::SetPaneMaterial(
+                    i,
+                    own.then_some(app.look.material),
+                ));
+            }
+            if ui
+                .add_enabled(app.panes.len() > 1, egui::Button::new("close the pane"))
                 .clicked()
-        {
-            out.push(Command::RemovePane(i));
-        }
+            {
+                out.push(Command::RemovePane(i));
+            }
+        });
     });
     if let Some(m) = p.state.material {
         let mut m2 = m;
@@ -608,10 +610,7 @@ fn pane(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) -> Op
         );
         return None;
     };
-    let side = ui
-        .available_width()
-        .min(ui.available_height() - 24.0)
-        .max(64.0);
+    let side = width.min(ui.available_height() - 24.0).max(64.0);
     let r = ui.add(
         egui::Image::new(t)
             .fit_to_exact_size(egui::vec2(side, side))

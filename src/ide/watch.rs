@@ -14,6 +14,14 @@ use std::sync::mpsc::{channel, Receiver};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
+/// An event with the time of the first file-system event behind it (the write, before the debouncer
+/// waited), from which the IDE measures its hot-swap latency.
+#[derive(Clone, Debug)]
+pub struct Seen {
+    pub event: FileEvent,
+    pub at: std::time::Instant,
+}
+
 /// What happened to the watched file.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum FileEvent {
@@ -38,7 +46,7 @@ pub enum WatchError {
 pub struct Watcher {
     _debouncer: Debouncer<RecommendedWatcher, RecommendedCache>,
     last: Arc<Mutex<Option<String>>>,
-    pub events: Receiver<FileEvent>,
+    pub events: Receiver<Seen>,
 }
 
 impl std::fmt::Debug for Watcher {
@@ -48,7 +56,7 @@ impl std::fmt::Debug for Watcher {
 }
 
 /// How long the debouncer gathers the events of one save.
-pub const DEBOUNCE: Duration = Duration::from_millis(30);
+pub const DEBOUNCE: Duration = Duration::from_millis(15);
 
 /// A file counts as written once two reads this far apart agree.
 const STABLE: Duration = Duration::from_millis(15);
@@ -86,6 +94,11 @@ impl Watcher {
             if !ours {
                 return;
             }
+            let at = events
+                .iter()
+                .map(|e| e.time)
+                .min()
+                .unwrap_or_else(std::time::Instant::now);
             // Wait until the file stops changing: a burst of saves, or an editor's truncate-then-write, then
             // yields its final content only, instead of every half-written state.
             let mut bytes = std::fs::read(&file);
@@ -124,7 +137,7 @@ impl Watcher {
                 }
                 Err(e) => FileEvent::Unreadable(e.to_string()),
             };
-            let _ = tx.send(event);
+            let _ = tx.send(Seen { event, at });
             if let Some(w) = &wake {
                 w();
             }

@@ -528,8 +528,17 @@ impl Gpu {
         Ok(cell.get_or_init(|| made))
     }
 
-    /// Builds a mode's pipeline ahead of its first draw (the compile thread does this, so that the UI
-    /// thread doesn't wait for a shader compile).
+    /// Whether a mode's pipeline is built (a draw in that mode won't wait for a shader compile).
+    pub fn ready(&self, p: &ModelPipeline, mode: Mode) -> bool {
+        match mode {
+            Mode::General => true,
+            Mode::Exact => p.exact.get().is_some(),
+            Mode::Procedural => p.procedural.get().is_some(),
+        }
+    }
+
+    /// Builds a mode's pipeline ahead of its first draw (the IDE does this on a worker thread, so that
+    /// the UI thread doesn't wait for a shader compile).
     pub fn prepare(&self, p: &ModelPipeline, mode: Mode) -> Result<(), RenderError> {
         self.mode_pipeline(p, mode).map(|_| ())
     }

@@ -74,6 +74,9 @@ fn rc_clip(o: vec3<f32>, d: vec3<f32>) -> vec2<f32> {
     return vec2<f32>(max(max(max(lo.x, lo.y), lo.z), 0.0), min(min(hi.x, hi.y), hi.z));
 }
 
+// Every F evaluation of a mode sits at one call site inside a loop (one in the walk, one in Newton, one in
+// the normals), not one call per sample: drivers inline the model at every call site, and on a software
+// driver the shader's compile time, which the user waits for after every edit, grows with the copies.
 fn rc_march(o: vec3<f32>, d: vec3<f32>) -> Hit {
     var hit = Hit(0.0, vec3<f32>(0.0), false);
     let clip = rc_clip(o, d);
@@ -82,27 +85,23 @@ fn rc_march(o: vec3<f32>, d: vec3<f32>) -> Hit {
     if !(t0 <= t1) {
         return hit;
     }
-    let f0 = rc_f(o + d * t0);
-    if rc_inside(f0) {
-        hit.t = t0;
-        hit.found = true;
-        hit.face = rc_entry_face(o, d);
-        return hit;
-    }
     let step = P.box_min.w;
     let n = min(u32(ceil((t1 - t0) / step)), P.counts.w);
     var ta = t0;
-    var fa = f0;
+    var fa = 0.0;
     var tb = t0;
-    var fb = f0;
+    var fb = 0.0;
     var found = false;
-    for (var k = 1u; k <= n; k++) {
+    var entry = true;
+    // k = 0 is the entry point into the box.
+    for (var k = 0u; k <= n; k++) {
         tb = min(t0 + f32(k) * step, t1);
         fb = rc_f(o + d * tb);
         if rc_inside(fb) {
             found = true;
             break;
         }
+        entry = false;
         ta = tb;
         fa = fb;
     }
@@ -110,12 +109,18 @@ fn rc_march(o: vec3<f32>, d: vec3<f32>) -> Hit {
         return hit;
     }
     hit.found = true;
+    if entry {
+        // Inside where the ray enters: the solid is clipped by the box.
+        hit.t = t0;
+        hit.face = rc_entry_face(o, d);
+        return hit;
+    }
     hit.t = rc_refine(o, d, ta, fa, tb, fb);
     return hit;
 }
 
 // Safeguarded Newton on [ta, tb], F(ta) outside, F(tb) inside: a step that leaves the bracket, or a vanishing
-// derivative, bisects instead.
+// derivative, bisects instead. Each iteration takes three samples, F(t), F(t + h) and F(t - h), from one call.
 fn rc_refine(o: vec3<f32>, d: vec3<f32>, ta: f32, fa: f32, tb: f32, fb: f32) -> f32 {
     var a = ta;
     var b = tb;
@@ -124,35 +129,60 @@ fn rc_refine(o: vec3<f32>, d: vec3<f32>, ta: f32, fa: f32, tb: f32, fb: f32) -> 
     if rc_inside(fb) && (bitcast<u32>(fa) & 0x7f800000u) != 0x7f800000u && fb != fa {
         t = clamp(a - fa * (b - a) / (fb - fa), a, b);
     }
-    var ft = rc_f(o + d * t);
     let h = P.light0_pos.w;
-    for (var i = 0u; i < P.counts.x; i++) {
-        if abs(ft) < P.box_max.w {
-            break;
+    var ft = 0.0;
+    var fp = 0.0;
+    // 0: F(t), then stop or bracket; 1: F(t + h); 2: F(t - h), then the step.
+    var phase = 0u;
+    var i = 0u;
+    // At most 3 samples per iteration and one more: a bound the uniform can't exceed.
+    for (var guard = 0u; guard <= 3u * P.counts.x; guard++) {
+        var q = t;
+        if phase == 1u {
+            q = t + h;
+        } else if phase == 2u {
+            q = t - h;
         }
-        if rc_inside(ft) {
-            b = t;
+        let v = rc_f(o + d * q);
+        if phase == 0u {
+            ft = v;
+            if i >= P.counts.x || abs(ft) < P.box_max.w {
+                break;
+            }
+            if rc_inside(ft) {
+                b = t;
+            } else {
+                a = t;
+            }
+            phase = 1u;
+        } else if phase == 1u {
+            fp = v;
+            phase = 2u;
         } else {
-            a = t;
+            let df = (fp - v) / (2.0 * h);
+            var tn = t - ft / df;
+            if !(df != 0.0) || !(tn > a && tn < b) {
+                tn = 0.5 * (a + b);
+            }
+            t = tn;
+            i++;
+            phase = 0u;
         }
-        let df = (rc_f(o + d * (t + h)) - rc_f(o + d * (t - h))) / (2.0 * h);
-        var tn = t - ft / df;
-        if !(df != 0.0) || !(tn > a && tn < b) {
-            tn = 0.5 * (a + b);
-        }
-        t = tn;
-        ft = rc_f(o + d * t);
     }
     return t;
 }
 
 fn rc_normal(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     let e = P.light0_pos.w;
-    let g = vec3<f32>(
-        rc_f(p + vec3<f32>(e, 0.0, 0.0)) - rc_f(p - vec3<f32>(e, 0.0, 0.0)),
-        rc_f(p + vec3<f32>(0.0, e, 0.0)) - rc_f(p - vec3<f32>(0.0, e, 0.0)),
-        rc_f(p + vec3<f32>(0.0, 0.0, e)) - rc_f(p - vec3<f32>(0.0, 0.0, e)),
-    );
+    // Central differences, in the order x+, x-, y+, y-, z+, z-.
+    var g = vec3<f32>(0.0);
+    for (var k = 0u; k < 6u; k++) {
+        let plus = (k & 1u) == 0u;
+        var off = vec3<f32>(0.0);
+        off[k >> 1u] = select(-e, e, plus);
+        let v = rc_f(p + off);
+        g[k >> 1u] += select(-v, v, plus);
+    }
     let l = length(g);
     // F grows inwards, so the outward normal is -grad F.
     if !(l > 0.0) || (bitcast<u32>(l) & 0x7f800000u) == 0x7f800000u {

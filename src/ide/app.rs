@@ -5,6 +5,7 @@
 use super::compile::{Compiler, LastGood, Waker};
 use super::document::{Document, External, Resolution};
 use super::examples;
+use super::renderer::{Done, Renderer};
 use super::session::{ExportChoice, PaneState, Session};
 use super::view::{Look, View};
 use super::watch::{FileEvent, Seen, Watcher};
@@ -24,6 +25,8 @@ const TYPING_PAUSE: Duration = Duration::from_millis(300);
 const INTERACTION_PAUSE: Duration = Duration::from_millis(250);
 /// How often a changed session is written while the IDE runs (it is also written on exit).
 const SESSION_SAVE: Duration = Duration::from_secs(2);
+/// How long the UI waits for the first frame of a hot swap before it paints without it.
+const HOT_SWAP_WAIT: Duration = Duration::from_millis(250);
 /// The most panes side by side.
 pub const MAX_PANES: usize = 3;
 
@@ -38,6 +41,9 @@ pub struct Pane {
     pub cpu_roots_ms: Option<f64>,
     /// Where the last frame was drawn in the window, in points.
     pub rect: Option<egui::Rect>,
+    /// The newest render request for this pane, and the one whose frame is shown.
+    asked: u64,
+    drawn: u64,
 }
 
 impl Pane {
@@ -49,6 +55,8 @@ impl Pane {
             unavailable: None,
             cpu_roots_ms: None,
             rect: None,
+            asked: 0,
+            drawn: 0,
         }
     }
 }
@@ -136,20 +144,19 @@ pub struct IdeApp {
     pub preview: u32,
     /// When the buffer last changed by typing, if not yet compiled.
     pub(super) typed: Option<Instant>,
-    /// Panes waiting to be drawn, in order: one is drawn per frame, so the first appears as soon as it
-    /// can.
+    /// Panes waiting for a render request, in order.
     queue: VecDeque<usize>,
-    /// The change behind the program being drawn, for the hot-swap latency.
-    change_at: Option<Instant>,
+    /// The pane renders, off the UI thread; `None` without a GPU.
+    renderer: Option<Renderer>,
+    /// Render results up to this id are dropped (their pane index no longer means the same pane).
+    stale_up_to: u64,
+    /// The change behind the program being drawn, for the hot-swap latency, and the first request that
+    /// draws it.
+    change_at: Option<(Instant, Option<u64>)>,
     pub swap_latency_ms: Option<f64>,
     /// A hot swap whose first pane is drawn and waits to be on screen: (change, compile ms, draw ms,
     /// pane).
     swap_shown: Option<(Instant, f64, f64, usize)>,
-    /// The worker building pipelines for queued panes, and for which model.
-    preparing: Option<(
-        Arc<crate::render::ModelPipeline>,
-        std::thread::JoinHandle<()>,
-    )>,
     /// Until when the user counts as interacting (dragging, zooming): panes render at reduced size.
     interacting_until: Option<Instant>,
     pub status: String,
@@ -216,6 +223,9 @@ impl IdeApp {
             .is_some_and(|g| g.info.device_type == wgpu::DeviceType::Cpu);
         let compiler =
             Compiler::spawn(gpu.clone(), wake.clone()).expect("the compile thread starts");
+        let renderer = gpu
+            .clone()
+            .map(|g| Renderer::spawn(g, wake.clone()).expect("the render thread starts"));
         let (example_name, example_text) = examples::default_example();
         let mut app = IdeApp {
             doc: Document::scratch(example_text),
@@ -234,10 +244,11 @@ impl IdeApp {
             preview: session.preview.unwrap_or(if software { 256 } else { 512 }),
             typed: None,
             queue: VecDeque::new(),
+            renderer,
+            stale_up_to: 0,
             change_at: None,
             swap_latency_ms: None,
             swap_shown: None,
-            preparing: None,
             interacting_until: None,
             status: session_message.unwrap_or_default(),
             show_diff: false,
@@ -269,7 +280,9 @@ impl IdeApp {
 
     /// Nothing waits to be compiled or drawn.
     pub fn idle(&self) -> bool {
-        self.queue.is_empty() && self.typed.is_none()
+        self.queue.is_empty()
+            && self.typed.is_none()
+            && self.panes.iter().all(|p| p.drawn == p.asked)
     }
 
     /// Whether the adapter is a software rasteriser (llvmpipe, lavapipe).
@@ -461,7 +474,7 @@ impl IdeApp {
         while let Ok(o) = self.compiler.outcomes.try_recv() {
             let since = o.since;
             if self.shown.accept(o) {
-                self.change_at = Some(since);
+                self.change_at = Some((since, None));
                 let a_dim = self
                     .shown
                     .good
@@ -501,112 +514,119 @@ impl IdeApp {
                 self.name
             );
         }
-        if let Some(i) = self.next_pane() {
-            let start = Instant::now();
-            self.render_pane(i, ctx);
-            if let Some(t) = self.change_at.take() {
-                let compile = self.shown.good.as_ref().map_or(0.0, |g| g.compile_ms);
-                let draw = start.elapsed().as_secs_f64() * 1e3;
-                self.swap_shown = Some((t, compile, draw, i + 1));
-            }
-            ctx.request_repaint();
-        }
+        self.send_requests();
+        self.take_frames(ctx);
         if let Some(later) = self.keep_session(false) {
             ctx.request_repaint_after(later);
         }
     }
 
-    /// The next queued pane whose pipeline is built. When the rest wait for pipelines, a worker builds
-    /// them (once the last hot swap is on screen, so that it doesn't compete with the first frame) and
-    /// wakes the UI when done; the UI never blocks on a shader compile.
-    fn next_pane(&mut self) -> Option<usize> {
-        let (gpu, pipeline) = match (&self.gpu, &self.shown.good) {
-            (Some(gpu), Some(good)) => match &good.pipeline {
-                Some(Ok(p)) => (gpu.clone(), p.clone()),
-                _ => return self.queue.pop_front(),
-            },
-            _ => return self.queue.pop_front(),
-        };
-        let mode = |i: usize| self.panes.get(i).map_or(Mode::General, |p| p.state.mode);
-        if let Some(k) = self
-            .queue
-            .iter()
-            .position(|&i| gpu.ready(&pipeline, mode(i)))
-        {
-            return self.queue.remove(k);
+    /// Sends the next waiting pane to the render thread. One render is in flight at a time, and the next
+    /// goes out on the tick after a frame was shown: on a software adapter the render thread and the
+    /// UI's paint share the CPU, and the first new pane should not wait for the others.
+    fn send_requests(&mut self) {
+        if self.panes.iter().any(|p| p.asked > p.drawn) {
+            return;
         }
-        let (busy, tried) = match &self.preparing {
-            Some((p, h)) if Arc::ptr_eq(p, &pipeline) => (!h.is_finished(), h.is_finished()),
-            _ => (false, false),
-        };
-        if tried {
-            // The worker is done and a pipeline is still missing: it failed, and the draw says why.
-            return self.queue.pop_front();
-        }
-        if self.queue.is_empty() || busy || self.swap_shown.is_some() {
-            return None;
-        }
-        let modes: Vec<Mode> = self.queue.iter().map(|&i| mode(i)).collect();
-        let wake = self.wake.clone();
-        let p = pipeline.clone();
-        let handle = std::thread::spawn(move || {
-            for m in modes {
-                // A failure shows up again, with its message, when the pane draws.
-                if gpu.prepare(&p, m).is_err() {
-                    break;
-                }
-            }
-            if let Some(w) = wake {
-                w();
-            }
-        });
-        self.preparing = Some((pipeline, handle));
-        // Without a waker (tests), the next tick looks again.
-        None
-    }
-
-    fn render_pane(&mut self, i: usize, ctx: &egui::Context) {
-        let (Some(gpu), Some(good)) = (&self.gpu, &self.shown.good) else {
+        let Some(good) = &self.shown.good else {
             return;
         };
         let (Some(Ok(pipeline)), Some(program)) = (&good.pipeline, &good.program) else {
             return;
         };
-        if i >= self.panes.len() {
-            return;
-        }
+        let (pipeline, program) = (pipeline.clone(), program.clone());
         let size = self.render_size();
-        let s = self.pane_settings(i, size, size);
-        let mode = self.panes[i].state.mode;
-        let result = shot::render_mode(gpu, pipeline, program, &s, mode, 1);
-        let text = self.doc.text();
-        let pane = &mut self.panes[i];
-        match result {
-            Ok(shot) => {
-                pane.unavailable = None;
-                pane.cpu_roots_ms = shot.cpu_roots_ms;
-                let f = shot.frame;
-                let image = egui::ColorImage::from_rgba_unmultiplied(
-                    [f.width as usize, f.height as usize],
-                    &f.rgba,
-                );
-                match &mut pane.texture {
-                    Some(t) => t.set(image, egui::TextureOptions::LINEAR),
-                    None => {
-                        pane.texture = Some(ctx.load_texture(
-                            format!("pane-{i}"),
-                            image,
-                            egui::TextureOptions::LINEAR,
-                        ))
-                    }
+        while let Some(i) = self.queue.pop_front() {
+            if i >= self.panes.len() {
+                continue;
+            }
+            let s = self.pane_settings(i, size, size);
+            let mode = self.panes[i].state.mode;
+            let Some(renderer) = &mut self.renderer else {
+                return;
+            };
+            let id = renderer.request(i, mode, s, program.clone(), pipeline.clone());
+            self.panes[i].asked = id;
+            if let Some((_, first)) = &mut self.change_at {
+                first.get_or_insert(id);
+            }
+            break;
+        }
+    }
+
+    /// Shows the frames the render thread finished.
+    fn take_frames(&mut self, ctx: &egui::Context) {
+        let Some(renderer) = &self.renderer else {
+            return;
+        };
+        let mut done: Vec<Done> = Vec::new();
+        // The first frame of a hot swap is waited for, up to a bound: painting the old frame meanwhile
+        // would only compete with the render for the CPU (on a software adapter) and delay the new one.
+        let first = match self.change_at {
+            Some((_, Some(first))) => Some(first),
+            _ => None,
+        };
+        if let Some(first) = first {
+            let deadline = Instant::now() + HOT_SWAP_WAIT;
+            while let Ok(d) = renderer
+                .done
+                .recv_timeout(deadline.saturating_duration_since(Instant::now()))
+            {
+                let got = d.id >= first;
+                done.push(d);
+                if got {
+                    break;
                 }
-                pane.frame = Some(f);
             }
-            Err(ShotError::Unavailable { span, reason, .. }) => {
-                let lc = LineIndex::new(text).line_col(text, span.start);
-                pane.unavailable = Some(format!("{reason} (at {lc})"));
+        }
+        done.extend(renderer.done.try_iter());
+        for d in done {
+            let Some(pane) = self.panes.get_mut(d.pane) else {
+                continue;
+            };
+            // A frame older than the one on screen (the pane was asked again meanwhile) is dropped.
+            if d.id <= pane.drawn || d.id > pane.asked || d.id <= self.stale_up_to {
+                continue;
             }
-            Err(e) => self.status = format!("pane {}: render failed: {e}", i + 1),
+            pane.drawn = d.id;
+            // The next waiting pane goes out on the next tick, after this frame is painted.
+            ctx.request_repaint();
+            if let Some((t, Some(first))) = self.change_at {
+                if d.id >= first {
+                    self.change_at = None;
+                    let compile = self.shown.good.as_ref().map_or(0.0, |g| g.compile_ms);
+                    self.swap_shown = Some((t, compile, d.ms, d.pane + 1));
+                    ctx.request_repaint();
+                }
+            }
+            match d.result {
+                Ok(shot) => {
+                    pane.unavailable = None;
+                    pane.cpu_roots_ms = shot.cpu_roots_ms;
+                    let f = shot.frame;
+                    let image = egui::ColorImage::from_rgba_unmultiplied(
+                        [f.width as usize, f.height as usize],
+                        &f.rgba,
+                    );
+                    match &mut pane.texture {
+                        Some(t) => t.set(image, egui::TextureOptions::LINEAR),
+                        None => {
+                            pane.texture = Some(ctx.load_texture(
+                                format!("pane-{}", d.pane),
+                                image,
+                                egui::TextureOptions::LINEAR,
+                            ))
+                        }
+                    }
+                    pane.frame = Some(f);
+                }
+                Err(ShotError::Unavailable { span, reason, .. }) => {
+                    let text = self.doc.text();
+                    let lc = LineIndex::new(text).line_col(text, span.start);
+                    pane.unavailable = Some(format!("{reason} (at {lc})"));
+                }
+                Err(e) => self.status = format!("pane {}: render failed: {e}", d.pane + 1),
+            }
         }
     }
 
@@ -875,6 +895,13 @@ impl IdeApp {
                 if self.panes.len() > 1 && i < self.panes.len() {
                     self.panes.remove(i);
                     self.focused = self.focused.min(self.panes.len() - 1);
+                    // Renders in flight were asked for by pane index, which has just shifted.
+                    if let Some(r) = &self.renderer {
+                        self.stale_up_to = r.last_id();
+                    }
+                    for p in &mut self.panes {
+                        p.drawn = self.stale_up_to;
+                    }
                     self.queue.clear();
                     self.redraw_all();
                 }
@@ -983,7 +1010,7 @@ impl eframe::App for IdeApp {
         for c in super::ui::panels(self, ui) {
             self.apply(c);
         }
-        if !self.queue.is_empty() || self.typed.is_some() {
+        if self.typed.is_some() {
             ctx.request_repaint();
         }
     }

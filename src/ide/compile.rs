@@ -30,7 +30,7 @@ pub struct Outcome {
     pub since: Instant,
     /// Front-end diagnostics, or the GPU's when the shader was rejected.
     pub diagnostics: Vec<Diagnostic>,
-    pub program: Option<Program>,
+    pub program: Option<Arc<Program>>,
     /// `None` without a GPU, or when the front end failed.
     pub pipeline: Option<Result<Arc<ModelPipeline>, RenderError>>,
     pub compile_ms: f64,
@@ -119,7 +119,7 @@ pub fn compile(job: &Job, gpu: Option<&Gpu>) -> Outcome {
         generation: job.generation,
         since: job.since,
         diagnostics,
-        program: compiled.program,
+        program: compiled.program.map(Arc::new),
         pipeline,
         compile_ms: start.elapsed().as_secs_f64() * 1e3,
     }

@@ -13,6 +13,7 @@ pub mod app;
 pub mod compile;
 pub mod document;
 pub mod examples;
+pub mod renderer;
 pub mod session;
 pub mod ui;
 pub mod view;

@@ -42,8 +42,8 @@ pub struct Gpu {
 
 /// A model's compiled ray-casting pipeline.
 ///
-/// The general-mode pipeline is built with the module; the exact and procedural ones on their first use
-/// (or by [`Gpu::prepare`]), because each costs a full shader compile on a software driver and most edits
+/// The general-mode pipeline is built with the module; the exact and procedural ones on their first use,
+/// because each costs a full shader compile on a software driver and most edits
 /// are looked at in one or two modes only.
 #[derive(Debug)]
 pub struct ModelPipeline {
@@ -502,7 +502,7 @@ impl Gpu {
             })
     }
 
-    /// The pipeline of one mode, built on first use.
+    /// The pipeline of one mode, built on first use (in the IDE, on its render thread).
     fn mode_pipeline<'p>(
         &self,
         p: &'p ModelPipeline,
@@ -526,21 +526,6 @@ impl Gpu {
             return Err(RenderError::Gpu(e.to_string()));
         }
         Ok(cell.get_or_init(|| made))
-    }
-
-    /// Whether a mode's pipeline is built (a draw in that mode won't wait for a shader compile).
-    pub fn ready(&self, p: &ModelPipeline, mode: Mode) -> bool {
-        match mode {
-            Mode::General => true,
-            Mode::Exact => p.exact.get().is_some(),
-            Mode::Procedural => p.procedural.get().is_some(),
-        }
-    }
-
-    /// Builds a mode's pipeline ahead of its first draw (the IDE does this on a worker thread, so that
-    /// the UI thread doesn't wait for a shader compile).
-    pub fn prepare(&self, p: &ModelPipeline, mode: Mode) -> Result<(), RenderError> {
-        self.mode_pipeline(p, mode).map(|_| ())
     }
 
     /// Renders `frames` frames (at least one) in general mode and reads the last one back.

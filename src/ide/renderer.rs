@@ -1,0 +1,119 @@
+//! The render stage of the IDE: pane renders on the `hypercast-render` thread, so that the UI never waits
+//! for the GPU, for exact mode's CPU roots, or for a driver's shader compile.
+//!
+//! Requests pile up faster than they render while the user drags; only each pane's newest request is
+//! drawn, the older ones are skipped. Results carry their request's id, so the UI can tell which is
+//! newest.
+
+use super::compile::Waker;
+use crate::ir::Program;
+use crate::render::{Gpu, ModelPipeline};
+use crate::scene::{Mode, Settings};
+use crate::shot::{self, ShotError};
+use std::sync::mpsc::{channel, Receiver, Sender};
+use std::sync::Arc;
+use std::time::Instant;
+
+/// One pane to draw.
+#[derive(Debug)]
+pub struct Request {
+    pub id: u64,
+    pub pane: usize,
+    pub mode: Mode,
+    pub settings: Settings,
+    pub program: Arc<Program>,
+    pub pipeline: Arc<ModelPipeline>,
+}
+
+/// What drawing a request gave.
+#[derive(Debug)]
+pub struct Done {
+    pub id: u64,
+    pub pane: usize,
+    pub result: Result<shot::Pane, ShotError>,
+    /// From taking the request to the finished frame (including any shader compile).
+    pub ms: f64,
+}
+
+/// The handle to the render thread. Dropping it ends the thread.
+#[derive(Debug)]
+pub struct Renderer {
+    requests: Sender<Request>,
+    pub done: Receiver<Done>,
+    next: u64,
+}
+
+impl Renderer {
+    pub fn spawn(gpu: Arc<Gpu>, wake: Option<Waker>) -> std::io::Result<Renderer> {
+        let (requests, rx) = channel::<Request>();
+        let (tx, done) = channel();
+        std::thread::Builder::new()
+            .name("hypercast-render".into())
+            .spawn(move || {
+                while let Ok(first) = rx.recv() {
+                    // Keep each pane's newest request, in the order the panes were asked for.
+                    let mut batch = vec![first];
+                    while let Ok(r) = rx.try_recv() {
+                        match batch.iter_mut().find(|b| b.pane == r.pane) {
+                            Some(old) => *old = r,
+                            None => batch.push(r),
+                        }
+                    }
+                    for r in batch {
+                        let start = Instant::now();
+                        let result = shot::render_mode(
+                            &gpu,
+                            &r.pipeline,
+                            &r.program,
+                            &r.settings,
+                            r.mode,
+                            1,
+                        );
+                        let done = Done {
+                            id: r.id,
+                            pane: r.pane,
+                            result,
+                            ms: start.elapsed().as_secs_f64() * 1e3,
+                        };
+                        if tx.send(done).is_err() {
+                            return;
+                        }
+                        if let Some(w) = &wake {
+                            w();
+                        }
+                    }
+                }
+            })?;
+        Ok(Renderer {
+            requests,
+            done,
+            next: 0,
+        })
+    }
+
+    /// The id of the newest request so far.
+    pub fn last_id(&self) -> u64 {
+        self.next
+    }
+
+    /// Queues a render; returns its id. Ids increase, so a larger one is a newer request.
+    pub fn request(
+        &mut self,
+        pane: usize,
+        mode: Mode,
+        settings: Settings,
+        program: Arc<Program>,
+        pipeline: Arc<ModelPipeline>,
+    ) -> u64 {
+        self.next += 1;
+        let _ = self.requests.send(Request {
+            id: self.next,
+            pane,
+            mode,
+            settings,
+            program,
+            pipeline,
+        });
+        self.next
+    }
+}

@@ -1041,6 +1041,10 @@ pub fn run(path: Option<PathBuf>) -> eframe::Result {
         "hypercast",
         options,
         Box::new(move |cc| {
+            // A blinking cursor repaints the whole window twice a second, which on a software
+            // renderer costs a core; the IDE should cost nothing while idle.
+            cc.egui_ctx
+                .all_styles_mut(|s| s.visuals.text_cursor.blink = false);
             Ok(Box::new(IdeApp::with_session(
                 path,
                 Some(&cc.egui_ctx),

@@ -601,13 +601,14 @@ fn pane(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) -> Op
         return None;
     }
     let Some(t) = &p.texture else {
-        ui.label(
-            if app.shown.good.is_none() && !app.shown.diagnostics.is_empty() {
-                "fix the errors to see the model"
-            } else {
-                "compiling…"
-            },
-        );
+        let why = match &app.gpu_error {
+            Some(e) => format!("nothing can be drawn: {e}"),
+            None if app.shown.good.is_none() && !app.shown.diagnostics.is_empty() => {
+                "fix the errors to see the model".into()
+            }
+            None => "compiling…".into(),
+        };
+        ui.add(egui::Label::new(why).wrap());
         return None;
     };
     let side = width.min(ui.available_height() - 24.0).max(64.0);

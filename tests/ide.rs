@@ -80,7 +80,7 @@ fn edit_break_and_fix_a_model() {
         // egui_code_editor's text input has no accessible name, and we can't give it one from outside.
         .with_accessibility_check(false)
         .wgpu()
-        .build_eframe(move |cc| IdeApp::new(Some(p), Some(&cc.egui_ctx)));
+        .build_eframe(move |cc| IdeApp::for_window(Some(p), cc, None));
     step_until(&mut h, "the first frame", |a| {
         a.panes[0].frame.is_some() && a.panes[0].rect.is_some()
     });

@@ -206,6 +206,33 @@ impl IdeApp {
         ctx: Option<&egui::Context>,
         session_path: Option<PathBuf>,
     ) -> IdeApp {
+        IdeApp::start(path, ctx, session_path, Gpu::new())
+    }
+
+    /// The IDE in eframe's window: the panes render on the window's own wgpu device (one device for egui
+    /// and the ray caster), or on a device of their own when eframe runs without wgpu.
+    pub fn for_window(
+        path: Option<PathBuf>,
+        cc: &eframe::CreationContext<'_>,
+        session_path: Option<PathBuf>,
+    ) -> IdeApp {
+        let gpu = match &cc.wgpu_render_state {
+            Some(rs) => Ok(Gpu::shared(
+                rs.device.clone(),
+                rs.queue.clone(),
+                rs.adapter.get_info(),
+            )),
+            None => Gpu::new(),
+        };
+        IdeApp::start(path, Some(&cc.egui_ctx), session_path, gpu)
+    }
+
+    fn start(
+        path: Option<PathBuf>,
+        ctx: Option<&egui::Context>,
+        session_path: Option<PathBuf>,
+        gpu: Result<Gpu, crate::render::RenderError>,
+    ) -> IdeApp {
         let wake: Option<Waker> = ctx.map(|c| {
             let c = c.clone();
             Arc::new(move || c.request_repaint()) as Waker
@@ -214,7 +241,7 @@ impl IdeApp {
             Some(p) => Session::load(p),
             None => (Session::default(), None),
         };
-        let (gpu, gpu_error) = match Gpu::new() {
+        let (gpu, gpu_error) = match gpu {
             Ok(g) => (Some(Arc::new(g)), None),
             Err(e) => (None, Some(e.to_string())),
         };
@@ -1045,11 +1072,7 @@ pub fn run(path: Option<PathBuf>) -> eframe::Result {
             // renderer costs a core; the IDE should cost nothing while idle.
             cc.egui_ctx
                 .all_styles_mut(|s| s.visuals.text_cursor.blink = false);
-            Ok(Box::new(IdeApp::with_session(
-                path,
-                Some(&cc.egui_ctx),
-                session,
-            )))
+            Ok(Box::new(IdeApp::for_window(path, cc, session)))
         }),
     )
 }

@@ -233,15 +233,20 @@ impl Gpu {
             ..Default::default()
         }))
         .map_err(|e| RenderError::Device(e.to_string()))?;
+        Ok(Gpu::shared(device, queue, info))
+    }
+
+    /// A device someone else opened (the IDE's window, so that the panes and egui share one device).
+    pub fn shared(device: wgpu::Device, queue: wgpu::Queue, info: wgpu::AdapterInfo) -> Gpu {
         // The default handler panics; a GPU error must never take the process down.
         device.on_uncaptured_error(Arc::new(|e: wgpu::Error| {
             eprintln!("hypercast: uncaptured GPU error: {e}");
         }));
-        Ok(Gpu {
+        Gpu {
             device,
             queue,
             info,
-        })
+        }
     }
 
     /// `vulkan` or `gl`, as wgpu names its backends.

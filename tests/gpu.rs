@@ -416,3 +416,20 @@ fn procedural_solution_is_within_1e_4_of_the_exact_roots() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// A new version of a model that compiles to the same shader (a comment, a layout change) keeps its
+/// pipeline; any other change builds a new one.
+#[test]
+fn only_a_different_shader_needs_a_new_pipeline() {
+    let text = "m(x[3], a[1]) {\n  m = 1 - x[1]*x[1] - x[2]*x[2] - x[3]*x[3];\n}\n";
+    let model = |t: &str| wgsl::generate(&compile(t, &Options::default()).program.unwrap());
+    for (name, gpu) in common::gpus() {
+        let p = gpu.pipeline(&model(text)).unwrap();
+        let commented = format!("-- a ball\n{}", text.replace("  m =", "    m  ="));
+        assert!(p.same_shader(&model(&commented)), "{name}");
+        assert!(
+            !p.same_shader(&model(&text.replace("1 -", "2 -"))),
+            "{name}"
+        );
+    }
+}

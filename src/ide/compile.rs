@@ -63,12 +63,18 @@ impl Compiler {
         std::thread::Builder::new()
             .name("hypercast-compile".into())
             .spawn(move || {
+                // The last pipeline built, kept for the next text when that compiles to the same shader.
+                let mut last: Option<Arc<ModelPipeline>> = None;
                 while let Ok(mut job) = job_rx.recv() {
                     // Skip to the newest job: older texts are already out of date.
                     while let Ok(newer) = job_rx.try_recv() {
                         job = newer;
                     }
-                    if out_tx.send(compile(&job, gpu.as_deref())).is_err() {
+                    let outcome = compile(&job, gpu.as_deref(), last.as_ref());
+                    if let Some(Ok(p)) = &outcome.pipeline {
+                        last = Some(p.clone());
+                    }
+                    if out_tx.send(outcome).is_err() {
                         return;
                     }
                     if let Some(w) = &wake {
@@ -96,7 +102,8 @@ impl Compiler {
     }
 }
 
-pub fn compile(job: &Job, gpu: Option<&Gpu>) -> Outcome {
+/// Compiles a job; `last` is the previous pipeline, kept when the new WGSL is the same text.
+pub fn compile(job: &Job, gpu: Option<&Gpu>, last: Option<&Arc<ModelPipeline>>) -> Outcome {
     let start = Instant::now();
     let compiled = hyperfun::compile(
         &job.text,
@@ -107,7 +114,11 @@ pub fn compile(job: &Job, gpu: Option<&Gpu>) -> Outcome {
     let mut diagnostics = compiled.diagnostics;
     let pipeline = match (&compiled.program, gpu) {
         (Some(p), Some(gpu)) => {
-            let r = gpu.pipeline(&wgsl::generate(p)).map(Arc::new);
+            let model = wgsl::generate(p);
+            let r = match last.filter(|l| l.same_shader(&model)) {
+                Some(same) => Ok(same.clone()),
+                None => gpu.pipeline(&model).map(Arc::new),
+            };
             if let Err(RenderError::Shader(d)) = &r {
                 diagnostics.push((**d).clone());
             }

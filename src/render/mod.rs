@@ -60,10 +60,20 @@ pub struct ModelPipeline {
     layout: wgpu::BindGroupLayout,
     exact_layout: wgpu::BindGroupLayout,
     procedural_layout: wgpu::BindGroupLayout,
+    /// The model's WGSL, to tell whether a new version of the model needs a new pipeline at all.
+    model_source: String,
     /// Size of the whole shader text.
     pub wgsl_bytes: usize,
     /// Shader module and general pipeline creation.
     pub create_ms: f64,
+}
+
+impl ModelPipeline {
+    /// Whether `model` compiles to this very shader (an edit to comments or layout, or one that sema
+    /// lowers to the same program), so that this pipeline can be kept.
+    pub fn same_shader(&self, model: &ModelWgsl) -> bool {
+        self.model_source == model.source
+    }
 }
 
 /// What one render produced, row by row from the top.
@@ -455,6 +465,7 @@ impl Gpu {
             exact: OnceLock::new(),
             procedural: OnceLock::new(),
             building: std::sync::Mutex::new(()),
+            model_source: model.source.clone(),
             layout,
             exact_layout,
             procedural_layout,

@@ -153,6 +153,8 @@ pub struct IdeApp {
     /// The change behind the program being drawn, for the hot-swap latency, and the first request that
     /// draws it.
     change_at: Option<(Instant, Option<u64>)>,
+    /// Whether the UI already waited for the current swap's first frame.
+    swap_waited: bool,
     pub swap_latency_ms: Option<f64>,
     /// A hot swap whose first pane is drawn and waits to be on screen: (change, compile ms, draw ms,
     /// pane).
@@ -274,6 +276,7 @@ impl IdeApp {
             renderer,
             stale_up_to: 0,
             change_at: None,
+            swap_waited: false,
             swap_latency_ms: None,
             swap_shown: None,
             interacting_until: None,
@@ -502,6 +505,7 @@ impl IdeApp {
             let since = o.since;
             if self.shown.accept(o) {
                 self.change_at = Some((since, None));
+                self.swap_waited = false;
                 let a_dim = self
                     .shown
                     .good
@@ -590,10 +594,13 @@ impl IdeApp {
         // The first frame of a hot swap is waited for, up to a bound: painting the old frame meanwhile
         // would only compete with the render for the CPU (on a software adapter) and delay the new one.
         let first = match self.change_at {
-            Some((_, Some(first))) => Some(first),
+            Some((_, Some(first))) if !self.swap_waited => Some(first),
             _ => None,
         };
         if let Some(first) = first {
+            // Once per swap: a render slower than the bound is shown when it is done, and the UI keeps
+            // painting meanwhile.
+            self.swap_waited = true;
             let deadline = Instant::now() + HOT_SWAP_WAIT;
             while let Ok(d) = renderer
                 .done

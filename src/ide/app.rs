@@ -379,12 +379,7 @@ impl IdeApp {
     }
 
     fn remember(&mut self, path: &Path) {
-        let mut s = Session {
-            recent: std::mem::take(&mut self.recent),
-            ..Session::default()
-        };
-        s.remember(path);
-        self.recent = s.recent;
+        super::session::remember(&mut self.recent, path);
     }
 
     fn submit(&mut self, since: Instant) {

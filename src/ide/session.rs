@@ -98,6 +98,14 @@ impl Default for Session {
     }
 }
 
+/// Puts `file` first in a recent-files list (once, at most [`RECENT`] entries).
+pub fn remember(recent: &mut Vec<PathBuf>, file: &Path) {
+    let file = file.canonicalize().unwrap_or_else(|_| file.to_path_buf());
+    recent.retain(|f| *f != file);
+    recent.insert(0, file);
+    recent.truncate(RECENT);
+}
+
 impl Session {
     /// `$HYPERCAST_SESSION`, else `$XDG_STATE_HOME/hypercast/session.json`, else
     /// `~/.local/state/hypercast/session.json`.
@@ -160,18 +168,9 @@ impl Session {
         std::fs::rename(&tmp, path)
     }
 
-    /// Puts `file` first in the recent list.
-    pub fn remember(&mut self, file: &Path) {
-        let file = file.canonicalize().unwrap_or_else(|_| file.to_path_buf());
-        self.recent.retain(|f| *f != file);
-        self.recent.insert(0, file.clone());
-        self.recent.truncate(RECENT);
-        self.last_file = Some(file);
-    }
-
     /// Values a hand-edited or older file may hold that the IDE can't use are put back in range.
     fn sanitize(&mut self) {
-        self.panes.truncate(3);
+        self.panes.truncate(super::app::MAX_PANES);
         if self.panes.is_empty() {
             self.panes.push(PaneState::default());
         }
@@ -216,7 +215,7 @@ mod tests {
         s.panes[1].material = Some(Material::default());
         s.window = Some([900.0, 600.0]);
         for f in ["one.hf", "two.hf", "one.hf"] {
-            s.remember(Path::new(f));
+            remember(&mut s.recent, Path::new(f));
         }
         s.save(&path).unwrap();
         let (back, message) = Session::load(&path);

@@ -1,5 +1,7 @@
 //! `hypercast render` end to end: PNG, PFM depth, JSON statistics and option errors.
 
+mod common;
+
 use std::process::{Command, Output};
 
 fn hypercast(args: &[&str]) -> Output {
@@ -222,13 +224,8 @@ fn panes_side_by_side_with_metadata() {
             );
         }
     }
-    let text = hypercast::shot::read_png_text(&std::fs::read(&both).unwrap()).unwrap();
-    let get = |k: &str| {
-        text.iter()
-            .find(|(key, _)| key == k)
-            .map(|(_, v)| v.clone())
-            .unwrap_or_else(|| panic!("no {k} chunk in {text:?}"))
-    };
+    let bytes = std::fs::read(&both).unwrap();
+    let get = |k: &str| common::png_text(&bytes, k);
     assert_eq!(get("Source"), model.display().to_string());
     assert_eq!(get("hypercast:modes"), "general,exact");
     assert!(get("hypercast:settings").contains("--size=64x48"));

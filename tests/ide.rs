@@ -1,6 +1,8 @@
 //! The IDE in egui_kittest with the wgpu renderer: the viewport really shows the model, an error appears
 //! at its line and column while the old image stays, and fixing it brings the image back.
 
+mod common;
+
 use eframe::egui;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
@@ -242,13 +244,7 @@ fn exported_screenshots_match_hypercast_render() {
     let message = app.export_to(&exported).unwrap();
     assert!(message.contains("192x64"), "{message}");
     let bytes = std::fs::read(&exported).unwrap();
-    let text = hypercast::shot::read_png_text(&bytes).unwrap();
-    let get = |k: &str| {
-        text.iter()
-            .find(|(key, _)| key == k)
-            .map(|(_, v)| v.clone())
-            .unwrap_or_else(|| panic!("no {k} in {text:?}"))
-    };
+    let get = |k: &str| common::png_text(&bytes, k);
     assert_eq!(get("Source"), path.display().to_string());
     assert_eq!(get("hypercast:modes"), "general,exact");
     let img = image::load_from_memory(&bytes).unwrap().to_rgba8();
@@ -261,14 +257,9 @@ fn exported_screenshots_match_hypercast_render() {
     let message = app.export_to(&exported).unwrap();
     assert!(message.contains("192x64"), "{message}");
     let bytes = std::fs::read(&exported).unwrap();
-    let text = hypercast::shot::read_png_text(&bytes).unwrap();
     let img = image::load_from_memory(&bytes).unwrap().to_rgba8();
     for (k, x0) in [(1, 0), (2, 96)] {
-        let command = text
-            .iter()
-            .find(|(key, _)| *key == format!("hypercast:command:{k}"))
-            .map(|(_, v)| v.clone())
-            .unwrap_or_else(|| panic!("no command for pane {k} in {text:?}"));
+        let command = common::png_text(&bytes, &format!("hypercast:command:{k}"));
         let half = image::imageops::crop_imm(&img, x0, 0, 96, 64).to_image();
         rerender_matches(&command, &half, &dir);
     }

@@ -366,10 +366,7 @@ impl IdeApp {
             p.unavailable = None;
         }
         if !keep_view {
-            let orbit = scene::directives(self.doc.text())
-                .ok()
-                .and_then(|d| d.orbit);
-            self.view = View::of_model(orbit);
+            self.view = self.model_view();
             for p in &mut self.panes {
                 p.state.view = self.view;
             }
@@ -401,6 +398,15 @@ impl IdeApp {
         (bbox, dist)
     }
 
+    /// The view the model asks for with its `-- @camera` directive.
+    fn model_view(&self) -> View {
+        View::of_model(
+            scene::directives(self.doc.text())
+                .ok()
+                .and_then(|d| d.orbit),
+        )
+    }
+
     /// The camera a pane uses: the shared one, or its own while unlinked.
     pub fn pane_view(&self, pane: usize) -> View {
         match self.panes.get(pane) {
@@ -414,11 +420,8 @@ impl IdeApp {
         let (bbox, dist) = self.frame();
         let camera = self.pane_view(pane).camera(&bbox, dist);
         let material = self.panes.get(pane).and_then(|p| p.state.material.as_ref());
-        let mut s = self
-            .look
-            .settings(width, bbox, camera, material, &self.params);
-        s.height = height;
-        s
+        self.look
+            .settings(width, height, bbox, camera, material, &self.params)
     }
 
     fn interacting(&self) -> bool {
@@ -754,12 +757,7 @@ impl IdeApp {
                 self.save();
             }
             Command::SaveAsDialog => {
-                let mut d = rfd::FileDialog::new().add_filter("HyperFun", &["hf"]);
-                if let Some(p) = &self.doc.path {
-                    if let (Some(dir), Some(file)) = (p.parent(), p.file_name()) {
-                        d = d.set_directory(dir).set_file_name(file.to_string_lossy());
-                    }
-                }
+                let d = file_dialog("HyperFun", "hf", self.doc.path.as_deref(), true);
                 if let Some(p) = d.save_file() {
                     self.apply(Command::SaveAs(p));
                 }
@@ -779,10 +777,7 @@ impl IdeApp {
                 Err(e) => self.status = format!("can't save `{}`: {e}", p.display()),
             },
             Command::OpenDialog => {
-                let mut d = rfd::FileDialog::new().add_filter("HyperFun", &["hf"]);
-                if let Some(dir) = self.doc.path.as_ref().and_then(|p| p.parent()) {
-                    d = d.set_directory(dir);
-                }
+                let d = file_dialog("HyperFun", "hf", self.doc.path.as_deref(), false);
                 match d.pick_file() {
                     Some(p) => self.apply(Command::Open(p)),
                     None => {
@@ -830,13 +825,7 @@ impl IdeApp {
             Command::SetExport(e) => self.export = e,
             Command::ExportPick => {
                 let path = self.default_export_path();
-                let mut d = rfd::FileDialog::new().add_filter("PNG", &["png"]);
-                if let (Some(dir), Some(file)) = (path.parent(), path.file_name()) {
-                    d = d.set_file_name(file.to_string_lossy());
-                    if !dir.as_os_str().is_empty() {
-                        d = d.set_directory(dir);
-                    }
-                }
+                let d = file_dialog("PNG", "png", Some(&path), true);
                 if let Some(p) = d.save_file() {
                     self.apply(Command::ExportTo(p));
                 }
@@ -868,11 +857,8 @@ impl IdeApp {
                 self.view_changed(i);
             }
             Command::ResetView => {
-                let orbit = scene::directives(self.doc.text())
-                    .ok()
-                    .and_then(|d| d.orbit);
                 let i = self.focused;
-                *self.view_mut(i) = View::of_model(orbit);
+                *self.view_mut(i) = self.model_view();
                 self.view_changed(i);
             }
             Command::SetLook(l) => {
@@ -1030,6 +1016,21 @@ impl IdeApp {
         };
         Ok(format!("exported {iw}x{ih} to {}{skipped}", path.display()))
     }
+}
+
+/// The system's file dialog for one file type, opened in the folder of `near` (and, to save, proposing
+/// its file name).
+fn file_dialog(kind: &str, ext: &str, near: Option<&Path>, name: bool) -> rfd::FileDialog {
+    let mut d = rfd::FileDialog::new().add_filter(kind, &[ext]);
+    if let Some(p) = near {
+        if let Some(dir) = p.parent().filter(|d| !d.as_os_str().is_empty()) {
+            d = d.set_directory(dir);
+        }
+        if let Some(file) = p.file_name().filter(|_| name) {
+            d = d.set_file_name(file.to_string_lossy());
+        }
+    }
+    d
 }
 
 impl eframe::App for IdeApp {

@@ -123,16 +123,17 @@ impl Default for Look {
 }
 
 impl Look {
-    /// Settings for a `size`² render of a pane with `camera`.
+    /// Settings for a `width`×`height` render of a pane with `camera`.
     pub fn settings(
         &self,
-        size: u32,
+        width: u32,
+        height: u32,
         bbox: Aabb,
         camera: Camera,
         material: Option<&Material>,
         params: &[f64],
     ) -> Settings {
-        let mut s = Settings::new(size, size, bbox, camera);
+        let mut s = Settings::new(width, height, bbox, camera);
         s.sampling = self.sampling;
         s.newton_iterations = self.newton_iterations;
         s.tolerance = self.tolerance;
@@ -187,7 +188,7 @@ mod tests {
             ..Material::default()
         };
         let b = Aabb::default();
-        let s = look.settings(64, b, Camera::framing(&b), Some(&own), &[2.0]);
+        let s = look.settings(64, 64, b, Camera::framing(&b), Some(&own), &[2.0]);
         assert_eq!(s.lights[0].position, DVec3::new(1.0, 2.0, 3.0));
         assert_eq!(s.material.shininess, 4.0);
         assert_eq!(
@@ -196,7 +197,7 @@ mod tests {
         );
         // Following the camera, the positions come from the view and only the colours from the look.
         look.lights_follow_camera = true;
-        let s = look.settings(64, b, Camera::framing(&b), None, &[]);
+        let s = look.settings(64, 64, b, Camera::framing(&b), None, &[]);
         assert_ne!(s.lights[0].position, DVec3::new(1.0, 2.0, 3.0));
     }
 }

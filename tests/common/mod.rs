@@ -46,3 +46,12 @@ pub fn gpus() -> Vec<(&'static str, hypercast::render::Gpu)> {
     }
     out
 }
+
+/// The text of a PNG's tEXt chunk `key`; panics, listing the chunks, when there is none.
+pub fn png_text(bytes: &[u8], key: &str) -> String {
+    let text = hypercast::shot::read_png_text(bytes).expect("a readable PNG");
+    text.iter()
+        .find(|(k, _)| k == key)
+        .map(|(_, v)| v.clone())
+        .unwrap_or_else(|| panic!("no {key} chunk in {text:?}"))
+}

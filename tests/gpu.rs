@@ -433,3 +433,24 @@ fn only_a_different_shader_needs_a_new_pipeline() {
         );
     }
 }
+
+#[test]
+fn a_shader_the_gpu_rejects_is_reported_at_the_hyperfun_line() {
+    let text = "m(x[3], a[1])\n{\n  r = sqrt(x[1]*x[1] + x[2]*x[2]);\n  m = 1 - r;\n}\n";
+    let program = compile(text, &Options::default()).program.unwrap();
+    // Break the WGSL that line 3's `sqrt` became, as a codegen bug would.
+    let mut broken = wgsl::generate(&program);
+    broken.source = broken.source.replacen("hf_sqrt(t", "hf_sqrt_missing(t", 1);
+    for (name, gpu) in common::gpus() {
+        match gpu.pipeline(&broken) {
+            Err(render::RenderError::Shader(d)) => {
+                let lc =
+                    hypercast::hyperfun::diag::LineIndex::new(text).line_col(text, d.span.start);
+                assert_eq!(lc.line, 3, "{name}: {d:?}");
+            }
+            other => panic!("{name}: {other:?}"),
+        }
+        // The device is still usable afterwards.
+        assert!(gpu.pipeline(&wgsl::generate(&program)).is_ok(), "{name}");
+    }
+}

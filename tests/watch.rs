@@ -1,7 +1,7 @@
 //! The file watcher on a real temporary directory: after each kind of save, exactly the final content is
 //! reported, and nothing keeps coming back (no reload loop).
 
-use hypercast::ide::watch::{FileEvent, Watcher};
+use hypercast::ide::watch::{FileEvent, Watcher, STABLE};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
@@ -79,18 +79,33 @@ fn delete_and_recreate() {
 
 #[test]
 fn twenty_saves_within_200_ms_end_with_the_last() {
-    let d = dir("burst");
-    let f = d.join("m.hf");
-    std::fs::write(&f, "s").unwrap();
-    let w = Watcher::new(&f, Some("s".into())).unwrap();
-    for i in 0..20 {
-        std::fs::write(&f, format!("save {i}")).unwrap();
-        std::thread::sleep(Duration::from_millis(9));
+    // The watcher promises the final content only for a burst whose saves come closer together than
+    // `STABLE`; a busy machine sometimes sleeps much longer than asked, and such a run proves nothing,
+    // so it is tried again.
+    for attempt in 0..5 {
+        let d = dir(&format!("burst{attempt}"));
+        let f = d.join("m.hf");
+        std::fs::write(&f, "s").unwrap();
+        let w = Watcher::new(&f, Some("s".into())).unwrap();
+        let mut widest = Duration::ZERO;
+        let mut last = Instant::now();
+        for i in 0..20 {
+            std::fs::write(&f, format!("save {i}")).unwrap();
+            widest = widest.max(last.elapsed());
+            last = Instant::now();
+            std::thread::sleep(Duration::from_millis(9));
+        }
+        let events = settle(&w, QUIET);
+        if widest >= STABLE - Duration::from_millis(2) {
+            eprintln!("attempt {attempt}: two saves were {widest:?} apart; trying again");
+            continue;
+        }
+        // Only the final content comes out: no half-written or intermediate state.
+        assert_eq!(events, vec![FileEvent::Changed("save 19".into())]);
+        assert!(settle(&w, QUIET).is_empty(), "no reload loop");
+        return;
     }
-    let events = settle(&w, QUIET);
-    // Only the final content comes out: no half-written or intermediate state.
-    assert_eq!(events, vec![FileEvent::Changed("save 19".into())]);
-    assert!(settle(&w, QUIET).is_empty(), "no reload loop");
+    panic!("no burst of 20 saves came out with every two saves less than {STABLE:?} apart");
 }
 
 #[test]

@@ -25,7 +25,8 @@ const TYPING_PAUSE: Duration = Duration::from_millis(300);
 const INTERACTION_PAUSE: Duration = Duration::from_millis(250);
 /// How often a changed session is written while the IDE runs (it is also written on exit).
 const SESSION_SAVE: Duration = Duration::from_secs(2);
-/// How long the UI waits for the first frame of a hot swap before it paints without it.
+/// How long the UI waits for a reload's compile, and then for the first frame of a hot swap, before it paints
+/// without them.
 const HOT_SWAP_WAIT: Duration = Duration::from_millis(250);
 /// The most panes side by side.
 pub const MAX_PANES: usize = 3;
@@ -116,6 +117,46 @@ pub enum Command {
     Jump(u32),
 }
 
+/// One hot swap on its way to the screen, with the times of its stages, so that the log says where the
+/// latency goes.
+#[derive(Clone, Copy, Debug)]
+struct Swap {
+    /// The change: the first file-system event of a write, or the keystroke before the typing pause.
+    change: Instant,
+    /// When the UI queued the text for the compile thread.
+    submitted: Instant,
+    compile_ms: f64,
+    /// The first render request that draws the new program.
+    first: Option<u64>,
+    /// Whether the UI already waited for that request's frame.
+    waited: bool,
+    /// When that frame came back, how long it took to draw, and its pane.
+    drawn: Option<(Instant, f64, usize)>,
+}
+
+impl Swap {
+    /// The whole latency in ms, up to `shown`, and its stages in words.
+    fn report(&self, shown: Instant) -> (f64, String) {
+        let ms = |a: Instant, b: Instant| b.saturating_duration_since(a).as_secs_f64() * 1e3;
+        let total = ms(self.change, shown);
+        let Some((drawn, draw_ms, pane)) = self.drawn else {
+            return (total, String::new());
+        };
+        let notice = ms(self.change, self.submitted);
+        let painted = ms(drawn, shown);
+        let queued = total - notice - self.compile_ms - draw_ms - painted;
+        (
+            total,
+            format!(
+                "noticing {notice:.1} ms, compiling {:.1} ms, drawing pane {} {draw_ms:.1} ms, painting \
+                 {painted:.1} ms, between the threads {queued:.1} ms",
+                self.compile_ms,
+                pane + 1
+            ),
+        )
+    }
+}
+
 /// An open that waits for the user to say what happens to unsaved edits.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Pending {
@@ -150,15 +191,9 @@ pub struct IdeApp {
     renderer: Option<Renderer>,
     /// Render results up to this id are dropped (their pane index no longer means the same pane).
     stale_up_to: u64,
-    /// The change behind the program being drawn, for the hot-swap latency, and the first request that
-    /// draws it.
-    change_at: Option<(Instant, Option<u64>)>,
-    /// Whether the UI already waited for the current swap's first frame.
-    swap_waited: bool,
+    /// The hot swap on its way to the screen, for its latency.
+    swap: Option<Swap>,
     pub swap_latency_ms: Option<f64>,
-    /// A hot swap whose first pane is drawn and waits to be on screen: (change, compile ms, draw ms,
-    /// pane).
-    swap_shown: Option<(Instant, f64, f64, usize)>,
     /// Until when the user counts as interacting (dragging, zooming): panes render at reduced size.
     interacting_until: Option<Instant>,
     pub status: String,
@@ -275,10 +310,8 @@ impl IdeApp {
             queue: VecDeque::new(),
             renderer,
             stale_up_to: 0,
-            change_at: None,
-            swap_waited: false,
+            swap: None,
             swap_latency_ms: None,
-            swap_shown: None,
             interacting_until: None,
             status: session_message.unwrap_or_default(),
             show_diff: false,
@@ -379,8 +412,9 @@ impl IdeApp {
         super::session::remember(&mut self.recent, path);
     }
 
-    fn submit(&mut self, since: Instant) {
-        self.compiler.submit(self.doc.text(), None, since);
+    /// Queues the buffer for compiling; returns the job's generation.
+    fn submit(&mut self, since: Instant) -> u64 {
+        self.compiler.submit(self.doc.text(), None, since)
     }
 
     /// The box of the current model (the settings' override, its `-- @bbox`, else [-10,10]³) and the
@@ -466,18 +500,32 @@ impl IdeApp {
     /// Takes in file events, compile outcomes and typing, and draws one waiting pane. Called once per
     /// frame; also the whole app logic for tests.
     pub fn tick(&mut self, ctx: &egui::Context) {
+        // The frame that showed the first new pane has been painted by the time the next tick runs, so
+        // the latency counts the UI's paint too.
+        if let Some(swap) = self.swap.filter(|s| s.drawn.is_some()) {
+            self.swap = None;
+            let (ms, stages) = swap.report(Instant::now());
+            self.swap_latency_ms = Some(ms);
+            eprintln!(
+                "hypercast: hot swap of {} took {ms:.1} ms from the change to the first new frame on \
+                 screen ({stages})",
+                self.name
+            );
+        }
         let mut events = Vec::new();
         if let Some(w) = &self.watcher {
             while let Ok(e) = w.events.try_recv() {
                 events.push(e);
             }
         }
+        // The generation of a reload from disk, whose compile this tick waits for.
+        let mut reload = None;
         for Seen { event, at } in events {
             match event {
                 FileEvent::Changed(text) => match self.doc.external(&text) {
                     External::Reloaded => {
                         self.status = "reloaded from disk".into();
-                        self.submit(at);
+                        reload = Some(self.submit(at));
                     }
                     External::Conflict => {
                         self.status =
@@ -499,11 +547,37 @@ impl IdeApp {
                 ctx.request_repaint_after(TYPING_PAUSE - t.elapsed());
             }
         }
-        while let Ok(o) = self.compiler.outcomes.try_recv() {
+        let mut outcomes = Vec::new();
+        if let Some(generation) = reload {
+            // Another editor saved, so nothing here is interactive: the UI waits (bounded) for the compile
+            // rather than paint the new text alone first, which on a software adapter takes the CPU from
+            // the compile and the first render for a whole frame.
+            let deadline = Instant::now() + HOT_SWAP_WAIT;
+            while let Ok(o) = self
+                .compiler
+                .outcomes
+                .recv_timeout(deadline.saturating_duration_since(Instant::now()))
+            {
+                let done = o.generation >= generation;
+                outcomes.push(o);
+                if done {
+                    break;
+                }
+            }
+        }
+        outcomes.extend(self.compiler.outcomes.try_iter());
+        for o in outcomes {
             let since = o.since;
+            let (submitted, compile_ms) = (o.submitted, o.compile_ms);
             if self.shown.accept(o) {
-                self.change_at = Some((since, None));
-                self.swap_waited = false;
+                self.swap = Some(Swap {
+                    change: since,
+                    submitted,
+                    compile_ms,
+                    first: None,
+                    waited: false,
+                    drawn: None,
+                });
                 let a_dim = self
                     .shown
                     .good
@@ -531,17 +605,6 @@ impl IdeApp {
             }
             Some(t) => ctx.request_repaint_after(t - Instant::now()),
             None => {}
-        }
-        // The frame that showed the first new pane has been painted by the time the next tick runs, so
-        // the latency counts the UI's paint too.
-        if let Some((t, compile, draw, pane)) = self.swap_shown.take() {
-            let ms = t.elapsed().as_secs_f64() * 1e3;
-            self.swap_latency_ms = Some(ms);
-            eprintln!(
-                "hypercast: hot swap of {} took {ms:.1} ms from the change to the first new frame on \
-                 screen (compiling and pipeline {compile:.1} ms, drawing pane {pane} {draw:.1} ms)",
-                self.name
-            );
         }
         self.send_requests();
         self.take_frames(ctx);
@@ -576,8 +639,8 @@ impl IdeApp {
             };
             let id = renderer.request(i, mode, s, program.clone(), pipeline.clone());
             self.panes[i].asked = id;
-            if let Some((_, first)) = &mut self.change_at {
-                first.get_or_insert(id);
+            if let Some(swap) = &mut self.swap {
+                swap.first.get_or_insert(id);
             }
             break;
         }
@@ -591,14 +654,16 @@ impl IdeApp {
         let mut done: Vec<Done> = Vec::new();
         // The first frame of a hot swap is waited for, up to a bound: painting the old frame meanwhile
         // would only compete with the render for the CPU (on a software adapter) and delay the new one.
-        let first = match self.change_at {
-            Some((_, Some(first))) if !self.swap_waited => Some(first),
+        let first = match &mut self.swap {
+            Some(s) if !s.waited => s.first,
             _ => None,
         };
         if let Some(first) = first {
             // Once per swap: a render slower than the bound is shown when it is done, and the UI keeps
             // painting meanwhile.
-            self.swap_waited = true;
+            if let Some(s) = &mut self.swap {
+                s.waited = true;
+            }
             let deadline = Instant::now() + HOT_SWAP_WAIT;
             while let Ok(d) = renderer
                 .done
@@ -623,11 +688,9 @@ impl IdeApp {
             pane.drawn = d.id;
             // The next waiting pane goes out on the next tick, after this frame is painted.
             ctx.request_repaint();
-            if let Some((t, Some(first))) = self.change_at {
-                if d.id >= first {
-                    self.change_at = None;
-                    let compile = self.shown.good.as_ref().map_or(0.0, |g| g.compile_ms);
-                    self.swap_shown = Some((t, compile, d.ms, d.pane + 1));
+            if let Some(swap) = &mut self.swap {
+                if swap.drawn.is_none() && swap.first.is_some_and(|first| d.id >= first) {
+                    swap.drawn = Some((Instant::now(), d.ms, d.pane));
                     ctx.request_repaint();
                 }
             }
@@ -1047,6 +1110,11 @@ impl eframe::App for IdeApp {
 
     fn on_exit(&mut self) {
         let _ = self.keep_session(true);
+    }
+
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        // The panels' colour: they leave their backgrounds to the clear (see `ui::panels`).
+        visuals.panel_fill.to_normalized_gamma_f32()
     }
 }
 

@@ -21,6 +21,8 @@ pub struct Job {
     pub object: Option<String>,
     /// When the change that caused this job happened (a file write, a keystroke), for the hot-swap latency.
     pub since: Instant,
+    /// When the job was queued.
+    pub submitted: Instant,
 }
 
 /// What compiling one job gave.
@@ -28,6 +30,7 @@ pub struct Job {
 pub struct Outcome {
     pub generation: u64,
     pub since: Instant,
+    pub submitted: Instant,
     /// Front-end diagnostics, or the GPU's when the shader was rejected.
     pub diagnostics: Vec<Diagnostic>,
     pub program: Option<Arc<Program>>,
@@ -97,6 +100,7 @@ impl Compiler {
             text: text.to_string(),
             object,
             since,
+            submitted: Instant::now(),
         });
         self.next
     }
@@ -129,6 +133,7 @@ pub fn compile(job: &Job, gpu: Option<&Gpu>, last: Option<&Arc<ModelPipeline>>) 
     Outcome {
         generation: job.generation,
         since: job.since,
+        submitted: job.submitted,
         diagnostics,
         program: compiled.program.map(Arc::new),
         pipeline,

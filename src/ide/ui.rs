@@ -19,15 +19,26 @@ pub fn panels(app: &mut IdeApp, ui: &mut egui::Ui) -> Vec<Command> {
     app.window = ctx
         .input(|i| i.viewport().inner_rect)
         .map(|r| [r.width(), r.height()]);
-    egui::Panel::top("menu").show(ui, |ui| menu_bar(app, ui, &mut out));
-    egui::Panel::bottom("status").show(ui, |ui| status_bar(app, ui));
+    // Panels paint no background of their own: the window is cleared to the panel colour already
+    // (`clear_color`), and on a software renderer every full-window layer costs about a third of a
+    // frame.
+    let side = egui::Frame::side_top_panel(ui.style()).fill(egui::Color32::TRANSPARENT);
+    let central = egui::Frame::central_panel(ui.style()).fill(egui::Color32::TRANSPARENT);
+    egui::Panel::top("menu")
+        .frame(side)
+        .show(ui, |ui| menu_bar(app, ui, &mut out));
+    egui::Panel::bottom("status")
+        .frame(side)
+        .show(ui, |ui| status_bar(app, ui));
     egui::Panel::bottom("diagnostics")
+        .frame(side)
         .resizable(true)
         .default_size(110.0)
         .show(ui, |ui| diagnostics(app, ui, &mut out));
     dialogs(app, &ctx, &mut out);
     if app.show_settings {
         egui::Panel::right("settings")
+            .frame(side)
             .resizable(true)
             .default_size(270.0)
             .show(ui, |ui| {
@@ -35,11 +46,14 @@ pub fn panels(app: &mut IdeApp, ui: &mut egui::Ui) -> Vec<Command> {
             });
     }
     let editor = egui::Panel::left("editor")
+        .frame(side)
         .resizable(true)
         .default_size(app.editor_width.unwrap_or(430.0))
         .show(ui, |ui| editor(app, ui));
     app.editor_width = Some(editor.response.rect.width());
-    egui::CentralPanel::default().show(ui, |ui| viewports(app, ui, &mut out));
+    egui::CentralPanel::default()
+        .frame(central)
+        .show(ui, |ui| viewports(app, ui, &mut out));
     out
 }
 

@@ -3,16 +3,20 @@
 //! The watch is on the file's parent directory, not on the file: editors that save by writing a temporary
 //! file and renaming it over the original (vim, VS Code, JetBrains), `sed -i`, and delete-then-recreate all
 //! replace the file's inode, which a watch on the file itself would lose. notify-debouncer-full merges the
-//! burst of events one save makes; this module then reads the file and sends its content only when it
-//! differs from the last content sent, so a burst of saves compiles the final content once more at most,
-//! and our own saves ([`Watcher::expect`]) never come back as a reload.
+//! events one save makes; a thread of ours reads the file once no event has touched it for [`STABLE`] and
+//! sends its content only when it differs from the last content sent, so a burst of saves (or a
+//! truncate-then-write) yields its final content only, and our own saves ([`Watcher::expect`]) never come
+//! back as a reload.
 
-use notify_debouncer_full::notify::{RecommendedWatcher, RecursiveMode};
-use notify_debouncer_full::{new_debouncer, DebounceEventResult, Debouncer, RecommendedCache};
+use notify_debouncer_full::notify::event::{EventKind, EventKindMask, ModifyKind};
+use notify_debouncer_full::notify::{self, RecommendedWatcher, RecursiveMode};
+use notify_debouncer_full::{
+    new_debouncer_opt, Config, DebounceEventResult, Debouncer, RecommendedCache,
+};
 use std::path::{Path, PathBuf};
-use std::sync::mpsc::{channel, Receiver};
+use std::sync::mpsc::{channel, Receiver, RecvTimeoutError};
 use std::sync::{Arc, Mutex};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 /// An event with the time of the first file-system event behind it (the write, before the debouncer
 /// waited), from which the IDE measures its hot-swap latency.
@@ -40,6 +44,8 @@ pub enum WatchError {
         path: PathBuf,
         source: notify_debouncer_full::notify::Error,
     },
+    #[error("can't start the watcher's thread: {source}")]
+    Thread { source: std::io::Error },
 }
 
 /// A live watch; dropping it stops watching.
@@ -55,11 +61,27 @@ impl std::fmt::Debug for Watcher {
     }
 }
 
-/// How long the debouncer gathers the events of one save.
-pub const DEBOUNCE: Duration = Duration::from_millis(15);
+/// How long the debouncer gathers the events of one save (one save's events come within microseconds),
+/// and how often it looks. It sleeps on a condition variable while nothing happens, so the short tick
+/// costs nothing while idle.
+pub const DEBOUNCE: Duration = Duration::from_millis(2);
+const TICK: Duration = Duration::from_millis(1);
 
-/// A file counts as written once two reads this far apart agree.
-const STABLE: Duration = Duration::from_millis(15);
+/// A file counts as written once no event has touched it for this long: longer than the gap between the
+/// saves of a burst (an editor's autosave, a script), so that a burst yields its final content only. This
+/// is most of the time between a write and its reload.
+pub const STABLE: Duration = Duration::from_millis(15);
+
+/// How long a writer that changed the file but has not closed it yet gets to finish: reading in between
+/// would catch a truncated or half-written file.
+const OPEN_WAIT: Duration = Duration::from_millis(250);
+
+/// One batch of our file's events: when the first happened, and whether a writer may still be writing
+/// (the last event changed data and no close-after-write followed).
+struct Touch {
+    at: Instant,
+    writing: bool,
+}
 
 impl Watcher {
     /// Watches `path` (which need not exist yet). `initial` is the content already loaded, which is not
@@ -84,68 +106,73 @@ impl Watcher {
         let (tx, rx) = channel();
         let shared = Arc::clone(&last);
         let file = path.clone();
-        let mut debouncer = new_debouncer(DEBOUNCE, None, move |res: DebounceEventResult| {
+        // The debouncer's handler only notes when our file was touched; a thread of ours reads the file
+        // once it has been quiet for STABLE, so that a burst of saves, or an editor's truncate-then-write,
+        // yields the final content only.
+        let (touched, touches) = channel::<Touch>();
+        let handler = move |res: DebounceEventResult| {
             let Ok(events) = res else { return };
-            let ours = events.iter().any(|e| {
-                e.paths
-                    .iter()
-                    .any(|p| p.file_name().map(|n| n.to_os_string()) == name)
-            });
-            if !ours {
-                return;
-            }
-            let at = events
+            let ours: Vec<_> = events
                 .iter()
-                .map(|e| e.time)
-                .min()
-                .unwrap_or_else(std::time::Instant::now);
-            // Wait until the file stops changing: a burst of saves, or an editor's truncate-then-write, then
-            // yields its final content only, instead of every half-written state.
-            let mut bytes = std::fs::read(&file);
-            for _ in 0..50 {
-                std::thread::sleep(STABLE);
-                let again = std::fs::read(&file);
-                let same = match (&bytes, &again) {
-                    (Ok(a), Ok(b)) => a == b,
-                    (Err(a), Err(b)) => a.kind() == b.kind(),
-                    _ => false,
-                };
-                bytes = again;
-                if same {
-                    break;
+                .filter(|e| {
+                    e.paths
+                        .iter()
+                        .any(|p| p.file_name().map(|n| n.to_os_string()) == name)
+                })
+                .collect();
+            let (Some(at), Some(last)) = (ours.iter().map(|e| e.time).min(), ours.last()) else {
+                return;
+            };
+            let writing = matches!(
+                last.kind,
+                EventKind::Create(_) | EventKind::Modify(ModifyKind::Data(_) | ModifyKind::Any)
+            );
+            let _ = touched.send(Touch { at, writing });
+        };
+        // Close-after-write events too: they tell when a writer is done.
+        let config = Config::default()
+            .with_timeout(DEBOUNCE)
+            .with_tick_rate(TICK)
+            .with_notify_config(
+                notify::Config::default()
+                    .with_event_kinds(EventKindMask::CORE | EventKindMask::ACCESS_CLOSE),
+            );
+        let mut debouncer =
+            new_debouncer_opt(config, handler, RecommendedCache::new()).map_err(|source| {
+                WatchError::Notify {
+                    path: path.clone(),
+                    source,
                 }
-            }
-            let event = match bytes {
-                Ok(bytes) => match String::from_utf8(bytes) {
-                    Ok(text) => {
-                        let mut last = shared.lock().unwrap_or_else(|e| e.into_inner());
-                        if last.as_deref() == Some(text.as_str()) {
-                            return;
+            })?;
+        std::thread::Builder::new()
+            .name("hypercast-watch".into())
+            .spawn(move || {
+                // Ends when the debouncer (and with it the sending side) is dropped.
+                while let Ok(first) = touches.recv() {
+                    let (mut at, mut writing) = (first.at, first.writing);
+                    loop {
+                        let quiet = if writing { OPEN_WAIT } else { STABLE };
+                        match touches.recv_timeout(quiet) {
+                            Ok(t) => {
+                                at = at.min(t.at);
+                                writing = t.writing;
+                            }
+                            Err(RecvTimeoutError::Timeout) => break,
+                            Err(RecvTimeoutError::Disconnected) => return,
                         }
-                        *last = Some(text.clone());
-                        FileEvent::Changed(text)
                     }
-                    Err(_) => FileEvent::Unreadable("the file is not UTF-8 text".into()),
-                },
-                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-                    let mut last = shared.lock().unwrap_or_else(|e| e.into_inner());
-                    if last.is_none() {
+                    let Some(event) = read(&file, &shared) else {
+                        continue;
+                    };
+                    if tx.send(Seen { event, at }).is_err() {
                         return;
                     }
-                    *last = None;
-                    FileEvent::Removed
+                    if let Some(w) = &wake {
+                        w();
+                    }
                 }
-                Err(e) => FileEvent::Unreadable(e.to_string()),
-            };
-            let _ = tx.send(Seen { event, at });
-            if let Some(w) = &wake {
-                w();
-            }
-        })
-        .map_err(|source| WatchError::Notify {
-            path: path.clone(),
-            source,
-        })?;
+            })
+            .map_err(|source| WatchError::Thread { source })?;
         debouncer
             .watch(&dir, RecursiveMode::NonRecursive)
             .map_err(|source| WatchError::Notify {
@@ -164,4 +191,26 @@ impl Watcher {
     pub fn expect(&self, content: &str) {
         *self.last.lock().unwrap_or_else(|e| e.into_inner()) = Some(content.to_string());
     }
+}
+
+/// The file's content as an event, or `None` when it is what was last reported (or expected).
+fn read(file: &Path, last: &Mutex<Option<String>>) -> Option<FileEvent> {
+    let mut last = last.lock().unwrap_or_else(|e| e.into_inner());
+    Some(match std::fs::read(file) {
+        Ok(bytes) => match String::from_utf8(bytes) {
+            Ok(text) => {
+                if last.as_deref() == Some(text.as_str()) {
+                    return None;
+                }
+                *last = Some(text.clone());
+                FileEvent::Changed(text)
+            }
+            Err(_) => FileEvent::Unreadable("the file is not UTF-8 text".into()),
+        },
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            last.take()?;
+            FileEvent::Removed
+        }
+        Err(e) => FileEvent::Unreadable(e.to_string()),
+    })
 }

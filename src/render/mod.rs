@@ -382,15 +382,10 @@ impl Gpu {
             .collect())
     }
 
-    /// Validates the model's shader with naga (so that an error maps to a HyperFun span), then creates the
-    /// module and pipeline.
+    /// Creates the model's shader module and general pipeline; a shader naga rejects comes back as a
+    /// diagnostic at the HyperFun span its error maps to.
     pub fn pipeline(&self, model: &ModelWgsl) -> Result<ModelPipeline, RenderError> {
         let source = format!("{}{RAYCAST}", model.source);
-        if let Err(e) = codegen::validate(&source) {
-            return Err(RenderError::Shader(Box::new(codegen::diagnostic(
-                model, &e,
-            ))));
-        }
         let start = Instant::now();
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         // SAFETY: naga's loop bounding is off because every loop in our shaders is bounded already: the
@@ -457,7 +452,13 @@ impl Gpu {
                 });
         let general = self.entry_pipeline(&module, &layout, "fs_main");
         if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Gpu(e.to_string()));
+            // wgpu validated the shader with naga already; only a rejected one is validated again, for
+            // naga's error with its offset, which the source map turns into a HyperFun span (validating
+            // each shader twice cost 7 ms per edit of fdb_c1_gear.hf).
+            return Err(match codegen::validate(&source) {
+                Err(invalid) => RenderError::Shader(Box::new(codegen::diagnostic(model, &invalid))),
+                Ok(()) => RenderError::Gpu(e.to_string()),
+            });
         }
         Ok(ModelPipeline {
             module,

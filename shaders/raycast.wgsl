@@ -74,16 +74,24 @@ fn rc_clip(o: vec3<f32>, d: vec3<f32>) -> vec2<f32> {
     return vec2<f32>(max(max(max(lo.x, lo.y), lo.z), 0.0), min(min(hi.x, hi.y), hi.z));
 }
 
-// Every F evaluation of a mode sits at one call site inside a loop (one in the walk, one in Newton, one in
-// the normals), not one call per sample: drivers inline the model at every call site, and on a software
-// driver the shader's compile time, which the user waits for after every edit, grows with the copies.
-fn rc_march(o: vec3<f32>, d: vec3<f32>) -> Hit {
-    var hit = Hit(0.0, vec3<f32>(0.0), false);
+// A hit and the outward normal to shade it with (the box face's when the solid is clipped by the box).
+struct Traced {
+    hit: Hit,
+    n: vec3<f32>,
+}
+
+// General mode, with F called from two sites: the walk, and a loop whose turns take Newton's samples and
+// then the normal's. Drivers inline the model at every call site, and on a software driver the shader's
+// compile time, which the user waits for after every edit, grows with the copies; a single site for the
+// walk too made cheap models' frames up to 1.7 times slower on lavapipe (a SIMD rasterizer runs every
+// stage's code at every turn, and the walk takes most turns), so the walk keeps its own loop.
+fn rc_trace(o: vec3<f32>, d: vec3<f32>) -> Traced {
+    var out = Traced(Hit(0.0, vec3<f32>(0.0), false), vec3<f32>(0.0));
     let clip = rc_clip(o, d);
     let t0 = clip.x;
     let t1 = clip.y;
     if !(t0 <= t1) {
-        return hit;
+        return out;
     }
     let step = P.box_min.w;
     let n = min(u32(ceil((t1 - t0) / step)), P.counts.w);
@@ -92,86 +100,125 @@ fn rc_march(o: vec3<f32>, d: vec3<f32>) -> Hit {
     var tb = t0;
     var fb = 0.0;
     var found = false;
-    var entry = true;
     // k = 0 is the entry point into the box.
-    for (var k = 0u; k <= n; k++) {
+    var k = 0u;
+    for (; k <= n; k++) {
         tb = min(t0 + f32(k) * step, t1);
         fb = rc_f(o + d * tb);
         if rc_inside(fb) {
             found = true;
             break;
         }
-        entry = false;
         ta = tb;
         fa = fb;
     }
     if !found {
-        return hit;
+        return out;
     }
-    hit.found = true;
-    if entry {
+    out.hit.found = true;
+    if k == 0u {
         // Inside where the ray enters: the solid is clipped by the box.
-        hit.t = t0;
-        hit.face = rc_entry_face(o, d);
-        return hit;
-    }
-    hit.t = rc_refine(o, d, ta, fa, tb, fb);
-    return hit;
-}
-
-// Safeguarded Newton on [ta, tb], F(ta) outside, F(tb) inside: a step that leaves the bracket, or a vanishing
-// derivative, bisects instead. Each iteration takes three samples, F(t), F(t + h) and F(t - h), from one call.
-fn rc_refine(o: vec3<f32>, d: vec3<f32>, ta: f32, fa: f32, tb: f32, fb: f32) -> f32 {
-    var a = ta;
-    var b = tb;
-    // Start from the secant through the bracket when both ends are finite, else the middle.
-    var t = 0.5 * (a + b);
-    if rc_inside(fb) && (bitcast<u32>(fa) & 0x7f800000u) != 0x7f800000u && fb != fa {
-        t = clamp(a - fa * (b - a) / (fb - fa), a, b);
+        out.hit.t = t0;
+        out.hit.face = rc_entry_face(o, d);
+        out.n = out.hit.face;
+        return out;
     }
     let h = P.light0_pos.w;
+    let iterations = P.counts.x;
+    // Safeguarded Newton on [a, b], F(a) outside, F(b) inside: each iteration takes F(t), F(t + h) and
+    // F(t - h) (phases 0, 1, 2), at most 3 samples per iteration and one more. Then the normal's central
+    // differences, in the order x+, x-, y+, y-, z+, z- (k), the samples of `rc_normal`.
+    var a = ta;
+    var b = tb;
+    var t = rc_start(ta, fa, tb, fb);
     var ft = 0.0;
     var fp = 0.0;
-    // 0: F(t), then stop or bracket; 1: F(t + h); 2: F(t - h), then the step.
     var phase = 0u;
     var i = 0u;
-    // At most 3 samples per iteration and one more: a bound the uniform can't exceed.
-    for (var guard = 0u; guard <= 3u * P.counts.x; guard++) {
-        var q = t;
-        if phase == 1u {
-            q = t + h;
-        } else if phase == 2u {
-            q = t - h;
+    var guard = 0u;
+    var newton = true;
+    var p = vec3<f32>(0.0);
+    var g = vec3<f32>(0.0);
+    k = 0u;
+    for (var turn = 0u; turn < 3u * iterations + 7u; turn++) {
+        var q = p;
+        if newton {
+            var s = t;
+            if phase == 1u {
+                s = t + h;
+            } else if phase == 2u {
+                s = t - h;
+            }
+            q = o + d * s;
+        } else {
+            var off = vec3<f32>(0.0);
+            off[k >> 1u] = select(-h, h, (k & 1u) == 0u);
+            q = p + off;
         }
-        let v = rc_f(o + d * q);
-        if phase == 0u {
-            ft = v;
-            if i >= P.counts.x || abs(ft) < P.box_max.w {
+        let v = rc_f(q);
+        if !newton {
+            g[k >> 1u] += select(-v, v, (k & 1u) == 0u);
+            k++;
+            if k == 6u {
                 break;
             }
-            if rc_inside(ft) {
-                b = t;
+            continue;
+        }
+        var done = false;
+        if phase == 0u {
+            ft = v;
+            if i >= iterations || abs(ft) < P.box_max.w {
+                done = true;
             } else {
-                a = t;
+                if rc_inside(ft) {
+                    b = t;
+                } else {
+                    a = t;
+                }
+                phase = 1u;
             }
-            phase = 1u;
         } else if phase == 1u {
             fp = v;
             phase = 2u;
         } else {
-            let df = (fp - v) / (2.0 * h);
-            var tn = t - ft / df;
-            if !(df != 0.0) || !(tn > a && tn < b) {
-                tn = 0.5 * (a + b);
-            }
-            t = tn;
+            t = rc_newton_step(t, ft, fp, v, h, a, b);
             i++;
             phase = 0u;
         }
+        guard++;
+        if done || guard > 3u * iterations {
+            out.hit.t = t;
+            p = o + d * t;
+            newton = false;
+        }
+    }
+    out.n = rc_gradient_normal(g, d);
+    return out;
+}
+
+// Newton's first iterate on [ta, tb]: the secant through the bracket when both ends are finite, else the
+// middle.
+fn rc_start(ta: f32, fa: f32, tb: f32, fb: f32) -> f32 {
+    var t = 0.5 * (ta + tb);
+    if rc_inside(fb) && (bitcast<u32>(fa) & 0x7f800000u) != 0x7f800000u && fb != fa {
+        t = clamp(ta - fa * (tb - ta) / (fb - fa), ta, tb);
     }
     return t;
 }
 
+// One safeguarded Newton step from t with F(t), F(t + h) and F(t - h): a step that leaves the bracket
+// (a, b), or a vanishing derivative, bisects instead.
+fn rc_newton_step(t: f32, ft: f32, fp: f32, fm: f32, h: f32, a: f32, b: f32) -> f32 {
+    let df = (fp - fm) / (2.0 * h);
+    let tn = t - ft / df;
+    if !(df != 0.0) || !(tn > a && tn < b) {
+        return 0.5 * (a + b);
+    }
+    return tn;
+}
+
+// The outward normal at p from central differences, for the modes whose hit comes from elsewhere (general
+// mode takes the same samples inside `rc_trace`).
 fn rc_normal(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     let e = P.light0_pos.w;
     // Central differences, in the order x+, x-, y+, y-, z+, z-.
@@ -183,12 +230,24 @@ fn rc_normal(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
         let v = rc_f(p + off);
         g[k >> 1u] += select(-v, v, plus);
     }
+    return rc_gradient_normal(g, d);
+}
+
+// F grows inwards, so the outward normal is -grad F; a vanishing or non-finite gradient faces the ray.
+fn rc_gradient_normal(g: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     let l = length(g);
-    // F grows inwards, so the outward normal is -grad F.
     if !(l > 0.0) || (bitcast<u32>(l) & 0x7f800000u) == 0x7f800000u {
         return -d;
     }
     return -g / l;
+}
+
+// The normal to shade a hit with: the box face's when the solid is clipped by the box, else F's.
+fn rc_hit_normal(r: Ray, hit: Hit) -> vec3<f32> {
+    if !hit.found || dot(hit.face, hit.face) != 0.0 {
+        return hit.face;
+    }
+    return rc_normal(r.o + r.d * hit.t, r.d);
 }
 
 fn rc_shade(p: vec3<f32>, n_in: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
@@ -269,9 +328,9 @@ fn rc_entry_face(o: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(0.0, 0.0, -sign(d.z));
 }
 
-// Shading and statistics of a pixel once its hit (or miss) is known: the same for every mode, so that
-// their images compare pixel for pixel.
-fn rc_finish(r: Ray, hit: Hit) -> FsOut {
+// Shading and statistics of a pixel once its hit (or miss) and the normal there are known: the same for
+// every mode, so that their images compare pixel for pixel.
+fn rc_finish(r: Ray, hit: Hit, n: vec3<f32>) -> FsOut {
     var out: FsOut;
     var depth = -1.0;
     if !hit.found {
@@ -281,10 +340,6 @@ fn rc_finish(r: Ray, hit: Hit) -> FsOut {
         }
     } else {
         let p = r.o + r.d * hit.t;
-        var n = hit.face;
-        if dot(n, n) == 0.0 {
-            n = rc_normal(p, r.d);
-        }
         out.color = vec4<f32>(rc_shade(p, n, r.d), 1.0);
         depth = hit.t;
         rc_flags = rc_flags | 1u;
@@ -309,7 +364,8 @@ fn rc_begin(pos: vec4<f32>) -> Ray {
 @fragment
 fn fs_main(@builtin(position) pos: vec4<f32>) -> FsOut {
     let r = rc_begin(pos);
-    return rc_finish(r, rc_march(r.o, r.d));
+    let traced = rc_trace(r.o, r.d);
+    return rc_finish(r, traced.hit, traced.n);
 }
 
 // Exact-root mode: the first hit comes from the CPU, one t per pixel: t >= 0 a hit, -1 a miss, and
@@ -326,7 +382,7 @@ fn fs_exact(@builtin(position) pos: vec4<f32>) -> FsOut {
     } else if t <= -2.0 {
         hit = Hit(-t - 2.0, rc_entry_face(r.o, r.d), true);
     }
-    return rc_finish(r, hit);
+    return rc_finish(r, hit, rc_hit_normal(r, hit));
 }
 
 // Procedural exact roots: the leaves' polynomials come from the CPU once per model (about the box centre),
@@ -574,5 +630,6 @@ fn pr_march(o: vec3<f32>, d: vec3<f32>) -> Hit {
 @fragment
 fn fs_procedural(@builtin(position) pos: vec4<f32>) -> FsOut {
     let r = rc_begin(pos);
-    return rc_finish(r, pr_march(r.o, r.d));
+    let hit = pr_march(r.o, r.d);
+    return rc_finish(r, hit, rc_hit_normal(r, hit));
 }

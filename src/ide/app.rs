@@ -677,6 +677,7 @@ impl IdeApp {
             }
         }
         done.extend(renderer.done.try_iter());
+        let mut small = Vec::new();
         for d in done {
             let Some(pane) = self.panes.get_mut(d.pane) else {
                 continue;
@@ -713,6 +714,9 @@ impl IdeApp {
                             ))
                         }
                     }
+                    if f.width != self.preview {
+                        small.push(d.pane);
+                    }
                     pane.frame = Some(f);
                 }
                 Err(ShotError::Unavailable { span, reason, .. }) => {
@@ -721,6 +725,13 @@ impl IdeApp {
                     pane.unavailable = Some(format!("{reason} (at {lc})"));
                 }
                 Err(e) => self.status = format!("pane {}: render failed: {e}", d.pane + 1),
+            }
+        }
+        // A reduced frame that comes back after the user let go (a slow render) is drawn again at full
+        // size; the end of the interaction only redraws the panes already drawn small by then.
+        if !self.interacting() {
+            for i in small {
+                self.redraw(i);
             }
         }
     }

@@ -454,3 +454,84 @@ fn a_shader_the_gpu_rejects_is_reported_at_the_hyperfun_line() {
         assert!(gpu.pipeline(&wgsl::generate(&program)).is_ok(), "{name}");
     }
 }
+
+#[test]
+fn lifted_numbers_draw_what_the_compiled_shader_draws() {
+    let size = 64;
+    let gpus = common::gpus();
+    let mut failures = Vec::new();
+    let mut compared = 0;
+    for path in common::hf_files(&common::examples_dir()) {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let program = compile(&text, &Options::default()).program.unwrap();
+        let Some(lifted) = wgsl::generate_lifted(&program) else {
+            continue;
+        };
+        let s = settings_for(&text, &program, size);
+        let name = path.file_name().unwrap().to_string_lossy().to_string();
+        for (backend, gpu) in &gpus {
+            let want = gpu
+                .render(&gpu.pipeline(&wgsl::generate(&program)).unwrap(), &s, 1)
+                .unwrap();
+            let got = gpu.render(&gpu.pipeline(&lifted).unwrap(), &s, 1).unwrap();
+            compared += 1;
+            // The driver folds constants in one and not the other, so the last bits may differ, and with them
+            // where Newton stops (the torus takes 2% fewer evaluations lifted, with the same pixels).
+            let differ = want
+                .rgba
+                .chunks(4)
+                .zip(got.rgba.chunks(4))
+                .filter(|(a, b)| a.iter().zip(*b).any(|(x, y)| x.abs_diff(*y) > 8))
+                .count();
+            let evals = (got.mean_evals() - want.mean_evals()).abs() / want.mean_evals();
+            if differ > (size * size / 100) as usize || evals > 0.05 {
+                failures.push(format!(
+                    "{name} on {backend}: {differ} pixels differ, evaluations {:.2} against {:.2}",
+                    got.mean_evals(),
+                    want.mean_evals()
+                ));
+            }
+        }
+    }
+    assert!(compared > 0 || gpus.is_empty());
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn new_numbers_need_no_new_shader() {
+    let text = "m(x[3], a[1])\n{\n  array c[3];\n  c = [0, 0, 0];\n  m = hfSphere(x, c, 1.5);\n}\n";
+    let bigger = text.replace("1.5", "2.5");
+    let program = |t: &str| compile(t, &Options::default()).program.unwrap();
+    let bbox = Aabb {
+        min: DVec3::splat(-3.0),
+        max: DVec3::splat(3.0),
+    };
+    let s = Settings::new(48, 48, bbox, Camera::framing(&bbox));
+    for (name, gpu) in common::gpus() {
+        let first = gpu
+            .pipeline(&wgsl::generate_lifted(&program(text)).unwrap())
+            .unwrap();
+        let lifted = wgsl::generate_lifted(&program(&bigger)).unwrap();
+        let quick = gpu.with_constants(&first, &lifted).unwrap();
+        let got = gpu.render(&quick, &s, 1).unwrap();
+        let want = gpu
+            .render(
+                &gpu.pipeline(&wgsl::generate(&program(&bigger))).unwrap(),
+                &s,
+                1,
+            )
+            .unwrap();
+        let small = gpu.render(&first, &s, 1).unwrap();
+        assert_eq!(got.count(render::HIT), want.count(render::HIT), "{name}");
+        assert!(
+            got.count(render::HIT) > small.count(render::HIT),
+            "{name}: the new radius is drawn"
+        );
+        // A different shape is refused rather than drawn wrong.
+        let other = wgsl::generate_lifted(&program(
+            &text.replace("hfSphere(x, c, 1.5)", "hfSphere(x, c, 1.5) + 0.5"),
+        ))
+        .unwrap();
+        assert!(gpu.with_constants(&first, &other).is_err(), "{name}");
+    }
+}

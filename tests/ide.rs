@@ -131,14 +131,16 @@ fn edit_break_and_fix_a_model() {
                 .as_ref()
                 .is_some_and(|g| g.generation > old_generation)
     });
-    // The new, smaller ball is drawn in every pane.
+    // The new, smaller ball is drawn in every pane, at full size on its own pipeline (a number edit may
+    // first be drawn smaller, on the lifted pipeline of the model's shape).
     let hits = frame.count(hypercast::render::HIT);
     step_until(&mut h, "the new render", |a| {
         a.idle()
+            && a.shown.good.as_ref().is_some_and(|g| !g.provisional)
             && a.panes.iter().all(|p| {
-                p.frame
-                    .as_ref()
-                    .is_some_and(|f| f.count(hypercast::render::HIT) < hits)
+                p.frame.as_ref().is_some_and(|f| {
+                    f.width == frame.width && f.count(hypercast::render::HIT) < hits
+                })
             })
     });
     assert!(pane_matches(&mut h) > 0.95);
@@ -401,4 +403,42 @@ fn the_session_is_kept_across_runs() {
     assert_eq!(again.pane_view(1).zoom, 2.0);
     assert!(again.on_save_only);
     assert!(!again.panes[1].state.linked);
+}
+
+#[test]
+fn a_number_edit_is_drawn_at_once_on_the_lifted_pipeline_of_its_shape() {
+    use hypercast::ide::compile::{Compiler, IDLE};
+    if !gpu_or_skip() {
+        return;
+    }
+    let gpu = std::sync::Arc::new(hypercast::render::Gpu::new().unwrap());
+    let mut c = Compiler::spawn(Some(gpu), None).unwrap();
+    let wait = Duration::from_secs(60);
+    c.submit(MODEL, None, Instant::now(), None);
+    let first = c.outcomes.recv_timeout(wait).unwrap();
+    assert!(!first.provisional);
+    // Once the thread has been idle, it builds this shape's lifted pipeline (the next job waits for it).
+    std::thread::sleep(IDLE + Duration::from_millis(200));
+    let g = c.submit(&MODEL.replace("1.5", "1.25"), None, Instant::now(), None);
+    let quick = c.outcomes.recv_timeout(wait).unwrap();
+    assert_eq!(quick.generation, g);
+    assert!(
+        quick.provisional,
+        "a number edit comes first on the lifted pipeline"
+    );
+    assert!(matches!(&quick.pipeline, Some(Ok(p)) if p.lifted()));
+    let own = c.outcomes.recv_timeout(wait).unwrap();
+    assert_eq!(own.generation, g);
+    assert!(!own.provisional);
+    assert!(matches!(&own.pipeline, Some(Ok(p)) if !p.lifted()));
+    // A changed operation is another shape: no provisional outcome.
+    let g = c.submit(
+        &MODEL.replace("1.5);", "1.5) + x[1];"),
+        None,
+        Instant::now(),
+        None,
+    );
+    let next = c.outcomes.recv_timeout(wait).unwrap();
+    assert_eq!(next.generation, g);
+    assert!(!next.provisional);
 }

@@ -44,11 +44,14 @@ fn every_model_yields_wgsl_that_naga_validates() {
     let mut checked = 0;
     for path in models() {
         for (object, program) in programs(&path) {
-            let model = wgsl::generate(&program);
-            let source = format!("{}{RAYCAST}", model.source);
-            checked += 1;
-            if let Err(e) = codegen::validate(&source) {
-                failures.push(format!("{} ({object}):\n{}", path.display(), e.message));
+            // With the numbers in the text, and lifted into the constants block.
+            let lifted = wgsl::generate_lifted(&program);
+            for model in std::iter::once(wgsl::generate(&program)).chain(lifted) {
+                let source = format!("{}{RAYCAST}", model.source);
+                checked += 1;
+                if let Err(e) = codegen::validate(&source) {
+                    failures.push(format!("{} ({object}):\n{}", path.display(), e.message));
+                }
             }
         }
     }
@@ -134,4 +137,26 @@ fn a_rejected_shader_is_reported_at_the_hyperfun_line() {
     let lc = hypercast::hyperfun::diag::LineIndex::new(text).line_col(text, d.span.start);
     assert_eq!(lc.line, 3, "{d:?}");
     assert!(d.hint.unwrap().contains("hf_sqrt_missing"));
+}
+
+#[test]
+fn lifted_numbers_leave_one_shader_per_shape() {
+    let text = "m(x[3], a[1])\n{\n  array c[3];\n  c = [0, 0, 1];\n  m = hfSphere(x, c, 1.5) | x[3] + 0.25;\n}\n";
+    let lifted =
+        |t: &str| wgsl::generate_lifted(&compile(t, &Options::default()).program.unwrap()).unwrap();
+    let base = lifted(text);
+    assert_eq!(base.constants, vec![0.0, 0.0, 1.0, 0.25, 1.5]);
+    let numbers = lifted(&text.replace("1.5", "2").replace("0.25", "3.5"));
+    assert_eq!(numbers.source, base.source, "only numbers changed");
+    assert_eq!(numbers.constants, vec![0.0, 0.0, 1.0, 3.5, 2.0]);
+    assert_ne!(
+        lifted(&text.replace("| x[3]", "& x[3]")).source,
+        base.source,
+        "a changed operation is another shape"
+    );
+    // No number in the text: nothing to lift.
+    let none = compile("m(x[3], a[1]) { m = x[1]; }", &Options::default())
+        .program
+        .unwrap();
+    assert!(wgsl::generate_lifted(&none).is_none());
 }

@@ -34,6 +34,9 @@ pub struct ModelWgsl {
     pub line_spans: Vec<Option<Span>>,
     /// The library functions this model calls.
     pub used: Vec<Func>,
+    /// With [`generate_lifted`], the model's numbers, read through `hf_k(i)` from the uniform block at
+    /// `@group(0) @binding(4)`; empty when the numbers are in the text.
+    pub constants: Vec<f32>,
 }
 
 impl ModelWgsl {
@@ -173,6 +176,8 @@ fn literal(v: f64) -> String {
 struct Emitter<'p> {
     program: &'p Program,
     layout: &'p Layout,
+    /// The numbers lifted out of the text so far, when lifting.
+    lifted: Option<Vec<f32>>,
     out: String,
     line_spans: Vec<Option<Span>>,
     /// The span attributed to lines written now.
@@ -181,6 +186,17 @@ struct Emitter<'p> {
 }
 
 impl Emitter<'_> {
+    /// A number of the model: a literal, or a read of the constants block when lifting.
+    fn number(&mut self, v: f64) -> String {
+        match &mut self.lifted {
+            Some(k) => {
+                k.push(v as f32);
+                format!("hf_k({}u)", k.len() - 1)
+            }
+            None => literal(v),
+        }
+    }
+
     fn line(&mut self, text: &str) {
         for _ in 0..self.indent {
             self.out.push_str("    ");
@@ -256,7 +272,7 @@ impl FnEmitter<'_, '_> {
                     self.e.line(&line);
                 }
                 StmtKind::SetElem(arr, i, e) => {
-                    let i = self.expr(*i);
+                    let i = self.index(*i);
                     let v = self.expr(*e);
                     let (b, l) = self.arr(*arr);
                     self.e.span = Some(s.span);
@@ -266,8 +282,8 @@ impl FnEmitter<'_, '_> {
                 StmtKind::SetArray(arr, vals) => {
                     let (b, _) = self.arr(*arr);
                     for (k, v) in vals.iter().enumerate() {
-                        self.e
-                            .line(&format!("hf_mem[{}u] = {};", b + k as u32, literal(*v)));
+                        let v = self.e.number(*v);
+                        self.e.line(&format!("hf_mem[{}u] = {v};", b + k as u32));
                     }
                 }
                 StmtKind::If(c, t, e) => {
@@ -318,14 +334,23 @@ impl FnEmitter<'_, '_> {
         t
     }
 
+    /// An element index: a literal when it is a number, even when lifting, so that `x[1]` stays a fixed
+    /// place in memory (the driver then keeps it in a register).
+    fn index(&mut self, id: ExprId) -> String {
+        match self.o.expr(id) {
+            Expr::Const(v) => literal(*v),
+            _ => self.expr(id),
+        }
+    }
+
     /// Emits the `let`s for an expression and returns the WGSL expression (a temporary, a variable or a
     /// literal) holding its value.
     fn expr(&mut self, id: ExprId) -> String {
         match self.o.expr(id) {
-            Expr::Const(v) => literal(*v),
+            Expr::Const(v) => self.e.number(*v),
             Expr::Scalar(v) => self.var(*v),
             Expr::Elem(a, i) => {
-                let i = self.expr(*i);
+                let i = self.index(*i);
                 let (b, l) = self.arr(*a);
                 self.temp(id, format!("hf_at({b}u, {l}u, hf_index({i}, {l}u))"))
             }
@@ -480,14 +505,32 @@ fn library_text(used: &[Func]) -> String {
     want.into_iter().map(|i| secs[i].text.as_str()).collect()
 }
 
+/// The most numbers [`generate_lifted`] lifts (a 16 KiB uniform block).
+pub const MAX_CONSTANTS: usize = 4096;
+
 /// Generates the model's WGSL. The program must come from sema (`hyperfun::compile`), which is what makes
 /// every name and call in it valid.
 pub fn generate(program: &Program) -> ModelWgsl {
+    emit(program, false)
+}
+
+/// Generates the model's WGSL with its numbers lifted into a uniform block ([`ModelWgsl::constants`]), so
+/// that every program of the same shape shares one shader: an edit that changes only numbers then needs
+/// no driver compile, only new constants. The driver can't fold the numbers, so its frames are slower
+/// than [`generate`]'s (1.5 to 4 times on lavapipe). `None` when the model has no numbers or more than
+/// [`MAX_CONSTANTS`].
+pub fn generate_lifted(program: &Program) -> Option<ModelWgsl> {
+    let model = emit(program, true);
+    (!model.constants.is_empty() && model.constants.len() <= MAX_CONSTANTS).then_some(model)
+}
+
+fn emit(program: &Program, lift: bool) -> ModelWgsl {
     let layout = layout(program);
     let used = program.used_funcs();
     let mut e = Emitter {
         program,
         layout: &layout,
+        lifted: lift.then(Vec::new),
         out: String::new(),
         line_spans: Vec::new(),
         span: None,
@@ -496,6 +539,19 @@ pub fn generate(program: &Program) -> ModelWgsl {
     e.line(&format!("const HF_MEM_SIZE: u32 = {}u;", layout.size));
     for l in PRELUDE.lines() {
         e.line(l);
+    }
+    if lift {
+        for l in [
+            "struct HfConstants {",
+            &format!("    k: array<vec4<f32>, {}>,", MAX_CONSTANTS / 4),
+            "}",
+            "@group(0) @binding(4) var<uniform> hf_constants: HfConstants;",
+            "fn hf_k(i: u32) -> f32 {",
+            "    return hf_constants.k[i / 4u][i % 4u];",
+            "}",
+        ] {
+            e.line(l);
+        }
     }
     for l in library_text(&used).lines() {
         e.line(l);
@@ -535,6 +591,7 @@ pub fn generate(program: &Program) -> ModelWgsl {
         source,
         line_spans: e.line_spans,
         used,
+        constants: e.lifted.unwrap_or_default(),
     }
 }
 

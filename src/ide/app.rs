@@ -414,7 +414,16 @@ impl IdeApp {
 
     /// Queues the buffer for compiling; returns the job's generation.
     fn submit(&mut self, since: Instant) -> u64 {
-        self.compiler.submit(self.doc.text(), None, since)
+        // The settings the first pane will draw the next edit of this shape with, on a lifted pipeline.
+        let warm = self
+            .panes
+            .first()
+            .filter(|p| p.state.mode == Mode::General)
+            .map(|_| {
+                let size = self.reduced_size();
+                self.pane_settings(0, size, size)
+            });
+        self.compiler.submit(self.doc.text(), None, since, warm)
     }
 
     /// The box of the current model (the settings' override, its `-- @bbox`, else [-10,10]³) and the
@@ -462,9 +471,21 @@ impl IdeApp {
         self.interacting_until.is_some_and(|t| Instant::now() < t)
     }
 
-    /// The side panes are drawn at now: reduced while the user drags on a software adapter.
+    /// The side panes are drawn at now: reduced on a software adapter while the user drags, and while
+    /// an edit is shown on the lifted pipeline of its shape (whose frames are slower) until its own is
+    /// ready.
     pub fn render_size(&self) -> u32 {
-        if self.software() && self.interacting() {
+        let provisional = self.shown.good.as_ref().is_some_and(|g| g.provisional);
+        if self.interacting() || provisional {
+            self.reduced_size()
+        } else {
+            self.preview
+        }
+    }
+
+    /// The reduced size: half on a software adapter, where the pixels cost CPU time.
+    fn reduced_size(&self) -> u32 {
+        if self.software() {
             (self.preview / 2).max(64)
         } else {
             self.preview
@@ -569,15 +590,25 @@ impl IdeApp {
         for o in outcomes {
             let since = o.since;
             let (submitted, compile_ms) = (o.submitted, o.compile_ms);
+            // The same change again on its own pipeline, after it was drawn on the lifted one: the panes
+            // are drawn again, but the hot swap was the first, provisional frame.
+            let follow_up = !o.provisional
+                && self
+                    .shown
+                    .good
+                    .as_ref()
+                    .is_some_and(|g| g.provisional && g.generation == o.generation);
             if self.shown.accept(o) {
-                self.swap = Some(Swap {
-                    change: since,
-                    submitted,
-                    compile_ms,
-                    first: None,
-                    waited: false,
-                    drawn: None,
-                });
+                if !follow_up {
+                    self.swap = Some(Swap {
+                        change: since,
+                        submitted,
+                        compile_ms,
+                        first: None,
+                        waited: false,
+                        drawn: None,
+                    });
+                }
                 let a_dim = self
                     .shown
                     .good
@@ -593,11 +624,12 @@ impl IdeApp {
             Some(t) if Instant::now() >= t => {
                 self.interacting_until = None;
                 // Back to full resolution once the user lets go.
+                let size = self.render_size();
                 for i in 0..self.panes.len() {
                     if self.panes[i]
                         .frame
                         .as_ref()
-                        .is_some_and(|f| f.width != self.preview)
+                        .is_some_and(|f| f.width != size)
                     {
                         self.redraw(i);
                     }
@@ -678,6 +710,7 @@ impl IdeApp {
         }
         done.extend(renderer.done.try_iter());
         let mut small = Vec::new();
+        let size = self.render_size();
         for d in done {
             let Some(pane) = self.panes.get_mut(d.pane) else {
                 continue;
@@ -714,7 +747,7 @@ impl IdeApp {
                             ))
                         }
                     }
-                    if f.width != self.preview {
+                    if f.width != size {
                         small.push(d.pane);
                     }
                     pane.frame = Some(f);

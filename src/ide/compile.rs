@@ -4,14 +4,28 @@
 //! Jobs queue up faster than they compile when a user types or an editor saves in bursts; only the newest
 //! queued job is compiled, the others are skipped. A failed compile produces diagnostics and no pipeline:
 //! the consumer ([`LastGood`]) keeps showing the previous good one.
+//!
+//! An edit that changes only numbers comes out twice: first at once on the lifted pipeline of its shape
+//! (the model's numbers in a uniform block, [`wgsl::generate_lifted`]), which needs no driver compile, then
+//! on its own pipeline once that is built. The lifted pipeline of a new shape is built, and drawn once so
+//! that the driver compiles it, when the thread has been idle for [`IDLE`].
 
 use crate::codegen::wgsl;
 use crate::hyperfun::{self, diag::Diagnostic, Options};
 use crate::ir::Program;
 use crate::render::{Gpu, ModelPipeline, RenderError};
-use std::sync::mpsc::{channel, Receiver, Sender};
+use crate::scene::Settings;
+use std::sync::mpsc::{channel, Receiver, RecvTimeoutError, Sender};
 use std::sync::Arc;
-use std::time::Instant;
+use std::time::{Duration, Instant};
+
+/// How long the compile thread waits for another job before it builds the lifted pipeline of the last
+/// shape: not while the user's first frames of an edit still need the CPU.
+pub const IDLE: Duration = Duration::from_millis(300);
+
+/// How long a provisional outcome has the CPU to itself (its frame drawn and painted) before the text's
+/// own pipeline is built.
+const HOLD: Duration = Duration::from_millis(100);
 
 /// One text to compile. `generation` increases with every job, so that outcomes can be told apart.
 #[derive(Clone, Debug)]
@@ -23,6 +37,10 @@ pub struct Job {
     pub since: Instant,
     /// When the job was queued.
     pub submitted: Instant,
+    /// The settings the first pane draws with, to draw the lifted pipeline of a new shape once with:
+    /// lavapipe specializes a shader on the values of some uniforms (those that steer its loops and
+    /// branches), so a warm-up with other settings would leave the real first draw to compile again.
+    pub warm: Option<Settings>,
 }
 
 /// What compiling one job gave.
@@ -37,6 +55,8 @@ pub struct Outcome {
     /// `None` without a GPU, or when the front end failed.
     pub pipeline: Option<Result<Arc<ModelPipeline>, RenderError>>,
     pub compile_ms: f64,
+    /// Drawn on the lifted pipeline of its shape, until the same generation comes again on its own.
+    pub provisional: bool,
 }
 
 impl Outcome {
@@ -66,22 +86,55 @@ impl Compiler {
         std::thread::Builder::new()
             .name("hypercast-compile".into())
             .spawn(move || {
-                // The last pipeline built, kept for the next text when that compiles to the same shader.
-                let mut last: Option<Arc<ModelPipeline>> = None;
-                while let Ok(mut job) = job_rx.recv() {
+                let mut shapes = Shapes::default();
+                let send = |o: Outcome| {
+                    let sent = out_tx.send(o).is_ok();
+                    if let Some(w) = &wake {
+                        w();
+                    }
+                    sent
+                };
+                // A newer job that came while a provisional outcome had the CPU.
+                let mut held: Option<Job> = None;
+                loop {
+                    let next = if let Some(job) = held.take() {
+                        Ok(job)
+                    } else if shapes.waiting.is_some() {
+                        job_rx.recv_timeout(IDLE)
+                    } else {
+                        job_rx.recv().map_err(|_| RecvTimeoutError::Disconnected)
+                    };
+                    let mut job = match next {
+                        Ok(job) => job,
+                        Err(RecvTimeoutError::Timeout) => {
+                            if let (Some((model, s)), Some(gpu)) =
+                                (shapes.waiting.take(), gpu.as_deref())
+                            {
+                                shapes.lifted = warm(gpu, &model, s.as_ref()).ok().map(Arc::new);
+                            }
+                            continue;
+                        }
+                        Err(RecvTimeoutError::Disconnected) => return,
+                    };
                     // Skip to the newest job: older texts are already out of date.
                     while let Ok(newer) = job_rx.try_recv() {
                         job = newer;
                     }
-                    let outcome = compile(&job, gpu.as_deref(), last.as_ref());
-                    if let Some(Ok(p)) = &outcome.pipeline {
-                        last = Some(p.clone());
-                    }
-                    if out_tx.send(outcome).is_err() {
+                    let mut open = true;
+                    let outcome = compile(&job, gpu.as_deref(), &mut shapes, &mut |o| {
+                        open &= send(o);
+                        // Leave the CPU to the provisional frame before building this text's own
+                        // pipeline; a newer text meanwhile makes that pipeline unnecessary.
+                        match job_rx.recv_timeout(HOLD) {
+                            Ok(newer) => {
+                                held = Some(newer);
+                                false
+                            }
+                            Err(_) => true,
+                        }
+                    });
+                    if !open || outcome.is_some_and(|o| !send(o)) {
                         return;
-                    }
-                    if let Some(w) = &wake {
-                        w();
                     }
                 }
             })?;
@@ -93,7 +146,13 @@ impl Compiler {
     }
 
     /// Queues a text; returns its generation.
-    pub fn submit(&mut self, text: &str, object: Option<String>, since: Instant) -> u64 {
+    pub fn submit(
+        &mut self,
+        text: &str,
+        object: Option<String>,
+        since: Instant,
+        warm: Option<Settings>,
+    ) -> u64 {
         self.next += 1;
         let _ = self.jobs.send(Job {
             generation: self.next,
@@ -101,13 +160,33 @@ impl Compiler {
             object,
             since,
             submitted: Instant::now(),
+            warm,
         });
         self.next
     }
 }
 
-/// Compiles a job; `last` is the previous pipeline, kept when the new WGSL is the same text.
-pub fn compile(job: &Job, gpu: Option<&Gpu>, last: Option<&Arc<ModelPipeline>>) -> Outcome {
+/// The pipelines the compile thread keeps between jobs.
+#[derive(Debug, Default)]
+pub struct Shapes {
+    /// The last pipeline built, kept for the next text when that compiles to the same shader.
+    pub last: Option<Arc<ModelPipeline>>,
+    /// The lifted pipeline of a recent shape, for edits that change only numbers.
+    pub lifted: Option<Arc<ModelPipeline>>,
+    /// The lifted model of the newest shape, to build when the thread is idle, and the settings to
+    /// draw it once with.
+    pub waiting: Option<(wgsl::ModelWgsl, Option<Settings>)>,
+}
+
+/// Compiles a job. A text whose shape has a lifted pipeline already is handed to `early` at once, on that
+/// pipeline, before its own is built; when `early` says no, its own is not built and there is no final
+/// outcome (a newer text came).
+pub fn compile(
+    job: &Job,
+    gpu: Option<&Gpu>,
+    shapes: &mut Shapes,
+    early: &mut dyn FnMut(Outcome) -> bool,
+) -> Option<Outcome> {
     let start = Instant::now();
     let compiled = hyperfun::compile(
         &job.text,
@@ -116,29 +195,63 @@ pub fn compile(job: &Job, gpu: Option<&Gpu>, last: Option<&Arc<ModelPipeline>>) 
         },
     );
     let mut diagnostics = compiled.diagnostics;
-    let pipeline = match (&compiled.program, gpu) {
+    let program = compiled.program.map(Arc::new);
+    let outcome = |diagnostics, pipeline, provisional| Outcome {
+        generation: job.generation,
+        since: job.since,
+        submitted: job.submitted,
+        diagnostics,
+        program: program.clone(),
+        pipeline,
+        compile_ms: start.elapsed().as_secs_f64() * 1e3,
+        provisional,
+    };
+    let pipeline = match (&program, gpu) {
         (Some(p), Some(gpu)) => {
             let model = wgsl::generate(p);
-            let r = match last.filter(|l| l.same_shader(&model)) {
+            let r = match shapes.last.as_ref().filter(|l| l.same_shader(&model)) {
                 Some(same) => Ok(same.clone()),
-                None => gpu.pipeline(&model).map(Arc::new),
+                None => {
+                    let lifted = wgsl::generate_lifted(p);
+                    match (&lifted, &shapes.lifted) {
+                        (Some(l), Some(shape)) if shape.same_shader(l) => {
+                            if let Ok(quick) = gpu.with_constants(shape, l) {
+                                let quick = Some(Ok(Arc::new(quick)));
+                                if !early(outcome(diagnostics.clone(), quick, true)) {
+                                    return None;
+                                }
+                            }
+                        }
+                        _ => shapes.waiting = lifted.map(|l| (l, job.warm.clone())),
+                    }
+                    gpu.pipeline(&model).map(Arc::new)
+                }
             };
             if let Err(RenderError::Shader(d)) = &r {
                 diagnostics.push((**d).clone());
+            }
+            if let Ok(p) = &r {
+                shapes.last = Some(p.clone());
             }
             Some(r)
         }
         _ => None,
     };
-    Outcome {
-        generation: job.generation,
-        since: job.since,
-        submitted: job.submitted,
-        diagnostics,
-        program: compiled.program.map(Arc::new),
-        pipeline,
-        compile_ms: start.elapsed().as_secs_f64() * 1e3,
+    Some(outcome(diagnostics, pipeline, false))
+}
+
+/// Builds a lifted model's pipeline and draws with it once (with the first pane's settings), so that a
+/// driver that compiles on first use (lavapipe) has done so before an edit waits for it.
+fn warm(
+    gpu: &Gpu,
+    model: &wgsl::ModelWgsl,
+    settings: Option<&Settings>,
+) -> Result<ModelPipeline, RenderError> {
+    let p = gpu.pipeline(model)?;
+    if let Some(s) = settings {
+        gpu.render(&p, s, 1)?;
     }
+    Ok(p)
 }
 
 /// What the viewport shows: the newest good outcome, kept while later ones fail.
@@ -177,10 +290,10 @@ mod tests {
     fn a_failed_compile_keeps_the_last_good_program() {
         let mut c = Compiler::spawn(None, None).unwrap();
         let mut shown = LastGood::default();
-        let g1 = c.submit(GOOD, None, Instant::now());
+        let g1 = c.submit(GOOD, None, Instant::now(), None);
         assert!(shown.accept(c.outcomes.recv().unwrap()));
         assert_eq!(shown.good.as_ref().unwrap().generation, g1);
-        c.submit("m(x[3], a[1]) { m = ; }", None, Instant::now());
+        c.submit("m(x[3], a[1]) { m = ; }", None, Instant::now(), None);
         assert!(!shown.accept(c.outcomes.recv().unwrap()));
         assert_eq!(
             shown.good.as_ref().unwrap().generation,
@@ -188,7 +301,7 @@ mod tests {
             "the old program stays"
         );
         assert_eq!(shown.diagnostics.len(), 1);
-        let g3 = c.submit(GOOD, None, Instant::now());
+        let g3 = c.submit(GOOD, None, Instant::now(), None);
         assert!(shown.accept(c.outcomes.recv().unwrap()));
         assert_eq!(shown.good.as_ref().unwrap().generation, g3);
         assert!(shown.diagnostics.is_empty());
@@ -203,6 +316,7 @@ mod tests {
                 &GOOD.replace("1 -", &format!("{i} -")),
                 None,
                 Instant::now(),
+                None,
             );
         }
         let mut seen = Vec::new();

@@ -45,18 +45,24 @@ pub struct Gpu {
 /// The general-mode pipeline is built with the module; the exact and procedural ones on their first use,
 /// because each costs a full shader compile on a software driver and most edits
 /// are looked at in one or two modes only.
-#[derive(Debug)]
+///
+/// A model generated with its numbers lifted ([`codegen::wgsl::generate_lifted`]) reads them from a
+/// uniform buffer; [`Gpu::with_constants`] gives the same shader another model's numbers, sharing the
+/// module and the lazily built pipelines.
+#[derive(Clone, Debug)]
 pub struct ModelPipeline {
     module: wgpu::ShaderModule,
     /// General mode (`fs_main`).
     general: wgpu::RenderPipeline,
     /// Exact-root mode (`fs_exact`, which reads t from a texture).
-    exact: OnceLock<wgpu::RenderPipeline>,
+    exact: Arc<OnceLock<wgpu::RenderPipeline>>,
     /// Procedural exact roots (`fs_procedural`, which solves the leaves per pixel).
-    procedural: OnceLock<wgpu::RenderPipeline>,
+    procedural: Arc<OnceLock<wgpu::RenderPipeline>>,
     /// Held while a lazy pipeline is built, so that a second thread waits for it instead of compiling
     /// the same shader again.
-    building: std::sync::Mutex<()>,
+    building: Arc<std::sync::Mutex<()>>,
+    /// The lifted numbers (binding 4), for a model generated with them lifted.
+    constants: Option<wgpu::Buffer>,
     layout: wgpu::BindGroupLayout,
     exact_layout: wgpu::BindGroupLayout,
     procedural_layout: wgpu::BindGroupLayout,
@@ -73,6 +79,11 @@ impl ModelPipeline {
     /// lowers to the same program), so that this pipeline can be kept.
     pub fn same_shader(&self, model: &ModelWgsl) -> bool {
         self.model_source == model.source
+    }
+
+    /// Whether this pipeline reads the model's numbers from a uniform buffer.
+    pub fn lifted(&self) -> bool {
+        self.constants.is_some()
     }
 }
 
@@ -386,6 +397,7 @@ impl Gpu {
     /// diagnostic at the HyperFun span its error maps to.
     pub fn pipeline(&self, model: &ModelWgsl) -> Result<ModelPipeline, RenderError> {
         let source = format!("{}{RAYCAST}", model.source);
+        let lifted = !model.constants.is_empty();
         let start = Instant::now();
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         // SAFETY: naga's loop bounding is off because every loop in our shaders is bounded already: the
@@ -414,17 +426,28 @@ impl Gpu {
             },
             count: None,
         };
+        // A lifted model's numbers are one more uniform block in every mode.
+        let with_constants = |entries: &[wgpu::BindGroupLayoutEntry]| {
+            let mut v = entries.to_vec();
+            if lifted {
+                v.push(wgpu::BindGroupLayoutEntry {
+                    binding: 4,
+                    ..uniform_entry
+                });
+            }
+            v
+        };
         let layout = self
             .device
             .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("hypercast params"),
-                entries: &[uniform_entry],
+                entries: &with_constants(&[uniform_entry]),
             });
         let exact_layout = self
             .device
             .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("hypercast exact"),
-                entries: &[
+                entries: &with_constants(&[
                     uniform_entry,
                     wgpu::BindGroupLayoutEntry {
                         binding: 1,
@@ -436,19 +459,19 @@ impl Gpu {
                         },
                         count: None,
                     },
-                ],
+                ]),
             });
         let procedural_layout =
             self.device
                 .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                     label: Some("hypercast procedural"),
-                    entries: &[
+                    entries: &with_constants(&[
                         uniform_entry,
                         wgpu::BindGroupLayoutEntry {
                             binding: 2,
                             ..uniform_entry
                         },
-                    ],
+                    ]),
                 });
         let general = self.entry_pipeline(&module, &layout, "fs_main");
         if let Some(e) = pollster::block_on(scope.pop()) {
@@ -463,9 +486,10 @@ impl Gpu {
         Ok(ModelPipeline {
             module,
             general,
-            exact: OnceLock::new(),
-            procedural: OnceLock::new(),
-            building: std::sync::Mutex::new(()),
+            exact: Arc::new(OnceLock::new()),
+            procedural: Arc::new(OnceLock::new()),
+            building: Arc::new(std::sync::Mutex::new(())),
+            constants: lifted.then(|| self.constants_buffer(&model.constants)),
             model_source: model.source.clone(),
             layout,
             exact_layout,
@@ -473,6 +497,39 @@ impl Gpu {
             wgsl_bytes: source.len(),
             create_ms: start.elapsed().as_secs_f64() * 1e3,
         })
+    }
+
+    /// The pipeline of a lifted model with another model's numbers: `model` must have the same shape (the
+    /// same lifted WGSL). Only a small buffer is made; no shader is compiled.
+    pub fn with_constants(
+        &self,
+        p: &ModelPipeline,
+        model: &ModelWgsl,
+    ) -> Result<ModelPipeline, RenderError> {
+        if !p.lifted() || !p.same_shader(model) {
+            return Err(RenderError::Settings(
+                "new numbers need a lifted pipeline of the same shape".into(),
+            ));
+        }
+        Ok(ModelPipeline {
+            constants: Some(self.constants_buffer(&model.constants)),
+            create_ms: 0.0,
+            ..p.clone()
+        })
+    }
+
+    fn constants_buffer(&self, constants: &[f32]) -> wgpu::Buffer {
+        let mut block = vec![0.0f32; codegen::wgsl::MAX_CONSTANTS];
+        let n = constants.len().min(block.len());
+        block[..n].copy_from_slice(&constants[..n]);
+        wgpu::util::DeviceExt::create_buffer_init(
+            &self.device,
+            &wgpu::util::BufferInitDescriptor {
+                label: Some("hypercast constants"),
+                contents: bytemuck::cast_slice(&block),
+                usage: wgpu::BufferUsages::UNIFORM,
+            },
+        )
     }
 
     fn entry_pipeline(
@@ -620,6 +677,21 @@ impl Gpu {
             height: s.height,
             depth_or_array_layers: 1,
         };
+        // A lifted model's numbers go with every mode's own bindings.
+        let bind_group = |layout: &wgpu::BindGroupLayout, entries: &[wgpu::BindGroupEntry]| {
+            let mut entries = entries.to_vec();
+            if let Some(c) = &p.constants {
+                entries.push(wgpu::BindGroupEntry {
+                    binding: 4,
+                    resource: c.as_entire_binding(),
+                });
+            }
+            self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("hypercast"),
+                layout,
+                entries: &entries,
+            })
+        };
         let (pipeline, bind) = match extra {
             Extra::Procedural(words) => {
                 let mut block = vec![[0.0f32; 4]; crate::roots::solve::PROCEDURAL_WORDS];
@@ -634,10 +706,9 @@ impl Gpu {
                 );
                 (
                     self.mode_pipeline(p, Mode::Procedural)?,
-                    self.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                        label: Some("hypercast procedural"),
-                        layout: &p.procedural_layout,
-                        entries: &[
+                    bind_group(
+                        &p.procedural_layout,
+                        &[
                             wgpu::BindGroupEntry {
                                 binding: 0,
                                 resource: uniform.as_entire_binding(),
@@ -647,19 +718,18 @@ impl Gpu {
                                 resource: data.as_entire_binding(),
                             },
                         ],
-                    }),
+                    ),
                 )
             }
             Extra::None => (
                 &p.general,
-                self.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                    label: Some("hypercast params"),
-                    layout: &p.layout,
-                    entries: &[wgpu::BindGroupEntry {
+                bind_group(
+                    &p.layout,
+                    &[wgpu::BindGroupEntry {
                         binding: 0,
                         resource: uniform.as_entire_binding(),
                     }],
-                }),
+                ),
             ),
             Extra::Exact(t) => {
                 let tex = wgpu::util::DeviceExt::create_texture_with_data(
@@ -681,10 +751,9 @@ impl Gpu {
                 let view = tex.create_view(&Default::default());
                 (
                     self.mode_pipeline(p, Mode::Exact)?,
-                    self.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                        label: Some("hypercast exact"),
-                        layout: &p.exact_layout,
-                        entries: &[
+                    bind_group(
+                        &p.exact_layout,
+                        &[
                             wgpu::BindGroupEntry {
                                 binding: 0,
                                 resource: uniform.as_entire_binding(),
@@ -694,7 +763,7 @@ impl Gpu {
                                 resource: wgpu::BindingResource::TextureView(&view),
                             },
                         ],
-                    }),
+                    ),
                 )
             }
         };

@@ -686,7 +686,7 @@ impl IdeApp {
         let mut done: Vec<Done> = Vec::new();
         // The first frame of a hot swap is waited for, up to a bound: painting the old frame meanwhile
         // would only compete with the render for the CPU (on a software adapter) and delay the new one.
-        let first = match &mut self.swap {
+        let first = match &self.swap {
             Some(s) if !s.waited => s.first,
             _ => None,
         };

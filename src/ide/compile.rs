@@ -94,7 +94,7 @@ impl Compiler {
                     }
                     sent
                 };
-                // A newer job that came while a provisional outcome had the CPU.
+                // A job that came while a provisional outcome had the CPU.
                 let mut held: Option<Job> = None;
                 loop {
                     let next = if let Some(job) = held.take() {
@@ -124,16 +124,11 @@ impl Compiler {
                     let outcome = compile(&job, gpu.as_deref(), &mut shapes, &mut |o| {
                         open &= send(o);
                         // Leave the CPU to the provisional frame before building this text's own
-                        // pipeline; a newer text meanwhile makes that pipeline unnecessary.
-                        match job_rx.recv_timeout(HOLD) {
-                            Ok(newer) => {
-                                held = Some(newer);
-                                false
-                            }
-                            Err(_) => true,
-                        }
+                        // pipeline. A newer text that comes meanwhile is compiled next; this one's
+                        // pipeline is still built, in case the newer text doesn't compile.
+                        held = job_rx.recv_timeout(HOLD).ok();
                     });
-                    if !open || outcome.is_some_and(|o| !send(o)) {
+                    if !open || !send(outcome) {
                         return;
                     }
                 }
@@ -179,14 +174,13 @@ pub struct Shapes {
 }
 
 /// Compiles a job. A text whose shape has a lifted pipeline already is handed to `early` at once, on that
-/// pipeline, before its own is built; when `early` says no, its own is not built and there is no final
-/// outcome (a newer text came).
+/// pipeline, before its own is built.
 pub fn compile(
     job: &Job,
     gpu: Option<&Gpu>,
     shapes: &mut Shapes,
-    early: &mut dyn FnMut(Outcome) -> bool,
-) -> Option<Outcome> {
+    early: &mut dyn FnMut(Outcome),
+) -> Outcome {
     let start = Instant::now();
     let compiled = hyperfun::compile(
         &job.text,
@@ -216,10 +210,11 @@ pub fn compile(
                     match (&lifted, &shapes.lifted) {
                         (Some(l), Some(shape)) if shape.same_shader(l) => {
                             if let Ok(quick) = gpu.with_constants(shape, l) {
-                                let quick = Some(Ok(Arc::new(quick)));
-                                if !early(outcome(diagnostics.clone(), quick, true)) {
-                                    return None;
-                                }
+                                early(outcome(
+                                    diagnostics.clone(),
+                                    Some(Ok(Arc::new(quick))),
+                                    true,
+                                ));
                             }
                         }
                         _ => shapes.waiting = lifted.map(|l| (l, job.warm.clone())),
@@ -237,7 +232,7 @@ pub fn compile(
         }
         _ => None,
     };
-    Some(outcome(diagnostics, pipeline, false))
+    outcome(diagnostics, pipeline, false)
 }
 
 /// Builds a lifted model's pipeline and draws with it once (with the first pane's settings), so that a

@@ -568,25 +568,15 @@ impl IdeApp {
                 ctx.request_repaint_after(TYPING_PAUSE - t.elapsed());
             }
         }
-        let mut outcomes = Vec::new();
-        if let Some(generation) = reload {
-            // Another editor saved, so nothing here is interactive: the UI waits (bounded) for the compile
-            // rather than paint the new text alone first, which on a software adapter takes the CPU from
-            // the compile and the first render for a whole frame.
-            let deadline = Instant::now() + HOT_SWAP_WAIT;
-            while let Ok(o) = self
-                .compiler
-                .outcomes
-                .recv_timeout(deadline.saturating_duration_since(Instant::now()))
-            {
-                let done = o.generation >= generation;
-                outcomes.push(o);
-                if done {
-                    break;
-                }
-            }
-        }
-        outcomes.extend(self.compiler.outcomes.try_iter());
+        // After a reload from disk nothing here is interactive (another editor saved): the UI waits
+        // (bounded) for the compile rather than paint the new text alone first, which on a software
+        // adapter takes the CPU from the compile and the first render for a whole frame.
+        let outcomes = match reload {
+            Some(g) => take_until(&self.compiler.outcomes, HOT_SWAP_WAIT, |o| {
+                o.generation >= g
+            }),
+            None => self.compiler.outcomes.try_iter().collect(),
+        };
         for o in outcomes {
             let since = o.since;
             let (submitted, compile_ms) = (o.submitted, o.compile_ms);
@@ -683,32 +673,23 @@ impl IdeApp {
         let Some(renderer) = &self.renderer else {
             return;
         };
-        let mut done: Vec<Done> = Vec::new();
         // The first frame of a hot swap is waited for, up to a bound: painting the old frame meanwhile
         // would only compete with the render for the CPU (on a software adapter) and delay the new one.
         let first = match &self.swap {
             Some(s) if !s.waited => s.first,
             _ => None,
         };
-        if let Some(first) = first {
-            // Once per swap: a render slower than the bound is shown when it is done, and the UI keeps
-            // painting meanwhile.
-            if let Some(s) = &mut self.swap {
-                s.waited = true;
-            }
-            let deadline = Instant::now() + HOT_SWAP_WAIT;
-            while let Ok(d) = renderer
-                .done
-                .recv_timeout(deadline.saturating_duration_since(Instant::now()))
-            {
-                let got = d.id >= first;
-                done.push(d);
-                if got {
-                    break;
+        let done: Vec<Done> = match first {
+            Some(first) => {
+                // Once per swap: a render slower than the bound is shown when it is done, and the UI
+                // keeps painting meanwhile.
+                if let Some(s) = &mut self.swap {
+                    s.waited = true;
                 }
+                take_until(&renderer.done, HOT_SWAP_WAIT, |d| d.id >= first)
             }
-        }
-        done.extend(renderer.done.try_iter());
+            None => renderer.done.try_iter().collect(),
+        };
         let mut small = Vec::new();
         let size = self.render_size();
         for d in done {
@@ -1160,6 +1141,26 @@ impl eframe::App for IdeApp {
         // The panels' colour: they leave their backgrounds to the clear (see `ui::panels`).
         visuals.panel_fill.to_normalized_gamma_f32()
     }
+}
+
+/// What `rx` holds or receives until an item satisfies `last` or `wait` has passed, then whatever else it
+/// already holds.
+fn take_until<T>(
+    rx: &std::sync::mpsc::Receiver<T>,
+    wait: Duration,
+    last: impl Fn(&T) -> bool,
+) -> Vec<T> {
+    let deadline = Instant::now() + wait;
+    let mut out = Vec::new();
+    while let Ok(x) = rx.recv_timeout(deadline.saturating_duration_since(Instant::now())) {
+        let done = last(&x);
+        out.push(x);
+        if done {
+            break;
+        }
+    }
+    out.extend(rx.try_iter());
+    out
 }
 
 /// Opens the IDE window, with the session in the user's state directory.

@@ -334,8 +334,8 @@ impl FnEmitter<'_, '_> {
         t
     }
 
-    /// An element index: a literal when it is a number, even when lifting, so that `x[1]` stays a fixed
-    /// place in memory (the driver then keeps it in a register).
+    /// An element index: a literal when it is a number, even when lifting, so that `x[1]` stays an access
+    /// the driver resolves when it compiles (an index changed in the text is a new shape).
     fn index(&mut self, id: ExprId) -> String {
         match self.o.expr(id) {
             Expr::Const(v) => literal(*v),

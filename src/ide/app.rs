@@ -135,13 +135,15 @@ struct Swap {
 }
 
 impl Swap {
-    /// The whole latency in ms, up to `shown`, and its stages in words.
-    fn report(&self, shown: Instant) -> (f64, String) {
+    /// The whole latency in ms, from the change until the first frame (`drawn`, its draw time and pane)
+    /// was `shown`, and its stages in words.
+    fn report(
+        &self,
+        (drawn, draw_ms, pane): (Instant, f64, usize),
+        shown: Instant,
+    ) -> (f64, String) {
         let ms = |a: Instant, b: Instant| b.saturating_duration_since(a).as_secs_f64() * 1e3;
         let total = ms(self.change, shown);
-        let Some((drawn, draw_ms, pane)) = self.drawn else {
-            return (total, String::new());
-        };
         let notice = ms(self.change, self.submitted);
         let painted = ms(drawn, shown);
         let queued = total - notice - self.compile_ms - draw_ms - painted;
@@ -523,9 +525,9 @@ impl IdeApp {
     pub fn tick(&mut self, ctx: &egui::Context) {
         // The frame that showed the first new pane has been painted by the time the next tick runs, so
         // the latency counts the UI's paint too.
-        if let Some(swap) = self.swap.filter(|s| s.drawn.is_some()) {
+        if let Some((swap, drawn)) = self.swap.and_then(|s| s.drawn.map(|d| (s, d))) {
             self.swap = None;
-            let (ms, stages) = swap.report(Instant::now());
+            let (ms, stages) = swap.report(drawn, Instant::now());
             self.swap_latency_ms = Some(ms);
             eprintln!(
                 "hypercast: hot swap of {} took {ms:.1} ms from the change to the first new frame on \

@@ -163,19 +163,19 @@ impl Compiler {
 
 /// The pipelines the compile thread keeps between jobs.
 #[derive(Debug, Default)]
-pub struct Shapes {
+struct Shapes {
     /// The last pipeline built, kept for the next text when that compiles to the same shader.
-    pub last: Option<Arc<ModelPipeline>>,
+    last: Option<Arc<ModelPipeline>>,
     /// The lifted pipeline of a recent shape, for edits that change only numbers.
-    pub lifted: Option<Arc<ModelPipeline>>,
+    lifted: Option<Arc<ModelPipeline>>,
     /// The lifted model of the newest shape, to build when the thread is idle, and the settings to
     /// draw it once with.
-    pub waiting: Option<(wgsl::ModelWgsl, Option<Settings>)>,
+    waiting: Option<(wgsl::ModelWgsl, Option<Settings>)>,
 }
 
 /// Compiles a job. A text whose shape has a lifted pipeline already is handed to `early` at once, on that
 /// pipeline, before its own is built.
-pub fn compile(
+fn compile(
     job: &Job,
     gpu: Option<&Gpu>,
     shapes: &mut Shapes,

@@ -110,7 +110,7 @@ fn hyperfun_names_never_reach_wgsl_unprefixed() {
     // The names appear only behind our prefixes.
     for name in ["let", "var", "return", "f32", "vec3", "struct"] {
         assert!(
-            model.source.contains(&format!("_{name}: f32 = hf_nan()")),
+            model.source.contains(&format!("_{name}: f32 = ")),
             "no prefixed `{name}`"
         );
         for bad in [

@@ -224,13 +224,17 @@ impl Emitter<'_> {
                 start + locals_len
             ));
         }
+        let lets = single_assigned(o);
         for (i, s) in o.scalars.iter().enumerate() {
-            self.line(&format!("var v{i}_{}: f32 = hf_nan();", s.name));
+            if !lets[i] {
+                self.line(&format!("var v{i}_{}: f32 = hf_nan();", s.name));
+            }
         }
         let mut f = FnEmitter {
             e: self,
             o,
             frame: &frame,
+            lets,
             next_temp: 0,
             next_loop: 0,
         };
@@ -244,10 +248,88 @@ impl Emitter<'_> {
     }
 }
 
+/// Which scalars of an object can be WGSL `let`s: those assigned exactly once, by a statement of the body
+/// itself (not inside an `if` or `while`), and never read before it. Every other scalar is a `var` that
+/// starts as NaN. Machine-written models are long chains of such scalars, and lavapipe's compile of a
+/// pipeline spends most of its time turning hundreds of `var`s back into values (the fdb_c1_gear: 60 ms
+/// with `var`s, 16 ms with `let`s).
+fn single_assigned(o: &ir::Object) -> Vec<bool> {
+    fn reads(o: &ir::Object, id: ExprId, out: &mut Vec<u32>) {
+        match o.expr(id) {
+            Expr::Const(_) | Expr::Object(..) => {}
+            Expr::Scalar(v) => out.push(*v),
+            Expr::Elem(_, e) | Expr::Neg(e) | Expr::Not(e) => reads(o, *e, out),
+            Expr::Binary(_, l, r) | Expr::Compare(_, l, r) | Expr::And(l, r) | Expr::Or(l, r) => {
+                reads(o, *l, out);
+                reads(o, *r, out);
+            }
+            Expr::Call(_, args) => {
+                for a in args {
+                    if let Arg::Real(e) = a {
+                        reads(o, *e, out);
+                    }
+                }
+            }
+        }
+    }
+    // The scalars a statement reads, and those it assigns, nested statements included.
+    fn walk(o: &ir::Object, s: &ir::Stmt, read: &mut Vec<u32>, assigned: &mut Vec<u32>) {
+        match &s.kind {
+            StmtKind::Assign(v, e) => {
+                reads(o, *e, read);
+                assigned.push(*v);
+            }
+            StmtKind::SetElem(_, i, e) => {
+                reads(o, *i, read);
+                reads(o, *e, read);
+            }
+            StmtKind::SetArray(..) => {}
+            StmtKind::If(c, t, e) => {
+                reads(o, *c, read);
+                for s in t.iter().chain(e) {
+                    walk(o, s, read, assigned);
+                }
+            }
+            StmtKind::While(c, body) => {
+                reads(o, *c, read);
+                for s in body {
+                    walk(o, s, read, assigned);
+                }
+            }
+        }
+    }
+    let n = o.scalars.len();
+    let mut assigns = vec![0u32; n];
+    let mut at_top = vec![false; n];
+    let mut early = vec![false; n];
+    let (mut read, mut assigned) = (Vec::new(), Vec::new());
+    for s in &o.body {
+        read.clear();
+        assigned.clear();
+        walk(o, s, &mut read, &mut assigned);
+        for &v in &read {
+            if !at_top[v as usize] {
+                early[v as usize] = true;
+            }
+        }
+        for &v in &assigned {
+            assigns[v as usize] += 1;
+        }
+        if let StmtKind::Assign(v, _) = s.kind {
+            at_top[v as usize] = true;
+        }
+    }
+    (0..n)
+        .map(|v| assigns[v] == 1 && at_top[v] && !early[v])
+        .collect()
+}
+
 struct FnEmitter<'e, 'p> {
     e: &'e mut Emitter<'p>,
     o: &'p ir::Object,
     frame: &'e Frame,
+    /// The scalars emitted as `let`s ([`single_assigned`]).
+    lets: Vec<bool>,
     next_temp: u32,
     next_loop: u32,
 }
@@ -268,16 +350,27 @@ impl FnEmitter<'_, '_> {
                 StmtKind::Assign(v, e) => {
                     let t = self.expr(*e);
                     self.e.span = Some(s.span);
-                    let line = format!("{} = {t};", self.var(*v));
+                    let line = if self.lets[*v as usize] {
+                        format!("let {}: f32 = {t};", self.var(*v))
+                    } else {
+                        format!("{} = {t};", self.var(*v))
+                    };
                     self.e.line(&line);
                 }
                 StmtKind::SetElem(arr, i, e) => {
+                    let slot = self.const_slot(*arr, *i);
                     let i = self.index(*i);
                     let v = self.expr(*e);
                     let (b, l) = self.arr(*arr);
                     self.e.span = Some(s.span);
-                    self.e
-                        .line(&format!("hf_set({b}u, {l}u, hf_index({i}, {l}u), {v});"));
+                    match slot {
+                        Some(Some(k)) => self.e.line(&format!("hf_mem[{k}u] = {v};")),
+                        // A write past the end is dropped.
+                        Some(None) => {}
+                        None => self
+                            .e
+                            .line(&format!("hf_set({b}u, {l}u, hf_index({i}, {l}u), {v});")),
+                    }
                 }
                 StmtKind::SetArray(arr, vals) => {
                     let (b, _) = self.arr(*arr);
@@ -334,6 +427,17 @@ impl FnEmitter<'_, '_> {
         t
     }
 
+    /// For an element at a number index, its `hf_mem` slot (`Some(None)` when out of range), resolved here
+    /// as `hf_index` would at run time (on the f32 literal), so that the driver has no call to inline.
+    fn const_slot(&self, a: ArrayRef, i: ExprId) -> Option<Option<u32>> {
+        let Expr::Const(v) = self.o.expr(i) else {
+            return None;
+        };
+        let r = crate::hyperfun::parser::hf_round(f64::from(*v as f32));
+        let (b, l) = self.arr(a);
+        Some((r >= 1.0 && r <= f64::from(l)).then(|| b + r as u32 - 1))
+    }
+
     /// An element index: a literal when it is a number, even when lifting, so that `x[1]` stays an access
     /// the driver resolves when it compiles (an index changed in the text is a new shape).
     fn index(&mut self, id: ExprId) -> String {
@@ -349,11 +453,15 @@ impl FnEmitter<'_, '_> {
         match self.o.expr(id) {
             Expr::Const(v) => self.e.number(*v),
             Expr::Scalar(v) => self.var(*v),
-            Expr::Elem(a, i) => {
-                let i = self.index(*i);
-                let (b, l) = self.arr(*a);
-                self.temp(id, format!("hf_at({b}u, {l}u, hf_index({i}, {l}u))"))
-            }
+            Expr::Elem(a, i) => match self.const_slot(*a, *i) {
+                Some(Some(k)) => self.temp(id, format!("hf_mem[{k}u]")),
+                Some(None) => self.temp(id, "hf_nan()".to_string()),
+                None => {
+                    let i = self.index(*i);
+                    let (b, l) = self.arr(*a);
+                    self.temp(id, format!("hf_at({b}u, {l}u, hf_index({i}, {l}u))"))
+                }
+            },
             Expr::Neg(e) => {
                 let a = self.expr(*e);
                 self.temp(id, format!("-{a}"))

@@ -1,29 +1,10 @@
 // hypercast's general mode: GPU ray casting of an FRep model F >= 0 (the paper's §3.2–3.3).
 //
-// The generated model (prelude, library, `fn hf_model(p: vec3<f32>) -> f32`) is placed before this file.
-// Per pixel: clip the ray to the box, walk it in uniform intervals until F changes sign, refine the root with
-// safeguarded Newton, take the normal from central differences and shade with two Phong lights. Every loop
-// is bounded by a uniform; the model's own `while` loops are capped by `hf_loop_cap()`.
-
-struct Params {
-    eye: vec4<f32>,          // w: orthographic half height, 0 for perspective
-    right: vec4<f32>,        // w: tan(fov / 2)
-    up: vec4<f32>,           // w: image width
-    fwd: vec4<f32>,          // w: image height
-    box_min: vec4<f32>,      // w: interval length
-    box_max: vec4<f32>,      // w: Newton tolerance on |F|
-    light0_pos: vec4<f32>,   // w: normal epsilon
-    light0_color: vec4<f32>, // w: shininess
-    light1_pos: vec4<f32>,   // w: ambient
-    light1_color: vec4<f32>, // w: diffuse
-    color: vec4<f32>,        // w: specular
-    background: vec4<f32>,
-    counts: vec4<u32>,       // x: Newton iterations, y: loop cap, z: NaN bits, w: max intervals
-    flags: vec4<u32>,        // x: transparent misses
-    params: array<vec4<f32>, 16>,
-}
-
-@group(0) @binding(0) var<uniform> P: Params;
+// The generated model (prelude, library, `fn hf_model(p: vec3<f32>) -> f32`) and common.wgsl are placed
+// before this file. Per pixel: clip the ray to the box, walk it in uniform intervals until F changes sign,
+// refine the root with safeguarded Newton and take the normal from central differences; the shading pass
+// (shade.wgsl) lights it with two Phong lights. Every loop is bounded by a uniform; the model's own `while`
+// loops are capped by `hf_loop_cap()`.
 
 fn hf_param(i: u32) -> f32 {
     if i < 64u {
@@ -44,7 +25,7 @@ fn rc_f(p: vec3<f32>) -> f32 {
     rc_evals = rc_evals + 1u;
     let v = hf_model(p);
     if (hf_status & 1u) != 0u {
-        rc_flags = rc_flags | 4u;
+        rc_flags = rc_flags | RC_LOOP_CAP;
     }
     if (bitcast<u32>(v) & 0x7f800000u) == 0x7f800000u {
         rc_flags = rc_flags | 2u;
@@ -250,69 +231,11 @@ fn rc_hit_normal(r: Ray, hit: Hit) -> vec3<f32> {
     return rc_normal(r.o + r.d * hit.t, r.d);
 }
 
-fn rc_shade(p: vec3<f32>, n_in: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
-    // Two-sided: a surface seen from behind (inside a clipped solid) is lit like its front.
-    var n = n_in;
-    if dot(n, d) > 0.0 {
-        n = -n;
-    }
-    let base = P.color.xyz;
-    var c = base * P.light1_pos.w;
-    let lights = array<vec4<f32>, 4>(P.light0_pos, P.light0_color, P.light1_pos, P.light1_color);
-    for (var k = 0u; k < 2u; k++) {
-        let l = normalize(lights[2u * k].xyz - p);
-        let lc = lights[2u * k + 1u].xyz;
-        let ndl = max(dot(n, l), 0.0);
-        c = c + lc * (P.light1_color.w * ndl) * base;
-        if ndl > 0.0 {
-            let r = reflect(-l, n);
-            c = c + lc * (P.color.w * pow(max(dot(r, -d), 0.0), P.light0_color.w));
-        }
-    }
-    return clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
-}
-
-struct VsOut {
-    @builtin(position) pos: vec4<f32>,
-}
-
-@vertex
-fn vs_main(@builtin(vertex_index) i: u32) -> VsOut {
-    // One triangle that covers the viewport.
-    let x = f32(i32(i & 1u) * 4 - 1);
-    let y = f32(i32(i >> 1u) * 4 - 1);
-    return VsOut(vec4<f32>(x, y, 0.0, 1.0));
-}
-
+// What the model's pass leaves for the shading pass (shade.wgsl): the normal's bits, and the statistics
+// (common.wgsl).
 struct FsOut {
-    @location(0) color: vec4<f32>,
-    // x: F evaluations; y: bit 0 hit, bit 1 non-finite F seen, bit 2 loop cap hit; z: the bits of the depth,
-    // t of the first hit along the unit direction (-1 for a miss). Integer targets are renderable everywhere,
-    // where R32Float is not (GL without EXT_color_buffer_float).
+    @location(0) surface: vec4<u32>,
     @location(1) stats: vec4<u32>,
-}
-
-struct Ray {
-    o: vec3<f32>,
-    d: vec3<f32>,
-}
-
-// The ray through a pixel centre, by the camera convention (scene.rs).
-fn rc_ray(pos: vec4<f32>) -> Ray {
-    let w = P.up.w;
-    let h = P.fwd.w;
-    // pos.xy is the pixel centre (i + 0.5, j + 0.5), j from the top.
-    let u = (2.0 * pos.x / w - 1.0) * w / h;
-    let v = 1.0 - 2.0 * pos.y / h;
-    let offset = u * P.right.xyz + v * P.up.xyz;
-    var o = P.eye.xyz;
-    var d = P.fwd.xyz;
-    if P.eye.w > 0.0 {
-        o = o + P.eye.w * offset;
-    } else {
-        d = normalize(P.fwd.xyz + P.right.w * offset);
-    }
-    return Ray(o, d);
 }
 
 // The outward normal of the box face a ray enters through.
@@ -328,25 +251,15 @@ fn rc_entry_face(o: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(0.0, 0.0, -sign(d.z));
 }
 
-// Shading and statistics of a pixel once its hit (or miss) and the normal there are known: the same for
-// every mode, so that their images compare pixel for pixel.
-fn rc_finish(r: Ray, hit: Hit, n: vec3<f32>) -> FsOut {
+// What a pixel leaves once its hit (or miss) and the normal there are known: the same for every mode, so
+// that their images compare pixel for pixel.
+fn rc_finish(hit: Hit, n: vec3<f32>) -> FsOut {
     var out: FsOut;
     var depth = -1.0;
-    if !hit.found {
-        out.color = P.background;
-        if P.flags.x != 0u {
-            out.color = vec4<f32>(P.background.xyz, 0.0);
-        }
-    } else {
-        let p = r.o + r.d * hit.t;
-        out.color = vec4<f32>(rc_shade(p, n, r.d), 1.0);
+    if hit.found {
         depth = hit.t;
-        rc_flags = rc_flags | 1u;
-    }
-    if (rc_flags & 4u) != 0u {
-        // A pixel whose model loop hit the cap is shown as an error.
-        out.color = vec4<f32>(1.0, 0.0, 1.0, 1.0);
+        rc_flags = rc_flags | RC_HIT;
+        out.surface = vec4<u32>(bitcast<vec3<u32>>(n), 0u);
     }
     out.stats = vec4<u32>(rc_evals, rc_flags, bitcast<u32>(depth), 0u);
     return out;
@@ -365,7 +278,7 @@ fn rc_begin(pos: vec4<f32>) -> Ray {
 fn fs_main(@builtin(position) pos: vec4<f32>) -> FsOut {
     let r = rc_begin(pos);
     let traced = rc_trace(r.o, r.d);
-    return rc_finish(r, traced.hit, traced.n);
+    return rc_finish(traced.hit, traced.n);
 }
 
 // Exact-root mode: the first hit comes from the CPU, one t per pixel: t >= 0 a hit, -1 a miss, and
@@ -382,7 +295,7 @@ fn fs_exact(@builtin(position) pos: vec4<f32>) -> FsOut {
     } else if t <= -2.0 {
         hit = Hit(-t - 2.0, rc_entry_face(r.o, r.d), true);
     }
-    return rc_finish(r, hit, rc_hit_normal(r, hit));
+    return rc_finish(hit, rc_hit_normal(r, hit));
 }
 
 // Procedural exact roots: the leaves' polynomials come from the CPU once per model (about the box centre),
@@ -631,5 +544,5 @@ fn pr_march(o: vec3<f32>, d: vec3<f32>) -> Hit {
 fn fs_procedural(@builtin(position) pos: vec4<f32>) -> FsOut {
     let r = rc_begin(pos);
     let hit = pr_march(r.o, r.d);
-    return rc_finish(r, hit, rc_hit_normal(r, hit));
+    return rc_finish(hit, rc_hit_normal(r, hit));
 }

@@ -160,3 +160,10 @@ fn lifted_numbers_leave_one_shader_per_shape() {
         .unwrap();
     assert!(wgsl::generate_lifted(&none).is_none());
 }
+
+#[test]
+fn the_shading_pass_validates_without_a_model() {
+    // The shading pass is built once per device, before any model: it must need nothing from a model's
+    // shader (the prelude, the library, the ray caster's functions).
+    codegen::validate(hypercast::render::SHADE).unwrap();
+}

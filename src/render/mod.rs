@@ -9,10 +9,19 @@ use crate::codegen::{self, wgsl::ModelWgsl};
 use crate::hyperfun::diag::Diagnostic;
 use crate::scene::Mode;
 use crate::scene::{Projection, Settings, MAX_STEPS};
-use std::sync::{Arc, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Instant;
 
-pub const RAYCAST: &str = include_str!("../../shaders/raycast.wgsl");
+/// What follows a model's WGSL in its shader: the shared declarations, then the modes' entry points.
+pub const RAYCAST: &str = concat!(
+    include_str!("../../shaders/common.wgsl"),
+    include_str!("../../shaders/raycast.wgsl")
+);
+/// The shading pass's shader, the same for every model.
+pub const SHADE: &str = concat!(
+    include_str!("../../shaders/common.wgsl"),
+    include_str!("../../shaders/shade.wgsl")
+);
 pub const POINTS: &str = include_str!("../../shaders/points.wgsl");
 
 /// The largest image side we render; the device may allow less.
@@ -38,6 +47,16 @@ pub struct Gpu {
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
     pub info: wgpu::AdapterInfo,
+    /// The shading pass, built on the first frame.
+    shade: OnceLock<Shade>,
+    building_shade: Mutex<()>,
+}
+
+/// The second pass of every frame: colour from the model pass's surface and statistics targets.
+#[derive(Debug)]
+struct Shade {
+    pipeline: wgpu::RenderPipeline,
+    layout: wgpu::BindGroupLayout,
 }
 
 /// A model's compiled ray-casting pipeline.
@@ -202,6 +221,40 @@ enum Extra<'a> {
 const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 const STATS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Uint;
 
+/// A colour attachment cleared at the start of its pass.
+fn attach(view: &wgpu::TextureView) -> Option<wgpu::RenderPassColorAttachment<'_>> {
+    Some(wgpu::RenderPassColorAttachment {
+        view,
+        depth_slice: None,
+        resolve_target: None,
+        ops: wgpu::Operations {
+            load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+            store: wgpu::StoreOp::Store,
+        },
+    })
+}
+
+/// Records one pass of the full-screen triangle.
+fn full_screen_pass(
+    enc: &mut wgpu::CommandEncoder,
+    label: &str,
+    attachments: &[Option<wgpu::RenderPassColorAttachment>],
+    pipeline: &wgpu::RenderPipeline,
+    bind: &wgpu::BindGroup,
+) {
+    let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: attachments,
+        depth_stencil_attachment: None,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    });
+    pass.set_pipeline(pipeline);
+    pass.set_bind_group(0, bind, &[]);
+    pass.draw(0..3, 0..1);
+}
+
 /// Waits for the GPU. On the GL backend a long frame makes a blocking poll time out: keep waiting.
 fn wait(device: &wgpu::Device) -> Result<(), RenderError> {
     for _ in 0..1000 {
@@ -267,6 +320,8 @@ impl Gpu {
             device,
             queue,
             info,
+            shade: OnceLock::new(),
+            building_shade: Mutex::new(()),
         }
     }
 
@@ -532,13 +587,162 @@ impl Gpu {
         )
     }
 
+    /// The model pass of one mode: it writes the surface and statistics targets.
     fn entry_pipeline(
         &self,
         module: &wgpu::ShaderModule,
         layout: &wgpu::BindGroupLayout,
         entry: &str,
     ) -> wgpu::RenderPipeline {
-        let target = |format| {
+        self.full_screen_pipeline(module, layout, entry, &[STATS_FORMAT, STATS_FORMAT])
+    }
+
+    /// Builds the shading pass now rather than on the first frame (`hypercast render` does, so that a
+    /// model's `compile_ms` is the model's alone).
+    pub fn build_shading(&self) -> Result<(), RenderError> {
+        self.shade().map(|_| ())
+    }
+
+    /// The shading pass, built once per device (on its first frame).
+    fn shade(&self) -> Result<&Shade, RenderError> {
+        if let Some(done) = self.shade.get() {
+            return Ok(done);
+        }
+        let _guard = self
+            .building_shade
+            .lock()
+            .unwrap_or_else(|e| e.into_inner());
+        if let Some(done) = self.shade.get() {
+            return Ok(done);
+        }
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let module = self
+            .device
+            .create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some("hypercast shade"),
+                source: wgpu::ShaderSource::Wgsl(SHADE.into()),
+            });
+        let texture = |binding| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Uint,
+                view_dimension: wgpu::TextureViewDimension::D2,
+                multisampled: false,
+            },
+            count: None,
+        };
+        let layout = self
+            .device
+            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("hypercast shade"),
+                entries: &[
+                    wgpu::BindGroupLayoutEntry {
+                        binding: 0,
+                        visibility: wgpu::ShaderStages::FRAGMENT,
+                        ty: wgpu::BindingType::Buffer {
+                            ty: wgpu::BufferBindingType::Uniform,
+                            has_dynamic_offset: false,
+                            min_binding_size: None,
+                        },
+                        count: None,
+                    },
+                    texture(1),
+                    texture(2),
+                ],
+            });
+        let pipeline = self.full_screen_pipeline(&module, &layout, "fs_shade", &[COLOR_FORMAT]);
+        let shade = Shade { pipeline, layout };
+        // One 1x1 frame, so that a driver that compiles on first use (lavapipe) does it now, not in the
+        // first frame of a model.
+        let texture = |format, usage| {
+            self.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("hypercast shade warm-up"),
+                size: wgpu::Extent3d {
+                    width: 1,
+                    height: 1,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let input = || texture(STATS_FORMAT, wgpu::TextureUsages::TEXTURE_BINDING);
+        let (surface, stats) = (input(), input());
+        let colour = texture(COLOR_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
+        let uniform = wgpu::util::DeviceExt::create_buffer_init(
+            &self.device,
+            &wgpu::util::BufferInitDescriptor {
+                label: Some("hypercast shade warm-up"),
+                contents: bytemuck::bytes_of(&<Params as bytemuck::Zeroable>::zeroed()),
+                usage: wgpu::BufferUsages::UNIFORM,
+            },
+        );
+        let view = |t: &wgpu::Texture| t.create_view(&Default::default());
+        let mut enc = self.device.create_command_encoder(&Default::default());
+        self.shade_pass(
+            &mut enc,
+            &shade,
+            &uniform,
+            [&view(&surface), &view(&stats)],
+            &view(&colour),
+        );
+        self.queue.submit([enc.finish()]);
+        wait(&self.device)?;
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(format!("the shading pass: {e}")));
+        }
+        Ok(self.shade.get_or_init(|| shade))
+    }
+
+    /// Records the shading pass: `inputs` (surface, statistics) in, `colour` out.
+    fn shade_pass(
+        &self,
+        enc: &mut wgpu::CommandEncoder,
+        shade: &Shade,
+        uniform: &wgpu::Buffer,
+        inputs: [&wgpu::TextureView; 2],
+        colour: &wgpu::TextureView,
+    ) {
+        let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("hypercast shade"),
+            layout: &shade.layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: uniform.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(inputs[0]),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: wgpu::BindingResource::TextureView(inputs[1]),
+                },
+            ],
+        });
+        full_screen_pass(
+            enc,
+            "hypercast shade",
+            &[attach(colour)],
+            &shade.pipeline,
+            &bind,
+        );
+    }
+
+    fn full_screen_pipeline(
+        &self,
+        module: &wgpu::ShaderModule,
+        layout: &wgpu::BindGroupLayout,
+        entry: &str,
+        formats: &[wgpu::TextureFormat],
+    ) -> wgpu::RenderPipeline {
+        let target = |format: wgpu::TextureFormat| {
             Some(wgpu::ColorTargetState {
                 format,
                 blend: None,
@@ -569,7 +773,7 @@ impl Gpu {
                     module,
                     entry_point: Some(entry),
                     compilation_options: Default::default(),
-                    targets: &[target(COLOR_FORMAT), target(STATS_FORMAT)],
+                    targets: &formats.iter().map(|f| target(*f)).collect::<Vec<_>>(),
                 }),
                 multiview_mask: None,
                 cache: None,
@@ -767,7 +971,8 @@ impl Gpu {
                 )
             }
         };
-        let texture = |format, label| {
+        let shade = self.shade()?;
+        let texture = |format, label, usage| {
             self.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(label),
                 size,
@@ -775,49 +980,39 @@ impl Gpu {
                 sample_count: 1,
                 dimension: wgpu::TextureDimension::D2,
                 format,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | usage,
                 view_formats: &[],
             })
         };
+        let read_back = wgpu::TextureUsages::COPY_SRC;
+        let shaded = wgpu::TextureUsages::TEXTURE_BINDING;
+        let surface = texture(STATS_FORMAT, "surface", shaded);
+        // Read back: the colour and the statistics.
         let targets = [
-            (texture(COLOR_FORMAT, "colour"), 4u32),
-            (texture(STATS_FORMAT, "stats"), 16),
+            (texture(COLOR_FORMAT, "colour", read_back), 4u32),
+            (texture(STATS_FORMAT, "stats", read_back | shaded), 16),
         ];
-        let views: Vec<wgpu::TextureView> = targets
-            .iter()
-            .map(|(t, _)| t.create_view(&Default::default()))
-            .collect();
+        let view = |t: &wgpu::Texture| t.create_view(&Default::default());
+        let (surface_view, colour_view, stats_view) =
+            (view(&surface), view(&targets[0].0), view(&targets[1].0));
         let mut frame_ms = Vec::new();
         for _ in 0..frames.max(1) {
             let start = Instant::now();
             let mut enc = self.device.create_command_encoder(&Default::default());
-            {
-                let attachments: Vec<Option<wgpu::RenderPassColorAttachment>> = views
-                    .iter()
-                    .map(|v| {
-                        Some(wgpu::RenderPassColorAttachment {
-                            view: v,
-                            depth_slice: None,
-                            resolve_target: None,
-                            ops: wgpu::Operations {
-                                load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-                                store: wgpu::StoreOp::Store,
-                            },
-                        })
-                    })
-                    .collect();
-                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("hypercast raycast"),
-                    color_attachments: &attachments,
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                pass.set_pipeline(pipeline);
-                pass.set_bind_group(0, &bind, &[]);
-                pass.draw(0..3, 0..1);
-            }
+            full_screen_pass(
+                &mut enc,
+                "hypercast raycast",
+                &[attach(&surface_view), attach(&stats_view)],
+                pipeline,
+                &bind,
+            );
+            self.shade_pass(
+                &mut enc,
+                shade,
+                &uniform,
+                [&surface_view, &stats_view],
+                &colour_view,
+            );
             self.queue.submit([enc.finish()]);
             wait(&self.device)?;
             frame_ms.push(start.elapsed().as_secs_f64() * 1e3);

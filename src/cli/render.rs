@@ -252,7 +252,6 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
     }
     let model = wgsl::generate(&program);
     let gpu = Gpu::new()?;
-    gpu.build_shading()?;
     let start = Instant::now();
     let pipeline = match gpu.pipeline(&model) {
         Ok(p) => p,

@@ -597,12 +597,6 @@ impl Gpu {
         self.full_screen_pipeline(module, layout, entry, &[STATS_FORMAT, STATS_FORMAT])
     }
 
-    /// Builds the shading pass now rather than on the first frame (`hypercast render` does, so that a
-    /// model's `compile_ms` is the model's alone).
-    pub fn build_shading(&self) -> Result<(), RenderError> {
-        self.shade().map(|_| ())
-    }
-
     /// The shading pass, built once per device (on its first frame).
     fn shade(&self) -> Result<&Shade, RenderError> {
         if let Some(done) = self.shade.get() {
@@ -653,46 +647,6 @@ impl Gpu {
             });
         let pipeline = self.full_screen_pipeline(&module, &layout, "fs_shade", &[COLOR_FORMAT]);
         let shade = Shade { pipeline, layout };
-        // One 1x1 frame, so that a driver that compiles on first use (lavapipe) does it now, not in the
-        // first frame of a model.
-        let texture = |format, usage| {
-            self.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("hypercast shade warm-up"),
-                size: wgpu::Extent3d {
-                    width: 1,
-                    height: 1,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        };
-        let input = || texture(STATS_FORMAT, wgpu::TextureUsages::TEXTURE_BINDING);
-        let (surface, stats) = (input(), input());
-        let colour = texture(COLOR_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
-        let uniform = wgpu::util::DeviceExt::create_buffer_init(
-            &self.device,
-            &wgpu::util::BufferInitDescriptor {
-                label: Some("hypercast shade warm-up"),
-                contents: bytemuck::bytes_of(&<Params as bytemuck::Zeroable>::zeroed()),
-                usage: wgpu::BufferUsages::UNIFORM,
-            },
-        );
-        let view = |t: &wgpu::Texture| t.create_view(&Default::default());
-        let mut enc = self.device.create_command_encoder(&Default::default());
-        self.shade_pass(
-            &mut enc,
-            &shade,
-            &uniform,
-            [&view(&surface), &view(&stats)],
-            &view(&colour),
-        );
-        self.queue.submit([enc.finish()]);
-        wait(&self.device)?;
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Gpu(format!("the shading pass: {e}")));
         }

@@ -249,6 +249,19 @@ pub struct Settings {
 pub const MAX_STEPS: u32 = 1 << 16;
 
 impl Settings {
+    /// Whether a frame traced with `self` can be shaded again for `other`: they differ at most in what
+    /// only the shading pass reads (lights, material, background, transparency).
+    pub fn same_geometry(&self, other: &Settings) -> bool {
+        let shaded_as_other = Settings {
+            lights: other.lights,
+            material: other.material,
+            background: other.background,
+            transparent: other.transparent,
+            ..self.clone()
+        };
+        shaded_as_other == *other
+    }
+
     pub fn new(width: u32, height: u32, bbox: Aabb, camera: Camera) -> Settings {
         let b = camera.basis();
         let d = (camera.eye - camera.target).length().max(bbox.diagonal());

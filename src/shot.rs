@@ -176,6 +176,8 @@ mod tests {
             evals: vec![0; (w * h) as usize],
             flags: vec![0; (w * h) as usize],
             frame_ms: vec![1.0],
+            reshaded_ms: None,
+            traced: None,
         }
     }
 

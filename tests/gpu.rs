@@ -535,3 +535,31 @@ fn new_numbers_need_no_new_shader() {
         assert!(gpu.with_constants(&first, &other).is_err(), "{name}");
     }
 }
+
+#[test]
+fn a_new_look_is_shaded_again_without_tracing_again() {
+    let text = std::fs::read_to_string(common::examples_dir().join("torus.hf")).unwrap();
+    let program = compile(&text, &Options::default()).program.unwrap();
+    let s = settings_for(&text, &program, 64);
+    let mut look = s.clone();
+    look.material.color = DVec3::new(0.9, 0.3, 0.1);
+    look.material.shininess = 5.0;
+    look.lights[1].position = DVec3::new(-20.0, 5.0, 3.0);
+    look.background = DVec3::new(0.0, 0.2, 0.0);
+    let mut moved = s.clone();
+    moved.camera.eye += DVec3::new(0.5, 0.0, 0.0);
+    for (backend, gpu) in common::gpus() {
+        let pipeline = gpu.pipeline(&wgsl::generate(&program)).unwrap();
+        let first = gpu.render(&pipeline, &s, 1).unwrap();
+        let again = gpu.reshade(&first, &look).unwrap();
+        let want = gpu.render(&pipeline, &look, 1).unwrap();
+        assert_ne!(first.rgba, want.rgba, "{backend}: the new look shows");
+        assert_eq!(
+            again.rgba, want.rgba,
+            "{backend}: the same pixels as a full render"
+        );
+        assert_eq!(again.evals, want.evals, "{backend}");
+        // A frame can't be shaded again from another camera: that needs a trace.
+        assert!(gpu.reshade(&first, &moved).is_err(), "{backend}");
+    }
+}

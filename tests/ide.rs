@@ -442,3 +442,63 @@ fn a_number_edit_is_drawn_at_once_on_the_lifted_pipeline_of_its_shape() {
     assert_eq!(next.generation, g);
     assert!(!next.provisional);
 }
+
+#[test]
+fn a_new_material_lights_the_panes_again_without_tracing_them() {
+    if !gpu_or_skip() {
+        return;
+    }
+    let dir = temp_dir("relight");
+    let path = dir.join("ball.hf");
+    std::fs::write(&path, MODEL).unwrap();
+    let mut app = IdeApp::new(Some(path), None);
+    app.preview = 64;
+    tick_until(&mut app, "the panes", all_drawn);
+    let before: Vec<Vec<u8>> = app
+        .panes
+        .iter()
+        .map(|p| p.frame.as_ref().unwrap().rgba.clone())
+        .collect();
+    let mut look = app.look.clone();
+    look.material.color = glam::DVec3::new(0.9, 0.2, 0.1);
+    look.background = glam::DVec3::new(0.1, 0.1, 0.3);
+    app.apply(Command::SetLook(Box::new(look)));
+    let lit_again = |a: &IdeApp| {
+        a.panes
+            .iter()
+            .all(|p| p.frame.as_ref().is_some_and(|f| f.reshaded_ms.is_some()))
+    };
+    tick_until(&mut app, "the panes lit again", lit_again);
+    // The same pixels as tracing the model again with the new look.
+    let program = hypercast::hyperfun::compile(MODEL, &Default::default())
+        .program
+        .unwrap();
+    let gpu = hypercast::render::Gpu::new().unwrap();
+    let pipeline = gpu
+        .pipeline(&hypercast::codegen::wgsl::generate(&program))
+        .unwrap();
+    for (i, p) in app.panes.iter().enumerate() {
+        let got = p.frame.as_ref().unwrap();
+        assert_ne!(got.rgba, before[i], "pane {i} shows the new look");
+        let s = app.pane_settings(i, 64, 64);
+        let want = hypercast::shot::render_mode(&gpu, &pipeline, &program, &s, p.state.mode, 1)
+            .unwrap()
+            .frame;
+        let worst = got
+            .rgba
+            .iter()
+            .zip(&want.rgba)
+            .map(|(a, b)| a.abs_diff(*b))
+            .max();
+        assert!(worst <= Some(2), "pane {i} differs by {worst:?}");
+    }
+    // Moving the camera needs a trace.
+    app.apply(Command::Orbit(0, 30.0, 0.0));
+    tick_until(&mut app, "the panes traced again", |a| {
+        a.panes.iter().all(|p| {
+            p.frame
+                .as_ref()
+                .is_some_and(|f| f.width == a.preview && f.reshaded_ms.is_none())
+        })
+    });
+}

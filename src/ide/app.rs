@@ -10,7 +10,7 @@ use super::session::{ExportChoice, PaneState, Session};
 use super::view::{Look, View};
 use super::watch::{FileEvent, Seen, Watcher};
 use crate::hyperfun::diag::LineIndex;
-use crate::render::{Frame, Gpu};
+use crate::render::{Frame, Gpu, ModelPipeline};
 use crate::scene::{self, Aabb, Camera, Material, Mode, Settings};
 use crate::shot::{self, ShotError};
 use eframe::egui;
@@ -37,6 +37,9 @@ pub struct Pane {
     pub texture: Option<egui::TextureHandle>,
     /// The last frame shown, kept while a newer compile fails.
     pub frame: Option<Frame>,
+    /// The pipeline and mode that drew it, so that a new look is shaded again only on a frame of the
+    /// pipeline and mode now shown.
+    traced_by: Option<(Arc<ModelPipeline>, Mode)>,
     /// Why this mode is unavailable for the current model.
     pub unavailable: Option<String>,
     pub cpu_roots_ms: Option<f64>,
@@ -53,6 +56,7 @@ impl Pane {
             state,
             texture: None,
             frame: None,
+            traced_by: None,
             unavailable: None,
             cpu_roots_ms: None,
             rect: None,
@@ -657,11 +661,26 @@ impl IdeApp {
                 continue;
             }
             let s = self.pane_settings(i, size, size);
-            let mode = self.panes[i].state.mode;
+            let pane = &self.panes[i];
+            let mode = pane.state.mode;
+            // Only the look changed (lights, material, background): shade the frame on screen again,
+            // which costs a few ms where tracing a slow model takes seconds on a software adapter.
+            let reshade = pane
+                .frame
+                .as_ref()
+                .filter(|f| {
+                    f.can_reshade(&s)
+                        && pane
+                            .traced_by
+                            .as_ref()
+                            .is_some_and(|(p, m)| Arc::ptr_eq(p, &pipeline) && *m == mode)
+                        && pane.unavailable.is_none()
+                })
+                .cloned();
             let Some(renderer) = &mut self.renderer else {
                 return;
             };
-            let id = renderer.request(i, mode, s, program.clone(), pipeline.clone());
+            let id = renderer.request(i, mode, s, program.clone(), pipeline.clone(), reshade);
             self.panes[i].asked = id;
             if let Some(swap) = &mut self.swap {
                 swap.first.get_or_insert(id);
@@ -714,7 +733,11 @@ impl IdeApp {
             match d.result {
                 Ok(shot) => {
                     pane.unavailable = None;
-                    pane.cpu_roots_ms = shot.cpu_roots_ms;
+                    // A frame shaded again keeps its trace's statistics.
+                    if shot.frame.reshaded_ms.is_none() {
+                        pane.cpu_roots_ms = shot.cpu_roots_ms;
+                    }
+                    pane.traced_by = Some((d.pipeline, shot.mode));
                     let f = shot.frame;
                     let image = egui::ColorImage::from_rgba_unmultiplied(
                         [f.width as usize, f.height as usize],

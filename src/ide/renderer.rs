@@ -7,7 +7,7 @@
 
 use super::compile::Waker;
 use crate::ir::Program;
-use crate::render::{Gpu, ModelPipeline};
+use crate::render::{Frame, Gpu, ModelPipeline};
 use crate::scene::{Mode, Settings};
 use crate::shot::{self, ShotError};
 use std::sync::mpsc::{channel, Receiver, Sender};
@@ -23,6 +23,9 @@ pub struct Request {
     pub settings: Settings,
     pub program: Arc<Program>,
     pub pipeline: Arc<ModelPipeline>,
+    /// A frame of the same pipeline, mode and geometry to shade again rather than trace again (a new
+    /// look: lights, material, background).
+    pub reshade: Option<Frame>,
 }
 
 /// What drawing a request gave.
@@ -31,6 +34,8 @@ pub struct Done {
     pub id: u64,
     pub pane: usize,
     pub result: Result<shot::Pane, ShotError>,
+    /// The pipeline it was drawn with.
+    pub pipeline: Arc<ModelPipeline>,
     /// From taking the request to the finished frame (including any shader compile).
     pub ms: f64,
 }
@@ -61,18 +66,29 @@ impl Renderer {
                     }
                     for r in batch {
                         let start = Instant::now();
-                        let result = shot::render_mode(
-                            &gpu,
-                            &r.pipeline,
-                            &r.program,
-                            &r.settings,
-                            r.mode,
-                            1,
-                        );
+                        let result = match &r.reshade {
+                            Some(f) => gpu
+                                .reshade(f, &r.settings)
+                                .map(|frame| shot::Pane {
+                                    mode: r.mode,
+                                    frame,
+                                    cpu_roots_ms: None,
+                                })
+                                .map_err(ShotError::from),
+                            None => shot::render_mode(
+                                &gpu,
+                                &r.pipeline,
+                                &r.program,
+                                &r.settings,
+                                r.mode,
+                                1,
+                            ),
+                        };
                         let done = Done {
                             id: r.id,
                             pane: r.pane,
                             result,
+                            pipeline: r.pipeline,
                             ms: start.elapsed().as_secs_f64() * 1e3,
                         };
                         if tx.send(done).is_err() {
@@ -104,6 +120,7 @@ impl Renderer {
         settings: Settings,
         program: Arc<Program>,
         pipeline: Arc<ModelPipeline>,
+        reshade: Option<Frame>,
     ) -> u64 {
         self.next += 1;
         let _ = self.requests.send(Request {
@@ -113,6 +130,7 @@ impl Renderer {
             settings,
             program,
             pipeline,
+            reshade,
         });
         self.next
     }

@@ -665,8 +665,11 @@ fn pane(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) -> Op
         let roots = p
             .cpu_roots_ms
             .map_or(String::new(), |ms| format!(" + {ms:.1} ms CPU roots"));
+        let again = f
+            .reshaded_ms
+            .map_or(String::new(), |ms| format!(", lit again in {ms:.1} ms"));
         ui.label(format!(
-            "{}², {:.1} ms{roots}, {:.1} F-evaluations per pixel",
+            "{}², {:.1} ms{roots}, {:.1} F-evaluations per pixel{again}",
             f.width,
             f.median_frame_ms(),
             f.mean_evals()

@@ -118,11 +118,30 @@ pub struct Frame {
     pub evals: Vec<u32>,
     /// Per pixel: bit 0 hit, bit 1 a non-finite F was seen, bit 2 a loop hit its cap.
     pub flags: Vec<u32>,
-    /// Wall time of each frame, submission to completion.
+    /// Wall time of each frame, submission to completion (of a frame shaded again: those of its trace).
     pub frame_ms: Vec<f64>,
+    /// For a frame shaded again ([`Gpu::reshade`]), the wall time of that shading pass.
+    pub reshaded_ms: Option<f64>,
+    /// What the model's pass left on the GPU, for [`Gpu::reshade`]; `None` for frames made elsewhere.
+    pub traced: Option<Arc<Traced>>,
+}
+
+/// The model pass's targets of a frame, and the settings it was traced with.
+#[derive(Debug)]
+pub struct Traced {
+    surface: wgpu::Texture,
+    stats: wgpu::Texture,
+    settings: Settings,
 }
 
 impl Frame {
+    /// Whether [`Gpu::reshade`] can give this frame the look of `s`.
+    pub fn can_reshade(&self, s: &Settings) -> bool {
+        self.traced
+            .as_ref()
+            .is_some_and(|t| t.settings.same_geometry(s))
+    }
+
     pub fn count(&self, bit: u32) -> usize {
         self.flags.iter().filter(|f| *f & bit != 0).count()
     }
@@ -971,14 +990,121 @@ impl Gpu {
             wait(&self.device)?;
             frame_ms.push(start.elapsed().as_secs_f64() * 1e3);
         }
-        // Read the two targets back; rows are padded to 256 bytes for the copy.
+        let mut read = self.read_back(&targets, s.width, s.height)?.into_iter();
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(e.to_string()));
+        }
+        let (rgba, stats) = (
+            read.next().unwrap_or_default(),
+            read.next().unwrap_or_default(),
+        );
+        // Byte vectors need not be 4-aligned, so decode rather than cast.
+        let words = |b: Vec<u8>| -> Vec<u32> {
+            b.chunks_exact(4)
+                .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+                .collect()
+        };
+        let stats = words(stats);
+        let depth: Vec<f32> = stats
+            .chunks_exact(4)
+            .map(|p| f32::from_bits(p[2]))
+            .map(|d| if d < 0.0 { f32::INFINITY } else { d })
+            .collect();
+        Ok(Frame {
+            width: s.width,
+            height: s.height,
+            rgba,
+            depth,
+            evals: stats.iter().step_by(4).copied().collect(),
+            flags: stats.iter().skip(1).step_by(4).copied().collect(),
+            frame_ms,
+            reshaded_ms: None,
+            traced: Some(Arc::new(Traced {
+                surface,
+                stats: targets[1].0.clone(),
+                settings: s.clone(),
+            })),
+        })
+    }
+
+    /// Shades a frame again with other lights, material or background, without tracing it again: the
+    /// shading pass alone, over the surface and statistics that `frame`'s render left on the GPU. Every
+    /// other setting must be the one the frame was traced with ([`Settings::same_geometry`]).
+    pub fn reshade(&self, frame: &Frame, s: &Settings) -> Result<Frame, RenderError> {
+        let traced = frame
+            .traced
+            .as_ref()
+            .filter(|_| frame.can_reshade(s))
+            .ok_or_else(|| {
+                RenderError::Settings("the frame was traced with other settings".into())
+            })?;
+        let shade = self.shade()?;
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let uniform = wgpu::util::DeviceExt::create_buffer_init(
+            &self.device,
+            &wgpu::util::BufferInitDescriptor {
+                label: Some("hypercast params"),
+                contents: bytemuck::bytes_of(&params(s)),
+                usage: wgpu::BufferUsages::UNIFORM,
+            },
+        );
+        let colour = self.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("colour"),
+            size: traced.surface.size(),
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: COLOR_FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let view = |t: &wgpu::Texture| t.create_view(&Default::default());
+        let start = Instant::now();
+        let mut enc = self.device.create_command_encoder(&Default::default());
+        self.shade_pass(
+            &mut enc,
+            shade,
+            &uniform,
+            [&view(&traced.surface), &view(&traced.stats)],
+            &view(&colour),
+        );
+        self.queue.submit([enc.finish()]);
+        wait(&self.device)?;
+        let reshaded_ms = Some(start.elapsed().as_secs_f64() * 1e3);
+        let rgba = self
+            .read_back(&[(colour, 4)], s.width, s.height)?
+            .pop()
+            .unwrap_or_default();
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(e.to_string()));
+        }
+        Ok(Frame {
+            rgba,
+            reshaded_ms,
+            ..frame.clone()
+        })
+    }
+
+    /// Copies textures (each with its bytes per pixel) back to the CPU, row by row from the top.
+    fn read_back(
+        &self,
+        textures: &[(wgpu::Texture, u32)],
+        width: u32,
+        height: u32,
+    ) -> Result<Vec<Vec<u8>>, RenderError> {
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
+        // Rows are padded to 256 bytes for the copy.
         let mut enc = self.device.create_command_encoder(&Default::default());
         let mut buffers = Vec::new();
-        for (t, bpp) in &targets {
-            let row = (s.width * bpp).div_ceil(256) * 256;
+        for (t, bpp) in textures {
+            let row = (width * bpp).div_ceil(256) * 256;
             let buf = self.device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("hypercast readback"),
-                size: u64::from(row) * u64::from(s.height),
+                size: u64::from(row) * u64::from(height),
                 usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
                 mapped_at_creation: false,
             });
@@ -1001,43 +1127,19 @@ impl Gpu {
             b.slice(..).map_async(wgpu::MapMode::Read, |_| {});
         }
         wait(&self.device)?;
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Gpu(e.to_string()));
-        }
         let read = |i: usize| -> Result<Vec<u8>, RenderError> {
             let (b, row, bpp) = &buffers[i];
             let data = b
                 .slice(..)
                 .get_mapped_range()
                 .map_err(|e| RenderError::Gpu(format!("reading the image back failed: {e}")))?;
-            let mut out = Vec::with_capacity((s.width * s.height * bpp) as usize);
-            for y in 0..s.height as usize {
+            let mut out = Vec::with_capacity((width * height * bpp) as usize);
+            for y in 0..height as usize {
                 let start = y * *row as usize;
-                out.extend_from_slice(&data[start..start + (s.width * bpp) as usize]);
+                out.extend_from_slice(&data[start..start + (width * bpp) as usize]);
             }
             Ok(out)
         };
-        let rgba = read(0)?;
-        // Byte vectors need not be 4-aligned, so decode rather than cast.
-        let words = |b: Vec<u8>| -> Vec<u32> {
-            b.chunks_exact(4)
-                .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
-                .collect()
-        };
-        let stats = words(read(1)?);
-        let depth: Vec<f32> = stats
-            .chunks_exact(4)
-            .map(|p| f32::from_bits(p[2]))
-            .map(|d| if d < 0.0 { f32::INFINITY } else { d })
-            .collect();
-        Ok(Frame {
-            width: s.width,
-            height: s.height,
-            rgba,
-            depth,
-            evals: stats.iter().step_by(4).copied().collect(),
-            flags: stats.iter().skip(1).step_by(4).copied().collect(),
-            frame_ms,
-        })
+        (0..buffers.len()).map(read).collect()
     }
 }

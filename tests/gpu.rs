@@ -551,7 +551,7 @@ fn a_new_look_is_shaded_again_without_tracing_again() {
     for (backend, gpu) in common::gpus() {
         let pipeline = gpu.pipeline(&wgsl::generate(&program)).unwrap();
         let first = gpu.render(&pipeline, &s, 1).unwrap();
-        let again = gpu.reshade(&first, &look).unwrap();
+        let again = gpu.reshade(first.clone(), &look).unwrap();
         let want = gpu.render(&pipeline, &look, 1).unwrap();
         assert_ne!(first.rgba, want.rgba, "{backend}: the new look shows");
         assert_eq!(
@@ -560,6 +560,6 @@ fn a_new_look_is_shaded_again_without_tracing_again() {
         );
         assert_eq!(again.evals, want.evals, "{backend}");
         // A frame can't be shaded again from another camera: that needs a trace.
-        assert!(gpu.reshade(&first, &moved).is_err(), "{backend}");
+        assert!(gpu.reshade(first, &moved).is_err(), "{backend}");
     }
 }

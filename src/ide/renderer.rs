@@ -66,7 +66,7 @@ impl Renderer {
                     }
                     for r in batch {
                         let start = Instant::now();
-                        let result = match &r.reshade {
+                        let result = match r.reshade {
                             Some(f) => gpu
                                 .reshade(f, &r.settings)
                                 .map(|frame| shot::Pane {

@@ -240,6 +240,20 @@ enum Extra<'a> {
 const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 const STATS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Uint;
 
+/// The uniform block's entry in a bind group layout.
+fn uniform_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
 /// A colour attachment cleared at the start of its pass.
 fn attach(view: &wgpu::TextureView) -> Option<wgpu::RenderPassColorAttachment<'_>> {
     Some(wgpu::RenderPassColorAttachment {
@@ -490,24 +504,11 @@ impl Gpu {
                 },
             )
         };
-        let uniform_entry = wgpu::BindGroupLayoutEntry {
-            binding: 0,
-            visibility: wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Uniform,
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        };
         // A lifted model's numbers are one more uniform block in every mode.
         let with_constants = |entries: &[wgpu::BindGroupLayoutEntry]| {
             let mut v = entries.to_vec();
             if lifted {
-                v.push(wgpu::BindGroupLayoutEntry {
-                    binding: 4,
-                    ..uniform_entry
-                });
+                v.push(uniform_entry(4));
             }
             v
         };
@@ -515,14 +516,14 @@ impl Gpu {
             .device
             .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("hypercast params"),
-                entries: &with_constants(&[uniform_entry]),
+                entries: &with_constants(&[uniform_entry(0)]),
             });
         let exact_layout = self
             .device
             .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("hypercast exact"),
                 entries: &with_constants(&[
-                    uniform_entry,
+                    uniform_entry(0),
                     wgpu::BindGroupLayoutEntry {
                         binding: 1,
                         visibility: wgpu::ShaderStages::FRAGMENT,
@@ -539,13 +540,7 @@ impl Gpu {
             self.device
                 .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                     label: Some("hypercast procedural"),
-                    entries: &with_constants(&[
-                        uniform_entry,
-                        wgpu::BindGroupLayoutEntry {
-                            binding: 2,
-                            ..uniform_entry
-                        },
-                    ]),
+                    entries: &with_constants(&[uniform_entry(0), uniform_entry(2)]),
                 });
         let general = self.entry_pipeline(&module, &layout, "fs_main");
         if let Some(e) = pollster::block_on(scope.pop()) {
@@ -649,20 +644,7 @@ impl Gpu {
             .device
             .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("hypercast shade"),
-                entries: &[
-                    wgpu::BindGroupLayoutEntry {
-                        binding: 0,
-                        visibility: wgpu::ShaderStages::FRAGMENT,
-                        ty: wgpu::BindingType::Buffer {
-                            ty: wgpu::BufferBindingType::Uniform,
-                            has_dynamic_offset: false,
-                            min_binding_size: None,
-                        },
-                        count: None,
-                    },
-                    texture(1),
-                    texture(2),
-                ],
+                entries: &[uniform_entry(0), texture(1), texture(2)],
             });
         let pipeline = self.full_screen_pipeline(&module, &layout, "fs_shade", &[COLOR_FORMAT]);
         let shade = Shade { pipeline, layout };
@@ -841,14 +823,7 @@ impl Gpu {
             )));
         }
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let uniform = wgpu::util::DeviceExt::create_buffer_init(
-            &self.device,
-            &wgpu::util::BufferInitDescriptor {
-                label: Some("hypercast params"),
-                contents: bytemuck::bytes_of(&params(s)),
-                usage: wgpu::BufferUsages::UNIFORM,
-            },
-        );
+        let uniform = self.params_buffer(s);
         let size = wgpu::Extent3d {
             width: s.width,
             height: s.height,
@@ -945,18 +920,7 @@ impl Gpu {
             }
         };
         let shade = self.shade()?;
-        let texture = |format, label, usage| {
-            self.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(label),
-                size,
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | usage,
-                view_formats: &[],
-            })
-        };
+        let texture = |format, label, usage| self.target(size, format, label, usage);
         let read_back = wgpu::TextureUsages::COPY_SRC;
         let shaded = wgpu::TextureUsages::TEXTURE_BINDING;
         let surface = texture(STATS_FORMAT, "surface", shaded);
@@ -1030,7 +994,7 @@ impl Gpu {
     /// Shades a frame again with other lights, material or background, without tracing it again: the
     /// shading pass alone, over the surface and statistics that `frame`'s render left on the GPU. Every
     /// other setting must be the one the frame was traced with ([`Settings::same_geometry`]).
-    pub fn reshade(&self, frame: &Frame, s: &Settings) -> Result<Frame, RenderError> {
+    pub fn reshade(&self, frame: Frame, s: &Settings) -> Result<Frame, RenderError> {
         let traced = frame
             .traced
             .as_ref()
@@ -1040,24 +1004,13 @@ impl Gpu {
             })?;
         let shade = self.shade()?;
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let uniform = wgpu::util::DeviceExt::create_buffer_init(
-            &self.device,
-            &wgpu::util::BufferInitDescriptor {
-                label: Some("hypercast params"),
-                contents: bytemuck::bytes_of(&params(s)),
-                usage: wgpu::BufferUsages::UNIFORM,
-            },
+        let uniform = self.params_buffer(s);
+        let colour = self.target(
+            traced.surface.size(),
+            COLOR_FORMAT,
+            "colour",
+            wgpu::TextureUsages::COPY_SRC,
         );
-        let colour = self.device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("colour"),
-            size: traced.surface.size(),
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: COLOR_FORMAT,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
-        });
         let view = |t: &wgpu::Texture| t.create_view(&Default::default());
         let start = Instant::now();
         let mut enc = self.device.create_command_encoder(&Default::default());
@@ -1081,7 +1034,39 @@ impl Gpu {
         Ok(Frame {
             rgba,
             reshaded_ms,
-            ..frame.clone()
+            ..frame
+        })
+    }
+
+    /// The uniform block of a frame's settings.
+    fn params_buffer(&self, s: &Settings) -> wgpu::Buffer {
+        wgpu::util::DeviceExt::create_buffer_init(
+            &self.device,
+            &wgpu::util::BufferInitDescriptor {
+                label: Some("hypercast params"),
+                contents: bytemuck::bytes_of(&params(s)),
+                usage: wgpu::BufferUsages::UNIFORM,
+            },
+        )
+    }
+
+    /// A render target, with whatever else it is used for.
+    fn target(
+        &self,
+        size: wgpu::Extent3d,
+        format: wgpu::TextureFormat,
+        label: &str,
+        usage: wgpu::TextureUsages,
+    ) -> wgpu::Texture {
+        self.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | usage,
+            view_formats: &[],
         })
     }
 

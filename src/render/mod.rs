@@ -79,7 +79,7 @@ pub struct ModelPipeline {
     procedural: Arc<OnceLock<wgpu::RenderPipeline>>,
     /// Held while a lazy pipeline is built, so that a second thread waits for it instead of compiling
     /// the same shader again.
-    building: Arc<std::sync::Mutex<()>>,
+    building: Arc<Mutex<()>>,
     /// The lifted numbers (binding 4), for a model generated with them lifted.
     constants: Option<wgpu::Buffer>,
     layout: wgpu::BindGroupLayout,
@@ -239,6 +239,24 @@ enum Extra<'a> {
 
 const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 const STATS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Uint;
+
+/// The value in `cell`, built at most once however many threads ask for it at the same time: `build` runs
+/// under `lock`, and a failed build leaves the cell empty for the next caller.
+fn build_once<'a, T>(
+    cell: &'a OnceLock<T>,
+    lock: &Mutex<()>,
+    build: impl FnOnce() -> Result<T, RenderError>,
+) -> Result<&'a T, RenderError> {
+    if let Some(done) = cell.get() {
+        return Ok(done);
+    }
+    let _guard = lock.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(done) = cell.get() {
+        return Ok(done);
+    }
+    let made = build()?;
+    Ok(cell.get_or_init(|| made))
+}
 
 /// The uniform block's entry in a bind group layout.
 fn uniform_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
@@ -557,7 +575,7 @@ impl Gpu {
             general,
             exact: Arc::new(OnceLock::new()),
             procedural: Arc::new(OnceLock::new()),
-            building: Arc::new(std::sync::Mutex::new(())),
+            building: Arc::new(Mutex::new(())),
             constants: lifted.then(|| self.constants_buffer(&model.constants)),
             model_source: model.source.clone(),
             layout,
@@ -613,45 +631,36 @@ impl Gpu {
 
     /// The shading pass, built once per device (on its first frame).
     fn shade(&self) -> Result<&Shade, RenderError> {
-        if let Some(done) = self.shade.get() {
-            return Ok(done);
-        }
-        let _guard = self
-            .building_shade
-            .lock()
-            .unwrap_or_else(|e| e.into_inner());
-        if let Some(done) = self.shade.get() {
-            return Ok(done);
-        }
-        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let module = self
-            .device
-            .create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some("hypercast shade"),
-                source: wgpu::ShaderSource::Wgsl(SHADE.into()),
-            });
-        let texture = |binding| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Texture {
-                sample_type: wgpu::TextureSampleType::Uint,
-                view_dimension: wgpu::TextureViewDimension::D2,
-                multisampled: false,
-            },
-            count: None,
-        };
-        let layout = self
-            .device
-            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some("hypercast shade"),
-                entries: &[uniform_entry(0), texture(1), texture(2)],
-            });
-        let pipeline = self.full_screen_pipeline(&module, &layout, "fs_shade", &[COLOR_FORMAT]);
-        let shade = Shade { pipeline, layout };
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Gpu(format!("the shading pass: {e}")));
-        }
-        Ok(self.shade.get_or_init(|| shade))
+        build_once(&self.shade, &self.building_shade, || {
+            let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+            let module = self
+                .device
+                .create_shader_module(wgpu::ShaderModuleDescriptor {
+                    label: Some("hypercast shade"),
+                    source: wgpu::ShaderSource::Wgsl(SHADE.into()),
+                });
+            let texture = |binding| wgpu::BindGroupLayoutEntry {
+                binding,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Uint,
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            };
+            let layout = self
+                .device
+                .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                    label: Some("hypercast shade"),
+                    entries: &[uniform_entry(0), texture(1), texture(2)],
+                });
+            let pipeline = self.full_screen_pipeline(&module, &layout, "fs_shade", &[COLOR_FORMAT]);
+            match pollster::block_on(scope.pop()) {
+                Some(e) => Err(RenderError::Gpu(format!("the shading pass: {e}"))),
+                None => Ok(Shade { pipeline, layout }),
+            }
+        })
     }
 
     /// Records the shading pass: `inputs` (surface, statistics) in, `colour` out.
@@ -746,19 +755,14 @@ impl Gpu {
             Mode::Exact => (&p.exact, &p.exact_layout, "fs_exact"),
             Mode::Procedural => (&p.procedural, &p.procedural_layout, "fs_procedural"),
         };
-        if let Some(done) = cell.get() {
-            return Ok(done);
-        }
-        let _guard = p.building.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(done) = cell.get() {
-            return Ok(done);
-        }
-        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let made = self.entry_pipeline(&p.module, layout, entry);
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Gpu(e.to_string()));
-        }
-        Ok(cell.get_or_init(|| made))
+        build_once(cell, &p.building, || {
+            let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+            let made = self.entry_pipeline(&p.module, layout, entry);
+            match pollster::block_on(scope.pop()) {
+                Some(e) => Err(RenderError::Gpu(e.to_string())),
+                None => Ok(made),
+            }
+        })
     }
 
     /// Renders `frames` frames (at least one) in general mode and reads the last one back.

@@ -4,11 +4,11 @@
 //! The IDE's export and `hypercast render` both come through here, so an image exported from the IDE and
 //! one rendered headless with the flags in its `hypercast:command` chunk are the same pixels.
 
-use crate::hyperfun::diag::Span;
 use crate::ir::Program;
 use crate::render::{Frame, Gpu, ModelPipeline, RenderError};
 use crate::roots;
 use crate::scene::{Mode, Settings};
+use crate::span::Span;
 use std::time::Instant;
 
 /// One mode's render.

@@ -5,8 +5,9 @@
 
 mod render;
 
+use crate::diag;
 use crate::eval::{EvalOptions, Evaluator, Status, Tape};
-use crate::hyperfun::{self, diag, Options};
+use crate::hyperfun::{self, Options};
 use crate::ir::Program;
 use anyhow::{anyhow, bail, Context, Result};
 use clap::{Parser, Subcommand};

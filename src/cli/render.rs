@@ -233,7 +233,7 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
     };
     let unavailable = |e: shot::ShotError| match e {
         shot::ShotError::Unavailable { span, .. } => {
-            let lc = crate::hyperfun::diag::LineIndex::new(&text).line_col(&text, span.start);
+            let lc = crate::diag::LineIndex::new(&text).line_col(&text, span.start);
             anyhow!("{name}:{lc}: {e}")
         }
         e => e.into(),
@@ -256,7 +256,7 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
     let pipeline = match gpu.pipeline(&model) {
         Ok(p) => p,
         Err(RenderError::Shader(d)) => {
-            eprint!("{}", crate::hyperfun::diag::render(&name, &text, &[*d]));
+            eprint!("{}", crate::diag::render(&name, &text, &[*d]));
             bail!("`{name}` could not be compiled for the GPU");
         }
         Err(e) => return Err(e.into()),

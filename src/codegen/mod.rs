@@ -3,9 +3,11 @@
 //! Code generation does no I/O and knows nothing of wgpu: it produces text, and validates it with naga, so
 //! that a rejected shader is reported at the HyperFun line it came from before any device sees it.
 
+pub mod trace;
 pub mod wgsl;
 
-use crate::hyperfun::diag::{Diagnostic, Span};
+use crate::diag::Diagnostic;
+use crate::span::Span;
 
 /// A shader naga rejected: its message, and where in the WGSL text (byte offset) it points.
 #[derive(Clone, Debug, thiserror::Error)]

@@ -14,10 +14,11 @@
 //! HyperFun names are `[a-z0-9_]`, so a model can't inject WGSL. Only the library functions (and their
 //! helpers) that the model calls are emitted: the paper's "include only the used library functions".
 
-use crate::builtins::{Func, Group};
-use crate::hyperfun::ast::{BinOp, CmpOp};
-use crate::hyperfun::diag::Span;
+use super::trace;
+use crate::builtins::{Func, Group, FUNCS};
 use crate::ir::{self, Arg, ArrayRef, Expr, ExprId, ObjectId, Program, StmtKind};
+use crate::ir::{BinOp, CmpOp};
+use crate::span::Span;
 use std::collections::{BTreeSet, HashMap};
 use std::fmt::Write;
 use std::sync::OnceLock;
@@ -40,8 +41,7 @@ pub struct ModelWgsl {
 }
 
 impl ModelWgsl {
-    /// The HyperFun span behind the WGSL line holding byte `offset` of `self.source` shifted by `base` (where
-    /// the model text starts in a larger shader).
+    /// The HyperFun span behind the WGSL line holding byte `offset` of `self.source`.
     pub fn span_at(&self, offset: usize) -> Option<Span> {
         let line = self.source.get(..offset)?.matches('\n').count();
         self.line_spans.get(line).copied().flatten()
@@ -91,8 +91,26 @@ fn parse_sections(text: &str) -> Vec<Section> {
     out
 }
 
-/// Whether the library has a section for each library function of the builtins table.
+/// The library functions that have WGSL: the hand-written sections of the twins, and every function
+/// printed from the one library.
 pub fn library_function_names() -> Vec<&'static str> {
+    let mut names: Vec<&'static str> = sections()
+        .iter()
+        .filter(|s| !s.name.starts_with("hf_lib"))
+        .map(|s| s.name.as_str())
+        .collect();
+    names.extend(
+        FUNCS
+            .iter()
+            .filter(|f| printed()[f.func as usize].is_some())
+            .map(|f| f.name),
+    );
+    names
+}
+
+/// The names of the hand-written `// @fn` sections (the twins), for the test that keeps them apart
+/// from the generic functions.
+pub fn hand_written_functions() -> Vec<&'static str> {
     sections()
         .iter()
         .filter(|s| !s.name.starts_with("hf_lib"))
@@ -433,7 +451,7 @@ impl FnEmitter<'_, '_> {
         let Expr::Const(v) = self.o.expr(i) else {
             return None;
         };
-        let r = crate::hyperfun::parser::hf_round(f64::from(*v as f32));
+        let r = crate::ir::hf_round(f64::from(*v as f32));
         let (b, l) = self.arr(a);
         Some((r >= 1.0 && r <= f64::from(l)).then(|| b + r as u32 - 1))
     }
@@ -586,7 +604,15 @@ fn math_call(f: Func, a: &[String]) -> String {
     }
 }
 
-/// The library sections a set of functions needs, with their helpers, in file order.
+/// Every generic library function printed from the one library ([`trace::print`]), by [`Func`] index;
+/// tracing is deterministic, so each is printed once per process.
+fn printed() -> &'static [Option<trace::Printed>] {
+    static PRINTED: OnceLock<Vec<Option<trace::Printed>>> = OnceLock::new();
+    PRINTED.get_or_init(|| FUNCS.iter().map(|f| trace::print(f.func)).collect())
+}
+
+/// The WGSL of a set of library functions: each generic one printed from the one library, each twin's
+/// hand-written section, and the helper sections they need, in file order.
 fn library_text(used: &[Func]) -> String {
     let secs = sections();
     let by_name: HashMap<&str, usize> = secs
@@ -595,11 +621,17 @@ fn library_text(used: &[Func]) -> String {
         .map(|(i, s)| (s.name.as_str(), i))
         .collect();
     let mut want = BTreeSet::new();
-    let mut stack: Vec<usize> = used
-        .iter()
-        .filter(|f| f.info().group != Group::Math)
-        .filter_map(|f| by_name.get(f.name()).copied())
-        .collect();
+    let mut out = String::new();
+    let mut stack = Vec::new();
+    for f in used.iter().filter(|f| f.info().group != Group::Math) {
+        match &printed()[*f as usize] {
+            Some(p) => {
+                out.push_str(&p.text);
+                stack.extend(p.needs.iter().filter_map(|n| by_name.get(n).copied()));
+            }
+            None => stack.extend(by_name.get(f.name()).copied()),
+        }
+    }
     while let Some(i) = stack.pop() {
         if want.insert(i) {
             stack.extend(
@@ -610,7 +642,8 @@ fn library_text(used: &[Func]) -> String {
             );
         }
     }
-    want.into_iter().map(|i| secs[i].text.as_str()).collect()
+    let sections: String = want.into_iter().map(|i| secs[i].text.as_str()).collect();
+    sections + &out
 }
 
 /// The most numbers [`generate_lifted`] lifts (a 16 KiB uniform block).

@@ -5,8 +5,7 @@
 //! each operator means.
 
 use crate::builtins::Func;
-use crate::hyperfun::parser::hf_round;
-use crate::ir::EPS;
+use crate::ir::{hf_round, CmpOp, EPS};
 
 /// `b ^ e` exactly as the original computes it: repeated multiplication for integral exponents,
 /// `exp(e·log b)` (not `pow`) otherwise.
@@ -90,8 +89,7 @@ pub fn not(a: f64) -> f64 {
 /// A comparison as a value: 1 or 0. `<`, `>`, `<=`, `>=` are plain IEEE comparisons; `=` and `/=` use EPS
 /// (LANGUAGE.md §6.2). Any comparison with NaN is 0.
 #[inline]
-pub fn compare(op: crate::hyperfun::ast::CmpOp, a: f64, b: f64) -> f64 {
-    use crate::hyperfun::ast::CmpOp;
+pub fn compare(op: CmpOp, a: f64, b: f64) -> f64 {
     bool_value(match op {
         CmpOp::Lt => a < b,
         CmpOp::Gt => a > b,

@@ -18,9 +18,8 @@ pub mod library;
 pub mod math;
 
 use crate::builtins::Func;
-use crate::hyperfun::ast::{BinOp, CmpOp};
-use crate::hyperfun::parser::hf_round;
 use crate::ir::{self, Arg, ArrayRef, Expr, ExprId, Program, StmtKind};
+use crate::ir::{hf_round, BinOp, CmpOp};
 
 /// Settings of the evaluator.
 #[derive(Clone, Copy, Debug)]
@@ -46,11 +45,8 @@ pub enum Status {
 
 type Slot = u32;
 
-#[derive(Clone, Copy, Debug)]
-enum LibArg {
-    Real(Slot),
-    Array { base: Slot, len: u32 },
-}
+/// Where a library call's argument is: the library's own [`crate::library::num::Slot`].
+use crate::library::num::Slot as LibArg;
 
 #[derive(Clone, Copy, Debug)]
 enum Op {

@@ -5,8 +5,9 @@
 //! expression is a variable or an object call. A statement that failed to parse is left out of the tree (its
 //! diagnostic says why), so the tree only holds what parsed.
 
-use super::diag::Span;
 use crate::builtins::Func;
+pub use crate::ir::lang::{ArrayName, BinOp, CmpOp};
+use crate::span::Span;
 
 /// A name as written, with its lower-cased spelling (HyperFun names ignore case).
 #[derive(Clone, Debug, PartialEq)]
@@ -38,15 +39,6 @@ pub struct Object {
 pub struct ArrayDecl {
     pub name: Name,
     pub len: u32,
-}
-
-/// The array a name refers to: one of the three argument arrays or a local array (by declaration index).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum ArrayName {
-    X,
-    A,
-    S,
-    Local(u32),
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -88,33 +80,6 @@ pub enum StmtKind {
 pub struct Expr {
     pub kind: ExprKind,
     pub span: Span,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum BinOp {
-    Add,
-    Sub,
-    Mul,
-    Div,
-    Pow,
-    /// `|`: R-union.
-    Union,
-    /// `&`: R-intersection.
-    Inter,
-    /// `\`: R-subtraction.
-    Diff,
-    /// `@`: documented as Cartesian product, computed as intersection by the original.
-    Cart,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum CmpOp {
-    Lt,
-    Gt,
-    Le,
-    Ge,
-    Eq,
-    Ne,
 }
 
 #[derive(Clone, Debug, PartialEq)]

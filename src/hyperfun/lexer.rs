@@ -9,7 +9,8 @@
 //! `2.5e-07` are accepted; literals are read correctly rounded; comments and names may be longer than 256
 //! characters; a NUL byte is an illegal character rather than the end of the text.
 
-use super::diag::{Diagnostic, Span};
+use crate::diag::Diagnostic;
+use crate::span::Span;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum TokenKind {

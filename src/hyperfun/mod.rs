@@ -5,13 +5,12 @@
 //! error. This module does no I/O and knows nothing of wgpu or egui.
 
 pub mod ast;
-pub mod diag;
 pub mod lexer;
 pub mod parser;
 pub mod sema;
 
+use crate::diag::{self, Diagnostic};
 use crate::ir::Program;
-use diag::Diagnostic;
 
 /// What to compile, beyond the text.
 #[derive(Clone, Debug, Default)]

@@ -10,9 +10,11 @@
 //! So the parser tracks declarations as it goes, as the original does.
 
 use super::ast::*;
-use super::diag::{Diagnostic, Span};
 use super::lexer::{Token, TokenKind as T};
 use crate::builtins::{self, Param};
+use crate::diag::Diagnostic;
+use crate::ir::hf_round;
+use crate::span::Span;
 use std::collections::HashSet;
 
 /// Tokens that end an erroneous statement's skip without being consumed: the parser can resume at them.
@@ -63,16 +65,6 @@ struct Parser<'t> {
     scope: Scope,
     /// Whether the last [`Parser::report`] kept its diagnostic, so a hint goes to the right one.
     last_kept: bool,
-}
-
-/// The original's `HF_round`: round half up (`2.5 → 3`, `-2.5 → -2`), LANGUAGE.md §4.
-pub fn hf_round(v: f64) -> f64 {
-    let c = v.ceil();
-    if c - v > 0.5 {
-        c - 1.0
-    } else {
-        c
-    }
 }
 
 pub fn parse(text: &str, tokens: &[Token]) -> (File, Vec<Diagnostic>) {

@@ -5,8 +5,9 @@
 //! rendered object, and lowers expressions into the IR's arena with their spans.
 
 use super::ast::{self, CallArg, ExprKind, StmtKind};
-use super::diag::{Diagnostic, Span};
+use crate::diag::Diagnostic;
 use crate::ir::{self, Arg, ArrayRef, Expr, ExprId, ObjectId, Program};
+use crate::span::Span;
 use std::collections::HashMap;
 
 /// Which object to render: `--object NAME` if given, else `my_model`, else the first object (hfp's rule,

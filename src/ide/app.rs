@@ -9,7 +9,7 @@ use super::renderer::{Done, Renderer};
 use super::session::{ExportChoice, PaneState, Session};
 use super::view::{Look, View};
 use super::watch::{FileEvent, Seen, Watcher};
-use crate::hyperfun::diag::LineIndex;
+use crate::diag::LineIndex;
 use crate::render::{Frame, Gpu, ModelPipeline};
 use crate::scene::{self, Aabb, Camera, Material, Mode, Settings};
 use crate::shot::{self, ShotError};

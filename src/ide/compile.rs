@@ -11,7 +11,8 @@
 //! that the driver compiles it, when the thread has been idle for [`IDLE`].
 
 use crate::codegen::wgsl;
-use crate::hyperfun::{self, diag::Diagnostic, Options};
+use crate::diag::Diagnostic;
+use crate::hyperfun::{self, Options};
 use crate::ir::Program;
 use crate::render::{Gpu, ModelPipeline, RenderError};
 use crate::scene::Settings;

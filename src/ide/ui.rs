@@ -6,7 +6,7 @@ use super::app::{Command, IdeApp, Pending, MAX_PANES};
 use super::document::{diff, Resolution};
 use super::examples::EXAMPLES;
 use super::session::ExportChoice;
-use crate::hyperfun::diag::{LineIndex, Severity};
+use crate::diag::{LineIndex, Severity};
 use crate::scene::{Aabb, Material, Mode, Sampling};
 use eframe::egui;
 use glam::DVec3;

@@ -6,7 +6,7 @@
 //! error scopes and returned, and the device's uncaptured-error handler only logs.
 
 use crate::codegen::{self, wgsl::ModelWgsl};
-use crate::hyperfun::diag::Diagnostic;
+use crate::diag::Diagnostic;
 use crate::scene::Mode;
 use crate::scene::{Projection, Settings, MAX_STEPS};
 use std::sync::{Arc, Mutex, OnceLock};

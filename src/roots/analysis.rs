@@ -8,9 +8,9 @@
 
 use super::poly::{Poly, MAX_DEGREE};
 use crate::builtins::{Func, Group};
-use crate::hyperfun::ast::BinOp;
-use crate::hyperfun::diag::Span;
+use crate::ir::BinOp;
 use crate::ir::{self, Arg, ArrayRef, Expr, ExprId, Program, StmtKind};
+use crate::span::Span;
 
 /// A set operation tree; leaves are `P >= 0`.
 #[derive(Clone, Debug, PartialEq)]
@@ -161,7 +161,7 @@ fn stmt(p: &Program, o: &ir::Object, f: &mut Frame, s: &ir::Stmt) -> R<()> {
                 );
             };
             let val = expr(p, o, f, *e)?;
-            let idx = crate::hyperfun::parser::hf_round(i);
+            let idx = crate::ir::hf_round(i);
             let a = f.array(*arr);
             if idx >= 1.0 && idx <= a.len() as f64 {
                 a[idx as usize - 1] = val;
@@ -289,7 +289,7 @@ fn expr(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId) -> R<Av> {
                     "an array index that depends on the point can't be analysed",
                 );
             };
-            let idx = crate::hyperfun::parser::hf_round(i);
+            let idx = crate::ir::hf_round(i);
             let a = f.array(*arr);
             if idx >= 1.0 && idx <= a.len() as f64 {
                 a[idx as usize - 1].clone()
@@ -454,7 +454,7 @@ fn call(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId, func: Func, args
     }
     if x_len != 3 {
         // The library returns its "far outside" sentinel for a point that is not 3-D.
-        return Ok(Av::Const(crate::eval::library::S13));
+        return Ok(Av::Const(crate::library::S13));
     }
     let x = point(o, id, &x_arr)?;
     let c = consts(o, id, &array(f, 1), 3)?;
@@ -483,7 +483,7 @@ fn call(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId, func: Func, args
         Func::Ellipsoid => {
             let (a, b, c3) = (real(2)?, real(3)?, real(4)?);
             if a.abs() < eps || b.abs() < eps || c3.abs() < eps {
-                return Ok(Av::Const(crate::eval::library::S13));
+                return Ok(Av::Const(crate::library::S13));
             }
             k(1.0).sub(&sum(
                 o,
@@ -505,7 +505,7 @@ fn call(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId, func: Func, args
             let [u, v] = axis_pair(ax);
             let (a, b) = (real(2)?, real(3)?);
             if a.abs() < eps || b.abs() < eps {
-                return Ok(Av::Const(crate::eval::library::S13));
+                return Ok(Av::Const(crate::library::S13));
             }
             k(1.0).sub(&sum(o, &[d[u].scale(1.0 / a), d[v].scale(1.0 / b)])?)
         }
@@ -553,7 +553,7 @@ fn call(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId, func: Func, args
         Func::Block => {
             let (dx, dy, dz) = (real(2)?, real(3)?, real(4)?);
             if dx < 0.0 || dy < 0.0 || dz < 0.0 {
-                return Ok(Av::Const(crate::eval::library::S13));
+                return Ok(Av::Const(crate::library::S13));
             }
             // The intersection of three slabs (x - v)(v + d - x) >= 0.
             let slab = |i: usize, e: f64| -> R<Csg> {

@@ -1,9 +1,9 @@
 //! A snapshot of which render modes every corpus, tour and example model supports, and why not.
 //! Run with `UPDATE_SNAPSHOTS=1` to rewrite `tests/snapshots/modes.txt`, then review the diff.
 
-mod common;
+use crate::common;
 
-use hypercast::hyperfun::diag::LineIndex;
+use hypercast::diag::LineIndex;
 use hypercast::hyperfun::{compile, Options};
 use std::fmt::Write;
 use std::path::Path;

@@ -1,7 +1,7 @@
 //! The WGSL library and language semantics against the CPU evaluator: F at every reference point of the
 //! library tour and the real models, computed in f32 on each GPU backend, must match the f64 values.
 
-mod common;
+use crate::common;
 
 use hypercast::codegen::wgsl;
 use hypercast::eval::{EvalOptions, Evaluator, Tape};

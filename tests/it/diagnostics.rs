@@ -5,7 +5,7 @@
 //! whole codespan rendering, against `tests/snapshots/diagnostics/NAME.txt`. Run with `UPDATE_SNAPSHOTS=1`
 //! to rewrite the snapshots, then review the diff.
 
-use hypercast::hyperfun::diag::{render, LineIndex};
+use hypercast::diag::{render, LineIndex};
 use hypercast::hyperfun::{compile, Options};
 use std::path::PathBuf;
 

@@ -1,7 +1,7 @@
 //! The IDE in egui_kittest with the wgpu renderer: the viewport really shows the model, an error appears
 //! at its line and column while the old image stays, and fixing it brings the image back.
 
-mod common;
+use crate::common;
 
 use eframe::egui;
 use egui_kittest::kittest::Queryable;

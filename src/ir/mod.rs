@@ -10,25 +10,24 @@
 //! - operands and arguments are evaluated right to left, as the original does; it matters only when a space
 //!   mapping inside an expression moves a point that another operand reads;
 //! - scalars and local arrays start every evaluation unassigned (NaN), `s` starts at 0;
-//! - an element index is rounded with [`hf_round`](crate::hyperfun::parser::hf_round); out of range reads
+//! - an element index is rounded with [`hf_round`]; out of range reads
 //!   NaN and the write is dropped;
 //! - conditions are values 1 or 0, and a value is true when `|v| >= 1e-6`.
 
+pub mod lang;
+
 use crate::builtins::Func;
-use crate::hyperfun::ast::{BinOp, CmpOp};
-use crate::hyperfun::diag::Span;
+use crate::span::Span;
 use std::fmt::{self, Write};
 
-pub use crate::hyperfun::ast::ArrayName as ArrayRef;
+pub use lang::ArrayName as ArrayRef;
+pub use lang::{hf_round, BinOp, CmpOp, EPS};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct ExprId(pub u32);
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct ObjectId(pub u32);
-
-/// The interpreter-wide epsilon of the original (`int_global.c: EPS = 0.1e-5`).
-pub const EPS: f64 = 1e-6;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Program {

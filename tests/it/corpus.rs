@@ -1,9 +1,9 @@
 //! Every real model compiles, except the two published with errors, which fail exactly where the original
 //! interpreter says (SOURCES.md).
 
-mod common;
+use crate::common;
 
-use hypercast::hyperfun::diag::LineIndex;
+use hypercast::diag::LineIndex;
 use hypercast::hyperfun::{compile, Options};
 
 #[test]

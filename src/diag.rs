@@ -1,39 +1,13 @@
-//! User diagnostics: data in, text out.
+//! User diagnostics: data in, text out. Shared by the front end and every backend, so it lives outside
+//! `hyperfun`.
 //!
 //! Every stage of the front end reports problems as [`Diagnostic`] values with byte [`Span`]s. Nothing here
 //! knows about terminals or widgets: the CLI renders diagnostics with codespan-reporting
 //! ([`render`]), the IDE draws squiggles from the same spans. [`LineIndex`] is the one place where byte
 //! offsets become 1-based lines and character columns.
 
+pub use crate::span::Span;
 use std::fmt;
-
-/// A half-open byte range `start..end` into the model text.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct Span {
-    pub start: u32,
-    pub end: u32,
-}
-
-impl Span {
-    pub fn new(start: usize, end: usize) -> Span {
-        Span {
-            start: start as u32,
-            end: end as u32,
-        }
-    }
-
-    /// The smallest span covering both.
-    pub fn to(self, other: Span) -> Span {
-        Span {
-            start: self.start.min(other.start),
-            end: self.end.max(other.end),
-        }
-    }
-
-    pub fn range(self) -> std::ops::Range<usize> {
-        self.start as usize..self.end as usize
-    }
-}
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Severity {

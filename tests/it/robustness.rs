@@ -4,7 +4,7 @@
 //! The parser's fuel counter panics in debug builds if it stops advancing, so a hang shows up here as a
 //! failure rather than a stuck CI run. For longer runs there is a `cargo fuzz` target in `fuzz/`.
 
-mod common;
+use crate::common;
 
 use hypercast::eval::{EvalOptions, Evaluator, Tape};
 use hypercast::hyperfun::{compile, Options};

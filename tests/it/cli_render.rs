@@ -1,6 +1,6 @@
 //! `hypercast render` end to end: PNG, PFM depth, JSON statistics and option errors.
 
-mod common;
+use crate::common;
 
 use std::process::{Command, Output};
 

@@ -3,7 +3,7 @@
 //!
 //! When `CI` is set, a backend without an adapter fails the test; elsewhere it is skipped with a message.
 
-mod common;
+use crate::common;
 
 use glam::DVec3;
 use hypercast::codegen::wgsl;
@@ -444,8 +444,7 @@ fn a_shader_the_gpu_rejects_is_reported_at_the_hyperfun_line() {
     for (name, gpu) in common::gpus() {
         match gpu.pipeline(&broken) {
             Err(render::RenderError::Shader(d)) => {
-                let lc =
-                    hypercast::hyperfun::diag::LineIndex::new(text).line_col(text, d.span.start);
+                let lc = hypercast::diag::LineIndex::new(text).line_col(text, d.span.start);
                 assert_eq!(lc.line, 3, "{name}: {d:?}");
             }
             other => panic!("{name}: {other:?}"),

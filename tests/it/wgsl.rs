@@ -1,7 +1,7 @@
 //! Generated WGSL, checked without a GPU: every model of the corpus, the tour and the examples yields a
 //! shader that naga validates, and a shader holds no library function its model does not call.
 
-mod common;
+use crate::common;
 
 use hypercast::builtins::{Group, FUNCS};
 use hypercast::codegen::{self, wgsl};
@@ -134,7 +134,7 @@ fn a_rejected_shader_is_reported_at_the_hyperfun_line() {
     assert_ne!(broken.source, model.source);
     let err = codegen::validate(&format!("{}{RAYCAST}", broken.source)).unwrap_err();
     let d = codegen::diagnostic(&broken, &err);
-    let lc = hypercast::hyperfun::diag::LineIndex::new(text).line_col(text, d.span.start);
+    let lc = hypercast::diag::LineIndex::new(text).line_col(text, d.span.start);
     assert_eq!(lc.line, 3, "{d:?}");
     assert!(d.hint.unwrap().contains("hf_sqrt_missing"));
 }

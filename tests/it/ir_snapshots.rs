@@ -1,7 +1,7 @@
 //! The stable text dump of the IR, for our examples and some real models. Run with `UPDATE_SNAPSHOTS=1`
 //! to rewrite `tests/snapshots/ir/`, then review the diff.
 
-mod common;
+use crate::common;
 
 use hypercast::hyperfun::{compile, Options};
 use std::path::Path;

@@ -1,7 +1,7 @@
 //! The CPU evaluator against the original interpreter: every point of both reference-values.tsv files
 //! (the real models and the library tour) must agree to |ours - ref| <= 1e-9 * max(1, |ref|).
 
-mod common;
+use crate::common;
 
 use hypercast::eval::{EvalOptions, Evaluator, Tape};
 use hypercast::hyperfun::{compile, Options};

@@ -1,0 +1,369 @@
+//! Intervals of f64 with outward rounding: one more instance of the one library ([`crate::library`]).
+//!
+//! An [`Interval`] encloses every value its operation can take over its arguments' intervals. NaN is
+//! not a number a solid can be tested against, so anything that may be NaN (a square root or logarithm
+//! of a possibly negative value, `0·inf`, a division by an interval holding 0) is the whole real line,
+//! never a false empty interval. Results are widened by one ulp each way: `+ − × ÷ sqrt` are correctly
+//! rounded in IEEE, so that is enough for them; the C library's transcendental functions are not, and
+//! get [`LIBM_ULPS`].
+//!
+//! This is the minimal instance that shows the trait admits intervals; robust ray casting builds on it.
+
+use crate::library::num::{CpuNum, Num};
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// How many ulps a libm transcendental function may be off (glibc documents at most a few).
+pub const LIBM_ULPS: u32 = 4;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interval {
+    pub lo: f64,
+    pub hi: f64,
+}
+
+/// The answer of a comparison over intervals.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tri {
+    False,
+    True,
+    /// True for some values and false for others.
+    Maybe,
+}
+
+impl Tri {
+    fn of(always: bool, never: bool) -> Tri {
+        match (always, never) {
+            (true, _) => Tri::True,
+            (_, true) => Tri::False,
+            _ => Tri::Maybe,
+        }
+    }
+}
+
+fn down(v: f64, ulps: u32) -> f64 {
+    (0..ulps).fold(v, |v, _| v.next_down())
+}
+
+fn up(v: f64, ulps: u32) -> f64 {
+    (0..ulps).fold(v, |v, _| v.next_up())
+}
+
+impl Interval {
+    pub const ENTIRE: Interval = Interval {
+        lo: f64::NEG_INFINITY,
+        hi: f64::INFINITY,
+    };
+
+    pub fn new(lo: f64, hi: f64) -> Interval {
+        Interval::widened(lo, hi, 0)
+    }
+
+    pub fn point(v: f64) -> Interval {
+        Interval::new(v, v)
+    }
+
+    /// `[lo, hi]` widened by `ulps` each way; the whole line if either end is NaN.
+    fn widened(lo: f64, hi: f64, ulps: u32) -> Interval {
+        if lo.is_nan() || hi.is_nan() {
+            return Interval::ENTIRE;
+        }
+        Interval {
+            lo: down(lo, ulps),
+            hi: up(hi, ulps),
+        }
+    }
+
+    /// The smallest interval holding all of `vals`, one ulp wider each way (the whole line if one is NaN).
+    fn hull_of(vals: &[f64], ulps: u32) -> Interval {
+        if vals.iter().any(|v| v.is_nan()) {
+            return Interval::ENTIRE;
+        }
+        let lo = vals.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        Interval::widened(lo, hi, ulps)
+    }
+
+    pub fn hull(self, o: Interval) -> Interval {
+        Interval {
+            lo: self.lo.min(o.lo),
+            hi: self.hi.max(o.hi),
+        }
+    }
+
+    pub fn is_entire(self) -> bool {
+        self.lo == f64::NEG_INFINITY && self.hi == f64::INFINITY
+    }
+
+    /// Whether `v` is one of the values: NaN only in the whole line.
+    pub fn contains(self, v: f64) -> bool {
+        if v.is_nan() {
+            self.is_entire()
+        } else {
+            self.lo <= v && v <= self.hi
+        }
+    }
+
+    /// A monotone non-decreasing function over the interval.
+    fn rising(self, f: fn(f64) -> f64, ulps: u32) -> Interval {
+        Interval::widened(f(self.lo), f(self.hi), ulps)
+    }
+
+    /// `sin` over the interval: the ends, and ±1 where the interval holds a peak.
+    fn periodic(self, f: fn(f64) -> f64, peak: f64) -> Interval {
+        let two_pi = 2.0 * std::f64::consts::PI;
+        // Far from 0 a period is a handful of ulps, and the peak test below means nothing there.
+        let far = self.lo.abs().max(self.hi.abs()) > 1e9;
+        let short = self.hi - self.lo < two_pi;
+        if far || !short {
+            return Interval::new(-1.0, 1.0);
+        }
+        // Peaks (of value +1) at peak + 2kπ and troughs (-1) at peak + π + 2kπ; the interval is shorter
+        // than a period, so checking the k just below its start and the next is enough. The test is
+        // widened, so a peak that rounding places just outside still counts.
+        let holds = |at: f64| {
+            let k = ((self.lo - at) / two_pi).floor();
+            (0..2).any(|j| {
+                let p = at + (k + f64::from(j)) * two_pi;
+                p >= self.lo - 1e-9 && p <= self.hi + 1e-9
+            })
+        };
+        let ends = Interval::hull_of(&[f(self.lo), f(self.hi)], LIBM_ULPS);
+        Interval {
+            lo: if holds(peak + std::f64::consts::PI) {
+                -1.0
+            } else {
+                ends.lo.max(-1.0)
+            },
+            hi: if holds(peak) { 1.0 } else { ends.hi.min(1.0) },
+        }
+    }
+}
+
+impl Add for Interval {
+    type Output = Interval;
+    fn add(self, o: Interval) -> Interval {
+        Interval::widened(self.lo + o.lo, self.hi + o.hi, 1)
+    }
+}
+
+impl Sub for Interval {
+    type Output = Interval;
+    fn sub(self, o: Interval) -> Interval {
+        Interval::widened(self.lo - o.hi, self.hi - o.lo, 1)
+    }
+}
+
+impl Mul for Interval {
+    type Output = Interval;
+    fn mul(self, o: Interval) -> Interval {
+        let p = [
+            self.lo * o.lo,
+            self.lo * o.hi,
+            self.hi * o.lo,
+            self.hi * o.hi,
+        ];
+        Interval::hull_of(&p, 1)
+    }
+}
+
+impl Div for Interval {
+    type Output = Interval;
+    fn div(self, o: Interval) -> Interval {
+        if o.lo <= 0.0 && o.hi >= 0.0 {
+            return Interval::ENTIRE;
+        }
+        let q = [
+            self.lo / o.lo,
+            self.lo / o.hi,
+            self.hi / o.lo,
+            self.hi / o.hi,
+        ];
+        Interval::hull_of(&q, 1)
+    }
+}
+
+impl Neg for Interval {
+    type Output = Interval;
+    fn neg(self) -> Interval {
+        Interval {
+            lo: -self.hi,
+            hi: -self.lo,
+        }
+    }
+}
+
+impl Num for Interval {
+    type Bool = Tri;
+
+    fn lit(v: f64) -> Interval {
+        Interval::point(v)
+    }
+
+    fn truth(b: bool) -> Tri {
+        if b {
+            Tri::True
+        } else {
+            Tri::False
+        }
+    }
+
+    fn sqrt(self) -> Interval {
+        if self.lo < 0.0 {
+            return Interval::ENTIRE;
+        }
+        Interval::widened(self.lo.sqrt(), self.hi.sqrt(), 1).clamp_low(0.0)
+    }
+
+    fn abs(self) -> Interval {
+        if self.lo >= 0.0 {
+            self
+        } else if self.hi <= 0.0 {
+            -self
+        } else {
+            Interval::new(0.0, self.hi.max(-self.lo))
+        }
+    }
+
+    fn exp(self) -> Interval {
+        self.rising(f64::exp, LIBM_ULPS).clamp_low(0.0)
+    }
+
+    fn ln(self) -> Interval {
+        if self.lo < 0.0 {
+            return Interval::ENTIRE;
+        }
+        self.rising(f64::ln, LIBM_ULPS)
+    }
+
+    fn sin(self) -> Interval {
+        self.periodic(f64::sin, std::f64::consts::FRAC_PI_2)
+    }
+
+    fn cos(self) -> Interval {
+        self.periodic(f64::cos, 0.0)
+    }
+
+    fn tan(self) -> Interval {
+        // Monotone between two poles (π/2 + kπ); an interval that may hold one is the whole line.
+        let pi = std::f64::consts::PI;
+        let k_lo = ((self.lo - pi / 2.0) / pi).floor();
+        let k_hi = ((self.hi - pi / 2.0) / pi).floor();
+        if k_lo != k_hi || self.hi - self.lo >= pi {
+            return Interval::ENTIRE;
+        }
+        self.rising(f64::tan, LIBM_ULPS)
+    }
+
+    fn atan(self) -> Interval {
+        self.rising(f64::atan, LIBM_ULPS)
+    }
+
+    fn powf(self, e: Interval) -> Interval {
+        // b^e = exp(e·ln b) for b > 0: e·ln b is bilinear, so its extremes are at the corners.
+        if self.lo > 0.0 {
+            let p = [
+                self.lo.powf(e.lo),
+                self.lo.powf(e.hi),
+                self.hi.powf(e.lo),
+                self.hi.powf(e.hi),
+            ];
+            return Interval::hull_of(&p, LIBM_ULPS).clamp_low(0.0);
+        }
+        // A base down to 0 with a positive exponent: 0 is the least value.
+        if self.lo == 0.0 && e.lo > 0.0 {
+            let hi = Interval::hull_of(&[self.hi.powf(e.lo), self.hi.powf(e.hi)], LIBM_ULPS).hi;
+            return Interval::new(0.0, hi);
+        }
+        Interval::ENTIRE
+    }
+
+    fn lt(self, o: Interval) -> Tri {
+        Tri::of(self.hi < o.lo, self.lo >= o.hi)
+    }
+
+    fn le(self, o: Interval) -> Tri {
+        Tri::of(self.hi <= o.lo, self.lo > o.hi)
+    }
+
+    fn gt(self, o: Interval) -> Tri {
+        o.lt(self)
+    }
+
+    fn ge(self, o: Interval) -> Tri {
+        o.le(self)
+    }
+
+    fn eq(self, o: Interval) -> Tri {
+        let point = self.lo == self.hi && o.lo == o.hi;
+        Tri::of(point && self.lo == o.lo, self.hi < o.lo || o.hi < self.lo)
+    }
+
+    fn and(a: Tri, b: Tri) -> Tri {
+        match (a, b) {
+            (Tri::False, _) | (_, Tri::False) => Tri::False,
+            (Tri::True, Tri::True) => Tri::True,
+            _ => Tri::Maybe,
+        }
+    }
+
+    fn or(a: Tri, b: Tri) -> Tri {
+        match (a, b) {
+            (Tri::True, _) | (_, Tri::True) => Tri::True,
+            (Tri::False, Tri::False) => Tri::False,
+            _ => Tri::Maybe,
+        }
+    }
+
+    fn not(a: Tri) -> Tri {
+        match a {
+            Tri::True => Tri::False,
+            Tri::False => Tri::True,
+            Tri::Maybe => Tri::Maybe,
+        }
+    }
+
+    fn select(c: Tri, t: Interval, f: Interval) -> Interval {
+        match c {
+            Tri::True => t,
+            Tri::False => f,
+            Tri::Maybe => t.hull(f),
+        }
+    }
+
+    /// `p + q − sqrt(p² + q²)` is non-decreasing in both arguments (each partial derivative is
+    /// `1 − p/sqrt(p² + q²)` ≥ 0), so its range is its value at the two corners. The f64 value at a
+    /// point is rounded in four operations; the ends are widened by that much of the operands' size.
+    fn r_int(p: Interval, q: Interval) -> Interval {
+        let f = |a: f64, b: f64| a + b - (a * a + b * b).sqrt();
+        let slack = |a: f64, b: f64| 4.0 * f64::EPSILON * (a.abs() + b.abs());
+        let (lo, hi) = (f(p.lo, q.lo), f(p.hi, q.hi));
+        Interval::widened(lo - slack(p.lo, q.lo), hi + slack(p.hi, q.hi), 1)
+    }
+}
+
+impl Interval {
+    /// Cuts a lower end that widening pushed below a bound the function can't go under.
+    fn clamp_low(self, bound: f64) -> Interval {
+        if self.is_entire() {
+            return self;
+        }
+        Interval {
+            lo: self.lo.max(bound),
+            hi: self.hi,
+        }
+    }
+}
+
+impl CpuNum for Interval {
+    fn known(b: Tri) -> Option<bool> {
+        match b {
+            Tri::True => Some(true),
+            Tri::False => Some(false),
+            Tri::Maybe => None,
+        }
+    }
+
+    fn point(self) -> Option<f64> {
+        (self.lo == self.hi).then_some(self.lo)
+    }
+}

@@ -1,0 +1,20 @@
+//! hypercast's integration tests, one binary: each module was once a test binary of its own, and each of
+//! those linked wgpu and eframe again (see docs/performance.md for the build times).
+
+mod builtins_table;
+mod cli;
+mod cli_render;
+mod common;
+mod corpus;
+mod diagnostics;
+mod exact;
+mod gpu;
+mod gpu_eval;
+mod ide;
+mod ir_snapshots;
+mod modes;
+mod reference_values;
+mod robustness;
+mod tidy;
+mod watch;
+mod wgsl;

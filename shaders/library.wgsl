@@ -36,18 +36,27 @@ fn hf_lib_at3(base: u32, len: u32, i: u32) -> vec3<f32> {
 
 // @helper hf_lib_r_int
 // R-intersection with ALPHA = 0: p + q − sqrt(p² + q²), through the prelude's cancellation-free form (a
-// block's slab products span many orders of magnitude far from the block).
+// block's slab products span many orders of magnitude far from the block). The library drops ALPHA
+// exactly, so unlike the language's `&` an infinite operand gives the IEEE value of the plain form
+// (−inf for a −inf operand), as the f64 library does.
 fn hf_lib_r_int(p: f32, q: f32) -> f32 {
+    if !hf_rfinite(p, q) {
+        return p + q - sqrt(p * p + q * q);
+    }
     return hf_inter(p, q);
 }
 // @end
 
 // @helper hf_lib_pow
-// f32/WGSL: C `pow` for a base >= 0 (NaN passes through). WGSL's pow is undefined for a zero base with
-// an exponent <= 0; C gives pow(x, 0) = 1 (any x), pow(0, e > 0) = 0 and pow(0, e < 0) = +inf.
+// f32/WGSL: C `pow` for a base >= 0. WGSL's pow is undefined for a zero base with an exponent <= 0, and
+// a driver may lose a NaN in it; C gives pow(x, 0) = 1 and pow(1, y) = 1 (any x, y, NaN included),
+// NaN for any other NaN, pow(0, e > 0) = 0 and pow(0, e < 0) = +inf.
 fn hf_lib_pow(b: f32, e: f32) -> f32 {
-    if e == 0.0 {
+    if e == 0.0 || b == 1.0 {
         return 1.0;
+    }
+    if hf_is_nan(b) || hf_is_nan(e) {
+        return hf_nan_v;
     }
     if b == 0.0 {
         if e > 0.0 {

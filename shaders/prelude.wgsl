@@ -22,17 +22,24 @@ fn hf_inf() -> f32 {
     return bitcast<f32>(bitcast<u32>(hf_nan_v) & 0xff800000u);
 }
 
+// Infinity test on the bits.
+fn hf_is_inf(v: f32) -> bool {
+    return (bitcast<u32>(v) & 0x7fffffffu) == 0x7f800000u;
+}
+
 // NaN test on the bits: `v != v` may be folded away by an optimiser that assumes no NaNs.
 fn hf_is_nan(v: f32) -> bool {
     return (bitcast<u32>(v) & 0x7fffffffu) > 0x7f800000u;
 }
 
-// Element i (0-based) of the array at `base` of length `len`; NaN past the end.
+// Element i (0-based) of the array at `base` of length `len`; NaN past the end. Each place past an end
+// reads a NaN of its own payload: were they one value, a driver that assumes no NaNs could fold the
+// difference of two such reads to 0.
 fn hf_at(base: u32, len: u32, i: u32) -> f32 {
     if i < len {
         return hf_mem[base + i];
     }
-    return hf_nan_v;
+    return bitcast<f32>(bitcast<u32>(hf_nan_v) | ((base + i + 1u) & 0x3fffffu));
 }
 
 // Writes element i; a write past the end is dropped.
@@ -153,6 +160,10 @@ fn hf_mod(a: f32, b: f32) -> f32 {
     if y == 0.0 {
         return hf_nan_v;
     }
+    // C fmod(x, ±inf) is x for a finite x (the formula below would make inf·0).
+    if hf_is_inf(y) {
+        return select(x, hf_nan_v, hf_is_inf(x));
+    }
     // C fmod: the remainder has the sign of x.
     return x - y * trunc(x / y);
 }
@@ -179,10 +190,48 @@ fn hf_logd(v: f32) -> f32 {
     return hf_log(v) * 0.4342944819032518;
 }
 
-fn hf_asin(v: f32) -> f32 {
-    return select(asin(v), hf_nan_v, abs(v) > 1.0);
+// The inverse trigonometric functions are our own: WGSL lets a driver's atan be off by thousands of ulps
+// (llvmpipe's asin is off by 4e-4), and CPU and GPU values must agree.
+
+// atan to a few f32 ulps. |x| > 1 folds to π/2 − atan(1/x), and [tan(π/12), 1] to π/6 + atan(w) with
+// w = (√3·x − 1)/(√3 + x); what is left, |w| <= tan(π/12), is the odd Taylor series to w^11, whose next
+// term is under 1e-8 of w. NaN passes through every select.
+fn hf_atan(x: f32) -> f32 {
+    let a = abs(x);
+    let inv = a > 1.0;
+    let z = select(a, 1.0 / a, inv);
+    let big = z > 0.26794919243;
+    let w = select(z, (z * 1.7320508076 - 1.0) / (1.7320508076 + z), big);
+    let w2 = w * w;
+    var r = w * (1.0 + w2 * (-0.33333333333 + w2 * (0.2 + w2 * (-0.14285714286 + w2 * (0.11111111111 - w2 * 0.09090909091)))));
+    r = select(r, r + 0.52359877560, big);
+    r = select(r, 1.57079632679 - r, inv);
+    return select(r, -r, x < 0.0);
 }
 
+// C atan2, signed zeros and infinities included.
+fn hf_atan2(y: f32, x: f32) -> f32 {
+    let y_neg = (bitcast<u32>(y) & 0x80000000u) != 0u;
+    let x_neg = (bitcast<u32>(x) & 0x80000000u) != 0u;
+    var r: f32;
+    if hf_is_inf(x) && hf_is_inf(y) {
+        r = select(0.25 * HF_PI, 0.75 * HF_PI, x_neg);
+    } else if x == 0.0 {
+        r = select(select(0.0, HF_PI, x_neg), 0.5 * HF_PI, y != 0.0);
+    } else {
+        r = hf_atan(abs(y / x));
+        r = select(r, HF_PI - r, x_neg);
+    }
+    r = select(r, -r, y_neg);
+    return select(r, hf_nan_v, hf_is_nan(x) || hf_is_nan(y));
+}
+
+// asin(v) = atan(v / sqrt(1 − v²)), with 1 − v² as (1 − v)(1 + v), exact near ±1.
+fn hf_asin(v: f32) -> f32 {
+    return select(hf_atan(v / sqrt((1.0 - v) * (1.0 + v))), hf_nan_v, abs(v) > 1.0);
+}
+
+// acos(v) = 2·atan(sqrt((1 − v)/(1 + v))), which keeps its relative precision near v = 1.
 fn hf_acos(v: f32) -> f32 {
-    return select(acos(v), hf_nan_v, abs(v) > 1.0);
+    return select(2.0 * hf_atan(sqrt((1.0 - v) / (1.0 + v))), hf_nan_v, abs(v) > 1.0);
 }

@@ -214,8 +214,9 @@ impl Num for Val {
         call1("tan", self)
     }
 
+    /// f32/WGSL: the prelude's `hf_atan` (a driver's own may be off by thousands of ulps).
     fn atan(self) -> Val {
-        call1("atan", self)
+        call1("hf_atan", self)
     }
 
     /// f32/WGSL: the library's `hf_lib_pow`, C `pow` for a base >= 0 (WGSL's pow is undefined for a
@@ -277,9 +278,11 @@ impl Num for Val {
         }
     }
 
-    /// f32/WGSL: the prelude's cancellation-free `hf_inter`.
+    /// f32/WGSL: the library's `hf_lib_r_int`, the prelude's cancellation-free `hf_inter` for finite
+    /// operands.
     fn r_int(p: Val, q: Val) -> Val {
-        Val(emit(format!("hf_inter({}, {})", p.0, q.0)))
+        need("hf_lib_r_int");
+        Val(emit(format!("hf_lib_r_int({}, {})", p.0, q.0)))
     }
 }
 

@@ -585,7 +585,7 @@ fn math_call(f: Func, a: &[String]) -> String {
         Func::Tan => one("tan"),
         Func::Asin => one("hf_asin"),
         Func::Acos => one("hf_acos"),
-        Func::Atan => one("atan"),
+        Func::Atan => one("hf_atan"),
         Func::Abs => one("abs"),
         Func::Sinh => one("sinh"),
         Func::Cosh => one("cosh"),
@@ -598,7 +598,7 @@ fn math_call(f: Func, a: &[String]) -> String {
         Func::Mod => format!("hf_mod({}, {})", a[0], a[1]),
         Func::Max => format!("hf_max({}, {})", a[0], a[1]),
         Func::Min => format!("hf_min({}, {})", a[0], a[1]),
-        Func::Atan2 => format!("atan2({}, {})", a[0], a[1]),
+        Func::Atan2 => format!("hf_atan2({}, {})", a[0], a[1]),
         // Library functions are called by name, never through here.
         _ => format!("{}()", wgsl_name(f)),
     }

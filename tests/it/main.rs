@@ -12,6 +12,7 @@ mod gpu;
 mod gpu_eval;
 mod ide;
 mod ir_snapshots;
+mod library_edges;
 mod modes;
 mod reference_values;
 mod robustness;

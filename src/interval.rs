@@ -367,3 +367,208 @@ impl CpuNum for Interval {
         (self.lo == self.hi).then_some(self.lo)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::builtins::Func;
+    use crate::library::num::{CpuMem, Slot};
+    use crate::library::testing::{lib, Arg};
+
+    /// xorshift64*: the tests' own reproducible random numbers.
+    struct Rng(u64);
+
+    impl Rng {
+        fn unit(&mut self) -> f64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+        }
+
+        fn range(&mut self, lo: f64, hi: f64) -> f64 {
+            lo + (hi - lo) * self.unit()
+        }
+    }
+
+    /// One argument of a random call: an array (a point box, or fixed values) or a real (a point, or an
+    /// interval around one).
+    enum Spec {
+        Box,
+        Fixed(Vec<f64>),
+        Real { lo: f64, hi: f64, width: f64 },
+    }
+
+    /// Random boxes and reals for `f`; at random points inside them the f64 value (and, for a space
+    /// mapping, every moved coordinate) must lie in the interval.
+    fn check(f: Func, specs: &[Spec], boxes: usize) {
+        let mut rng = Rng(0x9e37_79b9_7f4a_7c15 ^ f as u64);
+        for _ in 0..boxes {
+            let size = rng.range(1e-3, 2.0);
+            let mut ivs: Vec<Vec<Interval>> = Vec::new();
+            for s in specs {
+                ivs.push(match s {
+                    Spec::Box => (0..3)
+                        .map(|_| {
+                            let lo = rng.range(-3.0, 3.0);
+                            Interval::new(lo, lo + size * rng.unit())
+                        })
+                        .collect(),
+                    Spec::Fixed(v) => v.iter().map(|&v| Interval::point(v)).collect(),
+                    Spec::Real { lo, hi, width } => {
+                        let a = rng.range(*lo, *hi);
+                        vec![Interval::new(a, a + width * rng.unit())]
+                    }
+                });
+            }
+            // The interval call, on one memory of intervals laid out as the evaluator would.
+            let mut mem = Vec::new();
+            let mut slots = Vec::new();
+            for (s, v) in specs.iter().zip(&ivs) {
+                let at = mem.len() as u32;
+                slots.push(match s {
+                    Spec::Real { .. } => Slot::Real(at),
+                    _ => Slot::Array {
+                        base: at,
+                        len: v.len() as u32,
+                    },
+                });
+                mem.extend_from_slice(v);
+            }
+            let whole = crate::library::call(
+                f,
+                &mut CpuMem {
+                    mem: &mut mem,
+                    args: &slots,
+                },
+            )
+            .expect("generic");
+            for _ in 0..20 {
+                let vals: Vec<Vec<f64>> = ivs
+                    .iter()
+                    .map(|v| v.iter().map(|i| rng.range(i.lo, i.hi)).collect())
+                    .collect();
+                let mut owned = vals.clone();
+                let mut args: Vec<Arg> = owned
+                    .iter_mut()
+                    .zip(specs)
+                    .map(|(v, s)| match s {
+                        Spec::Real { .. } => Arg::R(v[0]),
+                        _ => Arg::M(v.as_mut_slice()),
+                    })
+                    .collect();
+                let v = lib(f, &mut args);
+                assert!(
+                    whole.contains(v),
+                    "{}: {v} outside {whole:?} at {vals:?}",
+                    f.name()
+                );
+                // A space mapping's moved point lies in the moved box.
+                if let (Some(Slot::Array { base, len }), Some(moved)) =
+                    (slots.first(), owned.first())
+                {
+                    for (k, c) in moved.iter().enumerate().take(*len as usize) {
+                        let iv = mem[*base as usize + k];
+                        assert!(iv.contains(*c), "{}: x[{k}] = {c} outside {iv:?}", f.name());
+                    }
+                }
+            }
+        }
+    }
+
+    fn real(lo: f64, hi: f64) -> Spec {
+        Spec::Real { lo, hi, width: 0.5 }
+    }
+
+    #[test]
+    fn point_values_lie_in_the_intervals_of_library_functions() {
+        // CI runs 1,000 boxes per function; HYPERCAST_LONG=1 runs 100,000 (README, long runs).
+        let boxes = if std::env::var_os("HYPERCAST_LONG").is_some() {
+            100_000
+        } else {
+            1_000
+        };
+        let c = || Spec::Fixed(vec![0.25, -0.5, 0.75]);
+        check(Func::Sphere, &[Spec::Box, c(), real(0.5, 2.0)], boxes);
+        check(
+            Func::Ellipsoid,
+            &[
+                Spec::Box,
+                c(),
+                real(0.5, 2.0),
+                real(0.5, 2.0),
+                real(0.5, 2.0),
+            ],
+            boxes,
+        );
+        check(
+            Func::TorusZ,
+            &[Spec::Box, c(), real(1.0, 2.0), real(0.2, 0.5)],
+            boxes,
+        );
+        check(
+            Func::Block,
+            &[
+                Spec::Box,
+                c(),
+                real(0.5, 2.0),
+                real(0.5, 2.0),
+                real(0.5, 2.0),
+            ],
+            boxes,
+        );
+        check(
+            Func::BlendUni,
+            &[
+                real(-2.0, 2.0),
+                real(-2.0, 2.0),
+                real(0.1, 1.0),
+                real(0.5, 2.0),
+                real(0.5, 2.0),
+            ],
+            boxes,
+        );
+        check(Func::Rotate3DY, &[Spec::Box, real(-4.0, 4.0)], boxes);
+        check(
+            Func::TwistZ,
+            &[
+                Spec::Box,
+                real(-2.0, -1.0),
+                real(1.0, 2.0),
+                real(-1.0, 1.0),
+                real(-1.0, 1.0),
+            ],
+            boxes,
+        );
+        check(
+            Func::ConvPoint,
+            &[
+                Spec::Box,
+                Spec::Fixed(vec![0.0, 0.5, 0.0, 1.0, -1.0, 0.5]),
+                Spec::Fixed(vec![1.5, 0.8]),
+                real(0.0, 0.5),
+            ],
+            boxes,
+        );
+    }
+
+    #[test]
+    fn undecided_branches_take_the_hull_and_nan_domains_the_whole_line() {
+        let a = Interval::new(-1.0, 2.0);
+        assert_eq!(
+            Interval::select(a.lt(Interval::point(0.0)), Interval::point(5.0), a),
+            Interval::new(-1.0, 5.0)
+        );
+        assert!(a.sqrt().is_entire());
+        assert!(a.ln().is_entire());
+        assert!((Interval::point(1.0) / a).is_entire());
+        assert!(Interval::lit(f64::NAN).is_entire());
+        let s = Interval::new(0.0, 3.0).sin();
+        assert_eq!(s.hi, 1.0);
+        assert!(s.lo <= 0.0 && s.lo > -1e-15);
+        assert_eq!(Interval::new(3.0, 3.5).cos().lo, -1.0);
+        // Outward rounding: 0.1 + 0.2 is not exactly 0.3, and both neighbours are kept.
+        let t = Interval::point(0.1) + Interval::point(0.2);
+        assert!(t.lo < 0.1 + 0.2 && t.hi > 0.1 + 0.2);
+    }
+}

@@ -55,3 +55,31 @@ pub fn png_text(bytes: &[u8], key: &str) -> String {
         .map(|(_, v)| v.clone())
         .unwrap_or_else(|| panic!("no {key} chunk in {text:?}"))
 }
+
+/// Compares `actual` with the snapshot file `tests/snapshots/{rel}`, or rewrites the file when
+/// `UPDATE_SNAPSHOTS` is set (then review the diff). The one snapshot helper of every text snapshot.
+pub fn snapshot(rel: &str, actual: &str) -> Result<(), String> {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/snapshots")
+        .join(rel);
+    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir).unwrap();
+        }
+        std::fs::write(&path, actual).unwrap();
+        return Ok(());
+    }
+    let expected = std::fs::read_to_string(&path).map_err(|e| {
+        format!(
+            "{rel}: no snapshot at {} ({e}); run with UPDATE_SNAPSHOTS=1",
+            path.display()
+        )
+    })?;
+    if expected != actual {
+        return Err(format!(
+            "{rel} differs from {}\n--- expected\n{expected}\n--- actual\n{actual}",
+            path.display()
+        ));
+    }
+    Ok(())
+}

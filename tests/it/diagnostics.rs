@@ -5,36 +5,13 @@
 //! whole codespan rendering, against `tests/snapshots/diagnostics/NAME.txt`. Run with `UPDATE_SNAPSHOTS=1`
 //! to rewrite the snapshots, then review the diff.
 
+use crate::common;
 use hypercast::diag::{render, LineIndex};
 use hypercast::hyperfun::{compile, Options};
-use std::path::PathBuf;
 
 /// Wraps a body in a `my_model` object whose header is on line 1, so that body line N is file line N + 2.
 fn body(stmts: &str) -> String {
     format!("my_model(x[3], a[1])\n{{\n{stmts}\n}}\n")
-}
-
-fn snapshot(name: &str, actual: &str) -> Result<(), String> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/snapshots/diagnostics")
-        .join(format!("{name}.txt"));
-    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
-        std::fs::write(&path, actual).unwrap();
-        return Ok(());
-    }
-    let expected = std::fs::read_to_string(&path).map_err(|e| {
-        format!(
-            "{name}: no snapshot at {} ({e}); run with UPDATE_SNAPSHOTS=1",
-            path.display()
-        )
-    })?;
-    if expected != actual {
-        return Err(format!(
-            "{name}: rendered diagnostics differ from {}\n--- expected\n{expected}\n--- actual\n{actual}",
-            path.display()
-        ));
-    }
-    Ok(())
 }
 
 /// `first` is `"line:col: original message"` for the first error, or `"line:col: warning"` for a text with
@@ -64,7 +41,7 @@ fn check(name: &str, text: &str, first: &str) -> Result<(), String> {
             "{name}: a program must come out exactly when there is no error"
         ));
     }
-    snapshot(name, &rendered)
+    common::snapshot(&format!("diagnostics/{name}.txt"), &rendered)
 }
 
 #[test]

@@ -15,19 +15,7 @@ fn check(name: &str, path: &Path) -> Result<(), String> {
             compiled.first_error()
         ));
     };
-    let actual = program.dump();
-    let snap = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/snapshots/ir/{name}.txt"));
-    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
-        std::fs::write(&snap, &actual).unwrap();
-        return Ok(());
-    }
-    match std::fs::read_to_string(&snap) {
-        Ok(expected) if expected == actual => Ok(()),
-        Ok(expected) => Err(format!(
-            "{name}: IR differs\n--- expected\n{expected}\n--- actual\n{actual}"
-        )),
-        Err(e) => Err(format!("{name}: {e}; run with UPDATE_SNAPSHOTS=1")),
-    }
+    common::snapshot(&format!("ir/{name}.txt"), &program.dump())
 }
 
 #[test]

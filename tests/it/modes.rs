@@ -6,7 +6,6 @@ use crate::common;
 use hypercast::diag::LineIndex;
 use hypercast::hyperfun::{compile, Options};
 use std::fmt::Write;
-use std::path::Path;
 
 fn row(out: &mut String, label: &str, text: &str, object: Option<String>) {
     let Some(p) = compile(text, &Options { object }).program else {
@@ -54,10 +53,7 @@ fn qualification_table() {
             row(&mut out, &label, &text, Some(o.name.clone()));
         }
     }
-    let snap = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots/modes.txt");
-    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
-        std::fs::write(&snap, &out).unwrap();
+    if let Err(e) = common::snapshot("modes.txt", &out) {
+        panic!("{e}");
     }
-    let expected = std::fs::read_to_string(&snap).expect("run with UPDATE_SNAPSHOTS=1");
-    assert_eq!(expected, out);
 }

@@ -167,3 +167,53 @@ fn the_shading_pass_validates_without_a_model() {
     // shader (the prelude, the library, the ray caster's functions).
     codegen::validate(hypercast::render::SHADE).unwrap();
 }
+
+/// The WGSL of every example, the prelude left out (it is a file of its own), so that a change of
+/// codegen or of the library shows as a diff in `tests/snapshots/wgsl/`.
+#[test]
+fn wgsl_of_the_examples_is_as_reviewed() {
+    let mut errors = Vec::new();
+    for path in common::hf_files(&common::examples_dir()) {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let program = compile(&text, &Options::default()).program.unwrap();
+        let source = wgsl::generate(&program).source;
+        assert!(
+            source.contains(wgsl::PRELUDE),
+            "the prelude is emitted whole"
+        );
+        let shown = source.replacen(wgsl::PRELUDE, "// (shaders/prelude.wgsl)\n", 1);
+        let name = path.file_stem().unwrap().to_string_lossy();
+        errors.extend(common::snapshot(&format!("wgsl/example_{name}.wgsl"), &shown).err());
+    }
+    assert!(errors.is_empty(), "{}", errors.join("\n"));
+}
+
+/// A few library functions as the tracer prints them from the one library: straight-line code, a
+/// guard, a loop over an array, a space mapping's writes, a loop with an exit.
+#[test]
+fn printed_library_functions_are_as_reviewed() {
+    use hypercast::builtins::Func;
+    use hypercast::codegen::trace;
+    let mut errors = Vec::new();
+    for f in [
+        Func::Sphere,
+        Func::Block,
+        Func::ConvPoint,
+        Func::SpaceMapCubic,
+        Func::DEllipsoid,
+    ] {
+        let printed = trace::print(f).expect("generic");
+        errors.extend(
+            common::snapshot(
+                &format!("wgsl/printed_{}.wgsl", f.info().snake),
+                &printed.text,
+            )
+            .err(),
+        );
+    }
+    assert!(
+        trace::print(Func::Sawtooth).is_none(),
+        "a twin is not printed"
+    );
+    assert!(errors.is_empty(), "{}", errors.join("\n"));
+}

@@ -1,0 +1,152 @@
+const HF_MEM_SIZE: u32 = 8u;
+// (shaders/prelude.wgsl)
+// hfSphere (printed from src/library)
+fn hf_sphere(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = hf_at(p1, p1_len, 0u);
+    let v6 = hf_at(p1, p1_len, 1u);
+    let v7 = hf_at(p1, p1_len, 2u);
+    let v8 = v2 - v5;
+    let v9 = v3 - v6;
+    let v10 = v4 - v7;
+    let v11 = p2 * p2;
+    let v12 = v8 * v8;
+    let v13 = v11 - v12;
+    let v14 = v9 * v9;
+    let v15 = v13 - v14;
+    let v16 = v10 * v10;
+    let v17 = v15 - v16;
+    let v18 = select((-1111111100000.0), v17, v1);
+    return v18;
+}
+// hfCylinderX (printed from src/library)
+fn hf_cylinder_x(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = hf_at(p1, p1_len, 0u);
+    let v6 = hf_at(p1, p1_len, 1u);
+    let v7 = hf_at(p1, p1_len, 2u);
+    let v8 = v2 - v5;
+    let v9 = v3 - v6;
+    let v10 = v4 - v7;
+    let v11 = p2 * p2;
+    let v12 = v9 * v9;
+    let v13 = v11 - v12;
+    let v14 = v10 * v10;
+    let v15 = v13 - v14;
+    let v16 = select((-1111111100000.0), v15, v1);
+    return v16;
+}
+// hfCylinderY (printed from src/library)
+fn hf_cylinder_y(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = hf_at(p1, p1_len, 0u);
+    let v6 = hf_at(p1, p1_len, 1u);
+    let v7 = hf_at(p1, p1_len, 2u);
+    let v8 = v2 - v5;
+    let v9 = v3 - v6;
+    let v10 = v4 - v7;
+    let v11 = p2 * p2;
+    let v12 = v8 * v8;
+    let v13 = v11 - v12;
+    let v14 = v10 * v10;
+    let v15 = v13 - v14;
+    let v16 = select((-1111111100000.0), v15, v1);
+    return v16;
+}
+// hfCylinderZ (printed from src/library)
+fn hf_cylinder_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = hf_at(p1, p1_len, 0u);
+    let v6 = hf_at(p1, p1_len, 1u);
+    let v7 = hf_at(p1, p1_len, 2u);
+    let v8 = v2 - v5;
+    let v9 = v3 - v6;
+    let v10 = v4 - v7;
+    let v11 = p2 * p2;
+    let v12 = v8 * v8;
+    let v13 = v11 - v12;
+    let v14 = v9 * v9;
+    let v15 = v13 - v14;
+    let v16 = select((-1111111100000.0), v15, v1);
+    return v16;
+}
+// hfBlendUni (printed from src/library)
+fn hf_blend_uni(p0: f32, p1: f32, p2: f32, p3: f32, p4: f32) -> f32 {
+    let v1 = p0 / p3;
+    let v2 = p0 / p3;
+    let v3 = v1 * v2;
+    let v4 = 1.0 + v3;
+    let v5 = p1 / p4;
+    let v6 = p1 / p4;
+    let v7 = v5 * v6;
+    let v8 = v4 + v7;
+    let v9 = p2 / v8;
+    let v10 = p1 + p0;
+    let v11 = p0 * p0;
+    let v12 = p1 * p1;
+    let v13 = v11 + v12;
+    let v14 = hf_sqrt(v13);
+    let v15 = v10 + v14;
+    let v16 = v15 + v9;
+    return v16;
+}
+// object blend
+fn hf_obj0() -> f32 {
+    for (var i = 5u; i < 8u; i++) { hf_mem[i] = hf_nan(); }
+    var v3_cross: f32 = hf_nan();
+    hf_mem[5u] = 0.0;
+    hf_mem[6u] = 0.0;
+    hf_mem[7u] = 0.0;
+    let t0: f32 = hf_mem[0u];
+    let t1: f32 = hf_mem[0u];
+    let t2: f32 = t1 * t0;
+    let t3: f32 = 6.25 - t2;
+    let t4: f32 = hf_cylinder_x(0u, 3u, 5u, 3u, 0.5);
+    let t5: f32 = hf_inter(t4, t3);
+    let v0_px: f32 = t5;
+    let t6: f32 = hf_mem[1u];
+    let t7: f32 = hf_mem[1u];
+    let t8: f32 = t7 * t6;
+    let t9: f32 = 6.25 - t8;
+    let t10: f32 = hf_cylinder_y(0u, 3u, 5u, 3u, 0.5);
+    let t11: f32 = hf_inter(t10, t9);
+    let v1_py: f32 = t11;
+    let t12: f32 = hf_mem[2u];
+    let t13: f32 = hf_mem[2u];
+    let t14: f32 = t13 * t12;
+    let t15: f32 = 6.25 - t14;
+    let t16: f32 = hf_cylinder_z(0u, 3u, 5u, 3u, 0.5);
+    let t17: f32 = hf_inter(t16, t15);
+    let v2_pz: f32 = t17;
+    let t18: f32 = hf_blend_uni(v0_px, v1_py, 0.6, 0.8, 0.8);
+    v3_cross = t18;
+    let t19: f32 = hf_blend_uni(v3_cross, v2_pz, 0.6, 0.8, 0.8);
+    v3_cross = t19;
+    let t20: f32 = hf_sphere(0u, 3u, 5u, 3u, 1.1);
+    let v4_ball: f32 = t20;
+    let t21: f32 = hf_blend_uni(v3_cross, v4_ball, 1.0, 1.2, 1.2);
+    return t21;
+}
+
+fn hf_model(p: vec3<f32>) -> f32 {
+    hf_status = 0u;
+    hf_mem[0u] = p[0];
+    hf_mem[1u] = p[1];
+    hf_mem[2u] = p[2];
+    hf_mem[3u] = hf_param(0u);
+    hf_mem[4u] = 0.0;
+    return hf_obj0();
+}
+

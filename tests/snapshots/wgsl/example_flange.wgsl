@@ -1,0 +1,141 @@
+const HF_MEM_SIZE: u32 = 14u;
+// (shaders/prelude.wgsl)
+// R-intersection with ALPHA = 0: p + q − sqrt(p² + q²), through the prelude's cancellation-free form (a
+// block's slab products span many orders of magnitude far from the block). The library drops ALPHA
+// exactly, so unlike the language's `&` an infinite operand gives the IEEE value of the plain form
+// (−inf for a −inf operand), as the f64 library does.
+fn hf_lib_r_int(p: f32, q: f32) -> f32 {
+    if !hf_rfinite(p, q) {
+        return p + q - sqrt(p * p + q * q);
+    }
+    return hf_inter(p, q);
+}
+// hfCylinderZ (printed from src/library)
+fn hf_cylinder_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = hf_at(p1, p1_len, 0u);
+    let v6 = hf_at(p1, p1_len, 1u);
+    let v7 = hf_at(p1, p1_len, 2u);
+    let v8 = v2 - v5;
+    let v9 = v3 - v6;
+    let v10 = v4 - v7;
+    let v11 = p2 * p2;
+    let v12 = v8 * v8;
+    let v13 = v11 - v12;
+    let v14 = v9 * v9;
+    let v15 = v13 - v14;
+    let v16 = select((-1111111100000.0), v15, v1);
+    return v16;
+}
+// hfBlock (printed from src/library)
+fn hf_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32, p3: f32, p4: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = p2 < 0.0;
+    let v6 = p3 < 0.0;
+    let v7 = v5 || v6;
+    let v8 = p4 < 0.0;
+    let v9 = v7 || v8;
+    let v10 = !v9;
+    let v11 = v1 && v10;
+    let v12 = hf_at(p1, p1_len, 0u);
+    let v13 = hf_at(p1, p1_len, 1u);
+    let v14 = hf_at(p1, p1_len, 2u);
+    let v15 = v2 - v12;
+    let v16 = v12 + p2;
+    let v17 = v16 - v2;
+    let v18 = v15 * v17;
+    let v19 = v3 - v13;
+    let v20 = v13 + p3;
+    let v21 = v20 - v3;
+    let v22 = v19 * v21;
+    let v23 = v4 - v14;
+    let v24 = v14 + p4;
+    let v25 = v24 - v4;
+    let v26 = v23 * v25;
+    let v27 = hf_lib_r_int(v18, v22);
+    let v28 = hf_lib_r_int(v27, v26);
+    let v29 = select((-1111111100000.0), v28, v11);
+    return v29;
+}
+// object flange
+fn hf_obj0() -> f32 {
+    for (var i = 5u; i < 14u; i++) { hf_mem[i] = hf_nan(); }
+    var v5_holes: f32 = hf_nan();
+    var v6_i: f32 = hf_nan();
+    var v7_t: f32 = hf_nan();
+    hf_mem[5u] = 0.0;
+    hf_mem[6u] = 0.0;
+    hf_mem[7u] = 0.0;
+    let t0: f32 = hf_mem[2u];
+    let t1: f32 = 0.5 - t0;
+    let t2: f32 = hf_mem[2u];
+    let t3: f32 = hf_cylinder_z(0u, 3u, 5u, 3u, 3.2);
+    let t4: f32 = hf_inter(t3, t2);
+    let t5: f32 = hf_inter(t4, t1);
+    let v0_disc: f32 = t5;
+    let t6: f32 = hf_mem[2u];
+    let t7: f32 = 1.6 - t6;
+    let t8: f32 = hf_mem[2u];
+    let t9: f32 = hf_cylinder_z(0u, 3u, 5u, 3u, 1.4);
+    let t10: f32 = hf_inter(t9, t8);
+    let t11: f32 = hf_inter(t10, t7);
+    let v1_hub: f32 = t11;
+    let t12: f32 = hf_cylinder_z(0u, 3u, 5u, 3u, 0.7);
+    let v2_bore: f32 = t12;
+    hf_mem[11u] = 0.5;
+    hf_mem[12u] = (-0.18);
+    hf_mem[13u] = (-1.0);
+    let t13: f32 = hf_block(0u, 3u, 11u, 3u, 0.4, 0.36, 4.0);
+    let v3_key: f32 = t13;
+    let v4_n: f32 = 8.0;
+    hf_mem[8u] = 2.35;
+    hf_mem[9u] = 0.0;
+    hf_mem[10u] = 0.0;
+    let t14: f32 = hf_cylinder_z(0u, 3u, 8u, 3u, 0.28);
+    v5_holes = t14;
+    v6_i = 1.0;
+    var hf_iter0 = 0u;
+    loop {
+        let t15: f32 = hf_bool(v6_i < v4_n);
+        if !hf_truth(t15) { break; }
+        hf_iter0 = hf_iter0 + 1u;
+        if hf_iter0 > hf_loop_cap() { hf_status = hf_status | 1u; return hf_nan(); }
+        let t16: f32 = 2.0 * 3.1415927;
+        let t17: f32 = t16 * v6_i;
+        let t18: f32 = t17 / v4_n;
+        v7_t = t18;
+        let t19: f32 = cos(v7_t);
+        let t20: f32 = 2.35 * t19;
+        hf_mem[8u] = t20;
+        let t21: f32 = sin(v7_t);
+        let t22: f32 = 2.35 * t21;
+        hf_mem[9u] = t22;
+        let t23: f32 = hf_cylinder_z(0u, 3u, 8u, 3u, 0.28);
+        let t24: f32 = hf_union(v5_holes, t23);
+        v5_holes = t24;
+        let t25: f32 = v6_i + 1.0;
+        v6_i = t25;
+    }
+    let t26: f32 = hf_union(v0_disc, v1_hub);
+    let t27: f32 = hf_diff(t26, v2_bore);
+    let t28: f32 = hf_diff(t27, v3_key);
+    let t29: f32 = hf_diff(t28, v5_holes);
+    return t29;
+}
+
+fn hf_model(p: vec3<f32>) -> f32 {
+    hf_status = 0u;
+    hf_mem[0u] = p[0];
+    hf_mem[1u] = p[1];
+    hf_mem[2u] = p[2];
+    hf_mem[3u] = hf_param(0u);
+    hf_mem[4u] = 0.0;
+    return hf_obj0();
+}
+

@@ -1,0 +1,90 @@
+const HF_MEM_SIZE: u32 = 8u;
+// (shaders/prelude.wgsl)
+// hfSphere (printed from src/library)
+fn hf_sphere(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = hf_at(p1, p1_len, 0u);
+    let v6 = hf_at(p1, p1_len, 1u);
+    let v7 = hf_at(p1, p1_len, 2u);
+    let v8 = v2 - v5;
+    let v9 = v3 - v6;
+    let v10 = v4 - v7;
+    let v11 = p2 * p2;
+    let v12 = v8 * v8;
+    let v13 = v11 - v12;
+    let v14 = v9 * v9;
+    let v15 = v13 - v14;
+    let v16 = v10 * v10;
+    let v17 = v15 - v16;
+    let v18 = select((-1111111100000.0), v17, v1);
+    return v18;
+}
+// hfNoiseG (printed from src/library)
+fn hf_noise_g(p0: u32, p0_len: u32, p1: f32, p2: f32, p3: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = p2 * v2;
+    let v6 = p2 * v3;
+    let v7 = p2 * v4;
+    let v8 = sin(v5);
+    let v9 = sin(v6);
+    let v10 = sin(v7);
+    let v11 = p1 / 1.17;
+    let v12 = p1 * v8;
+    let v13 = v5 / 1.35;
+    let v14 = p3 * v10;
+    let v15 = v13 + v14;
+    let v16 = sin(v15);
+    let v17 = v11 * v16;
+    let v18 = v12 + v17;
+    let v19 = p1 * v9;
+    let v20 = v6 / 1.35;
+    let v21 = p3 * v8;
+    let v22 = v20 + v21;
+    let v23 = sin(v22);
+    let v24 = v11 * v23;
+    let v25 = v19 + v24;
+    let v26 = p1 * v10;
+    let v27 = v7 / 1.35;
+    let v28 = p3 * v9;
+    let v29 = v27 + v28;
+    let v30 = sin(v29);
+    let v31 = v11 * v30;
+    let v32 = v26 + v31;
+    let v33 = v18 * v25;
+    let v34 = v33 * v32;
+    let v35 = select((-1111111100000.0), v34, v1);
+    return v35;
+}
+// object noise
+fn hf_obj0() -> f32 {
+    for (var i = 5u; i < 8u; i++) { hf_mem[i] = hf_nan(); }
+    hf_mem[5u] = 0.0;
+    hf_mem[6u] = 0.0;
+    hf_mem[7u] = 0.0;
+    let t0: f32 = hf_sphere(0u, 3u, 5u, 3u, 2.0);
+    let v0_ball: f32 = t0;
+    let t1: f32 = hf_noise_g(0u, 3u, 0.6, 2.2, 0.8);
+    let v1_bumps: f32 = t1;
+    let t2: f32 = hf_noise_g(0u, 3u, 0.25, 6.0, 1.3);
+    let v2_grain: f32 = t2;
+    let t3: f32 = v0_ball + v1_bumps;
+    let t4: f32 = t3 + v2_grain;
+    return t4;
+}
+
+fn hf_model(p: vec3<f32>) -> f32 {
+    hf_status = 0u;
+    hf_mem[0u] = p[0];
+    hf_mem[1u] = p[1];
+    hf_mem[2u] = p[2];
+    hf_mem[3u] = hf_param(0u);
+    hf_mem[4u] = 0.0;
+    return hf_obj0();
+}
+

@@ -1,0 +1,159 @@
+const HF_MEM_SIZE: u32 = 14u;
+// (shaders/prelude.wgsl)
+// hfConeZ (printed from src/library)
+fn hf_cone_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = hf_at(p1, p1_len, 0u);
+    let v6 = hf_at(p1, p1_len, 1u);
+    let v7 = hf_at(p1, p1_len, 2u);
+    let v8 = v2 - v5;
+    let v9 = v3 - v6;
+    let v10 = v4 - v7;
+    let v11 = v8 / p2;
+    let v12 = v9 / p2;
+    let v13 = v10 * v10;
+    let v14 = v11 * v11;
+    let v15 = v13 - v14;
+    let v16 = v12 * v12;
+    let v17 = v15 - v16;
+    let v18 = select((-1111111100000.0), v17, v1);
+    return v18;
+}
+// object nut
+fn hf_obj0() -> f32 {
+    for (var i = 5u; i < 14u; i++) { hf_mem[i] = hf_nan(); }
+    var v0_w: f32 = hf_nan();
+    var v1_h: f32 = hf_nan();
+    v0_w = 3.5;
+    let t0: f32 = hf_mem[3u];
+    let t1: f32 = hf_bool(t0 > 0.0);
+    if hf_truth(t1) {
+        let t2: f32 = hf_mem[3u];
+        v0_w = t2;
+    }
+    let t3: f32 = 0.45 * v0_w;
+    v1_h = t3;
+    let t4: f32 = hf_nan();
+    let t5: f32 = hf_bool(t4 > 0.0);
+    if hf_truth(t5) {
+        let t6: f32 = hf_nan();
+        v1_h = t6;
+    }
+    let t7: f32 = v0_w / 2.0;
+    let v2_f: f32 = t7;
+    let t8: f32 = hf_mem[0u];
+    let v3_u: f32 = t8;
+    let t9: f32 = hf_mem[1u];
+    let t10: f32 = 0.8660254 * t9;
+    let t11: f32 = hf_mem[0u];
+    let t12: f32 = 0.5 * t11;
+    let t13: f32 = t12 + t10;
+    let v4_v: f32 = t13;
+    let t14: f32 = hf_mem[1u];
+    let t15: f32 = 0.8660254 * t14;
+    let t16: f32 = hf_mem[0u];
+    let t17: f32 = 0.5 * t16;
+    let t18: f32 = t17 - t15;
+    let v5_q: f32 = t18;
+    let t19: f32 = hf_mem[2u];
+    let t20: f32 = v1_h - t19;
+    let t21: f32 = hf_mem[2u];
+    let t22: f32 = hf_inter(t21, t20);
+    let t23: f32 = v5_q * v5_q;
+    let t24: f32 = v2_f * v2_f;
+    let t25: f32 = t24 - t23;
+    let t26: f32 = v4_v * v4_v;
+    let t27: f32 = v2_f * v2_f;
+    let t28: f32 = t27 - t26;
+    let t29: f32 = v3_u * v3_u;
+    let t30: f32 = v2_f * v2_f;
+    let t31: f32 = t30 - t29;
+    let t32: f32 = hf_inter(t31, t28);
+    let t33: f32 = hf_inter(t32, t25);
+    let t34: f32 = hf_inter(t33, t22);
+    let v6_hex: f32 = t34;
+    hf_mem[8u] = 0.0;
+    hf_mem[9u] = 0.0;
+    hf_mem[10u] = 0.0;
+    let t35: f32 = v1_h + v2_f;
+    hf_mem[10u] = t35;
+    hf_mem[11u] = 0.0;
+    hf_mem[12u] = 0.0;
+    hf_mem[13u] = 0.0;
+    let t36: f32 = 0.0 - v2_f;
+    hf_mem[13u] = t36;
+    let t37: f32 = hf_mem[2u];
+    let t38: f32 = hf_cone_z(0u, 3u, 11u, 3u, 1.0);
+    let t39: f32 = hf_inter(t38, t37);
+    let t40: f32 = hf_mem[2u];
+    let t41: f32 = v1_h - t40;
+    let t42: f32 = hf_cone_z(0u, 3u, 8u, 3u, 1.0);
+    let t43: f32 = hf_inter(t42, t41);
+    let t44: f32 = hf_inter(t43, t39);
+    let v7_cham: f32 = t44;
+    hf_mem[5u] = 0.0;
+    hf_mem[6u] = 0.0;
+    hf_mem[7u] = 0.0;
+    let t45: f32 = 0.12 * v0_w;
+    let v8_p: f32 = t45;
+    let t46: f32 = hf_mem[0u];
+    let t47: f32 = hf_mem[1u];
+    let t48: f32 = hf_atan2(t47, t46);
+    let t49: f32 = hf_mem[2u];
+    let t50: f32 = 2.0 * 3.1415927;
+    let t51: f32 = t50 * t49;
+    let t52: f32 = t51 / v8_p;
+    let t53: f32 = t52 + t48;
+    let t54: f32 = sin(t53);
+    let t55: f32 = 0.025 * v0_w;
+    let t56: f32 = t55 * t54;
+    let t57: f32 = 0.3 * v0_w;
+    let t58: f32 = t57 + t56;
+    let v9_r: f32 = t58;
+    let t59: f32 = hf_mem[1u];
+    let t60: f32 = hf_mem[1u];
+    let t61: f32 = t60 * t59;
+    let t62: f32 = hf_mem[0u];
+    let t63: f32 = hf_mem[0u];
+    let t64: f32 = t63 * t62;
+    let t65: f32 = v9_r * v9_r;
+    let t66: f32 = t65 - t64;
+    let t67: f32 = t66 - t61;
+    let v10_hole: f32 = t67;
+    let t68: f32 = 0.35 * v0_w;
+    let t69: f32 = v1_h - t68;
+    hf_mem[10u] = t69;
+    let t70: f32 = 0.35 * v0_w;
+    hf_mem[13u] = t70;
+    let t71: f32 = hf_mem[2u];
+    let t72: f32 = 0.35 * v0_w;
+    let t73: f32 = t72 - t71;
+    let t74: f32 = hf_cone_z(0u, 3u, 11u, 3u, 1.0);
+    let t75: f32 = hf_inter(t74, t73);
+    let t76: f32 = 0.35 * v0_w;
+    let t77: f32 = v1_h - t76;
+    let t78: f32 = hf_mem[2u];
+    let t79: f32 = t78 - t77;
+    let t80: f32 = hf_cone_z(0u, 3u, 8u, 3u, 1.0);
+    let t81: f32 = hf_inter(t80, t79);
+    let t82: f32 = hf_union(t81, t75);
+    let v11_sink: f32 = t82;
+    let t83: f32 = hf_union(v10_hole, v11_sink);
+    let t84: f32 = hf_inter(v6_hex, v7_cham);
+    let t85: f32 = hf_diff(t84, t83);
+    return t85;
+}
+
+fn hf_model(p: vec3<f32>) -> f32 {
+    hf_status = 0u;
+    hf_mem[0u] = p[0];
+    hf_mem[1u] = p[1];
+    hf_mem[2u] = p[2];
+    hf_mem[3u] = hf_param(0u);
+    hf_mem[4u] = 0.0;
+    return hf_obj0();
+}
+

@@ -1,0 +1,380 @@
+const HF_MEM_SIZE: u32 = 41u;
+// (shaders/prelude.wgsl)
+// R-intersection with ALPHA = 0: p + q − sqrt(p² + q²), through the prelude's cancellation-free form (a
+// block's slab products span many orders of magnitude far from the block). The library drops ALPHA
+// exactly, so unlike the language's `&` an infinite operand gives the IEEE value of the plain form
+// (−inf for a −inf operand), as the f64 library does.
+fn hf_lib_r_int(p: f32, q: f32) -> f32 {
+    if !hf_rfinite(p, q) {
+        return p + q - sqrt(p * p + q * q);
+    }
+    return hf_inter(p, q);
+}
+// hfSphere (printed from src/library)
+fn hf_sphere(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = hf_at(p1, p1_len, 0u);
+    let v6 = hf_at(p1, p1_len, 1u);
+    let v7 = hf_at(p1, p1_len, 2u);
+    let v8 = v2 - v5;
+    let v9 = v3 - v6;
+    let v10 = v4 - v7;
+    let v11 = p2 * p2;
+    let v12 = v8 * v8;
+    let v13 = v11 - v12;
+    let v14 = v9 * v9;
+    let v15 = v13 - v14;
+    let v16 = v10 * v10;
+    let v17 = v15 - v16;
+    let v18 = select((-1111111100000.0), v17, v1);
+    return v18;
+}
+// hfEllipsoid (printed from src/library)
+fn hf_ellipsoid(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32, p3: f32, p4: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = abs(p2);
+    let v6 = v5 < 1e-6;
+    let v7 = abs(p3);
+    let v8 = v7 < 1e-6;
+    let v9 = v6 || v8;
+    let v10 = abs(p4);
+    let v11 = v10 < 1e-6;
+    let v12 = v9 || v11;
+    let v13 = !v12;
+    let v14 = v1 && v13;
+    let v15 = hf_at(p1, p1_len, 0u);
+    let v16 = hf_at(p1, p1_len, 1u);
+    let v17 = hf_at(p1, p1_len, 2u);
+    let v18 = v2 - v15;
+    let v19 = v3 - v16;
+    let v20 = v4 - v17;
+    let v21 = v18 / p2;
+    let v22 = v19 / p3;
+    let v23 = v20 / p4;
+    let v24 = v21 * v21;
+    let v25 = 1.0 - v24;
+    let v26 = v22 * v22;
+    let v27 = v25 - v26;
+    let v28 = v23 * v23;
+    let v29 = v27 - v28;
+    let v30 = select((-1111111100000.0), v29, v14);
+    return v30;
+}
+// hfCylinderX (printed from src/library)
+fn hf_cylinder_x(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = hf_at(p1, p1_len, 0u);
+    let v6 = hf_at(p1, p1_len, 1u);
+    let v7 = hf_at(p1, p1_len, 2u);
+    let v8 = v2 - v5;
+    let v9 = v3 - v6;
+    let v10 = v4 - v7;
+    let v11 = p2 * p2;
+    let v12 = v9 * v9;
+    let v13 = v11 - v12;
+    let v14 = v10 * v10;
+    let v15 = v13 - v14;
+    let v16 = select((-1111111100000.0), v15, v1);
+    return v16;
+}
+// hfCylinderZ (printed from src/library)
+fn hf_cylinder_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = hf_at(p1, p1_len, 0u);
+    let v6 = hf_at(p1, p1_len, 1u);
+    let v7 = hf_at(p1, p1_len, 2u);
+    let v8 = v2 - v5;
+    let v9 = v3 - v6;
+    let v10 = v4 - v7;
+    let v11 = p2 * p2;
+    let v12 = v8 * v8;
+    let v13 = v11 - v12;
+    let v14 = v9 * v9;
+    let v15 = v13 - v14;
+    let v16 = select((-1111111100000.0), v15, v1);
+    return v16;
+}
+// hfTorusX (printed from src/library)
+fn hf_torus_x(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32, p3: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = hf_at(p1, p1_len, 0u);
+    let v6 = hf_at(p1, p1_len, 1u);
+    let v7 = hf_at(p1, p1_len, 2u);
+    let v8 = v2 - v5;
+    let v9 = v3 - v6;
+    let v10 = v4 - v7;
+    let v11 = p3 * p3;
+    let v12 = v8 * v8;
+    let v13 = v11 - v12;
+    let v14 = v9 * v9;
+    let v15 = v13 - v14;
+    let v16 = v10 * v10;
+    let v17 = v15 - v16;
+    let v18 = p2 * p2;
+    let v19 = v17 - v18;
+    let v20 = 2.0 * p2;
+    let v21 = v10 * v10;
+    let v22 = v9 * v9;
+    let v23 = v21 + v22;
+    let v24 = hf_sqrt(v23);
+    let v25 = v20 * v24;
+    let v26 = v19 + v25;
+    let v27 = select((-1111111100000.0), v26, v1);
+    return v27;
+}
+// hfConeZ (printed from src/library)
+fn hf_cone_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = hf_at(p1, p1_len, 0u);
+    let v6 = hf_at(p1, p1_len, 1u);
+    let v7 = hf_at(p1, p1_len, 2u);
+    let v8 = v2 - v5;
+    let v9 = v3 - v6;
+    let v10 = v4 - v7;
+    let v11 = v8 / p2;
+    let v12 = v9 / p2;
+    let v13 = v10 * v10;
+    let v14 = v11 * v11;
+    let v15 = v13 - v14;
+    let v16 = v12 * v12;
+    let v17 = v15 - v16;
+    let v18 = select((-1111111100000.0), v17, v1);
+    return v18;
+}
+// hfBlock (printed from src/library)
+fn hf_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32, p3: f32, p4: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = p2 < 0.0;
+    let v6 = p3 < 0.0;
+    let v7 = v5 || v6;
+    let v8 = p4 < 0.0;
+    let v9 = v7 || v8;
+    let v10 = !v9;
+    let v11 = v1 && v10;
+    let v12 = hf_at(p1, p1_len, 0u);
+    let v13 = hf_at(p1, p1_len, 1u);
+    let v14 = hf_at(p1, p1_len, 2u);
+    let v15 = v2 - v12;
+    let v16 = v12 + p2;
+    let v17 = v16 - v2;
+    let v18 = v15 * v17;
+    let v19 = v3 - v13;
+    let v20 = v13 + p3;
+    let v21 = v20 - v3;
+    let v22 = v19 * v21;
+    let v23 = v4 - v14;
+    let v24 = v14 + p4;
+    let v25 = v24 - v4;
+    let v26 = v23 * v25;
+    let v27 = hf_lib_r_int(v18, v22);
+    let v28 = hf_lib_r_int(v27, v26);
+    let v29 = select((-1111111100000.0), v28, v11);
+    return v29;
+}
+// hfBlendUni (printed from src/library)
+fn hf_blend_uni(p0: f32, p1: f32, p2: f32, p3: f32, p4: f32) -> f32 {
+    let v1 = p0 / p3;
+    let v2 = p0 / p3;
+    let v3 = v1 * v2;
+    let v4 = 1.0 + v3;
+    let v5 = p1 / p4;
+    let v6 = p1 / p4;
+    let v7 = v5 * v6;
+    let v8 = v4 + v7;
+    let v9 = p2 / v8;
+    let v10 = p1 + p0;
+    let v11 = p0 * p0;
+    let v12 = p1 * p1;
+    let v13 = v11 + v12;
+    let v14 = hf_sqrt(v13);
+    let v15 = v10 + v14;
+    let v16 = v15 + v9;
+    return v16;
+}
+// hfShift3D (printed from src/library)
+fn hf_shift3d(p0: u32, p0_len: u32, p1: f32, p2: f32, p3: f32) -> f32 {
+    let v1 = hf_at(p0, p0_len, 0u);
+    let v2 = hf_at(p0, p0_len, 1u);
+    let v3 = hf_at(p0, p0_len, 2u);
+    let v4 = v1 - p1;
+    let v5 = v2 - p2;
+    let v6 = v3 - p3;
+    hf_set(p0, p0_len, 0u, v4);
+    hf_set(p0, p0_len, 1u, v5);
+    hf_set(p0, p0_len, 2u, v6);
+    return 1.0;
+}
+// hfRotate3DY (printed from src/library)
+fn hf_rotate3d_y(p0: u32, p0_len: u32, p1: f32) -> f32 {
+    let v1 = hf_at(p0, p0_len, 0u);
+    let v2 = hf_at(p0, p0_len, 1u);
+    let v3 = hf_at(p0, p0_len, 2u);
+    let v4 = cos(p1);
+    let v5 = sin(p1);
+    let v6 = v3 * v4;
+    let v7 = v1 * v5;
+    let v8 = v6 + v7;
+    let v9 = -v3;
+    let v10 = v9 * v5;
+    let v11 = v1 * v4;
+    let v12 = v10 + v11;
+    hf_set(p0, p0_len, 0u, v12);
+    hf_set(p0, p0_len, 1u, v2);
+    hf_set(p0, p0_len, 2u, v8);
+    return 1.0;
+}
+// object sandbox
+fn hf_obj0() -> f32 {
+    for (var i = 5u; i < 41u; i++) { hf_mem[i] = hf_nan(); }
+    var v5_sand: f32 = hf_nan();
+    var v7_bucket: f32 = hf_nan();
+    var v9_q: f32 = hf_nan();
+    hf_mem[5u] = (-4.0);
+    hf_mem[6u] = (-3.0);
+    hf_mem[7u] = 0.0;
+    hf_mem[8u] = (-3.7);
+    hf_mem[9u] = (-2.7);
+    hf_mem[10u] = 0.3;
+    let t0: f32 = hf_block(0u, 3u, 8u, 3u, 7.4, 5.4, 2.0);
+    let t1: f32 = hf_block(0u, 3u, 5u, 3u, 8.0, 6.0, 1.4);
+    let t2: f32 = hf_diff(t1, t0);
+    let v0_box: f32 = t2;
+    hf_mem[11u] = (-4.2);
+    hf_mem[12u] = (-3.2);
+    hf_mem[13u] = 1.4;
+    let t3: f32 = hf_block(0u, 3u, 8u, 3u, 7.4, 5.4, 2.0);
+    let t4: f32 = hf_block(0u, 3u, 11u, 3u, 8.4, 6.4, 0.15);
+    let t5: f32 = hf_diff(t4, t3);
+    let v1_seat: f32 = t5;
+    let t6: f32 = hf_union(v0_box, v1_seat);
+    let v2_tray: f32 = t6;
+    hf_mem[14u] = 1.2;
+    hf_mem[15u] = 0.4;
+    hf_mem[16u] = 0.7;
+    let t7: f32 = hf_mem[2u];
+    let t8: f32 = 0.7 - t7;
+    let v3_layer: f32 = t8;
+    let t9: f32 = hf_ellipsoid(0u, 3u, 14u, 3u, 2.0, 1.6, 1.3);
+    let t10: f32 = 0.6 * t9;
+    let v4_heap: f32 = t10;
+    let t11: f32 = hf_blend_uni(v3_layer, v4_heap, 0.4, 0.5, 0.5);
+    v5_sand = t11;
+    hf_mem[17u] = (-3.75);
+    hf_mem[18u] = (-2.75);
+    hf_mem[19u] = 0.25;
+    let t12: f32 = hf_block(0u, 3u, 17u, 3u, 7.5, 5.5, 3.0);
+    let t13: f32 = hf_inter(v5_sand, t12);
+    v5_sand = t13;
+    hf_mem[20u] = (-2.3);
+    hf_mem[21u] = (-1.4);
+    hf_mem[22u] = 1.15;
+    let t14: f32 = hf_sphere(0u, 3u, 20u, 3u, 0.6);
+    let v6_ball: f32 = t14;
+    hf_mem[23u] = (-2.0);
+    hf_mem[24u] = 1.4;
+    hf_mem[25u] = (-1.55);
+    hf_mem[26u] = (-2.0);
+    hf_mem[27u] = 1.4;
+    hf_mem[28u] = (-1.19);
+    let t15: f32 = hf_mem[2u];
+    let t16: f32 = t15 - 0.8;
+    let t17: f32 = hf_cone_z(0u, 3u, 26u, 3u, 0.2222);
+    let t18: f32 = hf_inter(t17, t16);
+    let t19: f32 = hf_mem[2u];
+    let t20: f32 = t19 - 0.6;
+    let t21: f32 = hf_mem[2u];
+    let t22: f32 = 1.6 - t21;
+    let t23: f32 = hf_cone_z(0u, 3u, 23u, 3u, 0.2222);
+    let t24: f32 = hf_inter(t23, t22);
+    let t25: f32 = hf_inter(t24, t20);
+    let t26: f32 = hf_diff(t25, t18);
+    v7_bucket = t26;
+    hf_mem[29u] = (-2.0);
+    hf_mem[30u] = 1.4;
+    hf_mem[31u] = 1.6;
+    let t27: f32 = hf_mem[2u];
+    let t28: f32 = t27 - 1.6;
+    let t29: f32 = hf_torus_x(0u, 3u, 29u, 3u, 0.7, 0.04);
+    let t30: f32 = hf_inter(t29, t28);
+    let v8_handle: f32 = t30;
+    let t31: f32 = hf_union(v7_bucket, v8_handle);
+    v7_bucket = t31;
+    let t32: f32 = hf_mem[0u];
+    hf_mem[32u] = t32;
+    let t33: f32 = hf_mem[1u];
+    hf_mem[33u] = t33;
+    let t34: f32 = hf_mem[2u];
+    hf_mem[34u] = t34;
+    let t35: f32 = -0.5;
+    let t36: f32 = hf_shift3d(32u, 3u, 2.3, t35, 1.45);
+    v9_q = t36;
+    let t37: f32 = hf_rotate3d_y(32u, 3u, 0.45);
+    v9_q = t37;
+    hf_mem[29u] = 0.0;
+    hf_mem[30u] = 0.0;
+    hf_mem[31u] = 0.0;
+    let t38: f32 = hf_mem[34u];
+    let t39: f32 = 1.7 - t38;
+    let t40: f32 = hf_mem[34u];
+    let t41: f32 = t40 - 0.45;
+    let t42: f32 = hf_cylinder_z(32u, 3u, 29u, 3u, 0.07);
+    let t43: f32 = hf_inter(t42, t41);
+    let t44: f32 = hf_inter(t43, t39);
+    let v10_shaft: f32 = t44;
+    hf_mem[38u] = 0.0;
+    hf_mem[39u] = 0.0;
+    hf_mem[40u] = 1.7;
+    let t45: f32 = hf_mem[32u];
+    let t46: f32 = t45 + 0.25;
+    let t47: f32 = hf_mem[32u];
+    let t48: f32 = 0.25 - t47;
+    let t49: f32 = hf_cylinder_x(32u, 3u, 38u, 3u, 0.07);
+    let t50: f32 = hf_inter(t49, t48);
+    let t51: f32 = hf_inter(t50, t46);
+    let v11_grip: f32 = t51;
+    hf_mem[35u] = (-0.28);
+    hf_mem[36u] = (-0.03);
+    hf_mem[37u] = 0.0;
+    let t52: f32 = hf_block(32u, 3u, 35u, 3u, 0.56, 0.06, 0.5);
+    let v12_blade: f32 = t52;
+    let t53: f32 = hf_union(v10_shaft, v11_grip);
+    let t54: f32 = hf_union(t53, v12_blade);
+    let v13_spade: f32 = t54;
+    let t55: f32 = hf_union(v2_tray, v5_sand);
+    let t56: f32 = hf_union(t55, v6_ball);
+    let t57: f32 = hf_union(t56, v7_bucket);
+    let t58: f32 = hf_union(t57, v13_spade);
+    return t58;
+}
+
+fn hf_model(p: vec3<f32>) -> f32 {
+    hf_status = 0u;
+    hf_mem[0u] = p[0];
+    hf_mem[1u] = p[1];
+    hf_mem[2u] = p[2];
+    hf_mem[3u] = hf_param(0u);
+    hf_mem[4u] = 0.0;
+    return hf_obj0();
+}
+

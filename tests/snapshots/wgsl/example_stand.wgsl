@@ -1,0 +1,161 @@
+const HF_MEM_SIZE: u32 = 14u;
+// (shaders/prelude.wgsl)
+// R-intersection with ALPHA = 0: p + q − sqrt(p² + q²), through the prelude's cancellation-free form (a
+// block's slab products span many orders of magnitude far from the block). The library drops ALPHA
+// exactly, so unlike the language's `&` an infinite operand gives the IEEE value of the plain form
+// (−inf for a −inf operand), as the f64 library does.
+fn hf_lib_r_int(p: f32, q: f32) -> f32 {
+    if !hf_rfinite(p, q) {
+        return p + q - sqrt(p * p + q * q);
+    }
+    return hf_inter(p, q);
+}
+// hfCylinderY (printed from src/library)
+fn hf_cylinder_y(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = hf_at(p1, p1_len, 0u);
+    let v6 = hf_at(p1, p1_len, 1u);
+    let v7 = hf_at(p1, p1_len, 2u);
+    let v8 = v2 - v5;
+    let v9 = v3 - v6;
+    let v10 = v4 - v7;
+    let v11 = p2 * p2;
+    let v12 = v8 * v8;
+    let v13 = v11 - v12;
+    let v14 = v10 * v10;
+    let v15 = v13 - v14;
+    let v16 = select((-1111111100000.0), v15, v1);
+    return v16;
+}
+// hfBlock (printed from src/library)
+fn hf_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32, p3: f32, p4: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = p2 < 0.0;
+    let v6 = p3 < 0.0;
+    let v7 = v5 || v6;
+    let v8 = p4 < 0.0;
+    let v9 = v7 || v8;
+    let v10 = !v9;
+    let v11 = v1 && v10;
+    let v12 = hf_at(p1, p1_len, 0u);
+    let v13 = hf_at(p1, p1_len, 1u);
+    let v14 = hf_at(p1, p1_len, 2u);
+    let v15 = v2 - v12;
+    let v16 = v12 + p2;
+    let v17 = v16 - v2;
+    let v18 = v15 * v17;
+    let v19 = v3 - v13;
+    let v20 = v13 + p3;
+    let v21 = v20 - v3;
+    let v22 = v19 * v21;
+    let v23 = v4 - v14;
+    let v24 = v14 + p4;
+    let v25 = v24 - v4;
+    let v26 = v23 * v25;
+    let v27 = hf_lib_r_int(v18, v22);
+    let v28 = hf_lib_r_int(v27, v26);
+    let v29 = select((-1111111100000.0), v28, v11);
+    return v29;
+}
+// object stand
+fn hf_obj0() -> f32 {
+    for (var i = 5u; i < 14u; i++) { hf_mem[i] = hf_nan(); }
+    var v3_shell: f32 = hf_nan();
+    var v4_legs: f32 = hf_nan();
+    hf_mem[5u] = (-3.0);
+    hf_mem[6u] = (-2.0);
+    hf_mem[7u] = 2.75;
+    hf_mem[8u] = (-2.85);
+    hf_mem[9u] = (-1.85);
+    hf_mem[10u] = 3.0;
+    let t0: f32 = hf_block(0u, 3u, 8u, 3u, 5.7, 3.7, 1.0);
+    let t1: f32 = hf_block(0u, 3u, 5u, 3u, 6.0, 4.0, 0.55);
+    let t2: f32 = hf_diff(t1, t0);
+    let v0_tray: f32 = t2;
+    hf_mem[5u] = (-3.08);
+    hf_mem[6u] = (-2.08);
+    hf_mem[7u] = 3.22;
+    let t3: f32 = hf_block(0u, 3u, 8u, 3u, 5.7, 3.7, 1.0);
+    let t4: f32 = hf_block(0u, 3u, 5u, 3u, 6.16, 4.16, 0.08);
+    let t5: f32 = hf_diff(t4, t3);
+    let v1_lip: f32 = t5;
+    hf_mem[5u] = (-2.7);
+    hf_mem[6u] = (-1.7);
+    hf_mem[7u] = 2.45;
+    hf_mem[8u] = (-2.55);
+    hf_mem[9u] = (-1.55);
+    hf_mem[10u] = 2.3;
+    let t6: f32 = hf_block(0u, 3u, 8u, 3u, 5.1, 3.1, 0.5);
+    let t7: f32 = hf_block(0u, 3u, 5u, 3u, 5.4, 3.4, 0.31);
+    let t8: f32 = hf_diff(t7, t6);
+    let v2_apron: f32 = t8;
+    hf_mem[11u] = 10.303;
+    hf_mem[12u] = 0.0;
+    hf_mem[13u] = 2.45;
+    let t9: f32 = hf_cylinder_y(0u, 3u, 11u, 3u, 7.603);
+    let t10: f32 = hf_cylinder_y(0u, 3u, 11u, 3u, 7.803);
+    let t11: f32 = hf_diff(t10, t9);
+    v3_shell = t11;
+    hf_mem[5u] = 2.3;
+    hf_mem[6u] = 1.4;
+    hf_mem[7u] = 0.0;
+    hf_mem[8u] = 2.3;
+    hf_mem[9u] = (-1.7);
+    hf_mem[10u] = 0.0;
+    let t12: f32 = hf_block(0u, 3u, 8u, 3u, 1.2, 0.3, 2.76);
+    let t13: f32 = hf_block(0u, 3u, 5u, 3u, 1.2, 0.3, 2.76);
+    let t14: f32 = hf_union(t13, t12);
+    let t15: f32 = hf_inter(v3_shell, t14);
+    v4_legs = t15;
+    hf_mem[11u] = (-10.303);
+    hf_mem[12u] = 0.0;
+    hf_mem[13u] = 2.45;
+    let t16: f32 = hf_cylinder_y(0u, 3u, 11u, 3u, 7.603);
+    let t17: f32 = hf_cylinder_y(0u, 3u, 11u, 3u, 7.803);
+    let t18: f32 = hf_diff(t17, t16);
+    v3_shell = t18;
+    hf_mem[5u] = (-3.5);
+    hf_mem[6u] = 1.4;
+    hf_mem[7u] = 0.0;
+    hf_mem[8u] = (-3.5);
+    hf_mem[9u] = (-1.7);
+    hf_mem[10u] = 0.0;
+    let t19: f32 = hf_block(0u, 3u, 8u, 3u, 1.2, 0.3, 2.76);
+    let t20: f32 = hf_block(0u, 3u, 5u, 3u, 1.2, 0.3, 2.76);
+    let t21: f32 = hf_union(t20, t19);
+    let t22: f32 = hf_inter(v3_shell, t21);
+    let t23: f32 = hf_union(v4_legs, t22);
+    v4_legs = t23;
+    hf_mem[5u] = 2.8;
+    hf_mem[6u] = (-1.8);
+    hf_mem[7u] = 0.0;
+    hf_mem[8u] = (-3.2);
+    hf_mem[9u] = (-1.8);
+    hf_mem[10u] = 0.0;
+    let t24: f32 = hf_block(0u, 3u, 8u, 3u, 0.4, 3.6, 0.18);
+    let t25: f32 = hf_block(0u, 3u, 5u, 3u, 0.4, 3.6, 0.18);
+    let t26: f32 = hf_union(t25, t24);
+    let v5_runners: f32 = t26;
+    let t27: f32 = hf_union(v0_tray, v1_lip);
+    let t28: f32 = hf_union(t27, v2_apron);
+    let t29: f32 = hf_union(t28, v4_legs);
+    let t30: f32 = hf_union(t29, v5_runners);
+    return t30;
+}
+
+fn hf_model(p: vec3<f32>) -> f32 {
+    hf_status = 0u;
+    hf_mem[0u] = p[0];
+    hf_mem[1u] = p[1];
+    hf_mem[2u] = p[2];
+    hf_mem[3u] = hf_param(0u);
+    hf_mem[4u] = 0.0;
+    return hf_obj0();
+}
+

@@ -1,0 +1,112 @@
+const HF_MEM_SIZE: u32 = 8u;
+// (shaders/prelude.wgsl)
+// f32/WGSL: C `pow` for a base >= 0. WGSL's pow is undefined for a zero base with an exponent <= 0, and
+// a driver may lose a NaN in it; C gives pow(x, 0) = 1 and pow(1, y) = 1 (any x, y, NaN included),
+// NaN for any other NaN, pow(0, e > 0) = 0 and pow(0, e < 0) = +inf.
+fn hf_lib_pow(b: f32, e: f32) -> f32 {
+    if e == 0.0 || b == 1.0 {
+        return 1.0;
+    }
+    if hf_is_nan(b) || hf_is_nan(e) {
+        return hf_nan_v;
+    }
+    if b == 0.0 {
+        if e > 0.0 {
+            return 0.0;
+        }
+        return hf_inf();
+    }
+    return pow(b, e);
+}
+// hfSuperell (printed from src/library)
+fn hf_superell(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32, p3: f32, p4: f32, p5: f32, p6: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = abs(p2);
+    let v6 = v5 < 1e-6;
+    let v7 = abs(p3);
+    let v8 = v7 < 1e-6;
+    let v9 = v6 || v8;
+    let v10 = abs(p4);
+    let v11 = v10 < 1e-6;
+    let v12 = v9 || v11;
+    let v13 = abs(p5);
+    let v14 = v13 < 1e-6;
+    let v15 = v12 || v14;
+    let v16 = abs(p6);
+    let v17 = v16 < 1e-6;
+    let v18 = v15 || v17;
+    let v19 = !v18;
+    let v20 = v1 && v19;
+    let v21 = hf_at(p1, p1_len, 0u);
+    let v22 = hf_at(p1, p1_len, 1u);
+    let v23 = hf_at(p1, p1_len, 2u);
+    let v24 = v2 - v21;
+    let v25 = v3 - v22;
+    let v26 = v4 - v23;
+    let v27 = v24 / p2;
+    let v28 = v25 / p3;
+    let v29 = v26 / p4;
+    let v30 = 2.0 / p6;
+    let v31 = abs(v27);
+    let v32 = hf_lib_pow(v31, v30);
+    let v33 = abs(v28);
+    let v34 = hf_lib_pow(v33, v30);
+    let v35 = v32 + v34;
+    let v36 = p6 / p5;
+    let v37 = hf_lib_pow(v35, v36);
+    let v38 = 1.0 - v37;
+    let v39 = abs(v29);
+    let v40 = 2.0 / p5;
+    let v41 = hf_lib_pow(v39, v40);
+    let v42 = v38 - v41;
+    let v43 = select((-1111111100000.0), v42, v20);
+    return v43;
+}
+// object superell
+fn hf_obj0() -> f32 {
+    for (var i = 5u; i < 8u; i++) { hf_mem[i] = hf_nan(); }
+    hf_mem[5u] = (-6.0);
+    hf_mem[6u] = 0.0;
+    hf_mem[7u] = 0.0;
+    let t0: f32 = hf_superell(0u, 3u, 5u, 3u, 1.2, 1.2, 1.2, 0.2, 0.2);
+    let v0_box: f32 = t0;
+    hf_mem[5u] = (-3.0);
+    hf_mem[6u] = 0.0;
+    hf_mem[7u] = 0.0;
+    let t1: f32 = hf_superell(0u, 3u, 5u, 3u, 1.2, 1.2, 0.8, 1.0, 0.2);
+    let v1_cushion: f32 = t1;
+    hf_mem[5u] = 0.0;
+    hf_mem[6u] = 0.0;
+    hf_mem[7u] = 0.0;
+    let t2: f32 = hf_superell(0u, 3u, 5u, 3u, 1.2, 1.0, 1.3, 1.0, 1.0);
+    let v2_egg: f32 = t2;
+    hf_mem[5u] = 3.0;
+    hf_mem[6u] = 0.0;
+    hf_mem[7u] = 0.0;
+    let t3: f32 = hf_superell(0u, 3u, 5u, 3u, 1.3, 1.3, 1.3, 2.0, 2.0);
+    let v3_octa: f32 = t3;
+    hf_mem[5u] = 6.0;
+    hf_mem[6u] = 0.0;
+    hf_mem[7u] = 0.0;
+    let t4: f32 = hf_superell(0u, 3u, 5u, 3u, 1.3, 1.3, 1.3, 3.0, 3.0);
+    let v4_star: f32 = t4;
+    let t5: f32 = hf_union(v0_box, v1_cushion);
+    let t6: f32 = hf_union(t5, v2_egg);
+    let t7: f32 = hf_union(t6, v3_octa);
+    let t8: f32 = hf_union(t7, v4_star);
+    return t8;
+}
+
+fn hf_model(p: vec3<f32>) -> f32 {
+    hf_status = 0u;
+    hf_mem[0u] = p[0];
+    hf_mem[1u] = p[1];
+    hf_mem[2u] = p[2];
+    hf_mem[3u] = hf_param(0u);
+    hf_mem[4u] = 0.0;
+    return hf_obj0();
+}
+

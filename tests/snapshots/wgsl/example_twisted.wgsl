@@ -1,0 +1,142 @@
+const HF_MEM_SIZE: u32 = 14u;
+// (shaders/prelude.wgsl)
+// R-intersection with ALPHA = 0: p + q − sqrt(p² + q²), through the prelude's cancellation-free form (a
+// block's slab products span many orders of magnitude far from the block). The library drops ALPHA
+// exactly, so unlike the language's `&` an infinite operand gives the IEEE value of the plain form
+// (−inf for a −inf operand), as the f64 library does.
+fn hf_lib_r_int(p: f32, q: f32) -> f32 {
+    if !hf_rfinite(p, q) {
+        return p + q - sqrt(p * p + q * q);
+    }
+    return hf_inter(p, q);
+}
+// hfBlock (printed from src/library)
+fn hf_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32, p3: f32, p4: f32) -> f32 {
+    let v1 = p0_len == 3u;
+    let v2 = hf_at(p0, p0_len, 0u);
+    let v3 = hf_at(p0, p0_len, 1u);
+    let v4 = hf_at(p0, p0_len, 2u);
+    let v5 = p2 < 0.0;
+    let v6 = p3 < 0.0;
+    let v7 = v5 || v6;
+    let v8 = p4 < 0.0;
+    let v9 = v7 || v8;
+    let v10 = !v9;
+    let v11 = v1 && v10;
+    let v12 = hf_at(p1, p1_len, 0u);
+    let v13 = hf_at(p1, p1_len, 1u);
+    let v14 = hf_at(p1, p1_len, 2u);
+    let v15 = v2 - v12;
+    let v16 = v12 + p2;
+    let v17 = v16 - v2;
+    let v18 = v15 * v17;
+    let v19 = v3 - v13;
+    let v20 = v13 + p3;
+    let v21 = v20 - v3;
+    let v22 = v19 * v21;
+    let v23 = v4 - v14;
+    let v24 = v14 + p4;
+    let v25 = v24 - v4;
+    let v26 = v23 * v25;
+    let v27 = hf_lib_r_int(v18, v22);
+    let v28 = hf_lib_r_int(v27, v26);
+    let v29 = select((-1111111100000.0), v28, v11);
+    return v29;
+}
+// hfRotate3DZ (printed from src/library)
+fn hf_rotate3d_z(p0: u32, p0_len: u32, p1: f32) -> f32 {
+    let v1 = hf_at(p0, p0_len, 0u);
+    let v2 = hf_at(p0, p0_len, 1u);
+    let v3 = hf_at(p0, p0_len, 2u);
+    let v4 = cos(p1);
+    let v5 = sin(p1);
+    let v6 = v1 * v4;
+    let v7 = v2 * v5;
+    let v8 = v6 + v7;
+    let v9 = -v1;
+    let v10 = v9 * v5;
+    let v11 = v2 * v4;
+    let v12 = v10 + v11;
+    hf_set(p0, p0_len, 0u, v8);
+    hf_set(p0, p0_len, 1u, v12);
+    hf_set(p0, p0_len, 2u, v3);
+    return 1.0;
+}
+// hfTwistZ (printed from src/library)
+fn hf_twist_z(p0: u32, p0_len: u32, p1: f32, p2: f32, p3: f32, p4: f32) -> f32 {
+    let v1 = hf_at(p0, p0_len, 0u);
+    let v2 = hf_at(p0, p0_len, 1u);
+    let v3 = hf_at(p0, p0_len, 2u);
+    let v4 = v3 - p1;
+    let v5 = p2 - p1;
+    let v6 = v4 / v5;
+    let v7 = 1.0 - v6;
+    let v8 = v7 * p3;
+    let v9 = v6 * p4;
+    let v10 = v8 + v9;
+    let v11 = cos(v10);
+    let v12 = sin(v10);
+    let v13 = v1 * v11;
+    let v14 = v2 * v12;
+    let v15 = v13 + v14;
+    let v16 = -v1;
+    let v17 = v16 * v12;
+    let v18 = v2 * v11;
+    let v19 = v17 + v18;
+    hf_set(p0, p0_len, 0u, v15);
+    hf_set(p0, p0_len, 1u, v19);
+    hf_set(p0, p0_len, 2u, v3);
+    return 1.0;
+}
+// object twisted
+fn hf_obj0() -> f32 {
+    for (var i = 5u; i < 14u; i++) { hf_mem[i] = hf_nan(); }
+    var v0_q: f32 = hf_nan();
+    let t0: f32 = hf_mem[0u];
+    hf_mem[5u] = t0;
+    let t1: f32 = hf_mem[1u];
+    hf_mem[6u] = t1;
+    let t2: f32 = hf_mem[2u];
+    hf_mem[7u] = t2;
+    let t3: f32 = hf_twist_z(5u, 3u, 0.5, 5.5, 0.0, 3.141593);
+    v0_q = t3;
+    let t4: f32 = hf_mem[5u];
+    hf_mem[8u] = t4;
+    let t5: f32 = hf_mem[6u];
+    hf_mem[9u] = t5;
+    let t6: f32 = hf_mem[7u];
+    hf_mem[10u] = t6;
+    let t7: f32 = hf_rotate3d_z(8u, 3u, 0.785398);
+    v0_q = t7;
+    hf_mem[11u] = (-0.6);
+    hf_mem[12u] = (-0.6);
+    hf_mem[13u] = 0.4;
+    let t8: f32 = hf_block(8u, 3u, 11u, 3u, 1.2, 1.2, 5.2);
+    let t9: f32 = hf_block(5u, 3u, 11u, 3u, 1.2, 1.2, 5.2);
+    let t10: f32 = hf_union(t9, t8);
+    let v1_shaft: f32 = t10;
+    hf_mem[11u] = (-1.3);
+    hf_mem[12u] = (-1.3);
+    hf_mem[13u] = 0.0;
+    let t11: f32 = hf_block(0u, 3u, 11u, 3u, 2.6, 2.6, 0.5);
+    let v2_plinth: f32 = t11;
+    hf_mem[11u] = (-1.1);
+    hf_mem[12u] = (-1.1);
+    hf_mem[13u] = 5.5;
+    let t12: f32 = hf_block(0u, 3u, 11u, 3u, 2.2, 2.2, 0.5);
+    let v3_capital: f32 = t12;
+    let t13: f32 = hf_union(v2_plinth, v1_shaft);
+    let t14: f32 = hf_union(t13, v3_capital);
+    return t14;
+}
+
+fn hf_model(p: vec3<f32>) -> f32 {
+    hf_status = 0u;
+    hf_mem[0u] = p[0];
+    hf_mem[1u] = p[1];
+    hf_mem[2u] = p[2];
+    hf_mem[3u] = hf_param(0u);
+    hf_mem[4u] = 0.0;
+    return hf_obj0();
+}
+

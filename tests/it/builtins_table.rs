@@ -91,3 +91,40 @@ fn every_table_entry_parses_lowers_and_evaluates() {
         assert!(!v.is_nan(), "{} gave NaN\n{text}", f.name);
     }
 }
+
+/// Every entry is either written once over the number trait (`library::generic`) or one of the twins
+/// that ARCHITECTURE.md lists under "Twins"; each listed library twin has its hand-written WGSL, and
+/// no generic function has any.
+#[test]
+fn every_entry_is_generic_or_a_listed_twin() {
+    let arch =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/ARCHITECTURE.md")).unwrap();
+    let start = arch
+        .find("### Twins")
+        .expect("ARCHITECTURE.md has a Twins section");
+    let section = &arch[start..];
+    let section = &section[..section[3..].find("\n#").map_or(section.len(), |i| i + 3)];
+    // The names in backticks.
+    let listed: Vec<&str> = section.split('`').skip(1).step_by(2).collect();
+    let hand_written = hypercast::codegen::wgsl::hand_written_functions();
+    let mut wrong = Vec::new();
+    for f in FUNCS {
+        let twin = listed.contains(&f.name);
+        let generic = hypercast::library::generic(f.func);
+        if twin == generic {
+            wrong.push(format!(
+                "{}: generic {generic}, listed as a twin {twin}",
+                f.name
+            ));
+        }
+        let wgsl_section = hand_written.contains(&f.name);
+        if f.group != Group::Math && wgsl_section != twin {
+            wrong.push(format!(
+                "{}: hand-written WGSL {wgsl_section}, twin {twin}",
+                f.name
+            ));
+        }
+    }
+    assert!(listed.len() >= 5, "{listed:?}");
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}

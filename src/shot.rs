@@ -5,7 +5,7 @@
 //! one rendered headless with the flags in its `hypercast:command` chunk are the same pixels.
 
 use crate::ir::Program;
-use crate::render::{Frame, Gpu, ModelPipeline, RenderError};
+use crate::render::{Frame, Gpu, ModeData, ModelPipeline, RenderError};
 use crate::roots;
 use crate::scene::{Mode, Settings};
 use crate::span::Span;
@@ -55,7 +55,8 @@ pub fn render_mode(
                 let start = Instant::now();
                 let t = roots::encode(&roots::depths(&solver, s));
                 let ms = start.elapsed().as_secs_f64() * 1e3;
-                (gpu.render_exact(pipeline, s, &t, frames)?, Some(ms))
+                let data = ModeData::PixelDepths(&t);
+                (gpu.render_mode(pipeline, s, mode, data, frames)?, Some(ms))
             } else {
                 let words = solver.pack(s.bbox.center()).ok_or_else(|| ShotError::Unavailable {
                     mode,
@@ -65,7 +66,8 @@ pub fn render_mode(
                         roots::solve::PROCEDURAL_WORDS
                     ),
                 })?;
-                (gpu.render_procedural(pipeline, s, &words, frames)?, None)
+                let data = ModeData::Words(&words);
+                (gpu.render_mode(pipeline, s, mode, data, frames)?, None)
             }
         }
     };

@@ -679,11 +679,7 @@ fn pane(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) -> Op
 }
 
 fn mode_title(m: Mode) -> &'static str {
-    match m {
-        Mode::General => "general",
-        Mode::Exact => "exact roots",
-        Mode::Procedural => "procedural roots",
-    }
+    crate::render::ModeSpec::of(m).title
 }
 
 /// The character index of a byte offset (egui's cursors count characters).

@@ -11,8 +11,8 @@ use hypercast::cpu_render;
 use hypercast::eval::{EvalOptions, Evaluator, Tape};
 use hypercast::hyperfun::{compile, Options};
 use hypercast::ir::Program;
-use hypercast::render;
-use hypercast::scene::{self, Aabb, Camera, Settings};
+use hypercast::render::{self, ModeData};
+use hypercast::scene::{self, Aabb, Camera, Mode, Settings};
 use std::path::PathBuf;
 
 /// The model's `@bbox`, or else a box fitted to where F >= 0 on a coarse grid of [-10,10]³ (corpus models
@@ -317,8 +317,9 @@ fn exact_and_general_modes_agree_on_every_qualifying_model() {
         for (backend, gpu) in &gpus {
             let pipeline = gpu.pipeline(&model).unwrap();
             // The exact-mode image itself, shaded on the GPU.
+            let t = hypercast::roots::encode(&exact);
             let ex = gpu
-                .render_exact(&pipeline, &s, &hypercast::roots::encode(&exact), 1)
+                .render_mode(&pipeline, &s, Mode::Exact, ModeData::PixelDepths(&t), 1)
                 .unwrap();
             assert_eq!(
                 ex.count(render::HIT),
@@ -391,8 +392,9 @@ fn procedural_solution_is_within_1e_4_of_the_exact_roots() {
         let words = solver.pack(bbox.center()).unwrap();
         let model = wgsl::generate(&program);
         for (backend, gpu) in &gpus {
+            let pipeline = gpu.pipeline(&model).unwrap();
             let f = gpu
-                .render_procedural(&gpu.pipeline(&model).unwrap(), &s, &words, 1)
+                .render_mode(&pipeline, &s, Mode::Procedural, ModeData::Words(&words), 1)
                 .unwrap();
             let mut worst = 0.0f64;
             let mut hits = 0;

@@ -6,7 +6,7 @@ use crate::common;
 use hypercast::builtins::{Group, FUNCS};
 use hypercast::codegen::{self, wgsl};
 use hypercast::hyperfun::{compile, Options};
-use hypercast::render::RAYCAST;
+use hypercast::render::raycast;
 use std::path::PathBuf;
 
 fn models() -> Vec<PathBuf> {
@@ -47,7 +47,7 @@ fn every_model_yields_wgsl_that_naga_validates() {
             // With the numbers in the text, and lifted into the constants block.
             let lifted = wgsl::generate_lifted(&program);
             for model in std::iter::once(wgsl::generate(&program)).chain(lifted) {
-                let source = format!("{}{RAYCAST}", model.source);
+                let source = format!("{}{}", model.source, raycast());
                 checked += 1;
                 if let Err(e) = codegen::validate(&source) {
                     failures.push(format!("{} ({object}):\n{}", path.display(), e.message));
@@ -106,7 +106,7 @@ fn hyperfun_names_never_reach_wgsl_unprefixed() {
         .program
         .expect("compiles");
     let model = wgsl::generate(&program);
-    codegen::validate(&format!("{}{RAYCAST}", model.source)).unwrap();
+    codegen::validate(&format!("{}{}", model.source, raycast())).unwrap();
     // The names appear only behind our prefixes.
     for name in ["let", "var", "return", "f32", "vec3", "struct"] {
         assert!(
@@ -132,7 +132,7 @@ fn a_rejected_shader_is_reported_at_the_hyperfun_line() {
     let mut broken = model.clone();
     broken.source = broken.source.replacen("hf_sqrt(t", "hf_sqrt_missing(t", 1);
     assert_ne!(broken.source, model.source);
-    let err = codegen::validate(&format!("{}{RAYCAST}", broken.source)).unwrap_err();
+    let err = codegen::validate(&format!("{}{}", broken.source, raycast())).unwrap_err();
     let d = codegen::diagnostic(&broken, &err);
     let lc = hypercast::diag::LineIndex::new(text).line_col(text, d.span.start);
     assert_eq!(lc.line, 3, "{d:?}");
@@ -216,4 +216,57 @@ fn printed_library_functions_are_as_reviewed() {
         "a twin is not printed"
     );
     assert!(errors.is_empty(), "{}", errors.join("\n"));
+}
+
+/// The bindings the shaders declare are the ones the render module names (`render::modes`,
+/// `render::SHADE_INPUTS`), and each mode's entry point is there: naga reads them back.
+#[test]
+fn shader_bindings_and_entry_points_are_the_named_ones() {
+    use hypercast::render::modes::{CONSTANTS, PARAMS, SPECS};
+    fn bindings(source: &str) -> (naga::Module, Vec<(String, u32)>) {
+        let module = naga::front::wgsl::parse_str(source).unwrap();
+        let mut b: Vec<(String, u32)> = module
+            .global_variables
+            .iter()
+            .filter_map(|(_, g)| Some((g.name.clone()?, g.binding.as_ref()?.binding)))
+            .collect();
+        b.sort();
+        (module, b)
+    }
+    let sorted = |mut v: Vec<(String, u32)>| {
+        v.sort();
+        v
+    };
+    let program = compile(
+        "m(x[3], a[1]) { m = hfSphere(x, a, 1.5); }",
+        &Options::default(),
+    )
+    .program
+    .unwrap();
+    let lifted = wgsl::generate_lifted(&program).expect("a sphere has numbers to lift");
+    let (module, got) = bindings(&format!("{}{}", lifted.source, raycast()));
+    let want = sorted(
+        [PARAMS, CONSTANTS]
+            .into_iter()
+            .chain(SPECS.iter().filter_map(|s| s.input.map(|i| i.binding())))
+            .map(|b| (b.name.to_string(), b.index))
+            .collect(),
+    );
+    assert_eq!(got, want);
+    for spec in &SPECS {
+        assert!(
+            module.entry_points.iter().any(|e| e.name == spec.entry),
+            "{} has no entry point {}",
+            spec.mode.name(),
+            spec.entry
+        );
+    }
+    let (_, shade) = bindings(hypercast::render::SHADE);
+    let want = sorted(
+        std::iter::once(PARAMS)
+            .chain(hypercast::render::SHADE_INPUTS.iter().map(|(_, b)| *b))
+            .map(|b| (b.name.to_string(), b.index))
+            .collect(),
+    );
+    assert_eq!(shade, want);
 }

@@ -1,0 +1,123 @@
+//! Opening a GPU: the adapter, the device, and the errors every GPU call can return.
+
+use crate::diag::Diagnostic;
+use std::sync::{Arc, Mutex, OnceLock};
+
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    #[error("no GPU adapter was found ({0}); on Linux without a GPU, install Mesa's software drivers (lavapipe: `mesa-vulkan-drivers`, or llvmpipe through EGL)")]
+    NoAdapter(String),
+    #[error("the GPU device could not be opened: {0}")]
+    Device(String),
+    #[error("the generated shader was rejected: {}", .0.message)]
+    Shader(Box<Diagnostic>),
+    #[error("GPU error: {0}")]
+    Gpu(String),
+    #[error("{0}")]
+    Settings(String),
+}
+
+/// An opened GPU.
+#[derive(Debug)]
+pub struct Gpu {
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    pub info: wgpu::AdapterInfo,
+    /// The shading pass, built on the first frame.
+    pub(super) shade: OnceLock<super::pipelines::Shade>,
+    pub(super) building_shade: Mutex<()>,
+}
+
+/// The value in `cell`, built at most once however many threads ask for it at the same time: `build` runs
+/// under `lock`, and a failed build leaves the cell empty for the next caller.
+pub(super) fn build_once<'a, T>(
+    cell: &'a OnceLock<T>,
+    lock: &Mutex<()>,
+    build: impl FnOnce() -> Result<T, RenderError>,
+) -> Result<&'a T, RenderError> {
+    if let Some(done) = cell.get() {
+        return Ok(done);
+    }
+    let _guard = lock.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(done) = cell.get() {
+        return Ok(done);
+    }
+    let made = build()?;
+    Ok(cell.get_or_init(|| made))
+}
+
+/// Waits for the GPU. On the GL backend a long frame makes a blocking poll time out: keep waiting.
+pub(super) fn wait(device: &wgpu::Device) -> Result<(), RenderError> {
+    for _ in 0..1000 {
+        match device.poll(wgpu::PollType::Wait {
+            submission_index: None,
+            timeout: None,
+        }) {
+            Ok(_) => return Ok(()),
+            Err(wgpu::PollError::Timeout) => continue,
+            Err(e) => return Err(RenderError::Gpu(e.to_string())),
+        }
+    }
+    Err(RenderError::Gpu("the GPU did not finish the frame".into()))
+}
+
+/// Which wgpu backend to open.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Backend {
+    /// Whatever `WGPU_BACKEND` names, else Vulkan or GL.
+    Any,
+    Vulkan,
+    Gl,
+}
+
+impl Gpu {
+    /// Opens the first adapter wgpu finds, on the backends `WGPU_BACKEND` names (default: Vulkan and GL).
+    pub fn new() -> Result<Gpu, RenderError> {
+        Gpu::open(Backend::Any)
+    }
+
+    pub fn open(backend: Backend) -> Result<Gpu, RenderError> {
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+        desc.backends = match backend {
+            Backend::Any => {
+                wgpu::Backends::from_env().unwrap_or(wgpu::Backends::VULKAN | wgpu::Backends::GL)
+            }
+            Backend::Vulkan => wgpu::Backends::VULKAN,
+            Backend::Gl => wgpu::Backends::GL,
+        };
+        let instance = wgpu::Instance::new(desc);
+        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::HighPerformance,
+            ..Default::default()
+        }))
+        .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
+        let info = adapter.get_info();
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("hypercast"),
+            required_limits: wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits()),
+            ..Default::default()
+        }))
+        .map_err(|e| RenderError::Device(e.to_string()))?;
+        Ok(Gpu::shared(device, queue, info))
+    }
+
+    /// A device someone else opened (the IDE's window, so that the panes and egui share one device).
+    pub fn shared(device: wgpu::Device, queue: wgpu::Queue, info: wgpu::AdapterInfo) -> Gpu {
+        // The default handler panics; a GPU error must never take the process down.
+        device.on_uncaptured_error(Arc::new(|e: wgpu::Error| {
+            eprintln!("hypercast: uncaptured GPU error: {e}");
+        }));
+        Gpu {
+            device,
+            queue,
+            info,
+            shade: OnceLock::new(),
+            building_shade: Mutex::new(()),
+        }
+    }
+
+    /// `vulkan` or `gl`, as wgpu names its backends.
+    pub fn backend(&self) -> String {
+        self.info.backend.to_string().to_lowercase()
+    }
+}

@@ -1,0 +1,500 @@
+//! A frame: its targets, each declared once, drawing one mode's pass and the shading pass into them,
+//! and reading them back.
+
+use super::device::{wait, Gpu, RenderError};
+use super::modes::{Binding, Input, ModeData, ModeSpec, CONSTANTS, PARAMS};
+use super::pipelines::{ModelPipeline, Shade};
+use super::MAX_SIZE;
+use crate::scene::{Mode, Settings};
+use std::sync::Arc;
+use std::time::Instant;
+
+/// What one render produced, row by row from the top.
+#[derive(Clone, Debug)]
+pub struct Frame {
+    pub width: u32,
+    pub height: u32,
+    pub rgba: Vec<u8>,
+    /// Distance to the first hit along the unit direction; +inf for a miss.
+    pub depth: Vec<f32>,
+    /// F evaluations per pixel.
+    pub evals: Vec<u32>,
+    /// Per pixel: bit 0 hit, bit 1 a non-finite F was seen, bit 2 a loop hit its cap.
+    pub flags: Vec<u32>,
+    /// Wall time of each frame, submission to completion (of a frame shaded again: those of its trace).
+    pub frame_ms: Vec<f64>,
+    /// For a frame shaded again ([`Gpu::reshade`]), the wall time of that shading pass.
+    pub reshaded_ms: Option<f64>,
+    /// What the model's pass left on the GPU, for [`Gpu::reshade`]; `None` for frames made elsewhere.
+    pub traced: Option<Arc<Traced>>,
+}
+
+/// The model pass's targets of a frame, and the settings it was traced with.
+#[derive(Debug)]
+pub struct Traced {
+    surface: wgpu::Texture,
+    stats: wgpu::Texture,
+    settings: Settings,
+}
+
+impl Frame {
+    /// Whether [`Gpu::reshade`] can give this frame the look of `s`.
+    pub fn can_reshade(&self, s: &Settings) -> bool {
+        self.traced
+            .as_ref()
+            .is_some_and(|t| t.settings.same_geometry(s))
+    }
+
+    pub fn count(&self, bit: u32) -> usize {
+        self.flags.iter().filter(|f| *f & bit != 0).count()
+    }
+
+    pub fn median_frame_ms(&self) -> f64 {
+        let mut v = self.frame_ms.clone();
+        v.sort_by(f64::total_cmp);
+        v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+    }
+
+    pub fn mean_evals(&self) -> f64 {
+        self.evals.iter().map(|&e| f64::from(e)).sum::<f64>() / self.evals.len().max(1) as f64
+    }
+}
+
+pub const HIT: u32 = 1;
+pub const NON_FINITE: u32 = 2;
+pub const LOOP_CAP: u32 = 4;
+
+/// A render target: its format and its bytes per pixel when read back.
+#[derive(Clone, Copy, Debug)]
+pub struct Target {
+    pub label: &'static str,
+    pub format: wgpu::TextureFormat,
+    pub bytes_per_pixel: u32,
+}
+
+/// The model pass's first output (location 0): the normal's bits and the hit.
+pub(super) const SURFACE: Target = Target {
+    label: "surface",
+    format: wgpu::TextureFormat::Rgba32Uint,
+    bytes_per_pixel: 16,
+};
+/// The model pass's second output (location 1): evaluations, flags, depth; read back.
+pub(super) const STATS: Target = Target {
+    label: "stats",
+    format: wgpu::TextureFormat::Rgba32Uint,
+    bytes_per_pixel: 16,
+};
+/// The shading pass's output; read back.
+pub(super) const COLOUR: Target = Target {
+    label: "colour",
+    format: wgpu::TextureFormat::Rgba8Unorm,
+    bytes_per_pixel: 4,
+};
+/// What the shading pass reads, and where (`shaders/shade.wgsl`).
+pub const SHADE_INPUTS: [(Target, Binding); 2] = [
+    (
+        SURFACE,
+        Binding {
+            name: "surface_t",
+            index: 1,
+        },
+    ),
+    (
+        STATS,
+        Binding {
+            name: "stats_t",
+            index: 2,
+        },
+    ),
+];
+
+/// A mode's own input, made for one frame.
+enum Owned {
+    View(wgpu::TextureView),
+    Buffer(wgpu::Buffer),
+}
+
+/// A colour attachment cleared at the start of its pass.
+fn attach(view: &wgpu::TextureView) -> Option<wgpu::RenderPassColorAttachment<'_>> {
+    Some(wgpu::RenderPassColorAttachment {
+        view,
+        depth_slice: None,
+        resolve_target: None,
+        ops: wgpu::Operations {
+            load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+            store: wgpu::StoreOp::Store,
+        },
+    })
+}
+
+/// Records one pass of the full-screen triangle.
+fn full_screen_pass(
+    enc: &mut wgpu::CommandEncoder,
+    label: &str,
+    attachments: &[Option<wgpu::RenderPassColorAttachment>],
+    pipeline: &wgpu::RenderPipeline,
+    bind: &wgpu::BindGroup,
+) {
+    let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: attachments,
+        depth_stencil_attachment: None,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    });
+    pass.set_pipeline(pipeline);
+    pass.set_bind_group(0, bind, &[]);
+    pass.draw(0..3, 0..1);
+}
+
+impl Gpu {
+    /// Renders `frames` frames (at least one) in general mode and reads the last one back.
+    pub fn render(
+        &self,
+        p: &ModelPipeline,
+        s: &Settings,
+        frames: u32,
+    ) -> Result<Frame, RenderError> {
+        self.render_mode(p, s, Mode::General, ModeData::None, frames)
+    }
+
+    /// Renders `frames` frames (at least one) in `mode`, with the data its [`Input`] needs, and reads the
+    /// last one back.
+    pub fn render_mode(
+        &self,
+        p: &ModelPipeline,
+        s: &Settings,
+        mode: Mode,
+        data: ModeData,
+        frames: u32,
+    ) -> Result<Frame, RenderError> {
+        let max = self.device.limits().max_texture_dimension_2d.min(MAX_SIZE);
+        if s.width == 0 || s.height == 0 || s.width > max || s.height > max {
+            return Err(RenderError::Settings(format!(
+                "the image size {}x{} is out of range: each side must be 1 to {max}",
+                s.width, s.height
+            )));
+        }
+        let spec = ModeSpec::of(mode);
+        let size = wgpu::Extent3d {
+            width: s.width,
+            height: s.height,
+            depth_or_array_layers: 1,
+        };
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let uniform = self.params_buffer(s);
+        let input = self.mode_input(spec, data, size)?;
+        let mut entries = vec![wgpu::BindGroupEntry {
+            binding: PARAMS.index,
+            resource: uniform.as_entire_binding(),
+        }];
+        if let Some((b, owned)) = &input {
+            entries.push(wgpu::BindGroupEntry {
+                binding: b.index,
+                resource: match owned {
+                    Owned::View(v) => wgpu::BindingResource::TextureView(v),
+                    Owned::Buffer(buf) => buf.as_entire_binding(),
+                },
+            });
+        }
+        // A lifted model's numbers go with every mode's own bindings.
+        if let Some(c) = &p.constants {
+            entries.push(wgpu::BindGroupEntry {
+                binding: CONSTANTS.index,
+                resource: c.as_entire_binding(),
+            });
+        }
+        let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some(spec.entry),
+            layout: &p.layouts[mode as usize],
+            entries: &entries,
+        });
+        let pipeline = self.mode_pipeline(p, mode)?;
+        let shade = self.shade()?;
+        let texture = |t: Target, usage| self.target(size, t, usage);
+        let read_back = wgpu::TextureUsages::COPY_SRC;
+        let shaded = wgpu::TextureUsages::TEXTURE_BINDING;
+        let surface = texture(SURFACE, shaded);
+        let stats = texture(STATS, read_back | shaded);
+        let colour = texture(COLOUR, read_back);
+        let view = |t: &wgpu::Texture| t.create_view(&Default::default());
+        let (surface_view, colour_view, stats_view) = (view(&surface), view(&colour), view(&stats));
+        let mut frame_ms = Vec::new();
+        for _ in 0..frames.max(1) {
+            let start = Instant::now();
+            let mut enc = self.device.create_command_encoder(&Default::default());
+            full_screen_pass(
+                &mut enc,
+                "hypercast raycast",
+                &[attach(&surface_view), attach(&stats_view)],
+                pipeline,
+                &bind,
+            );
+            self.shade_pass(
+                &mut enc,
+                shade,
+                &uniform,
+                [&surface_view, &stats_view],
+                &colour_view,
+            );
+            self.queue.submit([enc.finish()]);
+            wait(&self.device)?;
+            frame_ms.push(start.elapsed().as_secs_f64() * 1e3);
+        }
+        let mut read = self
+            .read_back(
+                &[(colour, COLOUR), (stats.clone(), STATS)],
+                s.width,
+                s.height,
+            )?
+            .into_iter();
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(e.to_string()));
+        }
+        let (rgba, stats_bytes) = (
+            read.next().unwrap_or_default(),
+            read.next().unwrap_or_default(),
+        );
+        // Byte vectors need not be 4-aligned, so decode rather than cast.
+        let words: Vec<u32> = stats_bytes
+            .chunks_exact(4)
+            .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+            .collect();
+        let depth: Vec<f32> = words
+            .chunks_exact(4)
+            .map(|p| f32::from_bits(p[2]))
+            .map(|d| if d < 0.0 { f32::INFINITY } else { d })
+            .collect();
+        Ok(Frame {
+            width: s.width,
+            height: s.height,
+            rgba,
+            depth,
+            evals: words.iter().step_by(4).copied().collect(),
+            flags: words.iter().skip(1).step_by(4).copied().collect(),
+            frame_ms,
+            reshaded_ms: None,
+            traced: Some(Arc::new(Traced {
+                surface,
+                stats,
+                settings: s.clone(),
+            })),
+        })
+    }
+
+    /// The mode's own input for one frame, from `data`; an error when `data` is not what the mode reads.
+    fn mode_input(
+        &self,
+        spec: &ModeSpec,
+        data: ModeData,
+        size: wgpu::Extent3d,
+    ) -> Result<Option<(Binding, Owned)>, RenderError> {
+        let mode = spec.mode.name();
+        Ok(match (spec.input, data) {
+            (None, ModeData::None) => None,
+            (Some(Input::PixelDepths(b)), ModeData::PixelDepths(t)) => {
+                if t.len() != (size.width * size.height) as usize {
+                    return Err(RenderError::Settings(format!(
+                        "{} depths for a {}x{} image",
+                        t.len(),
+                        size.width,
+                        size.height
+                    )));
+                }
+                let tex = wgpu::util::DeviceExt::create_texture_with_data(
+                    &self.device,
+                    &self.queue,
+                    &wgpu::TextureDescriptor {
+                        label: Some(b.name),
+                        size,
+                        mip_level_count: 1,
+                        sample_count: 1,
+                        dimension: wgpu::TextureDimension::D2,
+                        format: wgpu::TextureFormat::R32Float,
+                        usage: wgpu::TextureUsages::TEXTURE_BINDING,
+                        view_formats: &[],
+                    },
+                    wgpu::util::TextureDataOrder::LayerMajor,
+                    bytemuck::cast_slice(t),
+                );
+                Some((b, Owned::View(tex.create_view(&Default::default()))))
+            }
+            (Some(Input::Words(b, max)), ModeData::Words(words)) => {
+                if words.len() > max {
+                    return Err(RenderError::Settings(format!(
+                        "the model is too large for the {mode} solver"
+                    )));
+                }
+                let mut block = vec![[0.0f32; 4]; max];
+                block[..words.len()].copy_from_slice(words);
+                let buf = wgpu::util::DeviceExt::create_buffer_init(
+                    &self.device,
+                    &wgpu::util::BufferInitDescriptor {
+                        label: Some(b.name),
+                        contents: bytemuck::cast_slice(&block),
+                        usage: wgpu::BufferUsages::UNIFORM,
+                    },
+                );
+                Some((b, Owned::Buffer(buf)))
+            }
+            (_, data) => {
+                return Err(RenderError::Settings(format!(
+                    "{mode} mode reads {:?}, not {data:?}",
+                    spec.input
+                )))
+            }
+        })
+    }
+
+    /// Shades a frame again with other lights, material or background, without tracing it again: the
+    /// shading pass alone, over the surface and statistics that `frame`'s render left on the GPU. Every
+    /// other setting must be the one the frame was traced with ([`Settings::same_geometry`]).
+    pub fn reshade(&self, frame: Frame, s: &Settings) -> Result<Frame, RenderError> {
+        let traced = frame
+            .traced
+            .as_ref()
+            .filter(|_| frame.can_reshade(s))
+            .ok_or_else(|| {
+                RenderError::Settings("the frame was traced with other settings".into())
+            })?;
+        let shade = self.shade()?;
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let uniform = self.params_buffer(s);
+        let colour = self.target(traced.surface.size(), COLOUR, wgpu::TextureUsages::COPY_SRC);
+        let view = |t: &wgpu::Texture| t.create_view(&Default::default());
+        let start = Instant::now();
+        let mut enc = self.device.create_command_encoder(&Default::default());
+        self.shade_pass(
+            &mut enc,
+            shade,
+            &uniform,
+            [&view(&traced.surface), &view(&traced.stats)],
+            &view(&colour),
+        );
+        self.queue.submit([enc.finish()]);
+        wait(&self.device)?;
+        let reshaded_ms = Some(start.elapsed().as_secs_f64() * 1e3);
+        let rgba = self
+            .read_back(&[(colour, COLOUR)], s.width, s.height)?
+            .pop()
+            .unwrap_or_default();
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(e.to_string()));
+        }
+        Ok(Frame {
+            rgba,
+            reshaded_ms,
+            ..frame
+        })
+    }
+
+    /// Records the shading pass: `inputs` (surface, statistics) in, `colour` out.
+    fn shade_pass(
+        &self,
+        enc: &mut wgpu::CommandEncoder,
+        shade: &Shade,
+        uniform: &wgpu::Buffer,
+        inputs: [&wgpu::TextureView; 2],
+        colour: &wgpu::TextureView,
+    ) {
+        let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("hypercast shade"),
+            layout: &shade.layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: PARAMS.index,
+                    resource: uniform.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: SHADE_INPUTS[0].1.index,
+                    resource: wgpu::BindingResource::TextureView(inputs[0]),
+                },
+                wgpu::BindGroupEntry {
+                    binding: SHADE_INPUTS[1].1.index,
+                    resource: wgpu::BindingResource::TextureView(inputs[1]),
+                },
+            ],
+        });
+        full_screen_pass(
+            enc,
+            "hypercast shade",
+            &[attach(colour)],
+            &shade.pipeline,
+            &bind,
+        );
+    }
+
+    /// A render target, with whatever else it is used for.
+    fn target(&self, size: wgpu::Extent3d, t: Target, usage: wgpu::TextureUsages) -> wgpu::Texture {
+        self.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some(t.label),
+            size,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: t.format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | usage,
+            view_formats: &[],
+        })
+    }
+
+    /// Copies textures (each with its target) back to the CPU, row by row from the top.
+    fn read_back(
+        &self,
+        textures: &[(wgpu::Texture, Target)],
+        width: u32,
+        height: u32,
+    ) -> Result<Vec<Vec<u8>>, RenderError> {
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
+        // Rows are padded to 256 bytes for the copy.
+        let mut enc = self.device.create_command_encoder(&Default::default());
+        let mut buffers = Vec::new();
+        for (t, target) in textures {
+            let bpp = target.bytes_per_pixel;
+            let row = (width * bpp).div_ceil(256) * 256;
+            let buf = self.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("hypercast readback"),
+                size: u64::from(row) * u64::from(height),
+                usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+                mapped_at_creation: false,
+            });
+            enc.copy_texture_to_buffer(
+                t.as_image_copy(),
+                wgpu::TexelCopyBufferInfo {
+                    buffer: &buf,
+                    layout: wgpu::TexelCopyBufferLayout {
+                        offset: 0,
+                        bytes_per_row: Some(row),
+                        rows_per_image: None,
+                    },
+                },
+                size,
+            );
+            buffers.push((buf, row, bpp));
+        }
+        self.queue.submit([enc.finish()]);
+        for (b, _, _) in &buffers {
+            b.slice(..).map_async(wgpu::MapMode::Read, |_| {});
+        }
+        wait(&self.device)?;
+        let read = |i: usize| -> Result<Vec<u8>, RenderError> {
+            let (b, row, bpp) = &buffers[i];
+            let data = b
+                .slice(..)
+                .get_mapped_range()
+                .map_err(|e| RenderError::Gpu(format!("reading the image back failed: {e}")))?;
+            let mut out = Vec::with_capacity((width * height * bpp) as usize);
+            for y in 0..height as usize {
+                let start = y * *row as usize;
+                out.extend_from_slice(&data[start..start + (width * bpp) as usize]);
+            }
+            Ok(out)
+        };
+        (0..buffers.len()).map(read).collect()
+    }
+}

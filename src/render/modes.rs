@@ -1,0 +1,134 @@
+//! The render modes as data. A mode is its row in [`SPECS`] and its WGSL entry point: everything that
+//! builds its pipeline, binds its inputs, names it in the UI and checks its shader reads the row.
+//!
+//! Every mode's pass leaves the same outputs (the surface and statistics targets of
+//! [`super::frame`]), so modes compare pixel for pixel and all share the one shading pass.
+
+use crate::scene::Mode;
+
+/// A binding of group 0, named as the WGSL declares it (a test reads the shaders back with naga).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Binding {
+    pub name: &'static str,
+    pub index: u32,
+}
+
+/// The uniform block of `common.wgsl`, in every pass.
+pub const PARAMS: Binding = Binding {
+    name: "P",
+    index: 0,
+};
+/// The model's numbers, for a model generated with them lifted (`codegen::wgsl::generate_lifted`).
+pub const CONSTANTS: Binding = Binding {
+    name: "hf_constants",
+    index: 4,
+};
+
+/// What a mode reads besides the uniform block.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    /// One f32 per pixel, as a texture.
+    PixelDepths(Binding),
+    /// At most this many vec4 words, as a uniform block.
+    Words(Binding, usize),
+}
+
+impl Input {
+    pub fn binding(self) -> Binding {
+        match self {
+            Input::PixelDepths(b) | Input::Words(b, _) => b,
+        }
+    }
+}
+
+/// One render mode.
+#[derive(Debug)]
+pub struct ModeSpec {
+    pub mode: Mode,
+    /// The fragment entry point of its pass.
+    pub entry: &'static str,
+    /// Its WGSL, after `common.wgsl` and `raycast.wgsl` (general mode's is `raycast.wgsl` itself).
+    pub shader: &'static str,
+    pub input: Option<Input>,
+    /// Built with the module, so that its errors are the model's compile errors; the others on first
+    /// use, because each costs a full driver compile on a software adapter.
+    pub eager: bool,
+    /// Its name in the IDE.
+    pub title: &'static str,
+}
+
+/// The modes, in the order of [`Mode`]'s variants.
+pub static SPECS: [ModeSpec; 3] = [
+    ModeSpec {
+        mode: Mode::General,
+        entry: "fs_main",
+        shader: "",
+        input: None,
+        eager: true,
+        title: "general",
+    },
+    ModeSpec {
+        mode: Mode::Exact,
+        entry: "fs_exact",
+        shader: include_str!("../../shaders/modes/exact.wgsl"),
+        input: Some(Input::PixelDepths(Binding {
+            name: "exact_t",
+            index: 1,
+        })),
+        eager: false,
+        title: "exact roots",
+    },
+    ModeSpec {
+        mode: Mode::Procedural,
+        entry: "fs_procedural",
+        shader: include_str!("../../shaders/modes/procedural.wgsl"),
+        input: Some(Input::Words(
+            Binding {
+                name: "PR",
+                index: 2,
+            },
+            crate::roots::solve::PROCEDURAL_WORDS,
+        )),
+        eager: false,
+        title: "procedural roots",
+    },
+];
+
+impl ModeSpec {
+    pub fn of(mode: Mode) -> &'static ModeSpec {
+        &SPECS[mode as usize]
+    }
+}
+
+/// A frame's data for its mode's [`Input`].
+#[derive(Clone, Copy, Debug)]
+pub enum ModeData<'a> {
+    None,
+    /// Row by row from the top (see [`crate::roots::encode`]).
+    PixelDepths(&'a [f32]),
+    /// The model packed by [`crate::roots::Solver::pack`].
+    Words(&'a [[f32; 4]]),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn specs_are_indexed_by_mode_and_name_distinct_entries_and_bindings() {
+        for (i, s) in SPECS.iter().enumerate() {
+            assert_eq!(s.mode as usize, i, "{:?}", s.mode);
+            assert_eq!(ModeSpec::of(s.mode).entry, s.entry);
+            assert!(s.eager == (s.mode == Mode::General));
+        }
+        assert_eq!(SPECS.len(), Mode::ALL.len());
+        let mut bindings: Vec<u32> = SPECS
+            .iter()
+            .filter_map(|s| s.input.map(|i| i.binding().index))
+            .chain([PARAMS.index, CONSTANTS.index])
+            .collect();
+        bindings.sort();
+        bindings.dedup();
+        assert_eq!(bindings.len(), 4, "each binding of the model pass once");
+    }
+}

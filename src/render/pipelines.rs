@@ -1,0 +1,287 @@
+//! A model's pipelines, one per render mode ([`super::modes::SPECS`]), and the shading pass, one per
+//! device.
+
+use super::device::{build_once, Gpu, RenderError};
+use super::frame::{COLOUR, SHADE_INPUTS, STATS, SURFACE};
+use super::modes::{Input, ModeSpec, CONSTANTS, PARAMS, SPECS};
+use super::uniforms::uniform_entry;
+use crate::codegen::{self, wgsl::ModelWgsl};
+use crate::scene::Mode;
+use std::sync::{Arc, Mutex, OnceLock};
+use std::time::Instant;
+
+/// The second pass of every frame: colour from the model pass's surface and statistics targets.
+#[derive(Debug)]
+pub(super) struct Shade {
+    pub pipeline: wgpu::RenderPipeline,
+    pub layout: wgpu::BindGroupLayout,
+}
+
+/// A model's compiled ray-casting pipelines.
+///
+/// The eager modes' pipelines (general mode) are built with the module; the others on their first use,
+/// because each costs a full shader compile on a software driver and most edits are looked at in one
+/// or two modes only.
+///
+/// A model generated with its numbers lifted ([`codegen::wgsl::generate_lifted`]) reads them from a
+/// uniform buffer; [`Gpu::with_constants`] gives the same shader another model's numbers, sharing the
+/// module and the lazily built pipelines.
+#[derive(Clone, Debug)]
+pub struct ModelPipeline {
+    module: wgpu::ShaderModule,
+    /// Per mode, in [`SPECS`] order: its bind group layout.
+    pub(super) layouts: Arc<Vec<wgpu::BindGroupLayout>>,
+    /// Per mode: its pipeline, once built.
+    modes: Arc<Vec<OnceLock<wgpu::RenderPipeline>>>,
+    /// Held while a lazy pipeline is built, so that a second thread waits for it instead of compiling
+    /// the same shader again.
+    building: Arc<Mutex<()>>,
+    /// The lifted numbers ([`CONSTANTS`]), for a model generated with them lifted.
+    pub(super) constants: Option<wgpu::Buffer>,
+    /// The model's WGSL, to tell whether a new version of the model needs a new pipeline at all.
+    model_source: String,
+    /// Size of the whole shader text.
+    pub wgsl_bytes: usize,
+    /// Shader module and eager pipeline creation.
+    pub create_ms: f64,
+}
+
+impl ModelPipeline {
+    /// Whether `model` compiles to this very shader (an edit to comments or layout, or one that sema
+    /// lowers to the same program), so that this pipeline can be kept.
+    pub fn same_shader(&self, model: &ModelWgsl) -> bool {
+        self.model_source == model.source
+    }
+
+    /// Whether this pipeline reads the model's numbers from a uniform buffer.
+    pub fn lifted(&self) -> bool {
+        self.constants.is_some()
+    }
+}
+
+impl Gpu {
+    /// Creates the model's shader module and its eager modes' pipelines; a shader naga rejects comes
+    /// back as a diagnostic at the HyperFun span its error maps to.
+    pub fn pipeline(&self, model: &ModelWgsl) -> Result<ModelPipeline, RenderError> {
+        let source = format!("{}{}", model.source, super::raycast());
+        let lifted = !model.constants.is_empty();
+        let start = Instant::now();
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        // SAFETY: naga's loop bounding is off because every loop in our shaders is bounded already: the
+        // ray caster's by uniforms, the model's `while` loops by an iteration cap (codegen), the library's
+        // by array lengths or clamped counts. Bounds checks stay on.
+        #[allow(unsafe_code)]
+        let module = unsafe {
+            self.device.create_shader_module_trusted(
+                wgpu::ShaderModuleDescriptor {
+                    label: Some("hypercast model"),
+                    source: wgpu::ShaderSource::Wgsl(source.as_str().into()),
+                },
+                wgpu::ShaderRuntimeChecks {
+                    force_loop_bounding: false,
+                    ..wgpu::ShaderRuntimeChecks::checked()
+                },
+            )
+        };
+        let layouts: Vec<wgpu::BindGroupLayout> = SPECS
+            .iter()
+            .map(|spec| self.mode_layout(spec, lifted))
+            .collect();
+        let modes: Vec<OnceLock<wgpu::RenderPipeline>> =
+            SPECS.iter().map(|_| OnceLock::new()).collect();
+        for (spec, cell) in SPECS.iter().zip(&modes).filter(|(s, _)| s.eager) {
+            let _ = cell.set(self.model_pass(&module, &layouts[spec.mode as usize], spec.entry));
+        }
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            // wgpu validated the shader with naga already; only a rejected one is validated again, for
+            // naga's error with its offset, which the source map turns into a HyperFun span (validating
+            // each shader twice cost 7 ms per edit of fdb_c1_gear.hf).
+            return Err(match codegen::validate(&source) {
+                Err(invalid) => RenderError::Shader(Box::new(codegen::diagnostic(model, &invalid))),
+                Ok(()) => RenderError::Gpu(e.to_string()),
+            });
+        }
+        Ok(ModelPipeline {
+            module,
+            layouts: Arc::new(layouts),
+            modes: Arc::new(modes),
+            building: Arc::new(Mutex::new(())),
+            constants: lifted.then(|| self.constants_buffer(&model.constants)),
+            model_source: model.source.clone(),
+            wgsl_bytes: source.len(),
+            create_ms: start.elapsed().as_secs_f64() * 1e3,
+        })
+    }
+
+    /// A mode's bind group layout: the uniform block, the mode's own input, and a lifted model's numbers.
+    fn mode_layout(&self, spec: &ModeSpec, lifted: bool) -> wgpu::BindGroupLayout {
+        let mut entries = vec![uniform_entry(PARAMS)];
+        match spec.input {
+            Some(Input::PixelDepths(b)) => entries.push(wgpu::BindGroupLayoutEntry {
+                binding: b.index,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            }),
+            Some(Input::Words(b, _)) => entries.push(uniform_entry(b)),
+            None => {}
+        }
+        if lifted {
+            entries.push(uniform_entry(CONSTANTS));
+        }
+        self.device
+            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some(spec.entry),
+                entries: &entries,
+            })
+    }
+
+    /// The pipeline of a lifted model with another model's numbers: `model` must have the same shape (the
+    /// same lifted WGSL). Only a small buffer is made; no shader is compiled.
+    pub fn with_constants(
+        &self,
+        p: &ModelPipeline,
+        model: &ModelWgsl,
+    ) -> Result<ModelPipeline, RenderError> {
+        if !p.lifted() || !p.same_shader(model) {
+            return Err(RenderError::Settings(
+                "new numbers need a lifted pipeline of the same shape".into(),
+            ));
+        }
+        Ok(ModelPipeline {
+            constants: Some(self.constants_buffer(&model.constants)),
+            create_ms: 0.0,
+            ..p.clone()
+        })
+    }
+
+    fn constants_buffer(&self, constants: &[f32]) -> wgpu::Buffer {
+        let mut block = vec![0.0f32; codegen::wgsl::MAX_CONSTANTS];
+        let n = constants.len().min(block.len());
+        block[..n].copy_from_slice(&constants[..n]);
+        wgpu::util::DeviceExt::create_buffer_init(
+            &self.device,
+            &wgpu::util::BufferInitDescriptor {
+                label: Some("hypercast constants"),
+                contents: bytemuck::cast_slice(&block),
+                usage: wgpu::BufferUsages::UNIFORM,
+            },
+        )
+    }
+
+    /// The model pass of one mode: it writes the surface and statistics targets, at locations 0 and 1
+    /// (`FsOut` in raycast.wgsl).
+    fn model_pass(
+        &self,
+        module: &wgpu::ShaderModule,
+        layout: &wgpu::BindGroupLayout,
+        entry: &str,
+    ) -> wgpu::RenderPipeline {
+        self.full_screen_pipeline(module, layout, entry, &[SURFACE.format, STATS.format])
+    }
+
+    /// The pipeline of `mode`, built on first use (in the IDE, on its render thread).
+    pub(super) fn mode_pipeline<'p>(
+        &self,
+        p: &'p ModelPipeline,
+        mode: Mode,
+    ) -> Result<&'p wgpu::RenderPipeline, RenderError> {
+        let i = mode as usize;
+        build_once(&p.modes[i], &p.building, || {
+            let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+            let made = self.model_pass(&p.module, &p.layouts[i], ModeSpec::of(mode).entry);
+            match pollster::block_on(scope.pop()) {
+                Some(e) => Err(RenderError::Gpu(e.to_string())),
+                None => Ok(made),
+            }
+        })
+    }
+
+    /// The shading pass, built once per device (on its first frame).
+    pub(super) fn shade(&self) -> Result<&Shade, RenderError> {
+        build_once(&self.shade, &self.building_shade, || {
+            let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+            let module = self
+                .device
+                .create_shader_module(wgpu::ShaderModuleDescriptor {
+                    label: Some("hypercast shade"),
+                    source: wgpu::ShaderSource::Wgsl(super::SHADE.into()),
+                });
+            let texture = |binding: super::modes::Binding| wgpu::BindGroupLayoutEntry {
+                binding: binding.index,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Uint,
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            };
+            let layout = self
+                .device
+                .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                    label: Some("hypercast shade"),
+                    entries: &[
+                        uniform_entry(PARAMS),
+                        texture(SHADE_INPUTS[0].1),
+                        texture(SHADE_INPUTS[1].1),
+                    ],
+                });
+            let pipeline =
+                self.full_screen_pipeline(&module, &layout, "fs_shade", &[COLOUR.format]);
+            match pollster::block_on(scope.pop()) {
+                Some(e) => Err(RenderError::Gpu(format!("the shading pass: {e}"))),
+                None => Ok(Shade { pipeline, layout }),
+            }
+        })
+    }
+
+    fn full_screen_pipeline(
+        &self,
+        module: &wgpu::ShaderModule,
+        layout: &wgpu::BindGroupLayout,
+        entry: &str,
+        formats: &[wgpu::TextureFormat],
+    ) -> wgpu::RenderPipeline {
+        let target = |format: wgpu::TextureFormat| {
+            Some(wgpu::ColorTargetState {
+                format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })
+        };
+        let pl = self
+            .device
+            .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("hypercast"),
+                bind_group_layouts: &[Some(layout)],
+                immediate_size: 0,
+            });
+        self.device
+            .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(entry),
+                layout: Some(&pl),
+                vertex: wgpu::VertexState {
+                    module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module,
+                    entry_point: Some(entry),
+                    compilation_options: Default::default(),
+                    targets: &formats.iter().map(|f| target(*f)).collect::<Vec<_>>(),
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+    }
+}

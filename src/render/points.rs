@@ -1,0 +1,126 @@
+//! F at a list of points, in f32 on the GPU: the conformance tests' way into WGSL.
+
+use super::device::{wait, Gpu, RenderError};
+use super::uniforms::PointParams;
+use super::POINTS;
+use crate::codegen::{self, wgsl::ModelWgsl};
+
+impl Gpu {
+    /// F at each point, in f32 on the GPU, with the model's `a` values and loop cap.
+    pub fn eval_points(
+        &self,
+        model: &ModelWgsl,
+        params: &[f64],
+        loop_cap: u32,
+        points: &[[f64; 3]],
+    ) -> Result<Vec<f32>, RenderError> {
+        use wgpu::util::DeviceExt;
+        if points.is_empty() {
+            return Ok(Vec::new());
+        }
+        let source = format!("{}{POINTS}", model.source);
+        if let Err(e) = codegen::validate(&source) {
+            return Err(RenderError::Shader(Box::new(codegen::diagnostic(
+                model, &e,
+            ))));
+        }
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let module = self
+            .device
+            .create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some("hypercast points"),
+                source: wgpu::ShaderSource::Wgsl(source.as_str().into()),
+            });
+        let pipeline = self
+            .device
+            .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some("hypercast points"),
+                layout: None,
+                module: &module,
+                entry_point: Some("eval_points"),
+                compilation_options: Default::default(),
+                cache: None,
+            });
+        let mut a = [[0.0f32; 4]; 16];
+        for (i, v) in params.iter().take(64).enumerate() {
+            a[i / 4][i % 4] = *v as f32;
+        }
+        let uniform = self
+            .device
+            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("hypercast point params"),
+                contents: bytemuck::bytes_of(&PointParams {
+                    count: points.len() as u32,
+                    loop_cap,
+                    nan_bits: f32::NAN.to_bits(),
+                    pad: 0,
+                    params: a,
+                }),
+                usage: wgpu::BufferUsages::UNIFORM,
+            });
+        let pts: Vec<[f32; 4]> = points
+            .iter()
+            .map(|p| [p[0] as f32, p[1] as f32, p[2] as f32, 0.0])
+            .collect();
+        let input = self
+            .device
+            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("hypercast points"),
+                contents: bytemuck::cast_slice(&pts),
+                usage: wgpu::BufferUsages::STORAGE,
+            });
+        let size = (points.len() * 4) as u64;
+        let output = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("hypercast values"),
+            size,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+            mapped_at_creation: false,
+        });
+        let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("hypercast values readback"),
+            size,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("hypercast points"),
+            layout: &pipeline.get_bind_group_layout(0),
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: uniform.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: input.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: output.as_entire_binding(),
+                },
+            ],
+        });
+        let mut enc = self.device.create_command_encoder(&Default::default());
+        {
+            let mut pass = enc.begin_compute_pass(&Default::default());
+            pass.set_pipeline(&pipeline);
+            pass.set_bind_group(0, &bind, &[]);
+            pass.dispatch_workgroups((points.len() as u32).div_ceil(64), 1, 1);
+        }
+        enc.copy_buffer_to_buffer(&output, 0, &readback, 0, size);
+        self.queue.submit([enc.finish()]);
+        readback.slice(..).map_async(wgpu::MapMode::Read, |_| {});
+        wait(&self.device)?;
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(e.to_string()));
+        }
+        let data = readback
+            .slice(..)
+            .get_mapped_range()
+            .map_err(|e| RenderError::Gpu(format!("reading values back failed: {e}")))?;
+        Ok(data
+            .chunks_exact(4)
+            .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+            .collect())
+    }
+}

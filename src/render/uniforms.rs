@@ -1,0 +1,190 @@
+//! The uniform block every pass reads: [`Params`], the Rust twin of `struct Params` in
+//! `shaders/common.wgsl` (a test checks the two layouts against naga's), and the point evaluator's.
+
+use super::device::Gpu;
+use super::modes::Binding;
+use crate::scene::{Projection, Settings, MAX_STEPS};
+
+/// `struct PointParams` of `shaders/points.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+pub(super) struct PointParams {
+    pub count: u32,
+    pub loop_cap: u32,
+    pub nan_bits: u32,
+    pub pad: u32,
+    pub params: [[f32; 4]; 16],
+}
+
+/// `struct Params` of `shaders/common.wgsl`, member for member.
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+pub(super) struct Params {
+    eye: [f32; 4],
+    right: [f32; 4],
+    up: [f32; 4],
+    fwd: [f32; 4],
+    box_min: [f32; 4],
+    box_max: [f32; 4],
+    light0_pos: [f32; 4],
+    light0_color: [f32; 4],
+    light1_pos: [f32; 4],
+    light1_color: [f32; 4],
+    color: [f32; 4],
+    background: [f32; 4],
+    counts: [u32; 4],
+    flags: [u32; 4],
+    params: [[f32; 4]; 16],
+}
+
+fn v4(v: glam::DVec3, w: f64) -> [f32; 4] {
+    [v.x as f32, v.y as f32, v.z as f32, w as f32]
+}
+
+pub(super) fn params(s: &Settings) -> Params {
+    let b = s.camera.basis();
+    let (ortho, tan) = match s.camera.projection {
+        Projection::Ortho(h) => (h, 0.0),
+        Projection::Perspective(fov) => (0.0, (fov.to_radians() * 0.5).tan()),
+    };
+    let mut a = [[0.0f32; 4]; 16];
+    for (i, v) in s.params.iter().take(64).enumerate() {
+        a[i / 4][i % 4] = *v as f32;
+    }
+    let m = &s.material;
+    Params {
+        eye: v4(s.camera.eye, ortho),
+        right: v4(b.r, tan),
+        up: v4(b.u, f64::from(s.width)),
+        fwd: v4(b.f, f64::from(s.height)),
+        box_min: v4(s.bbox.min, s.step()),
+        box_max: v4(s.bbox.max, s.tolerance),
+        light0_pos: v4(s.lights[0].position, s.eps()),
+        light0_color: v4(s.lights[0].color, m.shininess),
+        light1_pos: v4(s.lights[1].position, m.ambient),
+        light1_color: v4(s.lights[1].color, m.diffuse),
+        color: v4(m.color, m.specular),
+        background: v4(s.background, 1.0),
+        counts: [
+            s.newton_iterations.min(64),
+            s.loop_cap,
+            f32::NAN.to_bits(),
+            MAX_STEPS,
+        ],
+        flags: [u32::from(s.transparent), 0, 0, 0],
+        params: a,
+    }
+}
+
+/// The uniform block's entry in a bind group layout.
+pub(super) fn uniform_entry(binding: Binding) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding: binding.index,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+impl Gpu {
+    /// The uniform block of a frame's settings.
+    pub(super) fn params_buffer(&self, s: &Settings) -> wgpu::Buffer {
+        wgpu::util::DeviceExt::create_buffer_init(
+            &self.device,
+            &wgpu::util::BufferInitDescriptor {
+                label: Some("hypercast params"),
+                contents: bytemuck::bytes_of(&params(s)),
+                usage: wgpu::BufferUsages::UNIFORM,
+            },
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Params;
+
+    /// The byte offset and size of each member of `struct Params` in common.wgsl, as naga lays it out.
+    fn wgsl_layout() -> Vec<(String, u32, u32)> {
+        let module = naga::front::wgsl::parse_str(super::super::SHADE).expect("common.wgsl parses");
+        let (_, ty) = module
+            .types
+            .iter()
+            .find(|(_, t)| t.name.as_deref() == Some("Params"))
+            .expect("struct Params");
+        let naga::TypeInner::Struct { members, span } = &ty.inner else {
+            panic!("Params is a struct")
+        };
+        let mut layouter = naga::proc::Layouter::default();
+        layouter.update(module.to_ctx()).unwrap();
+        let mut out: Vec<(String, u32, u32)> = members
+            .iter()
+            .map(|m| {
+                let size = layouter[m.ty].size;
+                (m.name.clone().unwrap_or_default(), m.offset, size)
+            })
+            .collect();
+        out.push(("(total)".into(), *span, 0));
+        out
+    }
+
+    #[test]
+    fn params_match_the_wgsl_uniform_block() {
+        // Rust's side: the same members, in the same order, each a 16-byte vec4 or array of them.
+        let p: Params = bytemuck::Zeroable::zeroed();
+        let base = std::ptr::addr_of!(p) as usize;
+        let rust: Vec<(&str, usize, usize)> = vec![
+            ("eye", std::ptr::addr_of!(p.eye) as usize - base, 16),
+            ("right", std::ptr::addr_of!(p.right) as usize - base, 16),
+            ("up", std::ptr::addr_of!(p.up) as usize - base, 16),
+            ("fwd", std::ptr::addr_of!(p.fwd) as usize - base, 16),
+            ("box_min", std::ptr::addr_of!(p.box_min) as usize - base, 16),
+            ("box_max", std::ptr::addr_of!(p.box_max) as usize - base, 16),
+            (
+                "light0_pos",
+                std::ptr::addr_of!(p.light0_pos) as usize - base,
+                16,
+            ),
+            (
+                "light0_color",
+                std::ptr::addr_of!(p.light0_color) as usize - base,
+                16,
+            ),
+            (
+                "light1_pos",
+                std::ptr::addr_of!(p.light1_pos) as usize - base,
+                16,
+            ),
+            (
+                "light1_color",
+                std::ptr::addr_of!(p.light1_color) as usize - base,
+                16,
+            ),
+            ("color", std::ptr::addr_of!(p.color) as usize - base, 16),
+            (
+                "background",
+                std::ptr::addr_of!(p.background) as usize - base,
+                16,
+            ),
+            ("counts", std::ptr::addr_of!(p.counts) as usize - base, 16),
+            ("flags", std::ptr::addr_of!(p.flags) as usize - base, 16),
+            ("params", std::ptr::addr_of!(p.params) as usize - base, 256),
+        ];
+        let wgsl = wgsl_layout();
+        assert_eq!(wgsl.len(), rust.len() + 1, "{wgsl:?}");
+        for ((name, off, size), (wn, woff, wsize)) in rust.iter().zip(&wgsl) {
+            assert_eq!(
+                (*name, *off as u32, *size as u32),
+                (wn.as_str(), *woff, *wsize)
+            );
+        }
+        assert_eq!(
+            wgsl.last().unwrap().1 as usize,
+            std::mem::size_of::<Params>()
+        );
+    }
+}

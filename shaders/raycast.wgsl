@@ -4,7 +4,8 @@
 // before this file. Per pixel: clip the ray to the box, walk it in uniform intervals until F changes sign,
 // refine the root with safeguarded Newton and take the normal from central differences; the shading pass
 // (shade.wgsl) lights it with two Phong lights. Every loop is bounded by a uniform; the model's own `while`
-// loops are capped by `hf_loop_cap()`.
+// loops are capped by `hf_loop_cap()`. The other modes' shaders (shaders/modes/*.wgsl, listed by their
+// specs in src/render/modes.rs) follow this file, reuse its helpers and leave the same outputs (`FsOut`).
 
 fn hf_param(i: u32) -> f32 {
     if i < 64u {

@@ -7,9 +7,11 @@
 //! transform the point. Anything else ends the analysis with the construct and its span.
 
 use super::poly::{Poly, MAX_DEGREE};
+use super::sym::{self, Sym, Why};
 use crate::builtins::{Func, Group};
 use crate::ir::BinOp;
 use crate::ir::{self, Arg, ArrayRef, Expr, ExprId, Program, StmtKind};
+use crate::library::num::{CpuMem, Slot};
 use crate::span::Span;
 
 /// A set operation tree; leaves are `P >= 0`.
@@ -452,89 +454,37 @@ fn call(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId, func: Func, args
     if func == Func::Soft {
         return soft(o, f, id, args, &vals);
     }
+    if !matches!(
+        func,
+        Func::TorusX | Func::TorusY | Func::TorusZ | Func::Block
+    ) {
+        // Every other polynomial primitive is the library's own body, run on polynomials.
+        return library_call(f, func, args, &vals)
+            .or_else(|why| fail(o, id, format!("{name} {}", why.text())));
+    }
     if x_len != 3 {
         // The library returns its "far outside" sentinel for a point that is not 3-D.
         return Ok(Av::Const(crate::library::S13));
     }
     let x = point(o, id, &x_arr)?;
     let c = consts(o, id, &array(f, 1), 3)?;
-    let d: Vec<Poly> = (0..3).map(|i| x[i].sub(&Poly::constant(c[i]))).collect();
-    let sum = |o2: &ir::Object, ps: &[Poly]| -> R<Poly> {
-        let mut s = Poly::default();
-        for q in ps {
-            s = s.add(&sq(o2, id, q)?);
-        }
-        Ok(s)
-    };
     let k = |v: f64| Poly::constant(v);
-    let axis_pair = |ax: usize| -> [usize; 2] {
-        match ax {
-            0 => [1, 2],
-            1 => [0, 2],
-            _ => [0, 1],
-        }
-    };
-    let eps = crate::ir::EPS;
     let leaf = match func {
-        Func::Sphere => {
-            let r = real(2)?;
-            k(r * r).sub(&sum(o, &d)?)
-        }
-        Func::Ellipsoid => {
-            let (a, b, c3) = (real(2)?, real(3)?, real(4)?);
-            if a.abs() < eps || b.abs() < eps || c3.abs() < eps {
-                return Ok(Av::Const(crate::library::S13));
-            }
-            k(1.0).sub(&sum(
-                o,
-                &[
-                    d[0].scale(1.0 / a),
-                    d[1].scale(1.0 / b),
-                    d[2].scale(1.0 / c3),
-                ],
-            )?)
-        }
-        Func::CylinderX | Func::CylinderY | Func::CylinderZ => {
-            let ax = func as usize - Func::CylinderX as usize;
-            let [u, v] = axis_pair(ax);
-            let r = real(2)?;
-            k(r * r).sub(&sum(o, &[d[u].clone(), d[v].clone()])?)
-        }
-        Func::EllCylX | Func::EllCylY | Func::EllCylZ => {
-            let ax = func as usize - Func::EllCylX as usize;
-            let [u, v] = axis_pair(ax);
-            let (a, b) = (real(2)?, real(3)?);
-            if a.abs() < eps || b.abs() < eps {
-                return Ok(Av::Const(crate::library::S13));
-            }
-            k(1.0).sub(&sum(o, &[d[u].scale(1.0 / a), d[v].scale(1.0 / b)])?)
-        }
-        Func::ConeX
-        | Func::ConeY
-        | Func::ConeZ
-        | Func::EllConeX
-        | Func::EllConeY
-        | Func::EllConeZ => {
-            let ell = func >= Func::EllConeX;
-            let ax = if ell {
-                func as usize - Func::EllConeX as usize
-            } else {
-                func as usize - Func::ConeX as usize
-            };
-            let [u, v] = axis_pair(ax);
-            let (a, b) = if ell {
-                (real(2)?, real(3)?)
-            } else {
-                (real(2)?, real(2)?)
-            };
-            if a == 0.0 || b == 0.0 {
-                return fail(o, id, format!("{name} with a zero radius divides by zero"));
-            }
-            sq(o, id, &d[ax])?.sub(&sum(o, &[d[u].scale(1.0 / a), d[v].scale(1.0 / b)])?)
-        }
         Func::TorusX | Func::TorusY | Func::TorusZ => {
-            let ax = func as usize - Func::TorusX as usize;
-            let [u, v] = axis_pair(ax);
+            // The library's torus has a square root; its sign is that of a quartic, when R > r0 >= 0.
+            let d: Vec<Poly> = (0..3).map(|i| x[i].sub(&k(c[i]))).collect();
+            let sum = |ps: &[&Poly]| -> R<Poly> {
+                let mut s = Poly::default();
+                for q in ps {
+                    s = s.add(&sq(o, id, q)?);
+                }
+                Ok(s)
+            };
+            let [u, v] = match func {
+                Func::TorusX => [1, 2],
+                Func::TorusY => [0, 2],
+                _ => [0, 1],
+            };
             let (big, r0) = (real(2)?, real(3)?);
             // F >= 0 exactly where the quartic (|p|² + R² - r0²)² - 4R²(u² + v²) <= 0, when R > r0 >= 0.
             if !(big > r0 && r0 >= 0.0) {
@@ -546,11 +496,12 @@ fn call(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId, func: Func, args
                     ),
                 );
             }
-            let p2 = sum(o, &d)?.add(&k(big * big - r0 * r0));
-            let uv = sum(o, &[d[u].clone(), d[v].clone()])?.scale(4.0 * big * big);
+            let p2 = sum(&[&d[0], &d[1], &d[2]])?.add(&k(big * big - r0 * r0));
+            let uv = sum(&[&d[u], &d[v]])?.scale(4.0 * big * big);
             sq(o, id, &p2)?.sub(&uv).scale(-1.0)
         }
-        Func::Block => {
+        _ => {
+            // hfBlock is an R-intersection, which has the sign of the intersection of its three slabs.
             let (dx, dy, dz) = (real(2)?, real(3)?, real(4)?);
             if dx < 0.0 || dy < 0.0 || dz < 0.0 {
                 return Ok(Av::Const(crate::library::S13));
@@ -568,9 +519,64 @@ fn call(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId, func: Func, args
                 Box::new(slab(2, dz)?),
             )));
         }
-        _ => unreachable!("is_primitive lists these"),
     };
     Ok(poly_or_const(leaf))
+}
+
+fn to_sym(v: &Av) -> Sym {
+    match v {
+        Av::Const(c) => Sym::Const(*c),
+        Av::Poly(p) => Sym::of(p.clone()),
+        Av::Set(_) => Sym::Bad(Why::NotPolynomial),
+    }
+}
+
+fn to_av(v: Sym) -> Result<Av, Why> {
+    v.poly().map(poly_or_const)
+}
+
+/// A library function's own body on polynomials ([`Sym`]): its value, with the arrays it writes (a
+/// space mapping's point) written back to the frame.
+fn library_call(f: &mut Frame, func: Func, args: &[Arg], vals: &[Option<Av>]) -> Result<Av, Why> {
+    sym::with_arena(|| {
+        let mut mem = Vec::new();
+        let mut slots = Vec::new();
+        for (i, a) in args.iter().enumerate() {
+            let at = mem.len() as u32;
+            match a {
+                Arg::Array(arr) => {
+                    let v = f.array(*arr);
+                    slots.push(Slot::Array {
+                        base: at,
+                        len: v.len() as u32,
+                    });
+                    mem.extend(v.iter().map(to_sym));
+                }
+                Arg::Real(_) | Arg::Str(_) => {
+                    slots.push(Slot::Real(at));
+                    mem.push(vals[i].as_ref().map_or(Sym::Const(f64::NAN), to_sym));
+                }
+            }
+        }
+        let v = crate::library::call(
+            func,
+            &mut CpuMem {
+                mem: &mut mem,
+                args: &slots,
+            },
+        )
+        .unwrap_or(Sym::Bad(Why::NotPolynomial));
+        for &k in func.info().mutates {
+            if let (Arg::Array(arr), Slot::Array { base, len }) = (&args[k], slots[k]) {
+                let back = mem[base as usize..(base + len) as usize]
+                    .iter()
+                    .map(|s| to_av(*s))
+                    .collect::<Result<Vec<Av>, Why>>()?;
+                *f.array(*arr) = back;
+            }
+        }
+        to_av(v)
+    })
 }
 
 fn soft(o: &ir::Object, f: &mut Frame, id: ExprId, args: &[Arg], vals: &[Option<Av>]) -> R<Av> {
@@ -624,61 +630,19 @@ fn space_map(
     vals: &[Option<Av>],
 ) -> R<Av> {
     let name = func.name();
-    let real = |i: usize| -> R<f64> {
-        match vals[i].as_ref().and_then(Av::constant) {
-            Some(c) if c.is_finite() => Ok(c),
-            _ => fail(
+    let constant = vals
+        .iter()
+        .flatten()
+        .all(|v| v.constant().is_some_and(f64::is_finite));
+    library_call(f, func, args, vals).or_else(|_| {
+        if constant {
+            fail(o, id, format!("{name} is not an affine mapping"))
+        } else {
+            fail(
                 o,
                 id,
                 format!("{name} needs constant arguments to be an affine mapping"),
-            ),
+            )
         }
-    };
-    let Arg::Array(target) = args[0] else {
-        unreachable!("space maps take an array first")
-    };
-    let xt = f.array(target).clone();
-    let pt = point(o, id, &xt)?;
-    let new: [Poly; 3] = match func {
-        Func::Shift3D => {
-            let d = [real(1)?, real(2)?, real(3)?];
-            [0, 1, 2].map(|i| pt[i].sub(&Poly::constant(d[i])))
-        }
-        Func::Scale3D => {
-            let s = [real(1)?, real(2)?, real(3)?];
-            [0, 1, 2].map(|i| pt[i].scale(1.0 / s[i]))
-        }
-        Func::Stretch3D => {
-            let Arg::Array(origin) = args[1] else {
-                unreachable!()
-            };
-            let x0 = consts(o, id, &f.array(origin).clone(), 3)?;
-            let s = [real(2)?, real(3)?, real(4)?];
-            [0, 1, 2].map(|i| {
-                Poly::constant(x0[i]).add(&pt[i].sub(&Poly::constant(x0[i])).scale(1.0 / s[i]))
-            })
-        }
-        Func::Rotate3DX | Func::Rotate3DY | Func::Rotate3DZ => {
-            let th = real(1)?;
-            let (ct, st) = (th.cos(), th.sin());
-            // (a, b) is the rotated pair, as in the library: a' = a·ct + b·st, b' = -a·st + b·ct.
-            let (ia, ib) = match func {
-                Func::Rotate3DX => (1, 2),
-                Func::Rotate3DY => (2, 0),
-                _ => (0, 1),
-            };
-            let mut n = pt.clone();
-            n[ia] = pt[ia].scale(ct).add(&pt[ib].scale(st));
-            n[ib] = pt[ia].scale(-st).add(&pt[ib].scale(ct));
-            n
-        }
-        _ => return fail(o, id, format!("{name} is not an affine mapping")),
-    };
-    let arr = f.array(target);
-    for (i, p) in new.into_iter().enumerate() {
-        if i < arr.len() {
-            arr[i] = poly_or_const(p);
-        }
-    }
-    Ok(Av::Const(1.0))
+    })
 }

@@ -7,6 +7,7 @@
 pub mod analysis;
 pub mod poly;
 pub mod solve;
+pub mod sym;
 
 pub use analysis::{Csg, NotExact};
 pub use solve::Solver;

@@ -6,13 +6,16 @@
 //! whether a `while` loop hit its cap.
 //!
 //! Layout and semantics mirror the CPU evaluator ([`crate::eval`]): every array lives in the private array
-//! `hf_mem` at an offset fixed here, each object is one function over its static frame, scalars are WGSL
-//! `var`s that start as NaN, and every expression node becomes one `let` in the evaluator's order (right to
-//! left), so that space mappings with side effects act in the same order on both.
+//! `hf_mem` at an offset fixed here, each object is one function over its static frame, a scalar assigned
+//! once at the top of its body is a WGSL `let` and any other a `var` that starts as NaN, and every
+//! expression node becomes one `let` in the evaluator's order (right to left), so that space mappings with
+//! side effects act in the same order on both.
 //!
 //! No HyperFun name reaches the WGSL text except inside an identifier with our own prefix (`v3_name`), and
 //! HyperFun names are `[a-z0-9_]`, so a model can't inject WGSL. Only the library functions (and their
-//! helpers) that the model calls are emitted: the paper's "include only the used library functions".
+//! helpers) that the model calls are emitted, the paper's "include only the used library functions": each
+//! printed from the one library ([`super::trace`]), or a twin's hand-written section of
+//! `shaders/library.wgsl`.
 
 use super::trace;
 use crate::builtins::{Func, Group, FUNCS};
@@ -686,6 +689,7 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
             "struct HfConstants {",
             &format!("    k: array<vec4<f32>, {}>,", MAX_CONSTANTS / 4),
             "}",
+            // `render::modes::CONSTANTS` names this binding; a test reads it back with naga.
             "@group(0) @binding(4) var<uniform> hf_constants: HfConstants;",
             "fn hf_k(i: u32) -> f32 {",
             "    return hf_constants.k[i / 4u][i % 4u];",

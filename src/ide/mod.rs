@@ -7,7 +7,10 @@
 //! - document ([`document::Document`], UI thread): the editor's buffer beside the file, with conflicts
 //!   when both changed;
 //! - compiler ([`compile::Compiler`], the `hypercast-compile` thread): text → program, WGSL and GPU
-//!   pipeline; the newest good one is shown ([`compile::LastGood`]) and a failed one never replaces it.
+//!   pipeline; the newest good one is shown ([`compile::LastGood`]) and a failed one never replaces it;
+//! - renderer ([`renderer::Renderer`], the `hypercast-render` thread): pane requests → frames, on the
+//!   window's own wgpu device; each pane's newest request wins, one is in flight at a time, and a result
+//!   older than the frame shown is dropped. The UI thread never renders.
 
 pub mod app;
 pub mod compile;

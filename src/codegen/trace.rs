@@ -333,7 +333,11 @@ impl Mem<Val> for Args {
 
     fn idx_affine(&self, i: Idx, mul: usize, add: usize) -> Idx {
         match i.0 {
-            Term::U(v) => Idx(Term::U(v * mul as u32 + add as u32)),
+            Term::U(v) => {
+                let k = u64::from(v) * mul as u64 + add as u64;
+                Idx(Term::U(u32::try_from(k).unwrap_or(u32::MAX)))
+            }
+            _ if mul == 1 && add == 0 => i,
             t => {
                 let mut e = t.to_string();
                 if mul != 1 {
@@ -341,9 +345,6 @@ impl Mem<Val> for Args {
                 }
                 if add != 0 {
                     e = format!("{e} + {add}u");
-                }
-                if mul == 1 && add == 0 {
-                    return i;
                 }
                 Idx(emit(e))
             }

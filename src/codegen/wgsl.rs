@@ -15,7 +15,7 @@
 //! HyperFun names are `[a-z0-9_]`, so a model can't inject WGSL. Only the library functions (and their
 //! helpers) that the model calls are emitted, the paper's "include only the used library functions": each
 //! printed from the one library ([`super::trace`]), or a twin's hand-written section of
-//! `shaders/library.wgsl`.
+//! `shaders/library/`.
 
 use super::trace;
 use crate::builtins::{Func, Group, FUNCS};
@@ -27,7 +27,12 @@ use std::fmt::Write;
 use std::sync::OnceLock;
 
 pub const PRELUDE: &str = include_str!("../../shaders/prelude.wgsl");
-pub const LIBRARY: &str = include_str!("../../shaders/library.wgsl");
+/// The hand-written WGSL library, in `// @fn`/`// @helper` sections: the twins and the helpers that
+/// printed functions call.
+pub const LIBRARY: &str = concat!(
+    include_str!("../../shaders/library/helpers.wgsl"),
+    include_str!("../../shaders/library/other.wgsl")
+);
 
 /// Generated WGSL for one model.
 #[derive(Clone, Debug)]
@@ -51,7 +56,7 @@ impl ModelWgsl {
     }
 }
 
-/// One section of `shaders/library.wgsl`.
+/// One section of `shaders/library/`.
 #[derive(Debug)]
 struct Section {
     name: String,

@@ -5,7 +5,7 @@
 
 use super::library as lib;
 use super::LibArg;
-use crate::builtins::Func;
+use crate::builtins::{Func, Group};
 use crate::library::num::CpuMem;
 
 fn real(m: &[f64], args: &[LibArg], k: usize) -> f64 {
@@ -28,26 +28,10 @@ pub(super) fn call_library(f: Func, m: &mut [f64], args: &[LibArg]) -> f64 {
     let r = |m: &[f64], k: usize| real(m, args, k);
     match f {
         // Language built-ins normally have instructions of their own.
-        Func::Sqrt
-        | Func::Exp
-        | Func::Log
-        | Func::Logd
-        | Func::Sin
-        | Func::Cos
-        | Func::Tan
-        | Func::Asin
-        | Func::Acos
-        | Func::Atan
-        | Func::Abs
-        | Func::Sinh
-        | Func::Cosh
-        | Func::Tanh
-        | Func::Sign
-        | Func::Ceil
-        | Func::Floor
-        | Func::Int
-        | Func::Frac => super::math::call1(f, r(m, 0)),
-        Func::Mod | Func::Max | Func::Min | Func::Atan2 => super::math::call2(f, r(m, 0), r(m, 1)),
+        _ if f.info().group == Group::Math => match f.info().params.len() {
+            1 => super::math::call1(f, r(m, 0)),
+            _ => super::math::call2(f, r(m, 0), r(m, 1)),
+        },
         Func::BezierVolume => lib::bezier_volume(
             array(m, args, 0),
             r(m, 1),

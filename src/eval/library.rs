@@ -1,5 +1,5 @@
 //! The twins: the library functions that are not written over the number trait (`crate::library`),
-//! here in f64 beside their WGSL twins in `shaders/library.wgsl` (ARCHITECTURE.md lists them and why).
+//! here in f64 beside their WGSL twins in `shaders/library/` (ARCHITECTURE.md lists them and why).
 //! hfBezierVolume and hfSawtooth loop a number of times that a real argument gives, and hfDUni/hfDInt
 //! (and hfDSub through hfDInt) solve a quartic whose root list steers the rest.
 //!

@@ -56,12 +56,25 @@ pub fn conv_line<N: Num, M: Mem<N>>(
     s: M::Arr,
     t: N,
 ) -> N {
+    segments(m, x, (begin, 0), (end, 0), s, t)
+}
+
+/// The sum of `seg` over segments n = 0 .. len(S), from `begin.0[3n + begin.1 ..]` to
+/// `end.0[3n + end.1 ..]`, minus T.
+fn segments<N: Num, M: Mem<N>>(
+    m: &mut M,
+    x: M::Arr,
+    begin: (M::Arr, usize),
+    end: (M::Arr, usize),
+    s: M::Arr,
+    t: N,
+) -> N {
     let (ok, p) = point(m, x);
     let n = m.len(s);
     let [f] = m.repeat(n, [N::lit(0.0)], |m, i, [f]| {
         let sn = m.at(s, i);
-        let base = m.idx_affine(i, 3, 0);
-        let (b, e) = (at3(m, begin, base), at3(m, end, base));
+        let (b0, e0) = (m.idx_affine(i, 3, begin.1), m.idx_affine(i, 3, end.1));
+        let (b, e) = (at3(m, begin.0, b0), at3(m, end.0, e0));
         [seg(f, p, b, e, sn)]
     });
     guard(ok, f - t, S13)
@@ -69,16 +82,7 @@ pub fn conv_line<N: Num, M: Mem<N>>(
 
 /// hfConvCurve(x, vect, S, T): polyline through the N+1 points of `vect`, N = len(S).
 pub fn conv_curve<N: Num, M: Mem<N>>(m: &mut M, x: M::Arr, vect: M::Arr, s: M::Arr, t: N) -> N {
-    let (ok, p) = point(m, x);
-    let n = m.len(s);
-    let [f] = m.repeat(n, [N::lit(0.0)], |m, i, [f]| {
-        let sn = m.at(s, i);
-        let base = m.idx_affine(i, 3, 0);
-        let next = m.idx_affine(i, 3, 3);
-        let (b, e) = (at3(m, vect, base), at3(m, vect, next));
-        [seg(f, p, b, e, sn)]
-    });
-    guard(ok, f - t, S13)
+    segments(m, x, (vect, 0), (vect, 3), s, t)
 }
 
 /// hfConvLineR(x, begin, end, R): segments of radius R, automatic threshold, field clamped at 1.

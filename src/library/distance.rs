@@ -1,5 +1,5 @@
-//! LIBRARY.md §5: the distance-based primitives and the SARDF blends (hfDUni, hfDInt and hfDSub are
-//! twins: their polynomial solver branches on root counts).
+//! LIBRARY.md §5 (other registered functions): the distance-based primitives and the SARDF blends. The
+//! rest of §5 are twins (hfBezierVolume, hfSawtooth, hfDUni/hfDInt/hfDSub; ARCHITECTURE.md says why).
 
 use super::num::{Mem, Num};
 use super::primitives::{any_tiny, point};

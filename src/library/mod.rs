@@ -10,11 +10,12 @@
 //! run-time error (a zero-length segment in hfConvLine/hfConvCurve) gives NaN instead of aborting.
 //!
 //! Functions that can't be written over the trait are twins, one for the CPU in `eval::library` and
-//! one in `shaders/library.wgsl`: see [`generic`] and ARCHITECTURE.md.
+//! one in `shaders/library/`: see [`generic`] and ARCHITECTURE.md.
 
 pub mod convolution;
 pub mod distance;
 pub mod num;
+pub mod operations;
 pub mod primitives;
 pub mod space_maps;
 
@@ -78,6 +79,7 @@ pub fn generic(f: Func) -> bool {
 pub fn call<N: Num, M: Mem<N>>(f: Func, m: &mut M) -> Option<N> {
     use convolution as cv;
     use distance as d;
+    use operations as op;
     use primitives as p;
     use space_maps as sm;
     let a = |m: &M, k: usize| m.arr(k);
@@ -160,8 +162,8 @@ pub fn call<N: Num, M: Mem<N>>(f: Func, m: &mut M) -> Option<N> {
             cv::conv_arc(m, x, c, rad, th, ax, ang, s, r(m, 7))
         }
 
-        Func::BlendUni => sm::blend_uni(r(m, 0), r(m, 1), r(m, 2), r(m, 3), r(m, 4)),
-        Func::BlendInt => sm::blend_int(r(m, 0), r(m, 1), r(m, 2), r(m, 3), r(m, 4)),
+        Func::BlendUni => op::blend_uni(r(m, 0), r(m, 1), r(m, 2), r(m, 3), r(m, 4)),
+        Func::BlendInt => op::blend_int(r(m, 0), r(m, 1), r(m, 2), r(m, 3), r(m, 4)),
 
         Func::Scale3D => sm::scale3d(m, x, r(m, 1), r(m, 2), r(m, 3)),
         Func::Shift3D => sm::shift3d(m, x, r(m, 1), r(m, 2), r(m, 3)),

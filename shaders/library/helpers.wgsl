@@ -1,0 +1,93 @@
+// hypercast's hand-written WGSL library: what is left of it now that the HyperFun library is written once
+// in Rust (src/library) and printed as WGSL from there (src/codegen/trace.rs). These are the twins of
+// src/eval/library.rs (ARCHITECTURE.md says why each can't be traced) and the helpers that printed
+// functions call.
+//
+// Codegen includes only the sections a model uses: `// @fn NAME` (a HyperFun name of the builtins table)
+// or `// @helper NAME` opens a section, `// @needs A, B` lists the helpers it calls, `// @end` closes it.
+// The prelude (prelude.wgsl) is always present: arrays are touched only through hf_at/hf_set.
+//
+// Calling convention: `hf_<snake>` with the HyperFun parameters in order, each array as two u32 (base
+// offset into hf_mem and declared length), each real as f32; returns f32. Formulas keep library.rs's
+// operations and order; the f32 adaptations are marked "f32/WGSL:".
+
+// ---------------------------------------------------------------------------------------------------
+// Shared constants and small helpers
+
+// @helper hf_lib_consts
+// The sentinel is not exactly representable in f32: this is the nearest f32 value.
+const HF_S13: f32 = -1111111111111.0;
+// Zero threshold of the SARDF operations.
+const HF_LIB_T7: f32 = 1e-7;
+// LARGE of the SARDF polynomial solver.
+const HF_LIB_LARGE: f32 = 1e10;
+// 2^-53: half an f64 ulp relative to the value (see hf_lib_fdiv).
+const HF_LIB_F64_HALF_ULP: f32 = 1.1102230246251565e-16;
+// Largest number of hfSawtooth terms; more gives NaN.
+const HF_LIB_SAW_MAX_TERMS: f32 = 1000000.0;
+// @end
+
+// @helper hf_lib_at3
+// Elements i, i+1, i+2 of an array (NaN past the end).
+fn hf_lib_at3(base: u32, len: u32, i: u32) -> vec3<f32> {
+    return vec3<f32>(hf_at(base, len, i), hf_at(base, len, i + 1u), hf_at(base, len, i + 2u));
+}
+// @end
+
+// @helper hf_lib_r_int
+// R-intersection with ALPHA = 0: p + q − sqrt(p² + q²), through the prelude's cancellation-free form (a
+// block's slab products span many orders of magnitude far from the block). The library drops ALPHA
+// exactly, so unlike the language's `&` an infinite operand gives the IEEE value of the plain form
+// (−inf for a −inf operand), as the f64 library does.
+fn hf_lib_r_int(p: f32, q: f32) -> f32 {
+    if !hf_rfinite(p, q) {
+        return p + q - sqrt(p * p + q * q);
+    }
+    return hf_inter(p, q);
+}
+// @end
+
+// @helper hf_lib_pow
+// f32/WGSL: C `pow` for a base >= 0. WGSL's pow is undefined for a zero base with an exponent <= 0, and
+// a driver may lose a NaN in it; C gives pow(x, 0) = 1 and pow(1, y) = 1 (any x, y, NaN included),
+// NaN for any other NaN, pow(0, e > 0) = 0 and pow(0, e < 0) = +inf.
+fn hf_lib_pow(b: f32, e: f32) -> f32 {
+    if e == 0.0 || b == 1.0 {
+        return 1.0;
+    }
+    if hf_is_nan(b) || hf_is_nan(e) {
+        return hf_nan_v;
+    }
+    if b == 0.0 {
+        if e > 0.0 {
+            return 0.0;
+        }
+        return hf_inf();
+    }
+    return pow(b, e);
+}
+// @end
+
+// @helper hf_lib_vertex
+// The 0-based index of vertex number `num` (1-based, truncated) of a mesh: 3·(trunc(num) − 1), or
+// 0x80000000 (out of range, and still so after adding 1 or 2) for a number below 1, above 2^24, or NaN.
+fn hf_lib_vertex(num: f32) -> u32 {
+    let k = trunc(num);
+    if !(k >= 1.0) || !(k <= 16777216.0) {
+        return 0x80000000u;
+    }
+    return (u32(k) - 1u) * 3u;
+}
+// @end
+
+// @helper hf_lib_powi
+// f32/WGSL: pow(b, n) for an integer exponent 0 <= n <= 20, as a product (WGSL's pow is undefined for a
+// negative base, which C handles for integer exponents; pow(b, 0) = 1 for any b, NaN included).
+fn hf_lib_powi(b: f32, n: u32) -> f32 {
+    var r = 1.0;
+    for (var i = 0u; i < min(n, 32u); i++) {
+        r = r * b;
+    }
+    return r;
+}
+// @end

@@ -13,7 +13,7 @@
 use crate::builtins::{Func, Param};
 use crate::library::num::{Mem, Num};
 use std::cell::RefCell;
-use std::collections::BTreeSet;
+use std::collections::{BTreeSet, HashMap};
 use std::fmt::{self, Write};
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -60,6 +60,13 @@ struct Recorder {
     depth: usize,
     next: u32,
     needs: BTreeSet<&'static str>,
+    /// The `let`s made so far by their expression, one map per open block (the innermost last), so
+    /// that an expression the body computes twice is one `let`: a software driver's compile time grows
+    /// with the shader's text. A `let` inside a loop is not visible after it.
+    seen: Vec<HashMap<String, Term>>,
+    /// Bumped by every array write and at every loop's start and end: an element read is the same
+    /// value only within one epoch.
+    epoch: u32,
 }
 
 thread_local! {
@@ -82,21 +89,59 @@ fn fresh() -> u32 {
     })
 }
 
-/// `let v{n} = {expr};`
+/// `let v{n} = {expr};`, or the `let` that holds the same expression already.
 fn emit(expr: String) -> Term {
+    let key = if expr.starts_with("hf_at(") {
+        format!("{expr} @{}", REC.with(|r| r.borrow().epoch))
+    } else {
+        expr.clone()
+    };
+    let known = REC.with(|r| {
+        let r = r.borrow();
+        r.seen.iter().rev().find_map(|m| m.get(&key).copied())
+    });
+    if let Some(t) = known {
+        return t;
+    }
+    let t = emit_fresh(expr);
+    REC.with(|r| {
+        let mut r = r.borrow_mut();
+        if r.seen.is_empty() {
+            r.seen.push(HashMap::new());
+        }
+        r.seen.last_mut().expect("a block").insert(key, t);
+    });
+    t
+}
+
+/// `let v{n} = {expr};`, always a new one.
+fn emit_fresh(expr: String) -> Term {
     let n = fresh();
     line(&format!("let v{n} = {expr};"));
     Term::Var(n)
+}
+
+/// Memory may have changed: element reads from before are not reused.
+fn new_epoch() {
+    REC.with(|r| r.borrow_mut().epoch += 1);
 }
 
 fn need(helper: &'static str) {
     REC.with(|r| r.borrow_mut().needs.insert(helper));
 }
 
+/// Opens (`by` = 1) or closes (-1) a loop's block: its `let`s are not visible outside it, and memory
+/// may change at every turn.
 fn indent(by: isize) {
     REC.with(|r| {
         let mut r = r.borrow_mut();
         r.depth = r.depth.saturating_add_signed(by);
+        if by > 0 {
+            r.seen.push(HashMap::new());
+        } else {
+            r.seen.pop();
+        }
+        r.epoch += 1;
     });
 }
 
@@ -304,7 +349,7 @@ impl Args {
         // A state element that is another state var is copied first, so no assignment reads a var
         // that an earlier one of the same turn has changed.
         let next = next.map(|v| match v.0 {
-            Term::Var(n) if vars.contains(&n) => Val(emit(format!("v{n}"))),
+            Term::Var(n) if vars.contains(&n) => Val(emit_fresh(format!("v{n}"))),
             _ => v,
         });
         for (n, v) in vars.iter().zip(next) {
@@ -362,6 +407,7 @@ impl Mem<Val> for Args {
 
     fn set(&mut self, a: usize, i: Idx, v: Val) {
         line(&format!("hf_set(p{a}, p{a}_len, {}, {});", i.0, v.0));
+        new_epoch();
     }
 
     fn len(&self, a: usize) -> Idx {
@@ -454,4 +500,34 @@ pub fn print(f: Func) -> Option<Printed> {
         text,
         needs: rec.needs.into_iter().collect(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_let_per_expression_but_reads_after_writes_and_loops_are_fresh() {
+        REC.with(|r| *r.borrow_mut() = Recorder::default());
+        let mut m = Args;
+        let i0 = m.idx(0);
+        let a = m.at(0, i0);
+        assert_eq!(m.at(0, i0), a, "the same read, nothing written between");
+        assert_eq!(a * a, a * a, "a pure expression is one let");
+        m.set(0, i0, a + Val::lit(1.0));
+        let b = m.at(0, i0);
+        assert_ne!(b, a, "a read after a write reads again");
+        let n = m.len(1);
+        m.repeat(n, [Val::lit(0.0)], |m, _, [s]| {
+            // Memory may change at every turn: the read before the loop is not reused.
+            let r = m.at(0, i0);
+            assert_ne!(r, b);
+            [s + r * Val::lit(2.0)]
+        });
+        let after = m.at(0, i0);
+        assert_ne!(after, b, "the loop may have written");
+        let text = REC.with(|r| r.borrow().body.clone());
+        assert_eq!(text.matches("hf_at(").count(), 4, "{text}");
+        assert_eq!(text.matches(" * ").count(), 2, "{text}");
+    }
 }

@@ -33,17 +33,16 @@ fn hf_soft(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: u32, p2_len: u32, p3:
         let v29 = v25 + v28;
         let v30 = 4.0 * v17;
         let v31 = v30 * v16;
-        let v32 = 9.0 * v20;
-        let v33 = v32 * v19;
-        let v34 = v31 / v33;
-        let v35 = v29 - v34;
-        let v36 = hf_sqrt(v16);
-        let v37 = v36 <= v18;
-        let v38 = select(v4, v35, v37);
-        v4 = v38;
+        let v32 = v27 * v19;
+        let v33 = v31 / v32;
+        let v34 = v29 - v33;
+        let v35 = hf_sqrt(v16);
+        let v36 = v35 <= v18;
+        let v37 = select(v4, v34, v36);
+        v4 = v37;
     }
-    let v39 = v4 - p5;
-    return v39;
+    let v38 = v4 - p5;
+    return v38;
 }
 // object rabbit
 fn hf_obj0() -> f32 {

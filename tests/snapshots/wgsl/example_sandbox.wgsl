@@ -128,14 +128,12 @@ fn hf_torus_x(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32, p3: f32) -> f
     let v18 = p2 * p2;
     let v19 = v17 - v18;
     let v20 = 2.0 * p2;
-    let v21 = v10 * v10;
-    let v22 = v9 * v9;
-    let v23 = v21 + v22;
-    let v24 = hf_sqrt(v23);
-    let v25 = v20 * v24;
-    let v26 = v19 + v25;
-    let v27 = select((-1111111100000.0), v26, v1);
-    return v27;
+    let v21 = v16 + v14;
+    let v22 = hf_sqrt(v21);
+    let v23 = v20 * v22;
+    let v24 = v19 + v23;
+    let v25 = select((-1111111100000.0), v24, v1);
+    return v25;
 }
 // hfConeZ (printed from src/library)
 fn hf_cone_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
@@ -195,22 +193,20 @@ fn hf_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32, p3: f32, p4: f3
 // hfBlendUni (printed from src/library)
 fn hf_blend_uni(p0: f32, p1: f32, p2: f32, p3: f32, p4: f32) -> f32 {
     let v1 = p0 / p3;
-    let v2 = p0 / p3;
-    let v3 = v1 * v2;
-    let v4 = 1.0 + v3;
-    let v5 = p1 / p4;
-    let v6 = p1 / p4;
-    let v7 = v5 * v6;
-    let v8 = v4 + v7;
-    let v9 = p2 / v8;
-    let v10 = p1 + p0;
-    let v11 = p0 * p0;
-    let v12 = p1 * p1;
-    let v13 = v11 + v12;
-    let v14 = hf_sqrt(v13);
-    let v15 = v10 + v14;
-    let v16 = v15 + v9;
-    return v16;
+    let v2 = v1 * v1;
+    let v3 = 1.0 + v2;
+    let v4 = p1 / p4;
+    let v5 = v4 * v4;
+    let v6 = v3 + v5;
+    let v7 = p2 / v6;
+    let v8 = p1 + p0;
+    let v9 = p0 * p0;
+    let v10 = p1 * p1;
+    let v11 = v9 + v10;
+    let v12 = hf_sqrt(v11);
+    let v13 = v8 + v12;
+    let v14 = v13 + v7;
+    return v14;
 }
 // hfShift3D (printed from src/library)
 fn hf_shift3d(p0: u32, p0_len: u32, p1: f32, p2: f32, p3: f32) -> f32 {

@@ -22,14 +22,12 @@ fn hf_torus_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32, p3: f32) -> f
     let v18 = p2 * p2;
     let v19 = v17 - v18;
     let v20 = 2.0 * p2;
-    let v21 = v8 * v8;
-    let v22 = v9 * v9;
-    let v23 = v21 + v22;
-    let v24 = hf_sqrt(v23);
-    let v25 = v20 * v24;
-    let v26 = v19 + v25;
-    let v27 = select((-1111111100000.0), v26, v1);
-    return v27;
+    let v21 = v12 + v14;
+    let v22 = hf_sqrt(v21);
+    let v23 = v20 * v22;
+    let v24 = v19 + v23;
+    let v25 = select((-1111111100000.0), v24, v1);
+    return v25;
 }
 // object torus
 fn hf_obj0() -> f32 {

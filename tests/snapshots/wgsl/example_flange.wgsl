@@ -1,14 +1,22 @@
 const HF_MEM_SIZE: u32 = 14u;
 // (shaders/prelude.wgsl)
-// R-intersection with ALPHA = 0: p + q − sqrt(p² + q²), through the prelude's cancellation-free form (a
-// block's slab products span many orders of magnitude far from the block). The library drops ALPHA
-// exactly, so unlike the language's `&` an infinite operand gives the IEEE value of the plain form
+// R-intersection with ALPHA = 0: p + q − sqrt(p² + q²), in the prelude's cancellation-free form (see
+// hf_inter: a block's slab products span many orders of magnitude far from the block). The library drops
+// ALPHA exactly, so unlike the language's `&` an infinite operand gives the IEEE value of the plain form
 // (−inf for a −inf operand), as the f64 library does.
 fn hf_lib_r_int(p: f32, q: f32) -> f32 {
     if !hf_rfinite(p, q) {
-        return p + q - sqrt(p * p + q * q);
+        // The plain form's IEEE value, without its square root (a driver may compute both sides of a
+        // small `if`): −inf when one operand is −inf and the other below +inf, else NaN.
+        let inf = hf_inf();
+        return select(hf_nan_v, -inf, (p == -inf && q < inf) || (q == -inf && p < inf));
     }
-    return hf_inter(p, q);
+    let s = p + q;
+    let h = hf_rhyp(p, q);
+    if s <= 0.0 {
+        return s - h;
+    }
+    return 2.0 * p * q / (s + h);
 }
 // hfCylinderZ (printed from src/library)
 fn hf_cylinder_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {

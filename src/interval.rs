@@ -330,6 +330,14 @@ impl Num for Interval {
         }
     }
 
+    fn select_with(c: Tri, t: impl FnOnce() -> Interval, f: impl FnOnce() -> Interval) -> Interval {
+        match c {
+            Tri::True => t(),
+            Tri::False => f(),
+            Tri::Maybe => t().hull(f()),
+        }
+    }
+
     /// `p + q − sqrt(p² + q²)` is non-decreasing in both arguments (each partial derivative is
     /// `1 − p/sqrt(p² + q²)` ≥ 0), so its range is its value at the two corners. The f64 value at a
     /// point is rounded in four operations; the ends are widened by that much of the operands' size.

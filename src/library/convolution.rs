@@ -256,10 +256,10 @@ fn arcterm<N: Num>(p: [N; 3], r: N, s: N, th: N) -> N {
         + (a * (sq(x) + sq(y)) * sn - b * y) / (x * p2 * (a * (x * cs + y * sn) - b));
     let th2 = (th / two).tan();
     // Mathematically p2 < 0 always; the second branch is only reached when p2 is NaN.
-    let f2 = N::select(
+    let f2 = N::select_with(
         p2.lt(N::lit(0.0)),
-        two * b * ((-a * y / p1).atan() + ((a * y - (a * x + b) * th2) / p1).atan()) / p3,
-        two * b * (arc_at(a * y / p1) + arc_at(((a * x + b) * th2 - a * y) / p1)) / p3,
+        || two * b * ((-a * y / p1).atan() + ((a * y - (a * x + b) * th2) / p1).atan()) / p3,
+        || two * b * (arc_at(a * y / p1) + arc_at(((a * x + b) * th2 - a * y) / p1)) / p3,
     );
     f1 + f2
 }
@@ -310,11 +310,14 @@ pub fn conv_arc<N: Num, M: Mem<N>>(
         let over = (th - N::lit(180.0)) * rd;
         let th = N::select(split, N::lit(180.0), th);
         m.set(theta, n, th);
-        let q = rot(i, j, k, ca, sa, p);
-        let half = rd * N::lit(-180.0);
-        let (zero, one) = (N::lit(0.0), N::lit(1.0));
-        let q2 = rot(zero, zero, one, half.cos(), half.sin(), q);
-        let f = N::select(split, f + arcterm(q2, r, sn, over), f);
+        let beyond = || {
+            let q = rot(i, j, k, ca, sa, p);
+            let half = rd * N::lit(-180.0);
+            let (zero, one) = (N::lit(0.0), N::lit(1.0));
+            let q2 = rot(zero, zero, one, half.cos(), half.sin(), q);
+            f + arcterm(q2, r, sn, over)
+        };
+        let f = N::select_with(split, beyond, || f);
         [f + arcterm(rot(i, j, k, ca, sa, p), r, sn, th * rd)]
     });
     guard(ok, f - t, S13)

@@ -53,6 +53,12 @@ pub trait Num:
     /// `c ? t : f`. Both sides are computed.
     fn select(c: Self::Bool, t: Self, f: Self) -> Self;
 
+    /// `c ? t() : f()`, for sides that cost something. By default both are computed and selected (the
+    /// tracer must record both); a number that knows `c` computes only the side it takes.
+    fn select_with(c: Self::Bool, t: impl FnOnce() -> Self, f: impl FnOnce() -> Self) -> Self {
+        Self::select(c, t(), f())
+    }
+
     /// R-intersection with ALPHA = 0, `p + q − sqrt(p² + q²)`. f32/WGSL: the prelude's cancellation-free
     /// `hf_inter` (a block's slab products span many orders of magnitude far from the block, and in f32
     /// the rounding of the square root alone is then larger than the near value).
@@ -198,6 +204,14 @@ impl Num for f64 {
             t
         } else {
             f
+        }
+    }
+    #[inline]
+    fn select_with(c: bool, t: impl FnOnce() -> f64, f: impl FnOnce() -> f64) -> f64 {
+        if c {
+            t()
+        } else {
+            f()
         }
     }
 }

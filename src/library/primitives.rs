@@ -203,10 +203,14 @@ pub fn metaball<N: Num, M: Mem<N>>(
         let r = (dx * dx + dy * dy + dz * dz).sqrt();
         let rd = r / di;
         let one = N::lit(1.0);
-        let near = mb + bi * (one - N::lit(3.0) * rd * rd);
-        let far = mb + N::lit(1.5) * bi * (one - rd) * (one - rd);
-        let term = N::select(r.le(di / N::lit(3.0)), near, N::select(r.lt(di), far, mb));
-        [N::select(di.gt(N::lit(0.0)), term, mb)]
+        let near = || mb + bi * (one - N::lit(3.0) * rd * rd);
+        let far = || mb + N::lit(1.5) * bi * (one - rd) * (one - rd);
+        let term = || {
+            N::select_with(r.le(di / N::lit(3.0)), near, || {
+                N::select_with(r.lt(di), far, || mb)
+            })
+        };
+        [N::select_with(di.gt(N::lit(0.0)), term, || mb)]
     });
     mb - t
 }
@@ -235,10 +239,12 @@ pub fn soft<N: Num, M: Mem<N>>(
         let d2 = di * di;
         let d4 = d2 * d2;
         // Accumulated as `s + 1 − … + … − …`, starting with (s + 1), as the C expression does.
-        let inside = s + N::lit(1.0) - N::lit(22.0) * r2 / (N::lit(9.0) * d2)
-            + N::lit(17.0) * r4 / (N::lit(9.0) * d4)
-            - N::lit(4.0) * r4 * r2 / (N::lit(9.0) * d4 * d2);
-        [N::select(r2.sqrt().le(di), inside, s)]
+        let inside = || {
+            s + N::lit(1.0) - N::lit(22.0) * r2 / (N::lit(9.0) * d2)
+                + N::lit(17.0) * r4 / (N::lit(9.0) * d4)
+                - N::lit(4.0) * r4 * r2 / (N::lit(9.0) * d4 * d2)
+        };
+        [N::select_with(r2.sqrt().le(di), inside, || s)]
     });
     s - t
 }

@@ -234,6 +234,13 @@ impl Num for Sym {
     fn not(a: Option<bool>) -> Option<bool> {
         a.map(|b| !b)
     }
+    fn select_with(c: Option<bool>, t: impl FnOnce() -> Sym, f: impl FnOnce() -> Sym) -> Sym {
+        match c {
+            Some(true) => t(),
+            Some(false) => f(),
+            None => Sym::select(None, t(), f()),
+        }
+    }
     fn select(c: Option<bool>, t: Sym, f: Sym) -> Sym {
         match c {
             Some(true) => t,

@@ -55,6 +55,10 @@ enum Command {
         /// The file of points, or `-` for standard input (the default).
         #[arg(long, value_name = "FILE|-")]
         points: Option<String>,
+        /// Read boxes as lines `x0 y0 z0 x1 y1 z1` and print an interval `lo hi` holding F over each
+        /// (`-inf`/`inf` where unbounded; NaN anywhere in the box gives `-inf inf`).
+        #[arg(long)]
+        interval: bool,
     },
     /// Ray cast a model to a PNG (on the GPU, or with --cpu on the CPU reference renderer).
     Render(Box<RenderArgs>),
@@ -220,12 +224,18 @@ fn run(cli: Cli) -> Result<ExitCode> {
             object,
             params,
             points,
+            interval,
         }) => {
             let program = load_program(&file, object)?;
             let params = parse_list(params.as_deref().unwrap_or(""), "-a")?;
             let tape = Tape::new(&program, &EvalOptions::default());
             let mut ev = Evaluator::new(&tape);
             ev.set_params(&params);
+            let boxes = crate::eval::interval::IntervalEval::new(
+                &program,
+                &params,
+                EvalOptions::default().loop_cap,
+            );
             let source = points.unwrap_or_else(|| "-".to_string());
             let reader: Box<dyn BufRead> = if source == "-" {
                 Box::new(std::io::stdin().lock())
@@ -248,6 +258,18 @@ fn run(cli: Cli) -> Result<ExitCode> {
                         line[col - 1..].split_whitespace().next().unwrap_or("")
                     )
                 })? {
+                    continue;
+                }
+                if interval {
+                    let [x0, y0, z0, x1, y1, z1] = point[..] else {
+                        bail!(
+                            "{label}:{}:1: expected a box `x0 y0 z0 x1 y1 z1`, found {} numbers",
+                            n + 1,
+                            point.len()
+                        );
+                    };
+                    let i = boxes.eval([x0, y0, z0], [x1, y1, z1]);
+                    writeln!(out, "{} {}", i.lo, i.hi)?;
                     continue;
                 }
                 let v = ev.eval(&point);

@@ -13,6 +13,7 @@
 //! errors, `sign`, NaN for out-of-range indices, a cap on `while` iterations).
 
 mod dispatch;
+pub mod interval;
 mod lanes;
 pub mod library;
 pub mod math;

@@ -139,3 +139,37 @@ fn without_a_display_the_ide_says_why() {
     assert_eq!(out.status.code(), Some(1));
     assert!(text(&out.stderr).contains("can't read `/nonexistent/model.hf`"));
 }
+
+#[test]
+fn eval_interval_prints_an_enclosure_per_box_and_names_a_bad_line() {
+    let m = temp_model("line.hf", "m(x[3], a[1]) { m = x[1] * 2 - sqrt(x[2]); }");
+    let out = hypercast(
+        &["eval", m.to_str().unwrap(), "--interval"],
+        "0 0 0 1 1 1\n# a comment\n1 4 0 2 4 0\n0 -1 0 1 1 0\n",
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let lines: Vec<Vec<f64>> = text(&out.stdout)
+        .lines()
+        .map(|l| l.split(' ').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(lines.len(), 3, "{lines:?}");
+    // F over [0,1]x[0,1]: from 0 - 1 to 2 - 0, rounded outward.
+    assert!(
+        lines[0][0] <= -1.0 && lines[0][0] > -1.0 - 1e-12 && lines[0][1] >= 2.0,
+        "{lines:?}"
+    );
+    // x[2] = 4 exactly: F from 2 - 2 to 4 - 2.
+    assert!(lines[1][0] <= 0.0 && lines[1][1] >= 2.0 && lines[1][1] < 2.0 + 1e-12);
+    // sqrt of a box reaching below 0 may be NaN: the whole line.
+    assert_eq!(lines[2], vec![f64::NEG_INFINITY, f64::INFINITY]);
+    assert!(text(&out.stdout).lines().nth(2) == Some("-inf inf"));
+
+    let out = hypercast(&["eval", m.to_str().unwrap(), "--interval"], "0 0 0\n");
+    assert!(!out.status.success());
+    assert!(
+        text(&out.stderr)
+            .contains("<stdin>:1:1: expected a box `x0 y0 z0 x1 y1 z1`, found 3 numbers"),
+        "{}",
+        text(&out.stderr)
+    );
+}

@@ -11,6 +11,7 @@ mod exact;
 mod gpu;
 mod gpu_eval;
 mod ide;
+mod interval_boxes;
 mod ir_snapshots;
 mod library_edges;
 mod modes;

@@ -1,0 +1,169 @@
+//! The interval evaluator against the point evaluator: on random boxes of every corpus, tour and
+//! example object, F at random points inside a box lies in the box's interval (NaN only in the whole
+//! line). 1,000 boxes per object; `HYPERCAST_LONG=1` runs 100,000.
+
+use crate::common;
+use hypercast::eval::interval::IntervalEval;
+use hypercast::eval::{EvalOptions, Evaluator, Tape};
+use hypercast::hyperfun::{compile, Options};
+use hypercast::ir::Program;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// xorshift64*: reproducible random numbers.
+struct Rng(u64);
+
+impl Rng {
+    fn unit(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Each object of a reference table with the points listed for it (where the interesting part is).
+fn objects(tsv: &Path) -> BTreeMap<(String, String), Vec<[f64; 3]>> {
+    let mut out: BTreeMap<(String, String), Vec<[f64; 3]>> = BTreeMap::new();
+    for line in std::fs::read_to_string(tsv).unwrap().lines() {
+        if line.starts_with('#') || line.trim().is_empty() {
+            continue;
+        }
+        let f: Vec<&str> = line.split('\t').collect();
+        let n = |i: usize| f[i].parse::<f64>().unwrap();
+        out.entry((f[0].to_string(), f[1].to_string()))
+            .or_default()
+            .push([n(2), n(3), n(4)]);
+    }
+    out
+}
+
+/// Checks `boxes` random boxes around the `centres`; returns the failures, and how many boxes the
+/// interval decided (entirely inside or outside).
+fn check(
+    name: &str,
+    program: &Program,
+    centres: &[[f64; 3]],
+    boxes: usize,
+) -> (Vec<String>, usize) {
+    let tape = Tape::new(program, &EvalOptions::default());
+    let mut ev = Evaluator::new(&tape);
+    let iv = IntervalEval::new(program, &[], EvalOptions::default().loop_cap);
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15 ^ name.len() as u64);
+    let mut failures = Vec::new();
+    let mut decided = 0;
+    for b in 0..boxes {
+        let c = centres[b % centres.len()];
+        // Box sides from 1e-4 to 2, a log-uniform spread.
+        let side = |r: &mut Rng| 1e-4 * 2e4f64.powf(r.unit());
+        let lo: [f64; 3] = std::array::from_fn(|k| c[k] - side(&mut rng) * rng.unit());
+        let hi: [f64; 3] = std::array::from_fn(|k| lo[k] + side(&mut rng));
+        let range = iv.eval(lo, hi);
+        assert!(range.lo <= range.hi, "{name}: an empty interval {range:?}");
+        decided += usize::from(range.lo >= 0.0 || range.hi < 0.0);
+        for _ in 0..8 {
+            let p: [f64; 3] = std::array::from_fn(|k| lo[k] + (hi[k] - lo[k]) * rng.unit());
+            let v = ev.eval(&p);
+            if !range.contains(v) && failures.len() < 5 {
+                failures.push(format!(
+                    "{name}: F({p:?}) = {v} outside {range:?} of the box {lo:?}..{hi:?}"
+                ));
+            }
+        }
+    }
+    (failures, decided)
+}
+
+#[test]
+fn point_values_lie_in_the_interval_of_their_box() {
+    let boxes = if std::env::var_os("HYPERCAST_LONG").is_some() {
+        100_000
+    } else {
+        1_000
+    };
+    let mut failures = Vec::new();
+    let (mut objects_checked, mut decided) = (0, 0);
+    // Our examples, around points of a grid over their box.
+    for path in common::hf_files(&common::examples_dir()) {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let program = compile(&text, &Options::default()).program.unwrap();
+        let centres: Vec<[f64; 3]> = (0..27)
+            .map(|i| {
+                [
+                    (i % 3) as f64 - 1.0,
+                    (i / 3 % 3) as f64 - 1.0,
+                    (i / 9) as f64 - 1.0,
+                ]
+            })
+            .collect();
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        let (f, d) = check(&name, &program, &centres, boxes);
+        failures.extend(f);
+        decided += d;
+        objects_checked += 1;
+    }
+    if let Some(shared) = common::shared_dir() {
+        for (tsv, dir) in [
+            ("hyperfun/reference-values.tsv", "hyperfun/models"),
+            ("hyperfun/tour/reference-values.tsv", "hyperfun/tour"),
+        ] {
+            for ((file, object), centres) in objects(&shared.join(tsv)) {
+                let text = std::fs::read_to_string(shared.join(dir).join(&file)).unwrap();
+                let options = Options {
+                    object: Some(object.clone()),
+                };
+                let program = compile(&text, &options).program.unwrap();
+                let (f, d) = check(&format!("{file} {object}"), &program, &centres, boxes);
+                failures.extend(f);
+                decided += d;
+                objects_checked += 1;
+            }
+        }
+    }
+    assert!(objects_checked > 10, "{objects_checked}");
+    // Not a test of tightness, but of use: an evaluator that gave the whole line everywhere would pass
+    // the containment test above.
+    let share = decided as f64 / (objects_checked * boxes) as f64;
+    eprintln!(
+        "{objects_checked} objects; the interval decided the sign on {:.0}% of the boxes",
+        share * 100.0
+    );
+    assert!(
+        share > 0.3,
+        "decided only {:.0}% of the boxes",
+        share * 100.0
+    );
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// The interval is tight where it can be: a sphere over a box inside it is positive, outside negative.
+#[test]
+fn intervals_decide_boxes_away_from_the_surface() {
+    let text = "m(x[3], a[1]) { array c[3]; c = [0, 0, 0]; m = hfSphere(x, c, 1) & (x[1] + 2); }";
+    let program = compile(text, &Options::default()).program.unwrap();
+    let iv = IntervalEval::new(&program, &[], 1000);
+    let inside = iv.eval([-0.1, -0.1, -0.1], [0.1, 0.1, 0.1]);
+    assert!(inside.lo > 0.0, "{inside:?}");
+    let outside = iv.eval([2.0, 2.0, 2.0], [2.5, 2.5, 2.5]);
+    assert!(outside.hi < 0.0, "{outside:?}");
+    let across = iv.eval([0.9, -0.1, -0.1], [1.1, 0.1, 0.1]);
+    assert!(across.lo < 0.0 && across.hi > 0.0, "{across:?}");
+    // An undecided `if` takes the hull of both branches; a decided one only its own.
+    let text = "m(x[3], a[1]) { if (x[1] > 0) then v = 1; else v = -1; endif; m = v; }";
+    let program = compile(text, &Options::default()).program.unwrap();
+    let iv = IntervalEval::new(&program, &[], 1000);
+    assert_eq!(iv.eval([0.5, 0.0, 0.0], [1.0, 1.0, 1.0]).lo, 1.0);
+    let both = iv.eval([-1.0, 0.0, 0.0], [1.0, 1.0, 1.0]);
+    assert!(both.lo <= -1.0 && both.hi >= 1.0, "{both:?}");
+    // A loop whose exit depends on the point is unbounded.
+    let text = "m(x[3], a[1]) { i = 0; while (i < x[1]) loop i = i + 1; endloop; m = i; }";
+    let program = compile(text, &Options::default()).program.unwrap();
+    let iv = IntervalEval::new(&program, &[], 1000);
+    assert!(iv.eval([0.5, 0.0, 0.0], [3.5, 1.0, 1.0]).is_entire());
+    // Decided at every turn: three additions, each rounded outward.
+    let three = iv.eval([2.5, 0.0, 0.0], [2.5, 1.0, 1.0]);
+    assert!(
+        three.contains(3.0) && three.hi - three.lo < 1e-12,
+        "{three:?}"
+    );
+}

@@ -3,9 +3,11 @@
 //! An [`Interval`] encloses every value its operation can take over its arguments' intervals. NaN is
 //! not a number a solid can be tested against, so anything that may be NaN (a square root or logarithm
 //! of a possibly negative value, `0·inf`, a division by an interval holding 0) is the whole real line,
-//! never a false empty interval. Results are widened by one ulp each way: `+ − × ÷ sqrt` are correctly
-//! rounded in IEEE, so that is enough for them; the C library's transcendental functions are not, and
-//! get [`LIBM_ULPS`].
+//! never a false empty interval. An interval holds the values the f64 evaluator computes at the points
+//! of a box. Results are widened by one ulp each way: `+ − × ÷ sqrt` are correctly rounded in IEEE, so
+//! that is enough for them (rounding is monotone: it can't take a value past a rounded end); the C
+//! library's transcendental functions are not, and get [`LIBM_ULPS`]. A zero end is not widened: the
+//! evaluator's rounded results there are ±0 themselves.
 //!
 //! This is the minimal instance that shows the trait admits intervals; robust ray casting builds on it.
 
@@ -40,11 +42,20 @@ impl Tri {
     }
 }
 
+/// `v` moved `ulps` down; a zero stays: an interval holds the values the f64 evaluator computes, and a
+/// result that rounds to ±0 is one of them (a square root of `x·x` over a box touching 0 must not see a
+/// negative end).
 fn down(v: f64, ulps: u32) -> f64 {
+    if v == 0.0 {
+        return v;
+    }
     (0..ulps).fold(v, |v, _| v.next_down())
 }
 
 fn up(v: f64, ulps: u32) -> f64 {
+    if v == 0.0 {
+        return v;
+    }
     (0..ulps).fold(v, |v, _| v.next_up())
 }
 

@@ -43,6 +43,10 @@ enum Command {
         /// Also say which render modes each model supports, and why not.
         #[arg(long)]
         modes: bool,
+        /// Also print each model's bounds, in `--bbox` syntax: the smallest box (within its `-- @bbox`,
+        /// else hfp's [-10,10]³) that holds every point where F may be >= 0.
+        #[arg(long)]
+        bounds: bool,
     },
     /// Evaluate F at points read as lines `x y z` (coordinates past the model's dimension are ignored).
     Eval {
@@ -202,6 +206,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             dump_ir,
             short,
             modes,
+            bounds,
         }) => {
             let mut failed = false;
             for f in &files {
@@ -209,8 +214,12 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 let name = f.display().to_string();
                 let (ok, program) = check_text(&name, &text, object.clone(), short, dump_ir);
                 failed |= !ok;
-                if let (true, Some(p)) = (modes, program) {
+                let Some(p) = program else { continue };
+                if modes {
                     println!("{name}: {}", modes_line(&text, &p));
+                }
+                if bounds {
+                    println!("{name}: bounds {}", bounds_line(&text, &p));
                 }
             }
             Ok(if failed {
@@ -302,6 +311,23 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 runs.max(1),
             )
         }
+    }
+}
+
+/// `x0,y0,z0,x1,y1,z1` (or why there are none), for `check --bounds`.
+fn bounds_line(text: &str, program: &Program) -> String {
+    let within = crate::scene::directives(text)
+        .ok()
+        .and_then(|d| d.bbox)
+        .unwrap_or_default();
+    let eval =
+        crate::eval::interval::IntervalEval::new(program, &[], EvalOptions::default().loop_cap);
+    match crate::eval::bounds::tight(&eval, &within) {
+        Some(b) => {
+            let v = [b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z];
+            v.map(|c| c.to_string()).join(",")
+        }
+        None => "none (nothing in the box may be inside)".into(),
     }
 }
 

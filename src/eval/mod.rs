@@ -12,6 +12,7 @@
 //! the bit, except for the deviations listed in the project docs (IEEE results instead of silent run-time
 //! errors, `sign`, NaN for out-of-range indices, a cap on `while` iterations).
 
+pub mod bounds;
 mod dispatch;
 pub mod interval;
 mod lanes;

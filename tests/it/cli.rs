@@ -173,3 +173,23 @@ fn eval_interval_prints_an_enclosure_per_box_and_names_a_bad_line() {
         text(&out.stderr)
     );
 }
+
+#[test]
+fn check_bounds_prints_a_box_in_bbox_syntax() {
+    let m = temp_model(
+        "ball.hf",
+        "m(x[3], a[1]) { array c[3]; c = [1, 0, -2]; m = hfSphere(x, c, 0.5); }",
+    );
+    let out = hypercast(&["check", "--bounds", m.to_str().unwrap()], "");
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let line = text(&out.stdout);
+    let (_, b) = line.trim().split_once(": bounds ").expect("a bounds line");
+    let v: Vec<f64> = b.split(',').map(|v| v.parse().unwrap()).collect();
+    let want = [0.5, -0.5, -2.5, 1.5, 0.5, -1.5];
+    assert_eq!(v.len(), 6);
+    for (k, (got, want)) in v.iter().zip(want).enumerate() {
+        // Enclosing, within 1% padding and two cells of 20/2048.
+        let outward = if k < 3 { want - got } else { got - want };
+        assert!((0.0..0.04).contains(&outward), "{v:?}");
+    }
+}

@@ -18,7 +18,7 @@ use super::math;
 use crate::builtins::Func;
 use crate::interval::{Interval, Tri};
 use crate::ir::{self, Arg, ArrayRef, BinOp, CmpOp, Expr, ExprId, Program, StmtKind, EPS};
-use crate::library::num::{CpuMem, Num, Slot};
+use crate::library::num::{lay_out, CpuMem, Num, Slot};
 
 /// An evaluation that can only give the whole real line.
 struct Unbounded;
@@ -258,25 +258,7 @@ impl<'p> IntervalEval<'p> {
             });
         }
         // The library's own body over intervals, on a memory laid out as the evaluator's.
-        let mut mem = Vec::new();
-        let mut slots = Vec::new();
-        for (i, a) in args.iter().enumerate() {
-            let at = mem.len() as u32;
-            match a {
-                Arg::Array(arr) => {
-                    let v = f.array(*arr);
-                    slots.push(Slot::Array {
-                        base: at,
-                        len: v.len() as u32,
-                    });
-                    mem.extend_from_slice(v);
-                }
-                Arg::Real(_) | Arg::Str(_) => {
-                    slots.push(Slot::Real(at));
-                    mem.push(reals[i]);
-                }
-            }
-        }
+        let (mut mem, slots) = lay_out(args, |a| f.array(a).clone(), |i| reals[i]);
         let v = crate::library::call(
             func,
             &mut CpuMem {

@@ -225,6 +225,35 @@ pub enum Slot {
     Array { base: u32, len: u32 },
 }
 
+/// A call's arguments laid out in one memory, the way the evaluator lays them out (an array's elements,
+/// a real's value), for an analysis that keeps its arrays elsewhere: `array(a)` gives the values of an
+/// array argument, `real(i)` the value of argument `i`.
+pub fn lay_out<T, I: IntoIterator<Item = T>>(
+    args: &[crate::ir::Arg],
+    mut array: impl FnMut(crate::ir::ArrayRef) -> I,
+    mut real: impl FnMut(usize) -> T,
+) -> (Vec<T>, Vec<Slot>) {
+    let mut mem = Vec::new();
+    let mut slots = Vec::with_capacity(args.len());
+    for (i, a) in args.iter().enumerate() {
+        let at = mem.len() as u32;
+        match a {
+            crate::ir::Arg::Array(arr) => {
+                mem.extend(array(*arr));
+                slots.push(Slot::Array {
+                    base: at,
+                    len: mem.len() as u32 - at,
+                });
+            }
+            crate::ir::Arg::Real(_) | crate::ir::Arg::Str(_) => {
+                slots.push(Slot::Real(at));
+                mem.push(real(i));
+            }
+        }
+    }
+    (mem, slots)
+}
+
 /// The arrays of a call on the CPU: one flat memory of values (`f64` or intervals) and the arguments'
 /// places in it. Writes go straight to the memory, as the original's library writes through its
 /// pointers.

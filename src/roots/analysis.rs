@@ -11,7 +11,7 @@ use super::sym::{self, Sym, Why};
 use crate::builtins::{Func, Group};
 use crate::ir::BinOp;
 use crate::ir::{self, Arg, ArrayRef, Expr, ExprId, Program, StmtKind};
-use crate::library::num::{CpuMem, Slot};
+use crate::library::num::{lay_out, CpuMem, Slot};
 use crate::span::Span;
 
 /// A set operation tree; leaves are `P >= 0`.
@@ -539,25 +539,11 @@ fn to_av(v: Sym) -> Result<Av, Why> {
 /// space mapping's point) written back to the frame.
 fn library_call(f: &mut Frame, func: Func, args: &[Arg], vals: &[Option<Av>]) -> Result<Av, Why> {
     sym::with_arena(|| {
-        let mut mem = Vec::new();
-        let mut slots = Vec::new();
-        for (i, a) in args.iter().enumerate() {
-            let at = mem.len() as u32;
-            match a {
-                Arg::Array(arr) => {
-                    let v = f.array(*arr);
-                    slots.push(Slot::Array {
-                        base: at,
-                        len: v.len() as u32,
-                    });
-                    mem.extend(v.iter().map(to_sym));
-                }
-                Arg::Real(_) | Arg::Str(_) => {
-                    slots.push(Slot::Real(at));
-                    mem.push(vals[i].as_ref().map_or(Sym::Const(f64::NAN), to_sym));
-                }
-            }
-        }
+        let (mut mem, slots) = lay_out(
+            args,
+            |a| f.array(a).iter().map(to_sym).collect::<Vec<_>>(),
+            |i| vals[i].as_ref().map_or(Sym::Const(f64::NAN), to_sym),
+        );
         let v = crate::library::call(
             func,
             &mut CpuMem {

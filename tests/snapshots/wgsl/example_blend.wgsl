@@ -1,5 +1,23 @@
 const HF_MEM_SIZE: u32 = 8u;
 // (shaders/prelude.wgsl)
+// R-intersection with ALPHA = 0: p + q − sqrt(p² + q²), in the prelude's cancellation-free form (see
+// hf_inter: a block's slab products span many orders of magnitude far from the block). The library drops
+// ALPHA exactly, so unlike the language's `&` an infinite operand gives the IEEE value of the plain form
+// (−inf for a −inf operand), as the f64 library does.
+fn hf_lib_r_int(p: f32, q: f32) -> f32 {
+    if !hf_rfinite(p, q) {
+        // The plain form's IEEE value, without its square root (a driver may compute both sides of a
+        // small `if`): −inf when one operand is −inf and the other below +inf, else NaN.
+        let inf = hf_inf();
+        return select(hf_nan_v, -inf, (p == -inf && q < inf) || (q == -inf && p < inf));
+    }
+    let s = p + q;
+    let h = hf_rhyp(p, q);
+    if s <= 0.0 {
+        return s - h;
+    }
+    return 2.0 * p * q / (s + h);
+}
 // hfSphere (printed from src/library)
 fn hf_sphere(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
     let v1 = p0_len == 3u;
@@ -91,14 +109,12 @@ fn hf_blend_uni(p0: f32, p1: f32, p2: f32, p3: f32, p4: f32) -> f32 {
     let v5 = v4 * v4;
     let v6 = v3 + v5;
     let v7 = p2 / v6;
-    let v8 = p1 + p0;
-    let v9 = p0 * p0;
-    let v10 = p1 * p1;
-    let v11 = v9 + v10;
-    let v12 = hf_sqrt(v11);
-    let v13 = v8 + v12;
-    let v14 = v13 + v7;
-    return v14;
+    let v8 = -p1;
+    let v9 = -p0;
+    let v10 = hf_lib_r_int(v8, v9);
+    let v11 = -v10;
+    let v12 = v11 + v7;
+    return v12;
 }
 // object blend
 fn hf_obj0() -> f32 {

@@ -207,14 +207,12 @@ fn hf_blend_uni(p0: f32, p1: f32, p2: f32, p3: f32, p4: f32) -> f32 {
     let v5 = v4 * v4;
     let v6 = v3 + v5;
     let v7 = p2 / v6;
-    let v8 = p1 + p0;
-    let v9 = p0 * p0;
-    let v10 = p1 * p1;
-    let v11 = v9 + v10;
-    let v12 = hf_sqrt(v11);
-    let v13 = v8 + v12;
-    let v14 = v13 + v7;
-    return v14;
+    let v8 = -p1;
+    let v9 = -p0;
+    let v10 = hf_lib_r_int(v8, v9);
+    let v11 = -v10;
+    let v12 = v11 + v7;
+    return v12;
 }
 // hfShift3D (printed from src/library)
 fn hf_shift3d(p0: u32, p0_len: u32, p1: f32, p2: f32, p3: f32) -> f32 {

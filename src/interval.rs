@@ -150,17 +150,37 @@ impl Interval {
     }
 }
 
+/// `a + b` as rounded, and whether it is exact (Knuth's TwoSum: the rounding error is itself a double).
+fn sum(a: f64, b: f64) -> (f64, bool) {
+    let s = a + b;
+    let bb = s - a;
+    let err = (a - (s - bb)) + (b - bb);
+    (s, err == 0.0 && s.is_finite())
+}
+
+/// An end of a sum, widened only when the sum was rounded: a loop counter `i = i + 1` stays a single
+/// value, so that `while i < n` stays decided.
+fn sum_interval(lo: (f64, bool), hi: (f64, bool)) -> Interval {
+    if lo.0.is_nan() || hi.0.is_nan() {
+        return Interval::ENTIRE;
+    }
+    Interval {
+        lo: if lo.1 { lo.0 } else { down(lo.0, 1) },
+        hi: if hi.1 { hi.0 } else { up(hi.0, 1) },
+    }
+}
+
 impl Add for Interval {
     type Output = Interval;
     fn add(self, o: Interval) -> Interval {
-        Interval::widened(self.lo + o.lo, self.hi + o.hi, 1)
+        sum_interval(sum(self.lo, o.lo), sum(self.hi, o.hi))
     }
 }
 
 impl Sub for Interval {
     type Output = Interval;
     fn sub(self, o: Interval) -> Interval {
-        Interval::widened(self.lo - o.hi, self.hi - o.lo, 1)
+        sum_interval(sum(self.lo, -o.hi), sum(self.hi, -o.lo))
     }
 }
 
@@ -586,8 +606,17 @@ mod tests {
         assert_eq!(s.hi, 1.0);
         assert!(s.lo <= 0.0 && s.lo > -1e-15);
         assert_eq!(Interval::new(3.0, 3.5).cos().lo, -1.0);
-        // Outward rounding: 0.1 + 0.2 is not exactly 0.3, and both neighbours are kept.
+        // Outward rounding: 0.1 + 0.2 is not exactly 0.3, and both neighbours are kept; an exact sum
+        // is not widened.
         let t = Interval::point(0.1) + Interval::point(0.2);
         assert!(t.lo < 0.1 + 0.2 && t.hi > 0.1 + 0.2);
+        assert_eq!(
+            Interval::point(7.0) + Interval::point(1.0),
+            Interval::point(8.0)
+        );
+        assert_eq!(
+            Interval::point(0.5) - Interval::point(2.0),
+            Interval::point(-1.5)
+        );
     }
 }

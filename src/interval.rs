@@ -1,9 +1,9 @@
 //! Intervals of f64 with outward rounding: one more instance of the one library ([`crate::library`]).
 //!
-//! An [`Interval`] encloses every value its operation can take over its arguments' intervals. NaN is
-//! not a number a solid can be tested against, so anything that may be NaN (a square root or logarithm
-//! of a possibly negative value, `0·inf`, a division by an interval holding 0) is the whole real line,
-//! never a false empty interval. An interval holds the values the f64 evaluator computes at the points
+//! An [`Interval`] encloses every value its operation can take over its arguments' intervals. Anything
+//! that may be NaN or a number (a square root or logarithm of a possibly negative value, `0·inf`, a
+//! division by an interval holding 0) is the whole real line, never a false empty interval; a value that
+//! is NaN for certain (computed from a NaN) is [`Interval::NAN`], which compares false as NaN does. An interval holds the values the f64 evaluator computes at the points
 //! of a box. Results are widened by one ulp each way: `+ − × ÷ sqrt` are correctly rounded in IEEE, so
 //! that is enough for them (rounding is monotone: it can't take a value past a rounded end); the C
 //! library's transcendental functions are not, and get [`LIBM_ULPS`]. A zero end is not widened: the
@@ -69,8 +69,23 @@ impl Interval {
         Interval::widened(lo, hi, 0)
     }
 
+    /// A single value; NaN gives [`Interval::NAN`].
     pub fn point(v: f64) -> Interval {
+        if v.is_nan() {
+            return Interval::NAN;
+        }
         Interval::new(v, v)
+    }
+
+    /// NaN for certain: what the f64 evaluator computes from a NaN, or reads past an array's end. (An
+    /// interval that may be NaN or a number is the whole line.)
+    pub const NAN: Interval = Interval {
+        lo: f64::NAN,
+        hi: f64::NAN,
+    };
+
+    pub fn is_nan(self) -> bool {
+        self.lo.is_nan()
     }
 
     /// `[lo, hi]` widened by `ulps` each way; the whole line if either end is NaN.
@@ -95,6 +110,11 @@ impl Interval {
     }
 
     pub fn hull(self, o: Interval) -> Interval {
+        match (self.is_nan(), o.is_nan()) {
+            (true, true) => return Interval::NAN,
+            (true, false) | (false, true) => return Interval::ENTIRE,
+            _ => {}
+        }
         Interval {
             lo: self.lo.min(o.lo),
             hi: self.hi.max(o.hi),
@@ -108,7 +128,7 @@ impl Interval {
     /// Whether `v` is one of the values: NaN only in the whole line.
     pub fn contains(self, v: f64) -> bool {
         if v.is_nan() {
-            self.is_entire()
+            self.is_entire() || self.is_nan()
         } else {
             self.lo <= v && v <= self.hi
         }
@@ -173,6 +193,9 @@ fn sum_interval(lo: (f64, bool), hi: (f64, bool)) -> Interval {
 impl Add for Interval {
     type Output = Interval;
     fn add(self, o: Interval) -> Interval {
+        if self.is_nan() || o.is_nan() {
+            return Interval::NAN;
+        }
         sum_interval(sum(self.lo, o.lo), sum(self.hi, o.hi))
     }
 }
@@ -180,6 +203,9 @@ impl Add for Interval {
 impl Sub for Interval {
     type Output = Interval;
     fn sub(self, o: Interval) -> Interval {
+        if self.is_nan() || o.is_nan() {
+            return Interval::NAN;
+        }
         sum_interval(sum(self.lo, -o.hi), sum(self.hi, -o.lo))
     }
 }
@@ -187,6 +213,9 @@ impl Sub for Interval {
 impl Mul for Interval {
     type Output = Interval;
     fn mul(self, o: Interval) -> Interval {
+        if self.is_nan() || o.is_nan() {
+            return Interval::NAN;
+        }
         let p = [
             self.lo * o.lo,
             self.lo * o.hi,
@@ -200,6 +229,9 @@ impl Mul for Interval {
 impl Div for Interval {
     type Output = Interval;
     fn div(self, o: Interval) -> Interval {
+        if self.is_nan() || o.is_nan() {
+            return Interval::NAN;
+        }
         if o.lo <= 0.0 && o.hi >= 0.0 {
             return Interval::ENTIRE;
         }
@@ -239,6 +271,9 @@ impl Num for Interval {
     }
 
     fn sqrt(self) -> Interval {
+        if self.is_nan() {
+            return self;
+        }
         if self.lo < 0.0 {
             return Interval::ENTIRE;
         }
@@ -246,6 +281,9 @@ impl Num for Interval {
     }
 
     fn abs(self) -> Interval {
+        if self.is_nan() {
+            return self;
+        }
         if self.lo >= 0.0 {
             self
         } else if self.hi <= 0.0 {
@@ -256,10 +294,16 @@ impl Num for Interval {
     }
 
     fn exp(self) -> Interval {
+        if self.is_nan() {
+            return self;
+        }
         self.rising(f64::exp, LIBM_ULPS).clamp_low(0.0)
     }
 
     fn ln(self) -> Interval {
+        if self.is_nan() {
+            return self;
+        }
         if self.lo < 0.0 {
             return Interval::ENTIRE;
         }
@@ -267,14 +311,23 @@ impl Num for Interval {
     }
 
     fn sin(self) -> Interval {
+        if self.is_nan() {
+            return self;
+        }
         self.periodic(f64::sin, std::f64::consts::FRAC_PI_2)
     }
 
     fn cos(self) -> Interval {
+        if self.is_nan() {
+            return self;
+        }
         self.periodic(f64::cos, 0.0)
     }
 
     fn tan(self) -> Interval {
+        if self.is_nan() {
+            return self;
+        }
         // Monotone between two poles (π/2 + kπ); an interval that may hold one is the whole line.
         let pi = std::f64::consts::PI;
         let k_lo = ((self.lo - pi / 2.0) / pi).floor();
@@ -286,10 +339,16 @@ impl Num for Interval {
     }
 
     fn atan(self) -> Interval {
+        if self.is_nan() {
+            return self;
+        }
         self.rising(f64::atan, LIBM_ULPS)
     }
 
     fn powf(self, e: Interval) -> Interval {
+        if self.is_nan() || e.is_nan() {
+            return Interval::NAN;
+        }
         // b^e = exp(e·ln b) for b > 0: e·ln b is bilinear, so its extremes are at the corners.
         if self.lo > 0.0 {
             let p = [
@@ -308,11 +367,18 @@ impl Num for Interval {
         Interval::ENTIRE
     }
 
+    /// Every comparison with NaN is false.
     fn lt(self, o: Interval) -> Tri {
+        if self.is_nan() || o.is_nan() {
+            return Tri::False;
+        }
         Tri::of(self.hi < o.lo, self.lo >= o.hi)
     }
 
     fn le(self, o: Interval) -> Tri {
+        if self.is_nan() || o.is_nan() {
+            return Tri::False;
+        }
         Tri::of(self.hi <= o.lo, self.lo > o.hi)
     }
 
@@ -325,6 +391,9 @@ impl Num for Interval {
     }
 
     fn eq(self, o: Interval) -> Tri {
+        if self.is_nan() || o.is_nan() {
+            return Tri::False;
+        }
         let point = self.lo == self.hi && o.lo == o.hi;
         Tri::of(point && self.lo == o.lo, self.hi < o.lo || o.hi < self.lo)
     }
@@ -373,6 +442,9 @@ impl Num for Interval {
     /// `1 − p/sqrt(p² + q²)` ≥ 0), so its range is its value at the two corners. The f64 value at a
     /// point is rounded in four operations; the ends are widened by that much of the operands' size.
     fn r_int(p: Interval, q: Interval) -> Interval {
+        if p.is_nan() || q.is_nan() {
+            return Interval::NAN;
+        }
         let f = |a: f64, b: f64| a + b - (a * a + b * b).sqrt();
         let slack = |a: f64, b: f64| 4.0 * f64::EPSILON * (a.abs() + b.abs());
         let (lo, hi) = (f(p.lo, q.lo), f(p.hi, q.hi));
@@ -404,6 +476,10 @@ impl CpuNum for Interval {
 
     fn point(self) -> Option<f64> {
         (self.lo == self.hi).then_some(self.lo)
+    }
+
+    fn unknown() -> Interval {
+        Interval::ENTIRE
     }
 }
 
@@ -601,7 +677,10 @@ mod tests {
         assert!(a.sqrt().is_entire());
         assert!(a.ln().is_entire());
         assert!((Interval::point(1.0) / a).is_entire());
-        assert!(Interval::lit(f64::NAN).is_entire());
+        assert!(Interval::lit(f64::NAN).is_nan() && Interval::lit(f64::NAN).contains(f64::NAN));
+        assert!(!Interval::NAN.contains(0.0) && (Interval::NAN + a).is_nan());
+        assert_eq!(Interval::NAN.lt(a), Tri::False);
+        assert!(Interval::NAN.hull(a).is_entire());
         let s = Interval::new(0.0, 3.0).sin();
         assert_eq!(s.hi, 1.0);
         assert!(s.lo <= 0.0 && s.lo > -1e-15);

@@ -81,7 +81,8 @@ fn extent(eval: &IntervalEval, within: &Aabb, axis: usize, sign: f64) -> Option<
     while let Some(c) = heap.pop() {
         let f = eval.eval(c.min.to_array(), c.max.to_array());
         spent += 1;
-        if f.hi < 0.0 {
+        // Entirely outside, or NaN for certain (which renders as outside).
+        if f.hi < 0.0 || f.is_nan() {
             continue;
         }
         if f.lo >= 0.0 || c.depth >= DEPTH || spent >= BUDGET {

@@ -64,6 +64,7 @@ impl Frame {
     }
 }
 
+/// What can't be bounded: NaN or any number.
 fn nan() -> Interval {
     Interval::ENTIRE
 }
@@ -80,7 +81,9 @@ fn value(t: Tri) -> Interval {
 /// `|v| >= EPS` (NaN is false).
 fn truth(v: Interval) -> Tri {
     let a = v.abs();
-    if v.is_entire() {
+    if v.is_nan() {
+        Tri::False
+    } else if v.is_entire() {
         Tri::Maybe
     } else if a.lo >= EPS {
         Tri::True
@@ -124,10 +127,15 @@ impl<'p> IntervalEval<'p> {
         s: Vec<Interval>,
     ) -> R<(Interval, Vec<Interval>)> {
         let mut arrays = vec![x, a, s];
-        arrays.extend(o.arrays.iter().map(|arr| vec![nan(); arr.len as usize]));
+        // Unassigned scalars and elements are NaN, as in the f64 evaluator.
+        arrays.extend(
+            o.arrays
+                .iter()
+                .map(|arr| vec![Interval::NAN; arr.len as usize]),
+        );
         let mut f = Frame {
             arrays,
-            scalars: vec![nan(); o.scalars.len()],
+            scalars: vec![Interval::NAN; o.scalars.len()],
         };
         self.block(o, &mut f, &o.body)?;
         let v = self.expr(o, &mut f, o.result)?;
@@ -201,11 +209,14 @@ impl<'p> IntervalEval<'p> {
                 for k in range.clone() {
                     v = Some(v.map_or(a[k], |v| v.hull(a[k])));
                 }
-                // An index that may fall outside the array may read NaN.
                 let whole = !i.is_entire() && range_is_all(i, &range);
                 match v {
                     Some(v) if whole => v,
-                    _ => nan(),
+                    // An index that may fall outside the array may read NaN.
+                    Some(v) => v.hull(Interval::NAN),
+                    // Every index it may be is outside: NaN for certain.
+                    None if !i.is_entire() => Interval::NAN,
+                    None => nan(),
                 }
             }
             Expr::Neg(e) => -self.expr(o, f, *e)?,
@@ -283,6 +294,9 @@ impl<'p> IntervalEval<'p> {
 /// The 0-based elements a (1-based, rounded half up) index interval may name: the single one for a
 /// single value in range, and the range of those in range.
 fn indices(i: Interval, len: usize) -> (Option<usize>, std::ops::Range<usize>) {
+    if i.is_nan() {
+        return (None, 0..0);
+    }
     if i.is_entire() || len == 0 {
         return (None, 0..len);
     }
@@ -323,6 +337,9 @@ fn finite(i: Interval) -> bool {
 /// The language's `&` ([`math::intersection`]): the library's R-intersection where both are finite;
 /// an infinite operand makes it NaN (its vanishing alpha term is `0·inf`).
 fn intersection(l: Interval, r: Interval) -> Interval {
+    if l.is_nan() || r.is_nan() {
+        return Interval::NAN;
+    }
     if !finite(l) || !finite(r) {
         return nan();
     }
@@ -335,7 +352,10 @@ fn union(l: Interval, r: Interval) -> Interval {
 }
 
 fn compare(op: CmpOp, a: Interval, b: Interval) -> Tri {
-    // NaN compares false; an interval that may be NaN can't decide.
+    // NaN compares false (`/=` too: it is `|a − b| >= EPS`); an interval that may be NaN can't decide.
+    if a.is_nan() || b.is_nan() {
+        return Tri::False;
+    }
     if a.is_entire() || b.is_entire() {
         return Tri::Maybe;
     }
@@ -374,6 +394,9 @@ fn powi(b: Interval, n: u32) -> Interval {
 
 /// `b ^ e` as [`math::pow`] computes it, over intervals.
 fn pow(b: Interval, e: Interval) -> Interval {
+    if b.is_nan() || e.is_nan() {
+        return Interval::NAN;
+    }
     if b.is_entire() || e.is_entire() {
         return nan();
     }
@@ -431,6 +454,10 @@ fn rising(v: Interval, f: fn(f64) -> f64) -> Interval {
 
 /// A one-argument built-in over an interval (the f64 forms are [`math::call1`]).
 fn math1(f: Func, v: Interval) -> Interval {
+    // Every built-in gives NaN for NaN.
+    if v.is_nan() {
+        return v;
+    }
     if v.is_entire() {
         return nan();
     }
@@ -467,6 +494,10 @@ fn math1(f: Func, v: Interval) -> Interval {
 /// A two-argument built-in over intervals (the f64 forms are [`math::call2`]).
 fn math2(f: Func, a: Interval, b: Interval) -> Interval {
     match f {
+        // `a > b ? a : b` (and `<` for min): a NaN b gives b, a NaN a gives b.
+        Func::Max | Func::Min if b.is_nan() => Interval::NAN,
+        Func::Max | Func::Min if a.is_nan() => b,
+        Func::Mod | Func::Atan2 if a.is_nan() || b.is_nan() => Interval::NAN,
         // `a > b ? a : b`: a NaN b gives b, a NaN a gives b.
         Func::Max if !b.is_entire() => Interval::new(a.lo.max(b.lo), a.hi.max(b.hi)),
         Func::Min if !b.is_entire() => Interval::new(a.lo.min(b.lo), a.hi.min(b.hi)),

@@ -270,6 +270,8 @@ pub trait CpuNum: Num {
     fn known(b: Self::Bool) -> Option<bool>;
     /// The single value this stands for, if it is one.
     fn point(self) -> Option<f64>;
+    /// What stands for any value at all (a loop's state after an exit it can't decide).
+    fn unknown() -> Self;
 }
 
 impl CpuNum for f64 {
@@ -280,6 +282,10 @@ impl CpuNum for f64 {
     #[inline]
     fn point(self) -> Option<f64> {
         Some(self)
+    }
+    /// Never needed: every f64 comparison is decided.
+    fn unknown() -> f64 {
+        f64::NAN
     }
 }
 
@@ -382,7 +388,7 @@ impl<T: CpuNum> Mem<T> for CpuMem<'_, T> {
                 Some(true) => break,
                 Some(false) => s = next,
                 // An exit that can't be decided (an interval) leaves nothing known of the state.
-                None => return [T::lit(f64::NAN); K],
+                None => return [T::unknown(); K],
             }
         }
         s

@@ -261,6 +261,9 @@ impl CpuNum for Sym {
             _ => None,
         }
     }
+    fn unknown() -> Sym {
+        Sym::Bad(Why::Condition)
+    }
 }
 
 #[cfg(test)]

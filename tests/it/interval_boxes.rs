@@ -59,7 +59,10 @@ fn check(
         let lo: [f64; 3] = std::array::from_fn(|k| c[k] - side(&mut rng) * rng.unit());
         let hi: [f64; 3] = std::array::from_fn(|k| lo[k] + side(&mut rng));
         let range = iv.eval(lo, hi);
-        assert!(range.lo <= range.hi, "{name}: an empty interval {range:?}");
+        assert!(
+            range.is_nan() || range.lo <= range.hi,
+            "{name}: an empty interval {range:?}"
+        );
         decided += usize::from(range.lo >= 0.0 || range.hi < 0.0);
         for _ in 0..8 {
             let p: [f64; 3] = std::array::from_fn(|k| lo[k] + (hi[k] - lo[k]) * rng.unit());

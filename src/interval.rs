@@ -89,7 +89,7 @@ impl Interval {
     }
 
     /// `[lo, hi]` widened by `ulps` each way; the whole line if either end is NaN.
-    fn widened(lo: f64, hi: f64, ulps: u32) -> Interval {
+    pub(crate) fn widened(lo: f64, hi: f64, ulps: u32) -> Interval {
         if lo.is_nan() || hi.is_nan() {
             return Interval::ENTIRE;
         }
@@ -135,7 +135,7 @@ impl Interval {
     }
 
     /// A monotone non-decreasing function over the interval.
-    fn rising(self, f: fn(f64) -> f64, ulps: u32) -> Interval {
+    pub(crate) fn rising(self, f: fn(f64) -> f64, ulps: u32) -> Interval {
         Interval::widened(f(self.lo), f(self.hi), ulps)
     }
 

@@ -472,9 +472,6 @@ pub struct Printed {
 /// The WGSL function `hf_{snake}` for `f`, traced from the library's body, or `None` for a function
 /// that is not generic (a twin or a language built-in).
 pub fn print(f: Func) -> Option<Printed> {
-    if !crate::library::generic(f) {
-        return None;
-    }
     REC.with(|r| *r.borrow_mut() = Recorder::default());
     let result = crate::library::call::<Val, Args>(f, &mut Args)?;
     let rec = REC.with(|r| std::mem::take(&mut *r.borrow_mut()));

@@ -378,17 +378,12 @@ fn powi(b: Interval, n: u32) -> Interval {
     let p = |v: f64| v.powi(n as i32);
     // The f64 evaluator multiplies n times: allow that many roundings each way.
     let ulps = n.min(64) + 1;
-    let widen = |i: Interval| Interval {
-        lo: (0..ulps).fold(i.lo, |v, _| v.next_down()),
-        hi: (0..ulps).fold(i.hi, |v, _| v.next_up()),
-    };
     if n % 2 == 1 || b.lo >= 0.0 {
-        widen(Interval::new(p(b.lo), p(b.hi)))
+        Interval::widened(p(b.lo), p(b.hi), ulps)
     } else if b.hi <= 0.0 {
-        widen(Interval::new(p(b.hi), p(b.lo)))
+        Interval::widened(p(b.hi), p(b.lo), ulps)
     } else {
-        let hi = widen(Interval::point(p(b.lo).max(p(b.hi)))).hi;
-        Interval::new(0.0, hi)
+        Interval::widened(0.0, p(b.lo).max(p(b.hi)), ulps)
     }
 }
 
@@ -439,17 +434,7 @@ fn pow(b: Interval, e: Interval) -> Interval {
 
 /// A non-decreasing function over `v`, widened for libm's rounding.
 fn rising(v: Interval, f: fn(f64) -> f64) -> Interval {
-    if v.is_entire() {
-        return nan();
-    }
-    let (lo, hi) = (f(v.lo), f(v.hi));
-    if lo.is_nan() || hi.is_nan() {
-        return nan();
-    }
-    Interval::new(
-        (0..crate::interval::LIBM_ULPS).fold(lo, |v, _| v.next_down()),
-        (0..crate::interval::LIBM_ULPS).fold(hi, |v, _| v.next_up()),
-    )
+    v.rising(f, crate::interval::LIBM_ULPS)
 }
 
 /// A one-argument built-in over an interval (the f64 forms are [`math::call1`]).

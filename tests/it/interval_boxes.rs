@@ -151,6 +151,14 @@ fn intervals_decide_boxes_away_from_the_surface() {
     assert!(outside.hi < 0.0, "{outside:?}");
     let across = iv.eval([0.9, -0.1, -0.1], [1.1, 0.1, 0.1]);
     assert!(across.lo < 0.0 && across.hi > 0.0, "{across:?}");
+    // An even power over a box touching 0 starts at 0, not below it, so its square root is bounded.
+    let text = "m(x[3], a[1]) { m = 1 - sqrt(x[1]^2 + x[2]^2); }";
+    let program = compile(text, &Options::default()).program.unwrap();
+    let r = IntervalEval::new(&program, &[], 1000).eval([0.0; 3], [1.0; 3]);
+    assert!(
+        r.lo > -0.4143 && r.lo <= 1.0 - 2f64.sqrt() && r.hi >= 1.0,
+        "{r:?}"
+    );
     // An undecided `if` takes the hull of both branches; a decided one only its own.
     let text = "m(x[3], a[1]) { if (x[1] > 0) then v = 1; else v = -1; endif; m = v; }";
     let program = compile(text, &Options::default()).program.unwrap();

@@ -320,9 +320,7 @@ fn bounds_line(text: &str, program: &Program) -> String {
         .ok()
         .and_then(|d| d.bbox)
         .unwrap_or_default();
-    let eval =
-        crate::eval::interval::IntervalEval::new(program, &[], EvalOptions::default().loop_cap);
-    match crate::eval::bounds::tight(&eval, &within) {
+    match crate::eval::bounds::of(program, &[], &within) {
         Some(b) => {
             let v = [b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z];
             v.map(|c| c.to_string()).join(",")

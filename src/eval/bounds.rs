@@ -60,11 +60,11 @@ pub fn tight(eval: &IntervalEval, within: &Aabb) -> Option<Aabb> {
     })
 }
 
-/// The bounds of `program` within hfp's [-10,10]³ (the box `check --bounds` reports for a model without
-/// `-- @bbox`), or that box itself when nothing in it may be inside.
-pub fn default_box(program: &crate::ir::Program, params: &[f64]) -> Aabb {
+/// The bounds of `program` with the `a` values `params` within `within` (what `check --bounds` reports:
+/// within the model's `-- @bbox`, else hfp's [-10,10]³).
+pub fn of(program: &crate::ir::Program, params: &[f64], within: &Aabb) -> Option<Aabb> {
     let eval = IntervalEval::new(program, params, super::EvalOptions::default().loop_cap);
-    tight(&eval, &Aabb::default()).unwrap_or_default()
+    tight(&eval, within)
 }
 
 /// The largest `sign·x[axis]` over the cells that may hold solid.

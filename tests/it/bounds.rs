@@ -2,7 +2,7 @@
 
 use crate::common;
 use glam::DVec3;
-use hypercast::eval::bounds::default_box;
+use hypercast::eval::bounds;
 use hypercast::eval::{EvalOptions, Evaluator, Tape};
 use hypercast::hyperfun::{compile, Options};
 use hypercast::scene::Aabb;
@@ -32,7 +32,7 @@ fn bounds_hold_every_inside_point() {
     let mut failures = Vec::new();
     for (name, text) in bare_examples() {
         let program = compile(&text, &Options::default()).program.unwrap();
-        let bounds = default_box(&program, &[]);
+        let bounds = bounds::of(&program, &[], &Aabb::default()).expect("a solid in the box");
         assert!(bounds.min.cmplt(bounds.max).all(), "{name}: {bounds:?}");
         let tape = Tape::new(&program, &EvalOptions::default());
         let mut ev = Evaluator::new(&tape);

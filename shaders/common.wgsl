@@ -18,7 +18,7 @@ struct Params {
     color: vec4<f32>,        // w: specular
     background: vec4<f32>,
     counts: vec4<u32>,       // x: Newton iterations, y: loop cap, z: NaN bits, w: max intervals
-    flags: vec4<u32>,        // x: transparent misses
+    flags: vec4<u32>,        // x: transparent misses, y: robust mode's most segments, z: bits of its final length
     params: array<vec4<f32>, 16>,
 }
 
@@ -65,3 +65,5 @@ fn vs_main(@builtin(vertex_index) i: u32) -> VsOut {
 // EXT_color_buffer_float); the surface target holds the normal's bits the same way.
 const RC_HIT: u32 = 1u;
 const RC_LOOP_CAP: u32 = 4u;
+// Bit 3: robust mode's walk ran out of segments (P.flags.y) and took the first unproven one as the hit.
+const RC_ROBUST_CAP: u32 = 8u;

@@ -1,4 +1,5 @@
-// Point evaluation on the GPU: F at a list of points, for conformance tests and throughput benchmarks.
+// Point evaluation on the GPU: F at a list of points, and its interval over a list of boxes (two words
+// each, lo and hi), for conformance tests and throughput benchmarks.
 // The generated model is placed before this file, as for the ray caster.
 
 struct PointParams {
@@ -32,4 +33,16 @@ fn eval_points(@builtin(global_invocation_id) id: vec3<u32>) {
     }
     hf_nan_v = bitcast<f32>(Q.nan_bits);
     values[i] = hf_model(points[i].xyz);
+}
+
+@compute @workgroup_size(64)
+fn eval_boxes(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if i >= Q.count {
+        return;
+    }
+    hf_nan_v = bitcast<f32>(Q.nan_bits);
+    let r = hfi_model(points[2u * i].xyz, points[2u * i + 1u].xyz);
+    values[2u * i] = r.x;
+    values[2u * i + 1u] = r.y;
 }

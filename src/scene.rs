@@ -204,10 +204,12 @@ pub enum Mode {
     Exact,
     /// The same exact solution, solved per pixel on the GPU.
     Procedural,
+    /// Interval arithmetic over ray segments: no inside run of at least the final length is missed.
+    Robust,
 }
 
 impl Mode {
-    pub const ALL: [Mode; 3] = [Mode::General, Mode::Exact, Mode::Procedural];
+    pub const ALL: [Mode; 4] = [Mode::General, Mode::Exact, Mode::Procedural, Mode::Robust];
 
     /// The name used on the command line, in PNG metadata and in saved sessions.
     pub fn name(self) -> &'static str {
@@ -215,6 +217,7 @@ impl Mode {
             Mode::General => "general",
             Mode::Exact => "exact",
             Mode::Procedural => "procedural",
+            Mode::Robust => "robust",
         }
     }
 
@@ -243,6 +246,8 @@ pub struct Settings {
     pub params: Vec<f64>,
     /// Iterations a `while` loop may run per evaluation.
     pub loop_cap: u32,
+    /// Robust mode's final segment length; `None` is a hundredth of the pixel footprint.
+    pub final_length: Option<f64>,
 }
 
 /// The most intervals one ray may be cut into: a bound on per-pixel work whatever the settings say.
@@ -289,7 +294,14 @@ impl Settings {
             transparent: false,
             params: Vec::new(),
             loop_cap: 100_000,
+            final_length: None,
         }
+    }
+
+    /// Robust mode's final segment length: no inside run this long is missed.
+    pub fn final_length(&self) -> f64 {
+        self.final_length
+            .unwrap_or_else(|| self.camera.pixel_footprint(&self.bbox, self.height) / 100.0)
     }
 
     /// The interval length along rays.
@@ -352,6 +364,9 @@ impl Settings {
             a.push(format!("--params={}", p.join(",")));
         }
         a.push(format!("--loop-cap={}", self.loop_cap));
+        if let Some(l) = self.final_length {
+            a.push(format!("--final-length={l}"));
+        }
         a
     }
 }

@@ -44,6 +44,10 @@ pub fn render_mode(
 ) -> Result<Pane, ShotError> {
     let (frame, cpu_roots_ms) = match mode {
         Mode::General => (gpu.render(pipeline, s, frames)?, None),
+        Mode::Robust => (
+            gpu.render_mode(pipeline, s, mode, ModeData::None, frames)?,
+            None,
+        ),
         Mode::Exact | Mode::Procedural => {
             let solver =
                 roots::analyze(program, &s.params).map_err(|e| ShotError::Unavailable {
@@ -176,6 +180,7 @@ mod tests {
             rgba: vec![v; (w * h * 4) as usize],
             depth: vec![f32::INFINITY; (w * h) as usize],
             evals: vec![0; (w * h) as usize],
+            interval_evals: vec![0; (w * h) as usize],
             flags: vec![0; (w * h) as usize],
             frame_ms: vec![1.0],
             reshaded_ms: None,

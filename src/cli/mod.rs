@@ -153,6 +153,10 @@ pub struct RenderArgs {
     /// Iterations a `while` loop may run per evaluation.
     #[arg(long, default_value_t = 100_000)]
     pub loop_cap: u32,
+    /// Robust mode's final segment length (default: a hundredth of the pixel footprint): no inside run
+    /// this long is missed.
+    #[arg(long)]
+    pub final_length: Option<f64>,
     /// Write depth as a float32 PFM (+inf for a miss).
     #[arg(long)]
     pub depth: Option<PathBuf>,
@@ -342,7 +346,17 @@ pub(crate) fn modes_line(text: &str, program: &Program) -> String {
             format!("no: {} at {lc}", e.reason)
         }
     };
-    format!("general: yes; exact: {exact}")
+    let robust = match crate::eval::interval::without_interval_form(program) {
+        None => "yes".to_string(),
+        Some((f, span)) => {
+            let lc = diag::LineIndex::new(text).line_col(text, span.start);
+            format!(
+                "unbounded: {} has no interval form at {lc} (drawn as solid where it is evaluated)",
+                f.name()
+            )
+        }
+    };
+    format!("general: yes; robust: {robust}; exact: {exact}")
 }
 
 fn ide(file: Option<PathBuf>) -> Result<ExitCode> {

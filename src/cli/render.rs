@@ -127,6 +127,7 @@ pub fn settings(args: &RenderArgs, text: &str) -> Result<Settings> {
         s.tolerance = t;
     }
     s.normal_eps = positive(args.eps, "eps")?;
+    s.final_length = positive(args.final_length, "final-length")?;
     if let Some(bg) = &args.background {
         s.background = vec3(bg, "background")?;
     }
@@ -305,11 +306,15 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
         if capped > 0 {
             eprintln!("warning: {name}: on {capped} pixels of the {} pane a while loop ran past {} iterations (shown in magenta)", p.mode.name(), s.loop_cap);
         }
+        let robust_capped = frame.count(render::ROBUST_CAP);
+        if robust_capped > 0 {
+            eprintln!("note: {name}: on {robust_capped} pixels robust mode's walk ran out of segments and took the first one it could not prove empty as the hit");
+        }
         let roots = p.cpu_roots_ms.map_or(String::new(), |ms| {
             format!("  \"cpu_roots_ms\": {ms:.3},\n")
         });
         json.push(format!(
-            "{{\n  \"mode\": {},\n{roots}  \"adapter\": {},\n  \"backend\": {},\n  \"wgsl_bytes\": {},\n  \"compile_ms\": {compile:.3},\n  \"frame_ms\": {:.3},\n  \"pixels\": {},\n  \"hits\": {hits},\n  \"nan_pixels\": {nan},\n  \"loop_cap_pixels\": {capped},\n  \"evals_per_pixel\": {:.3}\n}}",
+            "{{\n  \"mode\": {},\n{roots}  \"adapter\": {},\n  \"backend\": {},\n  \"wgsl_bytes\": {},\n  \"compile_ms\": {compile:.3},\n  \"frame_ms\": {:.3},\n  \"pixels\": {},\n  \"hits\": {hits},\n  \"nan_pixels\": {nan},\n  \"loop_cap_pixels\": {capped},\n  \"robust_cap_pixels\": {robust_capped},\n  \"evals_per_pixel\": {:.3},\n  \"interval_evals_per_pixel\": {:.3}\n}}",
             json_string(p.mode.name()),
             json_string(&gpu.info.name),
             json_string(&gpu.backend()),
@@ -317,6 +322,7 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
             frame.median_frame_ms(),
             frame.rgba.len() / 4,
             frame.mean_evals(),
+            frame.mean_interval_evals(),
         ));
     }
     if let Some(path) = &args.stats {

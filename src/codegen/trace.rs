@@ -9,6 +9,10 @@
 //!
 //! The f32 forms of a few operations differ from the f64 ones; they are the [`Num`] methods this type
 //! overrides (see there), each printed as a prelude or library helper.
+//!
+//! The same trace prints the interval form of a function ([`print_interval`]): then a value is a
+//! `vec2<f32>` (lo, hi), a truth value a u32 of three states, and every operation a call of the
+//! interval prelude (`shaders/interval.wgsl`, `hfi_` names) instead of an operator.
 
 use crate::builtins::{Func, Param};
 use crate::library::num::{Mem, Num};
@@ -29,8 +33,47 @@ enum Term {
     /// Parameter `p{k}_len`.
     Len(usize),
     F(f32),
+    /// An interval literal (lo, hi).
+    I(f32, f32),
     U(u32),
     B(bool),
+}
+
+/// An f32 as WGSL text. Values f32 can't hold finitely are made at run time.
+pub(super) fn f32_text(v: f32) -> String {
+    if v.is_nan() {
+        "hf_nan()".to_string()
+    } else if v.is_infinite() {
+        (if v > 0.0 { "hf_inf()" } else { "(-hf_inf())" }).to_string()
+    } else if v.is_sign_negative() {
+        // `{:?}` is the shortest text that reads back as the same f32, and keeps a `.0`.
+        format!("({v:?})")
+    } else {
+        format!("{v:?}")
+    }
+}
+
+/// An f64 as the f32 interval that holds it: one value where f32 holds it exactly, else the two f32s
+/// around it.
+pub(super) fn interval_ends(v: f64) -> (f32, f32) {
+    let f = v as f32;
+    if f.is_nan() || f64::from(f) == v {
+        return (f, f);
+    }
+    if f64::from(f) < v {
+        (f, f.next_up())
+    } else {
+        (f.next_down(), f)
+    }
+}
+
+/// The WGSL interval for the f32 ends `(lo, hi)`.
+pub(super) fn interval_text(lo: f32, hi: f32) -> String {
+    if lo.is_nan() {
+        "hfi_nan()".to_string()
+    } else {
+        format!("vec2<f32>({}, {})", f32_text(lo), f32_text(hi))
+    }
 }
 
 impl fmt::Display for Term {
@@ -40,14 +83,11 @@ impl fmt::Display for Term {
             Term::Counter(n) => write!(f, "i{n}"),
             Term::Arg(k) => write!(f, "p{k}"),
             Term::Len(k) => write!(f, "p{k}_len"),
-            Term::F(v) if v.is_nan() => f.write_str("hf_nan()"),
-            Term::F(v) if v.is_infinite() => {
-                f.write_str(if v > 0.0 { "hf_inf()" } else { "(-hf_inf())" })
-            }
-            // `{:?}` is the shortest text that reads back as the same f32, and keeps a `.0`.
-            Term::F(v) if v.is_sign_negative() => write!(f, "({v:?})"),
-            Term::F(v) => write!(f, "{v:?}"),
+            Term::F(v) => f.write_str(&f32_text(v)),
+            Term::I(lo, hi) => f.write_str(&interval_text(lo, hi)),
             Term::U(v) => write!(f, "{v}u"),
+            // A truth value of the interval form is three-state.
+            Term::B(v) if interval() => f.write_str(if v { "1u" } else { "0u" }),
             Term::B(v) => write!(f, "{v}"),
         }
     }
@@ -67,10 +107,16 @@ struct Recorder {
     /// Bumped by every array write and at every loop's start and end: an element read is the same
     /// value only within one epoch.
     epoch: u32,
+    /// Printing the interval form.
+    interval: bool,
 }
 
 thread_local! {
     static REC: RefCell<Recorder> = RefCell::new(Recorder::default());
+}
+
+fn interval() -> bool {
+    REC.with(|r| r.borrow().interval)
 }
 
 fn line(text: &str) {
@@ -91,7 +137,7 @@ fn fresh() -> u32 {
 
 /// `let v{n} = {expr};`, or the `let` that holds the same expression already.
 fn emit(expr: String) -> Term {
-    let key = if expr.starts_with("hf_at(") {
+    let key = if expr.starts_with("hf_at(") || expr.starts_with("hfi_at(") {
         format!("{expr} @{}", REC.with(|r| r.borrow().epoch))
     } else {
         expr.clone()
@@ -164,8 +210,16 @@ fn lit(v: Term) -> Option<f32> {
     }
 }
 
-/// A binary operator, folded when both sides are literals (in f32, as the GPU computes it).
-fn binary(a: Val, b: Val, op: &str, fold: fn(f32, f32) -> f32) -> Val {
+/// A binary operator, folded when both sides are literals (in f32, as the GPU computes it); in the
+/// interval form the call `hfi_{name}` (never folded: a folded end would be rounded to nearest).
+fn binary(a: Val, b: Val, op: &str, name: &str, fold: fn(f32, f32) -> f32) -> Val {
+    if interval() {
+        // One value times itself is a square, which is never below 0.
+        if name == "mul" && a == b {
+            return Val(emit(format!("hfi_sqr({})", a.0)));
+        }
+        return Val(emit(format!("hfi_{name}({}, {})", a.0, b.0)));
+    }
     match (lit(a.0), lit(b.0)) {
         (Some(x), Some(y)) => Val(Term::F(fold(x, y))),
         _ => Val(emit(format!("{} {op} {}", a.0, b.0))),
@@ -175,53 +229,83 @@ fn binary(a: Val, b: Val, op: &str, fold: fn(f32, f32) -> f32) -> Val {
 impl Add for Val {
     type Output = Val;
     fn add(self, o: Val) -> Val {
-        binary(self, o, "+", |x, y| x + y)
+        binary(self, o, "+", "add", |x, y| x + y)
     }
 }
 
 impl Sub for Val {
     type Output = Val;
     fn sub(self, o: Val) -> Val {
-        binary(self, o, "-", |x, y| x - y)
+        binary(self, o, "-", "sub", |x, y| x - y)
     }
 }
 
 impl Mul for Val {
     type Output = Val;
     fn mul(self, o: Val) -> Val {
-        binary(self, o, "*", |x, y| x * y)
+        binary(self, o, "*", "mul", |x, y| x * y)
     }
 }
 
 impl Div for Val {
     type Output = Val;
     fn div(self, o: Val) -> Val {
-        binary(self, o, "/", |x, y| x / y)
+        binary(self, o, "/", "div", |x, y| x / y)
     }
 }
 
 impl Neg for Val {
     type Output = Val;
     fn neg(self) -> Val {
-        match lit(self.0) {
-            Some(v) => Val(Term::F(-v)),
-            None => Val(emit(format!("-{}", self.0))),
+        match self.0 {
+            Term::F(v) => Val(Term::F(-v)),
+            Term::I(lo, hi) => Val(Term::I(-hi, -lo)),
+            t if interval() => Val(emit(format!("hfi_neg({t})"))),
+            t => Val(emit(format!("-{t}"))),
         }
     }
 }
 
-fn call1(name: &str, a: Val) -> Val {
-    Val(emit(format!("{name}({})", a.0)))
+/// A one-argument function: `point` in the f32 form, `hfi_{name}` in the interval form.
+fn call1(point: &str, name: &str, a: Val) -> Val {
+    if interval() {
+        return Val(emit(format!("hfi_{name}({})", a.0)));
+    }
+    Val(emit(format!("{point}({})", a.0)))
 }
 
+/// `a op b`; the interval form has `hfi_lt`, `hfi_le` and `hfi_eq`, with `>` and `>=` as the first two
+/// swapped.
 fn compare(a: Val, b: Val, op: &str) -> Bool {
+    if interval() {
+        let (name, x, y) = match op {
+            "<" => ("lt", a, b),
+            "<=" => ("le", a, b),
+            ">" => ("lt", b, a),
+            ">=" => ("le", b, a),
+            _ => ("eq", a, b),
+        };
+        return Bool(emit(format!("hfi_{name}({}, {})", x.0, y.0)));
+    }
     Bool(emit(format!("{} {op} {}", a.0, b.0)))
+}
+
+/// `a && b`, `a || b`: an operator, or the interval form's three-state `hfi_and`/`hfi_or`.
+fn logic(x: Term, y: Term, op: &str, name: &str) -> Bool {
+    if interval() {
+        return Bool(emit(format!("hfi_{name}({x}, {y})")));
+    }
+    Bool(emit(format!("{x} {op} {y}")))
 }
 
 impl Num for Val {
     type Bool = Bool;
 
     fn lit(v: f64) -> Val {
+        if interval() {
+            let (lo, hi) = interval_ends(v);
+            return Val(Term::I(lo, hi));
+        }
         Val(Term::F(v as f32))
     }
 
@@ -231,42 +315,45 @@ impl Num for Val {
 
     /// f32/WGSL: the prelude's `hf_sqrt`, NaN below 0 as in C (WGSL leaves it undefined).
     fn sqrt(self) -> Val {
-        call1("hf_sqrt", self)
+        call1("hf_sqrt", "sqrt", self)
     }
 
     fn abs(self) -> Val {
-        call1("abs", self)
+        call1("abs", "abs", self)
     }
 
     fn exp(self) -> Val {
-        call1("exp", self)
+        call1("exp", "exp", self)
     }
 
     /// f32/WGSL: the prelude's `hf_log`, NaN below 0 as in C.
     fn ln(self) -> Val {
-        call1("hf_log", self)
+        call1("hf_log", "log", self)
     }
 
     fn sin(self) -> Val {
-        call1("sin", self)
+        call1("sin", "sin", self)
     }
 
     fn cos(self) -> Val {
-        call1("cos", self)
+        call1("cos", "cos", self)
     }
 
     fn tan(self) -> Val {
-        call1("tan", self)
+        call1("tan", "tan", self)
     }
 
     /// f32/WGSL: the prelude's `hf_atan` (a driver's own may be off by thousands of ulps).
     fn atan(self) -> Val {
-        call1("hf_atan", self)
+        call1("hf_atan", "atan", self)
     }
 
     /// f32/WGSL: the library's `hf_lib_pow`, C `pow` for a base >= 0 (WGSL's pow is undefined for a
     /// zero base with an exponent <= 0).
     fn powf(self, e: Val) -> Val {
+        if interval() {
+            return Val(emit(format!("hfi_powf({}, {})", self.0, e.0)));
+        }
         need("hf_lib_pow");
         Val(emit(format!("hf_lib_pow({}, {})", self.0, e.0)))
     }
@@ -295,7 +382,7 @@ impl Num for Val {
         match (a.0, b.0) {
             (Term::B(false), _) | (_, Term::B(false)) => Bool(Term::B(false)),
             (Term::B(true), x) | (x, Term::B(true)) => Bool(x),
-            (x, y) => Bool(emit(format!("{x} && {y}"))),
+            (x, y) => logic(x, y, "&&", "and"),
         }
     }
 
@@ -303,13 +390,14 @@ impl Num for Val {
         match (a.0, b.0) {
             (Term::B(true), _) | (_, Term::B(true)) => Bool(Term::B(true)),
             (Term::B(false), x) | (x, Term::B(false)) => Bool(x),
-            (x, y) => Bool(emit(format!("{x} || {y}"))),
+            (x, y) => logic(x, y, "||", "or"),
         }
     }
 
     fn not(a: Bool) -> Bool {
         match a.0 {
             Term::B(v) => Bool(Term::B(!v)),
+            x if interval() => Bool(emit(format!("hfi_not({x})"))),
             x => Bool(emit(format!("!{x}"))),
         }
     }
@@ -319,6 +407,7 @@ impl Num for Val {
             Term::B(true) => t,
             Term::B(false) => f,
             _ if t == f => t,
+            c if interval() => Val(emit(format!("hfi_select({c}, {}, {})", t.0, f.0))),
             c => Val(emit(format!("select({}, {}, {c})", f.0, t.0))),
         }
     }
@@ -326,6 +415,9 @@ impl Num for Val {
     /// f32/WGSL: the library's `hf_lib_r_int`, the prelude's cancellation-free `hf_inter` for finite
     /// operands.
     fn r_int(p: Val, q: Val) -> Val {
+        if interval() {
+            return Val(emit(format!("hfi_r_int({}, {})", p.0, q.0)));
+        }
         need("hf_lib_r_int");
         Val(emit(format!("hf_lib_r_int({}, {})", p.0, q.0)))
     }
@@ -397,16 +489,21 @@ impl Mem<Val> for Args {
     }
 
     fn idx_vertex(&mut self, v: Val) -> Idx {
+        if interval() {
+            return Idx(emit(format!("hfi_vertex({})", v.0)));
+        }
         need("hf_lib_vertex");
         Idx(emit(format!("hf_lib_vertex({})", v.0)))
     }
 
     fn at(&mut self, a: usize, i: Idx) -> Val {
-        Val(emit(format!("hf_at(p{a}, p{a}_len, {})", i.0)))
+        let f = if interval() { "hfi_at" } else { "hf_at" };
+        Val(emit(format!("{f}(p{a}, p{a}_len, {})", i.0)))
     }
 
     fn set(&mut self, a: usize, i: Idx, v: Val) {
-        line(&format!("hf_set(p{a}, p{a}_len, {}, {});", i.0, v.0));
+        let f = if interval() { "hfi_set" } else { "hf_set" };
+        line(&format!("{f}(p{a}, p{a}_len, {}, {});", i.0, v.0));
         new_epoch();
     }
 
@@ -423,6 +520,9 @@ impl Mem<Val> for Args {
     }
 
     fn has_len(&self, a: usize, n: usize) -> Bool {
+        if interval() {
+            return Bool(emit(format!("select(0u, 1u, p{a}_len == {n}u)")));
+        }
         Bool(emit(format!("p{a}_len == {n}u")))
     }
 
@@ -454,7 +554,13 @@ impl Mem<Val> for Args {
         line(&format!("for (var i{i} = 0u; i{i} < {max}u; i{i}++) {{"));
         indent(1);
         let (stop, next) = body(self, vars.map(|v| Val(Term::Var(v))));
-        line(&format!("if {} {{ break; }}", stop.0));
+        if interval() {
+            // An exit the intervals don't decide leaves nothing known: the model is the whole line.
+            line(&format!("if {} == 2u {{ hfi_whole = true; }}", stop.0));
+            line(&format!("if {} != 0u {{ break; }}", stop.0));
+        } else {
+            line(&format!("if {} {{ break; }}", stop.0));
+        }
         Self::assign(vars, next);
         indent(-1);
         line("}");
@@ -472,21 +578,41 @@ pub struct Printed {
 /// The WGSL function `hf_{snake}` for `f`, traced from the library's body, or `None` for a function
 /// that is not generic (a twin or a language built-in).
 pub fn print(f: Func) -> Option<Printed> {
-    REC.with(|r| *r.borrow_mut() = Recorder::default());
-    let result = crate::library::call::<Val, Args>(f, &mut Args)?;
+    print_as(f, false)
+}
+
+/// The interval form `hfi_{snake}` of `f` (reals as `vec2<f32>`), from the same body.
+pub fn print_interval(f: Func) -> Option<Printed> {
+    print_as(f, true)
+}
+
+fn print_as(f: Func, interval: bool) -> Option<Printed> {
+    REC.with(|r| {
+        *r.borrow_mut() = Recorder {
+            interval,
+            ..Recorder::default()
+        }
+    });
+    let result = crate::library::call::<Val, Args>(f, &mut Args);
     let rec = REC.with(|r| std::mem::take(&mut *r.borrow_mut()));
+    let result = result?;
     let info = f.info();
+    let (ty, prefix) = if interval {
+        ("vec2<f32>", "hfi")
+    } else {
+        ("f32", "hf")
+    };
     let params: Vec<String> = info
         .params
         .iter()
         .enumerate()
         .map(|(k, p)| match p {
             Param::Array => format!("p{k}: u32, p{k}_len: u32"),
-            Param::Real | Param::Str => format!("p{k}: f32"),
+            Param::Real | Param::Str => format!("p{k}: {ty}"),
         })
         .collect();
     let mut text = format!(
-        "// {} (printed from src/library)\nfn hf_{}({}) -> f32 {{\n",
+        "// {} (printed from src/library)\nfn {prefix}_{}({}) -> {ty} {{\n",
         info.name,
         info.snake,
         params.join(", ")

@@ -27,6 +27,8 @@ use std::fmt::Write;
 use std::sync::OnceLock;
 
 pub const PRELUDE: &str = include_str!("../../shaders/prelude.wgsl");
+/// The interval form's inclusion functions (`hfi_` names), after the prelude.
+pub const INTERVAL_PRELUDE: &str = include_str!("../../shaders/interval.wgsl");
 /// The hand-written WGSL library, in `// @fn`/`// @helper` sections: the twins and the helpers that
 /// printed functions call.
 pub const LIBRARY: &str = concat!(
@@ -204,6 +206,9 @@ struct Emitter<'p> {
     layout: &'p Layout,
     /// The numbers lifted out of the text so far, when lifting.
     lifted: Option<Vec<f32>>,
+    /// Emitting the interval form (`hfi_obj*`, over `vec2<f32>` intervals), which reads the numbers the
+    /// point form lifted, in the same order: this is the next one.
+    interval: Option<usize>,
     out: String,
     line_spans: Vec<Option<Span>>,
     /// The span attributed to lines written now.
@@ -214,12 +219,54 @@ struct Emitter<'p> {
 impl Emitter<'_> {
     /// A number of the model: a literal, or a read of the constants block when lifting.
     fn number(&mut self, v: f64) -> String {
-        match &mut self.lifted {
-            Some(k) => {
+        match (&mut self.lifted, &mut self.interval) {
+            (Some(k), None) => {
                 k.push(v as f32);
                 format!("hf_k({}u)", k.len() - 1)
             }
-            None => literal(v),
+            // A lifted number may be any f32 the next edit brings: one ulp each way, always.
+            (Some(_), Some(next)) => {
+                *next += 1;
+                format!("hfi_k(hf_k({}u))", *next - 1)
+            }
+            (None, Some(_)) => {
+                let (lo, hi) = trace::interval_ends(v);
+                trace::interval_text(lo, hi)
+            }
+            (None, None) => literal(v),
+        }
+    }
+
+    /// The WGSL type of a value, its NaN, the memory and the object functions' prefix.
+    fn ty(&self) -> &'static str {
+        if self.interval.is_some() {
+            "vec2<f32>"
+        } else {
+            "f32"
+        }
+    }
+
+    fn nan(&self) -> &'static str {
+        if self.interval.is_some() {
+            "hfi_nan()"
+        } else {
+            "hf_nan()"
+        }
+    }
+
+    fn mem(&self) -> &'static str {
+        if self.interval.is_some() {
+            "hfi_mem"
+        } else {
+            "hf_mem"
+        }
+    }
+
+    fn prefix(&self) -> &'static str {
+        if self.interval.is_some() {
+            "hfi"
+        } else {
+            "hf"
         }
     }
 
@@ -238,22 +285,23 @@ impl Emitter<'_> {
             .clone()
             .expect("reachable objects have frames");
         self.span = Some(o.span);
+        let (ty, nan, mem, prefix) = (self.ty(), self.nan(), self.mem(), self.prefix());
         self.line(&format!("// object {}", o.name));
-        self.line(&format!("fn hf_obj{}() -> f32 {{", id.0));
+        self.line(&format!("fn {prefix}_obj{}() -> {ty} {{", id.0));
         self.indent += 1;
         // Locals start unassigned: NaN, as on the CPU.
         let locals_len: u32 = o.arrays.iter().map(|a| a.len).sum();
         if locals_len > 0 {
             let start = frame.arrays[0];
             self.line(&format!(
-                "for (var i = {start}u; i < {}u; i++) {{ hf_mem[i] = hf_nan(); }}",
+                "for (var i = {start}u; i < {}u; i++) {{ {mem}[i] = {nan}; }}",
                 start + locals_len
             ));
         }
         let lets = single_assigned(o);
         for (i, s) in o.scalars.iter().enumerate() {
             if !lets[i] {
-                self.line(&format!("var v{i}_{}: f32 = hf_nan();", s.name));
+                self.line(&format!("var v{i}_{}: {ty} = {nan};", s.name));
             }
         }
         let mut f = FnEmitter {
@@ -263,6 +311,7 @@ impl Emitter<'_> {
             lets,
             next_temp: 0,
             next_loop: 0,
+            next_if: 0,
         };
         f.stmts(&o.body);
         let r = f.expr(o.result);
@@ -358,6 +407,7 @@ struct FnEmitter<'e, 'p> {
     lets: Vec<bool>,
     next_temp: u32,
     next_loop: u32,
+    next_if: u32,
 }
 
 impl FnEmitter<'_, '_> {
@@ -369,6 +419,10 @@ impl FnEmitter<'_, '_> {
         (self.frame.base(a), self.o.array_len(a))
     }
 
+    fn iv(&self) -> bool {
+        self.e.interval.is_some()
+    }
+
     fn stmts(&mut self, stmts: &[ir::Stmt]) {
         for s in stmts {
             self.e.span = Some(s.span);
@@ -377,7 +431,7 @@ impl FnEmitter<'_, '_> {
                     let t = self.expr(*e);
                     self.e.span = Some(s.span);
                     let line = if self.lets[*v as usize] {
-                        format!("let {}: f32 = {t};", self.var(*v))
+                        format!("let {}: {} = {t};", self.var(*v), self.e.ty())
                     } else {
                         format!("{} = {t};", self.var(*v))
                     };
@@ -388,11 +442,15 @@ impl FnEmitter<'_, '_> {
                     let i = self.index(*i);
                     let v = self.expr(*e);
                     let (b, l) = self.arr(*arr);
+                    let mem = self.e.mem();
                     self.e.span = Some(s.span);
                     match slot {
-                        Some(Some(k)) => self.e.line(&format!("hf_mem[{k}u] = {v};")),
+                        Some(Some(k)) => self.e.line(&format!("{mem}[{k}u] = {v};")),
                         // A write past the end is dropped.
                         Some(None) => {}
+                        None if self.iv() => {
+                            self.e.line(&format!("hfi_set_elem({b}u, {l}u, {i}, {v});"))
+                        }
                         None => self
                             .e
                             .line(&format!("hf_set({b}u, {l}u, hf_index({i}, {l}u), {v});")),
@@ -400,24 +458,22 @@ impl FnEmitter<'_, '_> {
                 }
                 StmtKind::SetArray(arr, vals) => {
                     let (b, _) = self.arr(*arr);
+                    let mem = self.e.mem();
                     for (k, v) in vals.iter().enumerate() {
                         let v = self.e.number(*v);
-                        self.e.line(&format!("hf_mem[{}u] = {v};", b + k as u32));
+                        self.e.line(&format!("{mem}[{}u] = {v};", b + k as u32));
                     }
                 }
+                StmtKind::If(c, t, e) if self.iv() => self.interval_if(s.span, *c, t, e),
                 StmtKind::If(c, t, e) => {
                     let c = self.expr(*c);
                     self.e.span = Some(s.span);
                     self.e.line(&format!("if hf_truth({c}) {{"));
-                    self.e.indent += 1;
-                    self.stmts(t);
-                    self.e.indent -= 1;
+                    self.block(t);
                     if !e.is_empty() {
                         self.e.span = Some(s.span);
                         self.e.line("} else {");
-                        self.e.indent += 1;
-                        self.stmts(e);
-                        self.e.indent -= 1;
+                        self.block(e);
                     }
                     self.e.span = Some(s.span);
                     self.e.line("}");
@@ -430,11 +486,24 @@ impl FnEmitter<'_, '_> {
                     self.e.indent += 1;
                     let c = self.expr(*c);
                     self.e.span = Some(s.span);
-                    self.e.line(&format!("if !hf_truth({c}) {{ break; }}"));
+                    if self.iv() {
+                        // An exit the box doesn't decide, or the cap: nothing is known of the state.
+                        self.e.line(&format!("let hf_exit{n} = hfi_truth({c});"));
+                        self.e.line(&format!("if hf_exit{n} == 0u {{ break; }}"));
+                        self.e
+                            .line(&format!("if hf_exit{n} == 2u {{ return hfi_give_up(); }}"));
+                    } else {
+                        self.e.line(&format!("if !hf_truth({c}) {{ break; }}"));
+                    }
                     self.e.line(&format!("hf_iter{n} = hf_iter{n} + 1u;"));
                     // The cap keeps every model's loops finite: a GPU must never hang on a model.
                     self.e.line(&format!(
-                        "if hf_iter{n} > hf_loop_cap() {{ hf_status = hf_status | 1u; return hf_nan(); }}"
+                        "if hf_iter{n} > hf_loop_cap() {{ {} }}",
+                        if self.iv() {
+                            "return hfi_give_up();"
+                        } else {
+                            "hf_status = hf_status | 1u; return hf_nan();"
+                        }
                     ));
                     self.stmts(body);
                     self.e.indent -= 1;
@@ -445,15 +514,83 @@ impl FnEmitter<'_, '_> {
         }
     }
 
+    fn block(&mut self, stmts: &[ir::Stmt]) {
+        self.e.indent += 1;
+        self.stmts(stmts);
+        self.e.indent -= 1;
+    }
+
+    /// An `if` over intervals. A decided condition runs its branch; an undecided one runs both, from
+    /// the same state, and keeps the hull of each scalar they assign. Branches that write memory are
+    /// not undone: an undecided condition over them gives the whole line.
+    fn interval_if(&mut self, span: Span, c: ExprId, t: &[ir::Stmt], e: &[ir::Stmt]) {
+        let c = self.expr(c);
+        let n = self.next_if;
+        self.next_if += 1;
+        self.e.span = Some(span);
+        self.e.line(&format!("let hf_c{n} = hfi_truth({c});"));
+        let mut vars = Vec::new();
+        let mut writes = false;
+        for s in t.iter().chain(e) {
+            branch_effects(self.o, s, &mut vars, &mut writes);
+        }
+        vars.sort_unstable();
+        vars.dedup();
+        if writes {
+            self.e
+                .line(&format!("if hf_c{n} == 2u {{ hfi_whole = true; }}"));
+            self.e.line(&format!("if hf_c{n} != 0u {{"));
+            self.block(t);
+            self.e.span = Some(span);
+            self.e.line("} else {");
+            self.block(e);
+            self.e.span = Some(span);
+            self.e.line("}");
+            return;
+        }
+        for &v in &vars {
+            self.e.line(&format!("let hf_s{n}_{v} = {};", self.var(v)));
+        }
+        self.e.line(&format!("if hf_c{n} != 0u {{"));
+        self.block(t);
+        self.e.span = Some(span);
+        self.e.line("}");
+        if e.is_empty() {
+            for &v in &vars {
+                let x = self.var(v);
+                self.e.line(&format!(
+                    "if hf_c{n} == 2u {{ {x} = hfi_hull({x}, hf_s{n}_{v}); }}"
+                ));
+            }
+            return;
+        }
+        for &v in &vars {
+            let x = self.var(v);
+            self.e.line(&format!("let hf_t{n}_{v} = {x};"));
+            self.e
+                .line(&format!("if hf_c{n} == 2u {{ {x} = hf_s{n}_{v}; }}"));
+        }
+        self.e.line(&format!("if hf_c{n} != 1u {{"));
+        self.block(e);
+        self.e.span = Some(span);
+        self.e.line("}");
+        for &v in &vars {
+            let x = self.var(v);
+            self.e.line(&format!(
+                "if hf_c{n} == 2u {{ {x} = hfi_hull({x}, hf_t{n}_{v}); }}"
+            ));
+        }
+    }
+
     fn temp(&mut self, id: ExprId, value: String) -> String {
         let t = format!("t{}", self.next_temp);
         self.next_temp += 1;
         self.e.span = Some(self.o.span(id));
-        self.e.line(&format!("let {t}: f32 = {value};"));
+        self.e.line(&format!("let {t}: {} = {value};", self.e.ty()));
         t
     }
 
-    /// For an element at a number index, its `hf_mem` slot (`Some(None)` when out of range), resolved here
+    /// For an element at a number index, its memory slot (`Some(None)` when out of range), resolved here
     /// as `hf_index` would at run time (on the f32 literal), so that the driver has no call to inline.
     fn const_slot(&self, a: ArrayRef, i: ExprId) -> Option<Option<u32>> {
         let Expr::Const(v) = self.o.expr(i) else {
@@ -465,10 +602,11 @@ impl FnEmitter<'_, '_> {
     }
 
     /// An element index: a literal when it is a number, even when lifting, so that `x[1]` stays an access
-    /// the driver resolves when it compiles (an index changed in the text is a new shape).
+    /// the driver resolves when it compiles (an index changed in the text is a new shape). The interval
+    /// form's index is an interval like any value.
     fn index(&mut self, id: ExprId) -> String {
         match self.o.expr(id) {
-            Expr::Const(v) => literal(*v),
+            Expr::Const(v) if !self.iv() => literal(*v),
             _ => self.expr(id),
         }
     }
@@ -476,63 +614,98 @@ impl FnEmitter<'_, '_> {
     /// Emits the `let`s for an expression and returns the WGSL expression (a temporary, a variable or a
     /// literal) holding its value.
     fn expr(&mut self, id: ExprId) -> String {
+        let iv = self.iv();
         match self.o.expr(id) {
             Expr::Const(v) => self.e.number(*v),
             Expr::Scalar(v) => self.var(*v),
             Expr::Elem(a, i) => match self.const_slot(*a, *i) {
-                Some(Some(k)) => self.temp(id, format!("hf_mem[{k}u]")),
-                Some(None) => self.temp(id, "hf_nan()".to_string()),
+                Some(Some(k)) => self.temp(id, format!("{}[{k}u]", self.e.mem())),
+                Some(None) => self.temp(id, self.e.nan().to_string()),
                 None => {
                     let i = self.index(*i);
                     let (b, l) = self.arr(*a);
-                    self.temp(id, format!("hf_at({b}u, {l}u, hf_index({i}, {l}u))"))
+                    if iv {
+                        self.temp(id, format!("hfi_elem({b}u, {l}u, {i})"))
+                    } else {
+                        self.temp(id, format!("hf_at({b}u, {l}u, hf_index({i}, {l}u))"))
+                    }
                 }
             },
             Expr::Neg(e) => {
                 let a = self.expr(*e);
-                self.temp(id, format!("-{a}"))
+                self.temp(
+                    id,
+                    if iv {
+                        format!("hfi_neg({a})")
+                    } else {
+                        format!("-{a}")
+                    },
+                )
             }
             Expr::Binary(op, l, r) => {
                 let b = self.expr(*r);
                 let a = self.expr(*l);
-                let v = match op {
-                    BinOp::Add => format!("{a} + {b}"),
-                    BinOp::Sub => format!("{a} - {b}"),
-                    BinOp::Mul => format!("{a} * {b}"),
-                    BinOp::Div => format!("{a} / {b}"),
-                    BinOp::Pow => format!("hf_pow({a}, {b})"),
-                    BinOp::Union => format!("hf_union({a}, {b})"),
-                    BinOp::Inter | BinOp::Cart => format!("hf_inter({a}, {b})"),
-                    BinOp::Diff => format!("hf_diff({a}, {b})"),
+                let v = if iv {
+                    interval_binary(*op, &a, &b)
+                } else {
+                    match op {
+                        BinOp::Add => format!("{a} + {b}"),
+                        BinOp::Sub => format!("{a} - {b}"),
+                        BinOp::Mul => format!("{a} * {b}"),
+                        BinOp::Div => format!("{a} / {b}"),
+                        BinOp::Pow => format!("hf_pow({a}, {b})"),
+                        BinOp::Union => format!("hf_union({a}, {b})"),
+                        BinOp::Inter | BinOp::Cart => format!("hf_inter({a}, {b})"),
+                        BinOp::Diff => format!("hf_diff({a}, {b})"),
+                    }
                 };
                 self.temp(id, v)
             }
             Expr::Compare(op, l, r) => {
                 let b = self.expr(*r);
                 let a = self.expr(*l);
-                let v = match op {
-                    CmpOp::Lt => format!("hf_bool({a} < {b})"),
-                    CmpOp::Gt => format!("hf_bool({a} > {b})"),
-                    CmpOp::Le => format!("hf_bool({a} <= {b})"),
-                    CmpOp::Ge => format!("hf_bool({a} >= {b})"),
-                    CmpOp::Eq => format!("hf_bool(abs({a} - {b}) < HF_EPS)"),
-                    CmpOp::Ne => format!("hf_bool(abs({a} - {b}) >= HF_EPS)"),
+                let v = if iv {
+                    let c = match op {
+                        CmpOp::Lt => format!("hfi_lt({a}, {b})"),
+                        CmpOp::Gt => format!("hfi_lt({b}, {a})"),
+                        CmpOp::Le => format!("hfi_le({a}, {b})"),
+                        CmpOp::Ge => format!("hfi_le({b}, {a})"),
+                        CmpOp::Eq => format!("hfi_near({a}, {b})"),
+                        CmpOp::Ne => format!("hfi_not(hfi_near({a}, {b}))"),
+                    };
+                    format!("hfi_value(hfi_cmp({c}, {a}, {b}))")
+                } else {
+                    match op {
+                        CmpOp::Lt => format!("hf_bool({a} < {b})"),
+                        CmpOp::Gt => format!("hf_bool({a} > {b})"),
+                        CmpOp::Le => format!("hf_bool({a} <= {b})"),
+                        CmpOp::Ge => format!("hf_bool({a} >= {b})"),
+                        CmpOp::Eq => format!("hf_bool(abs({a} - {b}) < HF_EPS)"),
+                        CmpOp::Ne => format!("hf_bool(abs({a} - {b}) >= HF_EPS)"),
+                    }
                 };
                 self.temp(id, v)
             }
-            Expr::And(l, r) => {
+            Expr::And(l, r) | Expr::Or(l, r) => {
+                let and = matches!(self.o.expr(id), Expr::And(..));
                 let b = self.expr(*r);
                 let a = self.expr(*l);
-                self.temp(id, format!("hf_bool(hf_truth({a}) && hf_truth({b}))"))
-            }
-            Expr::Or(l, r) => {
-                let b = self.expr(*r);
-                let a = self.expr(*l);
-                self.temp(id, format!("hf_bool(hf_truth({a}) || hf_truth({b}))"))
+                let v = match (iv, and) {
+                    (true, true) => format!("hfi_value(hfi_and(hfi_truth({a}), hfi_truth({b})))"),
+                    (true, false) => format!("hfi_value(hfi_or(hfi_truth({a}), hfi_truth({b})))"),
+                    (false, true) => format!("hf_bool(hf_truth({a}) && hf_truth({b}))"),
+                    (false, false) => format!("hf_bool(hf_truth({a}) || hf_truth({b}))"),
+                };
+                self.temp(id, v)
             }
             Expr::Not(e) => {
                 let a = self.expr(*e);
-                self.temp(id, format!("hf_bool(!hf_truth({a}))"))
+                let v = if iv {
+                    format!("hfi_value(hfi_not(hfi_truth({a})))")
+                } else {
+                    format!("hf_bool(!hf_truth({a}))")
+                };
+                self.temp(id, v)
             }
             Expr::Call(f, args) => {
                 let mut vals = vec![String::new(); args.len()];
@@ -543,13 +716,18 @@ impl FnEmitter<'_, '_> {
                             let (b, l) = self.arr(*arr);
                             format!("{b}u, {l}u")
                         }
-                        Arg::Str(_) => "hf_nan()".to_string(),
+                        Arg::Str(_) => self.e.nan().to_string(),
                     };
                 }
-                let v = if f.info().group == Group::Math {
-                    math_call(*f, &vals)
-                } else {
-                    format!("{}({})", wgsl_name(*f), vals.join(", "))
+                let v = match (f.info().group == Group::Math, iv) {
+                    (true, false) => math_call(*f, &vals),
+                    (true, true) => interval_math_call(*f, &vals),
+                    (false, false) => format!("{}({})", wgsl_name(*f), vals.join(", ")),
+                    // A twin has no interval form: the model is the whole line.
+                    (false, true) if printed_interval()[*f as usize].is_none() => {
+                        "hfi_give_up()".to_string()
+                    }
+                    (false, true) => format!("hfi_{}({})", f.info().snake, vals.join(", ")),
                 };
                 self.temp(id, v)
             }
@@ -560,25 +738,114 @@ impl FnEmitter<'_, '_> {
                 let c = &self.e.program.objects[callee.0 as usize];
                 let dims = [c.x_dim, c.a_dim, c.s_dim];
                 let dst = [cf.x, cf.a, cf.s];
+                let (mem, prefix) = (self.e.mem(), self.e.prefix());
                 self.e.span = Some(self.o.span(id));
                 for k in 0..3 {
                     let src = self.frame.base(arrays[k]);
                     self.e.line(&format!(
-                        "for (var i = 0u; i < {}u; i++) {{ hf_mem[{}u + i] = hf_mem[{src}u + i]; }}",
+                        "for (var i = 0u; i < {}u; i++) {{ {mem}[{}u + i] = {mem}[{src}u + i]; }}",
                         dims[k], dst[k]
                     ));
                 }
-                let t = self.temp(id, format!("hf_obj{}()", callee.0));
+                let t = self.temp(id, format!("{prefix}_obj{}()", callee.0));
                 // Only `s` is copied back (LANGUAGE.md §3).
                 let s_dst = self.frame.base(arrays[2]);
                 self.e.line(&format!(
-                    "for (var i = 0u; i < {}u; i++) {{ hf_mem[{s_dst}u + i] = hf_mem[{}u + i]; }}",
+                    "for (var i = 0u; i < {}u; i++) {{ {mem}[{s_dst}u + i] = {mem}[{}u + i]; }}",
                     dims[2], cf.s
                 ));
                 t
             }
         }
     }
+}
+
+/// The scalars a statement assigns, and whether it may write memory (an element, an array, an object
+/// call, which copies `s` back, or a library function that writes an array).
+fn branch_effects(o: &ir::Object, s: &ir::Stmt, vars: &mut Vec<u32>, writes: &mut bool) {
+    fn expr_writes(o: &ir::Object, id: ExprId) -> bool {
+        match o.expr(id) {
+            Expr::Const(_) | Expr::Scalar(_) => false,
+            Expr::Object(..) => true,
+            Expr::Call(f, args) => {
+                !f.info().mutates.is_empty()
+                    || args
+                        .iter()
+                        .any(|a| matches!(a, Arg::Real(e) if expr_writes(o, *e)))
+            }
+            Expr::Elem(_, e) | Expr::Neg(e) | Expr::Not(e) => expr_writes(o, *e),
+            Expr::Binary(_, l, r) | Expr::Compare(_, l, r) | Expr::And(l, r) | Expr::Or(l, r) => {
+                expr_writes(o, *l) || expr_writes(o, *r)
+            }
+        }
+    }
+    match &s.kind {
+        StmtKind::Assign(v, e) => {
+            vars.push(*v);
+            *writes |= expr_writes(o, *e);
+        }
+        StmtKind::SetElem(..) | StmtKind::SetArray(..) => *writes = true,
+        StmtKind::If(c, t, e) => {
+            *writes |= expr_writes(o, *c);
+            for s in t.iter().chain(e) {
+                branch_effects(o, s, vars, writes);
+            }
+        }
+        StmtKind::While(c, body) => {
+            *writes |= expr_writes(o, *c);
+            for s in body {
+                branch_effects(o, s, vars, writes);
+            }
+        }
+    }
+}
+
+/// A language operator over intervals (`hfi_` in `shaders/interval.wgsl`).
+fn interval_binary(op: BinOp, a: &str, b: &str) -> String {
+    let name = match op {
+        // One value times itself (a scalar by name) is a square, never below 0.
+        BinOp::Mul if a == b => return format!("hfi_sqr({a})"),
+        BinOp::Add => "add",
+        BinOp::Sub => "sub",
+        BinOp::Mul => "mul",
+        BinOp::Div => "div",
+        BinOp::Pow => "pow",
+        BinOp::Union => "union",
+        BinOp::Inter | BinOp::Cart => "inter",
+        BinOp::Diff => "diff",
+    };
+    format!("hfi_{name}({a}, {b})")
+}
+
+/// A built-in over intervals: its `hfi_` function in `shaders/interval.wgsl`.
+fn interval_math_call(f: Func, a: &[String]) -> String {
+    let name = match f {
+        Func::Sqrt => "sqrt",
+        Func::Exp => "exp",
+        Func::Log => "log",
+        Func::Logd => "logd",
+        Func::Sin => "sin",
+        Func::Cos => "cos",
+        Func::Tan => "tan",
+        Func::Asin => "asin",
+        Func::Acos => "acos",
+        Func::Atan => "atan",
+        Func::Abs => "abs",
+        Func::Sinh => "sinh",
+        Func::Cosh => "cosh",
+        Func::Tanh => "tanh",
+        Func::Sign => "sign",
+        Func::Ceil => "ceil",
+        Func::Floor => "floor",
+        Func::Int => "trunc",
+        Func::Frac => "frac",
+        Func::Mod => "mod",
+        Func::Max => "max",
+        Func::Min => "min",
+        Func::Atan2 => "atan2",
+        _ => return "hfi_give_up()".to_string(),
+    };
+    format!("hfi_{name}({})", a.join(", "))
 }
 
 fn math_call(f: Func, a: &[String]) -> String {
@@ -617,6 +884,17 @@ fn math_call(f: Func, a: &[String]) -> String {
 fn printed() -> &'static [Option<trace::Printed>] {
     static PRINTED: OnceLock<Vec<Option<trace::Printed>>> = OnceLock::new();
     PRINTED.get_or_init(|| FUNCS.iter().map(|f| trace::print(f.func)).collect())
+}
+
+/// The interval forms of the generic library functions ([`trace::print_interval`]), by [`Func`] index.
+fn printed_interval() -> &'static [Option<trace::Printed>] {
+    static PRINTED: OnceLock<Vec<Option<trace::Printed>>> = OnceLock::new();
+    PRINTED.get_or_init(|| {
+        FUNCS
+            .iter()
+            .map(|f| trace::print_interval(f.func))
+            .collect()
+    })
 }
 
 /// The WGSL of a set of library functions: each generic one printed from the one library, each twin's
@@ -680,6 +958,7 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
         program,
         layout: &layout,
         lifted: lift.then(Vec::new),
+        interval: None,
         out: String::new(),
         line_spans: Vec::new(),
         span: None,
@@ -735,6 +1014,7 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
     e.line(&format!("return hf_obj{}();", program.root.0));
     e.indent -= 1;
     e.line("}");
+    interval_form(&mut e, &used);
     let mut source = e.out;
     let _ = writeln!(source);
     ModelWgsl {
@@ -743,6 +1023,59 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
         used,
         constants: e.lifted.unwrap_or_default(),
     }
+}
+
+/// The interval form of the model, after its point form: the interval prelude, the interval forms of the
+/// library functions it calls, one `hfi_obj` per object, and `fn hfi_model(lo: vec3<f32>, hi:
+/// vec3<f32>) -> vec2<f32>`, an interval that holds F over the box (the whole line where a loop or a
+/// twin can't be bounded).
+fn interval_form(e: &mut Emitter, used: &[Func]) {
+    let program = e.program;
+    e.interval = Some(0);
+    e.span = None;
+    for l in INTERVAL_PRELUDE.lines() {
+        e.line(l);
+    }
+    for f in used.iter().filter(|f| f.info().group != Group::Math) {
+        if let Some(p) = &printed_interval()[*f as usize] {
+            for l in p.text.lines() {
+                e.line(l);
+            }
+        }
+    }
+    for id in program.reachable() {
+        e.object(id);
+    }
+    let root = program.root();
+    let frame = e.layout.frames[program.root.0 as usize]
+        .clone()
+        .expect("the root is reachable");
+    e.span = Some(root.span);
+    e.line("fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {");
+    e.indent += 1;
+    e.line("hfi_whole = false;");
+    for i in 0..root.x_dim {
+        let v = if i < 3 {
+            format!("vec2<f32>(min(lo[{i}], hi[{i}]), max(lo[{i}], hi[{i}]))")
+        } else {
+            "hfi_c(0.0)".to_string()
+        };
+        e.line(&format!("hfi_mem[{}u] = {v};", frame.x + i));
+    }
+    for i in 0..root.a_dim {
+        e.line(&format!(
+            "hfi_mem[{}u] = hfi_c(hf_param({i}u));",
+            frame.a + i
+        ));
+    }
+    for i in 0..root.s_dim {
+        e.line(&format!("hfi_mem[{}u] = hfi_c(0.0);", frame.s + i));
+    }
+    e.line(&format!("let r = hfi_obj{}();", program.root.0));
+    e.line("return select(r, hfi_entire(), hfi_whole);");
+    e.indent -= 1;
+    e.line("}");
+    e.interval = None;
 }
 
 #[cfg(test)]

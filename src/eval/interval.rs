@@ -20,6 +20,23 @@ use crate::interval::{Interval, Tri};
 use crate::ir::{self, Arg, ArrayRef, BinOp, CmpOp, Expr, ExprId, Program, StmtKind, EPS};
 use crate::library::num::{lay_out, CpuMem, Num, Slot};
 
+/// The first call in `program` of a library function without an interval form (a twin), with its span:
+/// wherever it is evaluated the interval is the whole line, so robust mode draws that part as solid.
+pub fn without_interval_form(program: &Program) -> Option<(Func, crate::span::Span)> {
+    program.reachable().into_iter().find_map(|id| {
+        let o = &program.objects[id.0 as usize];
+        (0..o.exprs.len()).find_map(|i| match &o.exprs[i] {
+            Expr::Call(f, _)
+                if f.info().group != crate::builtins::Group::Math
+                    && !crate::library::generic(*f) =>
+            {
+                Some((*f, o.span(ExprId(i as u32))))
+            }
+            _ => None,
+        })
+    })
+}
+
 /// An evaluation that can only give the whole real line.
 struct Unbounded;
 

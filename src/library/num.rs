@@ -289,6 +289,10 @@ impl CpuNum for f64 {
     }
 }
 
+/// An index that may be any (a vertex number that is an interval): what it reads is
+/// [`CpuNum::unknown`]. `idx_affine` saturates, so it stays this value.
+const UNKNOWN_INDEX: usize = usize::MAX;
+
 impl<T: CpuNum> Mem<T> for CpuMem<'_, T> {
     type Arr = (usize, usize);
     type Idx = usize;
@@ -319,16 +323,22 @@ impl<T: CpuNum> Mem<T> for CpuMem<'_, T> {
 
     fn idx_vertex(&mut self, v: T) -> usize {
         // C's conversion toward zero (saturating, NaN gives 0). Only a single value names a vertex; a
-        // wider interval reads out of range, i.e. the whole real line.
-        v.point()
-            .and_then(|v| (v as i64).checked_sub(1))
+        // wider interval may name any, so its reads are unknown ([`UNKNOWN_INDEX`]).
+        let Some(v) = v.point() else {
+            return UNKNOWN_INDEX;
+        };
+        (v as i64)
+            .checked_sub(1)
             .and_then(|i| i.checked_mul(3))
             .and_then(|i| usize::try_from(i).ok())
-            .unwrap_or(usize::MAX)
+            .unwrap_or(usize::MAX / 2)
     }
 
     #[inline]
     fn at(&mut self, (base, len): (usize, usize), i: usize) -> T {
+        if i == UNKNOWN_INDEX {
+            return T::unknown();
+        }
         if i < len {
             self.mem[base + i]
         } else {

@@ -17,9 +17,12 @@ pub struct Frame {
     pub rgba: Vec<u8>,
     /// Distance to the first hit along the unit direction; +inf for a miss.
     pub depth: Vec<f32>,
-    /// F evaluations per pixel.
+    /// F evaluations per pixel (an interval evaluation counts as one).
     pub evals: Vec<u32>,
-    /// Per pixel: bit 0 hit, bit 1 a non-finite F was seen, bit 2 a loop hit its cap.
+    /// Of those, interval evaluations (robust mode's).
+    pub interval_evals: Vec<u32>,
+    /// Per pixel: bit 0 hit, bit 1 a non-finite F was seen, bit 2 a loop hit its cap, bit 3 robust
+    /// mode's walk ran out of segments.
     pub flags: Vec<u32>,
     /// Wall time of each frame, submission to completion (of a frame shaded again: those of its trace).
     pub frame_ms: Vec<f64>,
@@ -56,13 +59,23 @@ impl Frame {
     }
 
     pub fn mean_evals(&self) -> f64 {
-        self.evals.iter().map(|&e| f64::from(e)).sum::<f64>() / self.evals.len().max(1) as f64
+        mean(&self.evals)
     }
+
+    pub fn mean_interval_evals(&self) -> f64 {
+        mean(&self.interval_evals)
+    }
+}
+
+fn mean(v: &[u32]) -> f64 {
+    v.iter().map(|&e| f64::from(e)).sum::<f64>() / v.len().max(1) as f64
 }
 
 pub const HIT: u32 = 1;
 pub const NON_FINITE: u32 = 2;
 pub const LOOP_CAP: u32 = 4;
+/// Robust mode's walk ran out of segments ([`super::uniforms::ROBUST_STEPS`]).
+pub const ROBUST_CAP: u32 = 8;
 
 /// A render target: its format and its bytes per pixel when read back.
 #[derive(Clone, Copy, Debug)]
@@ -273,6 +286,7 @@ impl Gpu {
             depth,
             evals: words.iter().step_by(4).copied().collect(),
             flags: words.iter().skip(1).step_by(4).copied().collect(),
+            interval_evals: words.iter().skip(3).step_by(4).copied().collect(),
             frame_ms,
             reshaded_ms: None,
             traced: Some(Arc::new(Traced {

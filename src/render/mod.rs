@@ -22,7 +22,7 @@ pub mod points;
 pub mod uniforms;
 
 pub use device::{Backend, Gpu, RenderError};
-pub use frame::{Frame, Traced, HIT, LOOP_CAP, NON_FINITE, SHADE_INPUTS};
+pub use frame::{Frame, Traced, HIT, LOOP_CAP, NON_FINITE, ROBUST_CAP, SHADE_INPUTS};
 pub use modes::{ModeData, ModeSpec};
 pub use pipelines::ModelPipeline;
 

@@ -58,7 +58,7 @@ pub struct ModeSpec {
 }
 
 /// The modes, in the order of [`Mode`]'s variants.
-pub static SPECS: [ModeSpec; 3] = [
+pub static SPECS: [ModeSpec; 4] = [
     ModeSpec {
         mode: Mode::General,
         entry: "fs_main",
@@ -91,6 +91,14 @@ pub static SPECS: [ModeSpec; 3] = [
         )),
         eager: false,
         title: "procedural roots",
+    },
+    ModeSpec {
+        mode: Mode::Robust,
+        entry: "fs_robust",
+        shader: include_str!("../../shaders/modes/robust.wgsl"),
+        input: None,
+        eager: false,
+        title: "robust",
     },
 ];
 

@@ -1,4 +1,5 @@
-//! F at a list of points, in f32 on the GPU: the conformance tests' way into WGSL.
+//! F at a list of points, and its interval over a list of boxes, in f32 on the GPU: the conformance
+//! tests' way into WGSL.
 
 use super::device::{wait, Gpu, RenderError};
 use super::uniforms::PointParams;
@@ -14,10 +15,67 @@ impl Gpu {
         loop_cap: u32,
         points: &[[f64; 3]],
     ) -> Result<Vec<f32>, RenderError> {
+        let pts: Vec<[f32; 4]> = points
+            .iter()
+            .map(|p| [p[0] as f32, p[1] as f32, p[2] as f32, 0.0])
+            .collect();
+        self.dispatch(model, params, loop_cap, "eval_points", &pts, 1)
+    }
+
+    /// An interval (lo, hi) that holds F over each box `(lo, hi)`, from the model's interval form on
+    /// the GPU. Each box is rounded outward to f32 first.
+    pub fn eval_boxes(
+        &self,
+        model: &ModelWgsl,
+        params: &[f64],
+        loop_cap: u32,
+        boxes: &[([f64; 3], [f64; 3])],
+    ) -> Result<Vec<(f32, f32)>, RenderError> {
+        let down = |v: f64| {
+            let f = v as f32;
+            if f64::from(f) > v {
+                f.next_down()
+            } else {
+                f
+            }
+        };
+        let up = |v: f64| {
+            let f = v as f32;
+            if f64::from(f) < v {
+                f.next_up()
+            } else {
+                f
+            }
+        };
+        let words: Vec<[f32; 4]> = boxes
+            .iter()
+            .flat_map(|(lo, hi)| {
+                [
+                    [down(lo[0]), down(lo[1]), down(lo[2]), 0.0],
+                    [up(hi[0]), up(hi[1]), up(hi[2]), 0.0],
+                ]
+            })
+            .collect();
+        let v = self.dispatch(model, params, loop_cap, "eval_boxes", &words, 2)?;
+        Ok(v.chunks_exact(2).map(|c| (c[0], c[1])).collect())
+    }
+
+    /// Runs `entry` of `points.wgsl` over `input` (two vec4 words per item for boxes, one for points),
+    /// `per_item` f32 results each.
+    fn dispatch(
+        &self,
+        model: &ModelWgsl,
+        params: &[f64],
+        loop_cap: u32,
+        entry: &str,
+        input: &[[f32; 4]],
+        per_item: usize,
+    ) -> Result<Vec<f32>, RenderError> {
         use wgpu::util::DeviceExt;
-        if points.is_empty() {
+        if input.is_empty() {
             return Ok(Vec::new());
         }
+        let items = input.len() / per_item;
         let source = format!("{}{POINTS}", model.source);
         if let Err(e) = codegen::validate(&source) {
             return Err(RenderError::Shader(Box::new(codegen::diagnostic(
@@ -37,7 +95,7 @@ impl Gpu {
                 label: Some("hypercast points"),
                 layout: None,
                 module: &module,
-                entry_point: Some("eval_points"),
+                entry_point: Some(entry),
                 compilation_options: Default::default(),
                 cache: None,
             });
@@ -50,7 +108,7 @@ impl Gpu {
             .create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some("hypercast point params"),
                 contents: bytemuck::bytes_of(&PointParams {
-                    count: points.len() as u32,
+                    count: items as u32,
                     loop_cap,
                     nan_bits: f32::NAN.to_bits(),
                     pad: 0,
@@ -58,18 +116,14 @@ impl Gpu {
                 }),
                 usage: wgpu::BufferUsages::UNIFORM,
             });
-        let pts: Vec<[f32; 4]> = points
-            .iter()
-            .map(|p| [p[0] as f32, p[1] as f32, p[2] as f32, 0.0])
-            .collect();
         let input = self
             .device
             .create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some("hypercast points"),
-                contents: bytemuck::cast_slice(&pts),
+                contents: bytemuck::cast_slice(input),
                 usage: wgpu::BufferUsages::STORAGE,
             });
-        let size = (points.len() * 4) as u64;
+        let size = (items * per_item * 4) as u64;
         let output = self.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("hypercast values"),
             size,
@@ -105,7 +159,7 @@ impl Gpu {
             let mut pass = enc.begin_compute_pass(&Default::default());
             pass.set_pipeline(&pipeline);
             pass.set_bind_group(0, &bind, &[]);
-            pass.dispatch_workgroups((points.len() as u32).div_ceil(64), 1, 1);
+            pass.dispatch_workgroups((items as u32).div_ceil(64), 1, 1);
         }
         enc.copy_buffer_to_buffer(&output, 0, &readback, 0, size);
         self.queue.submit([enc.finish()]);

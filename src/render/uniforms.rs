@@ -5,6 +5,10 @@ use super::device::Gpu;
 use super::modes::Binding;
 use crate::scene::{Projection, Settings, MAX_STEPS};
 
+/// The most segments robust mode's walk visits per pixel: a bound on its work, like [`MAX_STEPS`].
+/// A pixel that runs out is flagged and counts as a hit, so that robust mode never misses.
+pub const ROBUST_STEPS: u32 = 1 << 14;
+
 /// `struct PointParams` of `shaders/points.wgsl`.
 #[repr(C)]
 #[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
@@ -71,7 +75,12 @@ pub(super) fn params(s: &Settings) -> Params {
             f32::NAN.to_bits(),
             MAX_STEPS,
         ],
-        flags: [u32::from(s.transparent), 0, 0, 0],
+        flags: [
+            u32::from(s.transparent),
+            ROBUST_STEPS,
+            (s.final_length() as f32).to_bits(),
+            0,
+        ],
         params: a,
     }
 }

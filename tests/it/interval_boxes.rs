@@ -38,54 +38,46 @@ fn objects(tsv: &Path) -> BTreeMap<(String, String), Vec<[f64; 3]>> {
     out
 }
 
-/// Checks `boxes` random boxes around the `centres`; returns the failures, and how many boxes the
-/// interval decided (entirely inside or outside).
-fn check(
-    name: &str,
-    program: &Program,
-    centres: &[[f64; 3]],
-    boxes: usize,
-) -> (Vec<String>, usize) {
-    let tape = Tape::new(program, &EvalOptions::default());
+/// One object's random boxes, and F in f64 at random points inside each.
+struct Case {
+    name: String,
+    program: Program,
+    boxes: Vec<([f64; 3], [f64; 3])>,
+    /// Per box: points inside it and F there.
+    samples: Vec<Vec<([f64; 3], f64)>>,
+}
+
+/// `boxes` random boxes around the `centres`, sides from 1e-4 to 2 (log-uniform), 8 points in each.
+fn case(name: String, program: Program, centres: &[[f64; 3]], boxes: usize) -> Case {
+    let tape = Tape::new(&program, &EvalOptions::default());
     let mut ev = Evaluator::new(&tape);
-    let iv = IntervalEval::new(program, &[], EvalOptions::default().loop_cap);
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15 ^ name.len() as u64);
-    let mut failures = Vec::new();
-    let mut decided = 0;
+    let mut out = Case {
+        name: name.clone(),
+        program: program.clone(),
+        boxes: Vec::new(),
+        samples: Vec::new(),
+    };
     for b in 0..boxes {
         let c = centres[b % centres.len()];
-        // Box sides from 1e-4 to 2, a log-uniform spread.
         let side = |r: &mut Rng| 1e-4 * 2e4f64.powf(r.unit());
         let lo: [f64; 3] = std::array::from_fn(|k| c[k] - side(&mut rng) * rng.unit());
         let hi: [f64; 3] = std::array::from_fn(|k| lo[k] + side(&mut rng));
-        let range = iv.eval(lo, hi);
-        assert!(
-            range.is_nan() || range.lo <= range.hi,
-            "{name}: an empty interval {range:?}"
-        );
-        decided += usize::from(range.lo >= 0.0 || range.hi < 0.0);
-        for _ in 0..8 {
-            let p: [f64; 3] = std::array::from_fn(|k| lo[k] + (hi[k] - lo[k]) * rng.unit());
-            let v = ev.eval(&p);
-            if !range.contains(v) && failures.len() < 5 {
-                failures.push(format!(
-                    "{name}: F({p:?}) = {v} outside {range:?} of the box {lo:?}..{hi:?}"
-                ));
-            }
-        }
+        let samples = (0..8)
+            .map(|_| {
+                let p: [f64; 3] = std::array::from_fn(|k| lo[k] + (hi[k] - lo[k]) * rng.unit());
+                (p, ev.eval(&p))
+            })
+            .collect();
+        out.boxes.push((lo, hi));
+        out.samples.push(samples);
     }
-    (failures, decided)
+    out
 }
 
-#[test]
-fn point_values_lie_in_the_interval_of_their_box() {
-    let boxes = if std::env::var_os("HYPERCAST_LONG").is_some() {
-        100_000
-    } else {
-        1_000
-    };
-    let mut failures = Vec::new();
-    let (mut objects_checked, mut decided) = (0, 0);
+/// Every example, corpus and tour object with its boxes.
+fn cases(boxes: usize) -> Vec<Case> {
+    let mut out = Vec::new();
     // Our examples, around points of a grid over their box.
     for path in common::hf_files(&common::examples_dir()) {
         let text = std::fs::read_to_string(&path).unwrap();
@@ -100,10 +92,7 @@ fn point_values_lie_in_the_interval_of_their_box() {
             })
             .collect();
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
-        let (f, d) = check(&name, &program, &centres, boxes);
-        failures.extend(f);
-        decided += d;
-        objects_checked += 1;
+        out.push(case(name, program, &centres, boxes));
     }
     if let Some(shared) = common::shared_dir() {
         for (tsv, dir) in [
@@ -116,27 +105,115 @@ fn point_values_lie_in_the_interval_of_their_box() {
                     object: Some(object.clone()),
                 };
                 let program = compile(&text, &options).program.unwrap();
-                let (f, d) = check(&format!("{file} {object}"), &program, &centres, boxes);
-                failures.extend(f);
-                decided += d;
-                objects_checked += 1;
+                out.push(case(format!("{file} {object}"), program, &centres, boxes));
             }
         }
     }
-    assert!(objects_checked > 10, "{objects_checked}");
-    // Not a test of tightness, but of use: an evaluator that gave the whole line everywhere would pass
-    // the containment test above.
-    let share = decided as f64 / (objects_checked * boxes) as f64;
+    assert!(out.len() > 10, "{}", out.len());
+    out
+}
+
+fn box_count() -> usize {
+    if std::env::var_os("HYPERCAST_LONG").is_some() {
+        100_000
+    } else {
+        1_000
+    }
+}
+
+/// Not a test of tightness, but of use: an evaluator that gave the whole line everywhere would pass
+/// the containment tests.
+fn assert_useful(what: &str, decided: usize, boxes: usize) {
+    let share = decided as f64 / boxes as f64;
     eprintln!(
-        "{objects_checked} objects; the interval decided the sign on {:.0}% of the boxes",
+        "{what}: the interval decided the sign on {:.0}% of the boxes",
         share * 100.0
     );
     assert!(
         share > 0.3,
-        "decided only {:.0}% of the boxes",
+        "{what}: decided only {:.0}% of the boxes",
         share * 100.0
     );
+}
+
+#[test]
+fn point_values_lie_in_the_interval_of_their_box() {
+    let mut failures = Vec::new();
+    let (mut total, mut decided) = (0, 0);
+    for c in cases(box_count()) {
+        let iv = IntervalEval::new(&c.program, &[], EvalOptions::default().loop_cap);
+        for (&(lo, hi), samples) in c.boxes.iter().zip(&c.samples) {
+            let range = iv.eval(lo, hi);
+            assert!(
+                range.is_nan() || range.lo <= range.hi,
+                "{}: an empty interval {range:?}",
+                c.name
+            );
+            total += 1;
+            decided += usize::from(range.lo >= 0.0 || range.hi < 0.0);
+            for &(p, v) in samples {
+                if !range.contains(v) && failures.len() < 5 {
+                    failures.push(format!(
+                        "{}: F({p:?}) = {v} outside {range:?} of the box {lo:?}..{hi:?}",
+                        c.name
+                    ));
+                }
+            }
+        }
+    }
+    assert_useful("CPU", decided, total);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Whether the f32 interval `(lo, hi)` holds the f64 value `v`: NaN only in the whole line or in NaN
+/// for certain (lo > hi), a value past f32's range only where that end is infinite.
+fn holds(lo: f32, hi: f32, v: f64) -> bool {
+    let nan_for_certain = lo > hi;
+    if v.is_nan() {
+        return nan_for_certain || (lo == f32::NEG_INFINITY && hi == f32::INFINITY);
+    }
+    !nan_for_certain && f64::from(lo) <= v && v <= f64::from(hi)
+}
+
+/// The same boxes through the model's WGSL interval form: every object on Vulkan, our examples on GL
+/// too (a cold driver compile of the interval form of the largest tour models takes 20 s on each).
+#[test]
+fn point_values_lie_in_the_gpu_interval_of_their_box() {
+    let gpus = common::gpus();
+    if gpus.is_empty() {
+        return;
+    }
+    let cases = cases(box_count());
+    for (backend, gpu) in &gpus {
+        let mut failures = Vec::new();
+        let (mut total, mut decided) = (0, 0);
+        let examples = common::hf_files(&common::examples_dir()).len();
+        let shown = if *backend == "gl" {
+            examples
+        } else {
+            cases.len()
+        };
+        for c in &cases[..shown] {
+            let model = hypercast::codegen::wgsl::generate(&c.program);
+            let got = gpu
+                .eval_boxes(&model, &[], EvalOptions::default().loop_cap, &c.boxes)
+                .unwrap_or_else(|e| panic!("{} on {backend}: {e}", c.name));
+            for ((&(lo, hi), samples), &(l, h)) in c.boxes.iter().zip(&c.samples).zip(&got) {
+                total += 1;
+                decided += usize::from(l <= h && (l >= 0.0 || h < 0.0));
+                for &(p, v) in samples {
+                    if !holds(l, h, v) && failures.len() < 8 {
+                        failures.push(format!(
+                            "{} on {backend}: F({p:?}) = {v} outside [{l:e}, {h:e}] of the box {lo:?}..{hi:?}",
+                            c.name
+                        ));
+                    }
+                }
+            }
+        }
+        assert_useful(backend, decided, total);
+        assert!(failures.is_empty(), "{}", failures.join("\n"));
+    }
 }
 
 /// The interval is tight where it can be: a sphere over a box inside it is positive, outside negative.

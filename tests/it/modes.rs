@@ -12,17 +12,29 @@ fn row(out: &mut String, label: &str, text: &str, object: Option<String>) {
         let _ = writeln!(out, "{label}\tdoes not compile");
         return;
     };
+    let lines = LineIndex::new(text);
+    let robust = match hypercast::eval::interval::without_interval_form(&p) {
+        None => ("general robust", String::new()),
+        Some((f, span)) => (
+            "general",
+            format!(
+                "; robust: {} has no interval form at {}",
+                f.name(),
+                lines.line_col(text, span.start)
+            ),
+        ),
+    };
     let exact = match hypercast::roots::analyze(&p, &[]) {
         Ok(s) => {
             let (leaves, degree) = s.shape();
-            format!("exact\t{leaves} leaves, degree {degree}")
+            format!("{} exact\t{leaves} leaves, degree {degree}", robust.0)
         }
         Err(e) => {
-            let lc = LineIndex::new(text).line_col(text, e.span.start);
-            format!("general only\t{} at {lc}", e.reason)
+            let lc = lines.line_col(text, e.span.start);
+            format!("{}\t{} at {lc}", robust.0, e.reason)
         }
     };
-    let _ = writeln!(out, "{label}\t{exact}");
+    let _ = writeln!(out, "{label}\t{exact}{}", robust.1);
 }
 
 #[test]
@@ -30,7 +42,8 @@ fn qualification_table() {
     let Some(shared) = common::shared_dir() else {
         return;
     };
-    let mut out = String::from("# model\tmodes\twhy (exact-root qualification)\n");
+    let mut out =
+        String::from("# model\tmodes\twhy (exact-root qualification; robust mode's limits)\n");
     for (set, dir) in [
         ("examples", common::examples_dir()),
         ("models", shared.join("hyperfun/models")),

@@ -163,4 +163,151 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[4u] = 0.0;
     return hf_obj0();
 }
+// (shaders/interval.wgsl)
+// hfSphere (printed from src/library)
+fn hfi_sphere(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_sqr(p2);
+    let v12 = hfi_sqr(v8);
+    let v13 = hfi_sub(v11, v12);
+    let v14 = hfi_sqr(v9);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_sqr(v10);
+    let v17 = hfi_sub(v15, v16);
+    let v18 = hfi_select(v1, v17, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v18;
+}
+// hfCylinderX (printed from src/library)
+fn hfi_cylinder_x(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_sqr(p2);
+    let v12 = hfi_sqr(v9);
+    let v13 = hfi_sub(v11, v12);
+    let v14 = hfi_sqr(v10);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_select(v1, v15, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v16;
+}
+// hfCylinderY (printed from src/library)
+fn hfi_cylinder_y(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_sqr(p2);
+    let v12 = hfi_sqr(v8);
+    let v13 = hfi_sub(v11, v12);
+    let v14 = hfi_sqr(v10);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_select(v1, v15, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v16;
+}
+// hfCylinderZ (printed from src/library)
+fn hfi_cylinder_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_sqr(p2);
+    let v12 = hfi_sqr(v8);
+    let v13 = hfi_sub(v11, v12);
+    let v14 = hfi_sqr(v9);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_select(v1, v15, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v16;
+}
+// hfBlendUni (printed from src/library)
+fn hfi_blend_uni(p0: vec2<f32>, p1: vec2<f32>, p2: vec2<f32>, p3: vec2<f32>, p4: vec2<f32>) -> vec2<f32> {
+    let v1 = hfi_div(p0, p3);
+    let v2 = hfi_sqr(v1);
+    let v3 = hfi_add(vec2<f32>(1.0, 1.0), v2);
+    let v4 = hfi_div(p1, p4);
+    let v5 = hfi_sqr(v4);
+    let v6 = hfi_add(v3, v5);
+    let v7 = hfi_div(p2, v6);
+    let v8 = hfi_neg(p1);
+    let v9 = hfi_neg(p0);
+    let v10 = hfi_r_int(v8, v9);
+    let v11 = hfi_neg(v10);
+    let v12 = hfi_add(v11, v7);
+    return v12;
+}
+// object blend
+fn hfi_obj0() -> vec2<f32> {
+    for (var i = 5u; i < 8u; i++) { hfi_mem[i] = hfi_nan(); }
+    var v3_cross: vec2<f32> = hfi_nan();
+    hfi_mem[5u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[6u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[7u] = vec2<f32>(0.0, 0.0);
+    let t0: vec2<f32> = hfi_mem[0u];
+    let t1: vec2<f32> = hfi_mem[0u];
+    let t2: vec2<f32> = hfi_mul(t1, t0);
+    let t3: vec2<f32> = hfi_sub(vec2<f32>(6.25, 6.25), t2);
+    let t4: vec2<f32> = hfi_cylinder_x(0u, 3u, 5u, 3u, vec2<f32>(0.5, 0.5));
+    let t5: vec2<f32> = hfi_inter(t4, t3);
+    let v0_px: vec2<f32> = t5;
+    let t6: vec2<f32> = hfi_mem[1u];
+    let t7: vec2<f32> = hfi_mem[1u];
+    let t8: vec2<f32> = hfi_mul(t7, t6);
+    let t9: vec2<f32> = hfi_sub(vec2<f32>(6.25, 6.25), t8);
+    let t10: vec2<f32> = hfi_cylinder_y(0u, 3u, 5u, 3u, vec2<f32>(0.5, 0.5));
+    let t11: vec2<f32> = hfi_inter(t10, t9);
+    let v1_py: vec2<f32> = t11;
+    let t12: vec2<f32> = hfi_mem[2u];
+    let t13: vec2<f32> = hfi_mem[2u];
+    let t14: vec2<f32> = hfi_mul(t13, t12);
+    let t15: vec2<f32> = hfi_sub(vec2<f32>(6.25, 6.25), t14);
+    let t16: vec2<f32> = hfi_cylinder_z(0u, 3u, 5u, 3u, vec2<f32>(0.5, 0.5));
+    let t17: vec2<f32> = hfi_inter(t16, t15);
+    let v2_pz: vec2<f32> = t17;
+    let t18: vec2<f32> = hfi_blend_uni(v0_px, v1_py, vec2<f32>(0.59999996, 0.6), vec2<f32>(0.79999995, 0.8), vec2<f32>(0.79999995, 0.8));
+    v3_cross = t18;
+    let t19: vec2<f32> = hfi_blend_uni(v3_cross, v2_pz, vec2<f32>(0.59999996, 0.6), vec2<f32>(0.79999995, 0.8), vec2<f32>(0.79999995, 0.8));
+    v3_cross = t19;
+    let t20: vec2<f32> = hfi_sphere(0u, 3u, 5u, 3u, vec2<f32>(1.0999999, 1.1));
+    let v4_ball: vec2<f32> = t20;
+    let t21: vec2<f32> = hfi_blend_uni(v3_cross, v4_ball, vec2<f32>(1.0, 1.0), vec2<f32>(1.1999999, 1.2), vec2<f32>(1.1999999, 1.2));
+    return t21;
+}
+
+fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
+    hfi_whole = false;
+    hfi_mem[0u] = vec2<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]));
+    hfi_mem[1u] = vec2<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]));
+    hfi_mem[2u] = vec2<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]));
+    hfi_mem[3u] = hfi_c(hf_param(0u));
+    hfi_mem[4u] = hfi_c(0.0);
+    let r = hfi_obj0();
+    return select(r, hfi_entire(), hfi_whole);
+}
 

@@ -130,4 +130,136 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[4u] = 0.0;
     return hf_obj0();
 }
+// (shaders/interval.wgsl)
+// hfEllipsoid (printed from src/library)
+fn hfi_ellipsoid(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>, p3: vec2<f32>, p4: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_abs(p2);
+    let v6 = hfi_lt(v5, vec2<f32>(1e-6, 1.0000001e-6));
+    let v7 = hfi_abs(p3);
+    let v8 = hfi_lt(v7, vec2<f32>(1e-6, 1.0000001e-6));
+    let v9 = hfi_or(v6, v8);
+    let v10 = hfi_abs(p4);
+    let v11 = hfi_lt(v10, vec2<f32>(1e-6, 1.0000001e-6));
+    let v12 = hfi_or(v9, v11);
+    let v13 = hfi_not(v12);
+    let v14 = hfi_and(v1, v13);
+    let v15 = hfi_at(p1, p1_len, 0u);
+    let v16 = hfi_at(p1, p1_len, 1u);
+    let v17 = hfi_at(p1, p1_len, 2u);
+    let v18 = hfi_sub(v2, v15);
+    let v19 = hfi_sub(v3, v16);
+    let v20 = hfi_sub(v4, v17);
+    let v21 = hfi_div(v18, p2);
+    let v22 = hfi_div(v19, p3);
+    let v23 = hfi_div(v20, p4);
+    let v24 = hfi_sqr(v21);
+    let v25 = hfi_sub(vec2<f32>(1.0, 1.0), v24);
+    let v26 = hfi_sqr(v22);
+    let v27 = hfi_sub(v25, v26);
+    let v28 = hfi_sqr(v23);
+    let v29 = hfi_sub(v27, v28);
+    let v30 = hfi_select(v14, v29, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v30;
+}
+// hfCylinderZ (printed from src/library)
+fn hfi_cylinder_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_sqr(p2);
+    let v12 = hfi_sqr(v8);
+    let v13 = hfi_sub(v11, v12);
+    let v14 = hfi_sqr(v9);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_select(v1, v15, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v16;
+}
+// hfConeZ (printed from src/library)
+fn hfi_cone_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_div(v8, p2);
+    let v12 = hfi_div(v9, p2);
+    let v13 = hfi_sqr(v10);
+    let v14 = hfi_sqr(v11);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_sqr(v12);
+    let v17 = hfi_sub(v15, v16);
+    let v18 = hfi_select(v1, v17, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v18;
+}
+// object cup
+fn hfi_obj0() -> vec2<f32> {
+    for (var i = 5u; i < 14u; i++) { hfi_mem[i] = hfi_nan(); }
+    hfi_mem[5u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[6u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[7u] = vec2<f32>(3.0, 3.0);
+    hfi_mem[8u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[9u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[10u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[11u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[12u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[13u] = vec2<f32>(8.0, 8.0);
+    let t0: vec2<f32> = hfi_ellipsoid(0u, 3u, 5u, 3u, vec2<f32>(3.0, 3.0), vec2<f32>(3.0, 3.0), vec2<f32>(2.6, 2.6000001));
+    let v0_outer: vec2<f32> = t0;
+    let t1: vec2<f32> = hfi_ellipsoid(0u, 3u, 5u, 3u, vec2<f32>(2.82, 2.8200002), vec2<f32>(2.82, 2.8200002), vec2<f32>(2.4199998, 2.42));
+    let v1_inner: vec2<f32> = t1;
+    let t2: vec2<f32> = hfi_mem[2u];
+    let t3: vec2<f32> = hfi_sub(vec2<f32>(3.25, 3.25), t2);
+    let v2_lip: vec2<f32> = t3;
+    let t4: vec2<f32> = hfi_inter(v0_outer, v2_lip);
+    let t5: vec2<f32> = hfi_diff(t4, v1_inner);
+    let v3_bowl: vec2<f32> = t5;
+    let t6: vec2<f32> = hfi_mem[2u];
+    let t7: vec2<f32> = hfi_sub(t6, vec2<f32>(3.05, 3.0500002));
+    let t8: vec2<f32> = hfi_cylinder_z(0u, 3u, 8u, 3u, vec2<f32>(2.84, 2.8400002));
+    let t9: vec2<f32> = hfi_cylinder_z(0u, 3u, 8u, 3u, vec2<f32>(3.04, 3.0400002));
+    let t10: vec2<f32> = hfi_diff(t9, t8);
+    let t11: vec2<f32> = hfi_inter(t10, t7);
+    let t12: vec2<f32> = hfi_inter(t11, v2_lip);
+    let v4_band: vec2<f32> = t12;
+    let t13: vec2<f32> = hfi_mem[2u];
+    let t14: vec2<f32> = hfi_sub(vec2<f32>(0.84999996, 0.85), t13);
+    let t15: vec2<f32> = hfi_mem[2u];
+    let t16: vec2<f32> = hfi_cylinder_z(0u, 3u, 8u, 3u, vec2<f32>(1.25, 1.25));
+    let t17: vec2<f32> = hfi_cone_z(0u, 3u, 11u, 3u, vec2<f32>(0.19999999, 0.2));
+    let t18: vec2<f32> = hfi_diff(t17, t16);
+    let t19: vec2<f32> = hfi_inter(t18, t15);
+    let t20: vec2<f32> = hfi_inter(t19, t14);
+    let v5_foot: vec2<f32> = t20;
+    let t21: vec2<f32> = hfi_union(v3_bowl, v4_band);
+    let t22: vec2<f32> = hfi_union(t21, v5_foot);
+    let t23: vec2<f32> = hfi_diff(t22, v1_inner);
+    return t23;
+}
+
+fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
+    hfi_whole = false;
+    hfi_mem[0u] = vec2<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]));
+    hfi_mem[1u] = vec2<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]));
+    hfi_mem[2u] = vec2<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]));
+    hfi_mem[3u] = hfi_c(hf_param(0u));
+    hfi_mem[4u] = hfi_c(0.0);
+    let r = hfi_obj0();
+    return select(r, hfi_entire(), hfi_whole);
+}
 

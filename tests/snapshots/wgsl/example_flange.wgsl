@@ -146,4 +146,136 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[4u] = 0.0;
     return hf_obj0();
 }
+// (shaders/interval.wgsl)
+// hfCylinderZ (printed from src/library)
+fn hfi_cylinder_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_sqr(p2);
+    let v12 = hfi_sqr(v8);
+    let v13 = hfi_sub(v11, v12);
+    let v14 = hfi_sqr(v9);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_select(v1, v15, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v16;
+}
+// hfBlock (printed from src/library)
+fn hfi_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>, p3: vec2<f32>, p4: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_lt(p2, vec2<f32>(0.0, 0.0));
+    let v6 = hfi_lt(p3, vec2<f32>(0.0, 0.0));
+    let v7 = hfi_or(v5, v6);
+    let v8 = hfi_lt(p4, vec2<f32>(0.0, 0.0));
+    let v9 = hfi_or(v7, v8);
+    let v10 = hfi_not(v9);
+    let v11 = hfi_and(v1, v10);
+    let v12 = hfi_at(p1, p1_len, 0u);
+    let v13 = hfi_at(p1, p1_len, 1u);
+    let v14 = hfi_at(p1, p1_len, 2u);
+    let v15 = hfi_sub(v2, v12);
+    let v16 = hfi_add(v12, p2);
+    let v17 = hfi_sub(v16, v2);
+    let v18 = hfi_mul(v15, v17);
+    let v19 = hfi_sub(v3, v13);
+    let v20 = hfi_add(v13, p3);
+    let v21 = hfi_sub(v20, v3);
+    let v22 = hfi_mul(v19, v21);
+    let v23 = hfi_sub(v4, v14);
+    let v24 = hfi_add(v14, p4);
+    let v25 = hfi_sub(v24, v4);
+    let v26 = hfi_mul(v23, v25);
+    let v27 = hfi_r_int(v18, v22);
+    let v28 = hfi_r_int(v27, v26);
+    let v29 = hfi_select(v11, v28, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v29;
+}
+// object flange
+fn hfi_obj0() -> vec2<f32> {
+    for (var i = 5u; i < 14u; i++) { hfi_mem[i] = hfi_nan(); }
+    var v5_holes: vec2<f32> = hfi_nan();
+    var v6_i: vec2<f32> = hfi_nan();
+    var v7_t: vec2<f32> = hfi_nan();
+    hfi_mem[5u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[6u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[7u] = vec2<f32>(0.0, 0.0);
+    let t0: vec2<f32> = hfi_mem[2u];
+    let t1: vec2<f32> = hfi_sub(vec2<f32>(0.5, 0.5), t0);
+    let t2: vec2<f32> = hfi_mem[2u];
+    let t3: vec2<f32> = hfi_cylinder_z(0u, 3u, 5u, 3u, vec2<f32>(3.1999998, 3.2));
+    let t4: vec2<f32> = hfi_inter(t3, t2);
+    let t5: vec2<f32> = hfi_inter(t4, t1);
+    let v0_disc: vec2<f32> = t5;
+    let t6: vec2<f32> = hfi_mem[2u];
+    let t7: vec2<f32> = hfi_sub(vec2<f32>(1.5999999, 1.6), t6);
+    let t8: vec2<f32> = hfi_mem[2u];
+    let t9: vec2<f32> = hfi_cylinder_z(0u, 3u, 5u, 3u, vec2<f32>(1.4, 1.4000001));
+    let t10: vec2<f32> = hfi_inter(t9, t8);
+    let t11: vec2<f32> = hfi_inter(t10, t7);
+    let v1_hub: vec2<f32> = t11;
+    let t12: vec2<f32> = hfi_cylinder_z(0u, 3u, 5u, 3u, vec2<f32>(0.7, 0.70000005));
+    let v2_bore: vec2<f32> = t12;
+    hfi_mem[11u] = vec2<f32>(0.5, 0.5);
+    hfi_mem[12u] = vec2<f32>((-0.18), (-0.17999999));
+    hfi_mem[13u] = vec2<f32>((-1.0), (-1.0));
+    let t13: vec2<f32> = hfi_block(0u, 3u, 11u, 3u, vec2<f32>(0.39999998, 0.4), vec2<f32>(0.35999998, 0.36), vec2<f32>(4.0, 4.0));
+    let v3_key: vec2<f32> = t13;
+    let v4_n: vec2<f32> = vec2<f32>(8.0, 8.0);
+    hfi_mem[8u] = vec2<f32>(2.35, 2.3500001);
+    hfi_mem[9u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[10u] = vec2<f32>(0.0, 0.0);
+    let t14: vec2<f32> = hfi_cylinder_z(0u, 3u, 8u, 3u, vec2<f32>(0.27999997, 0.28));
+    v5_holes = t14;
+    v6_i = vec2<f32>(1.0, 1.0);
+    var hf_iter0 = 0u;
+    loop {
+        let t15: vec2<f32> = hfi_value(hfi_cmp(hfi_lt(v6_i, v4_n), v6_i, v4_n));
+        let hf_exit0 = hfi_truth(t15);
+        if hf_exit0 == 0u { break; }
+        if hf_exit0 == 2u { return hfi_give_up(); }
+        hf_iter0 = hf_iter0 + 1u;
+        if hf_iter0 > hf_loop_cap() { return hfi_give_up(); }
+        let t16: vec2<f32> = hfi_mul(vec2<f32>(2.0, 2.0), vec2<f32>(3.1415925, 3.1415927));
+        let t17: vec2<f32> = hfi_mul(t16, v6_i);
+        let t18: vec2<f32> = hfi_div(t17, v4_n);
+        v7_t = t18;
+        let t19: vec2<f32> = hfi_cos(v7_t);
+        let t20: vec2<f32> = hfi_mul(vec2<f32>(2.35, 2.3500001), t19);
+        hfi_mem[8u] = t20;
+        let t21: vec2<f32> = hfi_sin(v7_t);
+        let t22: vec2<f32> = hfi_mul(vec2<f32>(2.35, 2.3500001), t21);
+        hfi_mem[9u] = t22;
+        let t23: vec2<f32> = hfi_cylinder_z(0u, 3u, 8u, 3u, vec2<f32>(0.27999997, 0.28));
+        let t24: vec2<f32> = hfi_union(v5_holes, t23);
+        v5_holes = t24;
+        let t25: vec2<f32> = hfi_add(v6_i, vec2<f32>(1.0, 1.0));
+        v6_i = t25;
+    }
+    let t26: vec2<f32> = hfi_union(v0_disc, v1_hub);
+    let t27: vec2<f32> = hfi_diff(t26, v2_bore);
+    let t28: vec2<f32> = hfi_diff(t27, v3_key);
+    let t29: vec2<f32> = hfi_diff(t28, v5_holes);
+    return t29;
+}
+
+fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
+    hfi_whole = false;
+    hfi_mem[0u] = vec2<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]));
+    hfi_mem[1u] = vec2<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]));
+    hfi_mem[2u] = vec2<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]));
+    hfi_mem[3u] = hfi_c(hf_param(0u));
+    hfi_mem[4u] = hfi_c(0.0);
+    let r = hfi_obj0();
+    return select(r, hfi_entire(), hfi_whole);
+}
 

@@ -87,4 +87,93 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[4u] = 0.0;
     return hf_obj0();
 }
+// (shaders/interval.wgsl)
+// hfSphere (printed from src/library)
+fn hfi_sphere(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_sqr(p2);
+    let v12 = hfi_sqr(v8);
+    let v13 = hfi_sub(v11, v12);
+    let v14 = hfi_sqr(v9);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_sqr(v10);
+    let v17 = hfi_sub(v15, v16);
+    let v18 = hfi_select(v1, v17, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v18;
+}
+// hfNoiseG (printed from src/library)
+fn hfi_noise_g(p0: u32, p0_len: u32, p1: vec2<f32>, p2: vec2<f32>, p3: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_mul(p2, v2);
+    let v6 = hfi_mul(p2, v3);
+    let v7 = hfi_mul(p2, v4);
+    let v8 = hfi_sin(v5);
+    let v9 = hfi_sin(v6);
+    let v10 = hfi_sin(v7);
+    let v11 = hfi_div(p1, vec2<f32>(1.17, 1.1700001));
+    let v12 = hfi_mul(p1, v8);
+    let v13 = hfi_div(v5, vec2<f32>(1.3499999, 1.35));
+    let v14 = hfi_mul(p3, v10);
+    let v15 = hfi_add(v13, v14);
+    let v16 = hfi_sin(v15);
+    let v17 = hfi_mul(v11, v16);
+    let v18 = hfi_add(v12, v17);
+    let v19 = hfi_mul(p1, v9);
+    let v20 = hfi_div(v6, vec2<f32>(1.3499999, 1.35));
+    let v21 = hfi_mul(p3, v8);
+    let v22 = hfi_add(v20, v21);
+    let v23 = hfi_sin(v22);
+    let v24 = hfi_mul(v11, v23);
+    let v25 = hfi_add(v19, v24);
+    let v26 = hfi_mul(p1, v10);
+    let v27 = hfi_div(v7, vec2<f32>(1.3499999, 1.35));
+    let v28 = hfi_mul(p3, v9);
+    let v29 = hfi_add(v27, v28);
+    let v30 = hfi_sin(v29);
+    let v31 = hfi_mul(v11, v30);
+    let v32 = hfi_add(v26, v31);
+    let v33 = hfi_mul(v18, v25);
+    let v34 = hfi_mul(v33, v32);
+    let v35 = hfi_select(v1, v34, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v35;
+}
+// object noise
+fn hfi_obj0() -> vec2<f32> {
+    for (var i = 5u; i < 8u; i++) { hfi_mem[i] = hfi_nan(); }
+    hfi_mem[5u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[6u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[7u] = vec2<f32>(0.0, 0.0);
+    let t0: vec2<f32> = hfi_sphere(0u, 3u, 5u, 3u, vec2<f32>(2.0, 2.0));
+    let v0_ball: vec2<f32> = t0;
+    let t1: vec2<f32> = hfi_noise_g(0u, 3u, vec2<f32>(0.59999996, 0.6), vec2<f32>(2.1999998, 2.2), vec2<f32>(0.79999995, 0.8));
+    let v1_bumps: vec2<f32> = t1;
+    let t2: vec2<f32> = hfi_noise_g(0u, 3u, vec2<f32>(0.25, 0.25), vec2<f32>(6.0, 6.0), vec2<f32>(1.3, 1.3000001));
+    let v2_grain: vec2<f32> = t2;
+    let t3: vec2<f32> = hfi_add(v0_ball, v1_bumps);
+    let t4: vec2<f32> = hfi_add(t3, v2_grain);
+    return t4;
+}
+
+fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
+    hfi_whole = false;
+    hfi_mem[0u] = vec2<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]));
+    hfi_mem[1u] = vec2<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]));
+    hfi_mem[2u] = vec2<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]));
+    hfi_mem[3u] = hfi_c(hf_param(0u));
+    hfi_mem[4u] = hfi_c(0.0);
+    let r = hfi_obj0();
+    return select(r, hfi_entire(), hfi_whole);
+}
 

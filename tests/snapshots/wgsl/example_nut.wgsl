@@ -156,4 +156,168 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[4u] = 0.0;
     return hf_obj0();
 }
+// (shaders/interval.wgsl)
+// hfConeZ (printed from src/library)
+fn hfi_cone_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_div(v8, p2);
+    let v12 = hfi_div(v9, p2);
+    let v13 = hfi_sqr(v10);
+    let v14 = hfi_sqr(v11);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_sqr(v12);
+    let v17 = hfi_sub(v15, v16);
+    let v18 = hfi_select(v1, v17, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v18;
+}
+// object nut
+fn hfi_obj0() -> vec2<f32> {
+    for (var i = 5u; i < 14u; i++) { hfi_mem[i] = hfi_nan(); }
+    var v0_w: vec2<f32> = hfi_nan();
+    var v1_h: vec2<f32> = hfi_nan();
+    v0_w = vec2<f32>(3.5, 3.5);
+    let t0: vec2<f32> = hfi_mem[3u];
+    let t1: vec2<f32> = hfi_value(hfi_cmp(hfi_lt(vec2<f32>(0.0, 0.0), t0), t0, vec2<f32>(0.0, 0.0)));
+    let hf_c0 = hfi_truth(t1);
+    let hf_s0_0 = v0_w;
+    if hf_c0 != 0u {
+        let t2: vec2<f32> = hfi_mem[3u];
+        v0_w = t2;
+    }
+    if hf_c0 == 2u { v0_w = hfi_hull(v0_w, hf_s0_0); }
+    let t3: vec2<f32> = hfi_mul(vec2<f32>(0.45, 0.45000002), v0_w);
+    v1_h = t3;
+    let t4: vec2<f32> = hfi_nan();
+    let t5: vec2<f32> = hfi_value(hfi_cmp(hfi_lt(vec2<f32>(0.0, 0.0), t4), t4, vec2<f32>(0.0, 0.0)));
+    let hf_c1 = hfi_truth(t5);
+    let hf_s1_1 = v1_h;
+    if hf_c1 != 0u {
+        let t6: vec2<f32> = hfi_nan();
+        v1_h = t6;
+    }
+    if hf_c1 == 2u { v1_h = hfi_hull(v1_h, hf_s1_1); }
+    let t7: vec2<f32> = hfi_div(v0_w, vec2<f32>(2.0, 2.0));
+    let v2_f: vec2<f32> = t7;
+    let t8: vec2<f32> = hfi_mem[0u];
+    let v3_u: vec2<f32> = t8;
+    let t9: vec2<f32> = hfi_mem[1u];
+    let t10: vec2<f32> = hfi_mul(vec2<f32>(0.8660254, 0.86602545), t9);
+    let t11: vec2<f32> = hfi_mem[0u];
+    let t12: vec2<f32> = hfi_mul(vec2<f32>(0.5, 0.5), t11);
+    let t13: vec2<f32> = hfi_add(t12, t10);
+    let v4_v: vec2<f32> = t13;
+    let t14: vec2<f32> = hfi_mem[1u];
+    let t15: vec2<f32> = hfi_mul(vec2<f32>(0.8660254, 0.86602545), t14);
+    let t16: vec2<f32> = hfi_mem[0u];
+    let t17: vec2<f32> = hfi_mul(vec2<f32>(0.5, 0.5), t16);
+    let t18: vec2<f32> = hfi_sub(t17, t15);
+    let v5_q: vec2<f32> = t18;
+    let t19: vec2<f32> = hfi_mem[2u];
+    let t20: vec2<f32> = hfi_sub(v1_h, t19);
+    let t21: vec2<f32> = hfi_mem[2u];
+    let t22: vec2<f32> = hfi_inter(t21, t20);
+    let t23: vec2<f32> = hfi_sqr(v5_q);
+    let t24: vec2<f32> = hfi_sqr(v2_f);
+    let t25: vec2<f32> = hfi_sub(t24, t23);
+    let t26: vec2<f32> = hfi_sqr(v4_v);
+    let t27: vec2<f32> = hfi_sqr(v2_f);
+    let t28: vec2<f32> = hfi_sub(t27, t26);
+    let t29: vec2<f32> = hfi_sqr(v3_u);
+    let t30: vec2<f32> = hfi_sqr(v2_f);
+    let t31: vec2<f32> = hfi_sub(t30, t29);
+    let t32: vec2<f32> = hfi_inter(t31, t28);
+    let t33: vec2<f32> = hfi_inter(t32, t25);
+    let t34: vec2<f32> = hfi_inter(t33, t22);
+    let v6_hex: vec2<f32> = t34;
+    hfi_mem[8u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[9u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[10u] = vec2<f32>(0.0, 0.0);
+    let t35: vec2<f32> = hfi_add(v1_h, v2_f);
+    hfi_mem[10u] = t35;
+    hfi_mem[11u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[12u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[13u] = vec2<f32>(0.0, 0.0);
+    let t36: vec2<f32> = hfi_sub(vec2<f32>(0.0, 0.0), v2_f);
+    hfi_mem[13u] = t36;
+    let t37: vec2<f32> = hfi_mem[2u];
+    let t38: vec2<f32> = hfi_cone_z(0u, 3u, 11u, 3u, vec2<f32>(1.0, 1.0));
+    let t39: vec2<f32> = hfi_inter(t38, t37);
+    let t40: vec2<f32> = hfi_mem[2u];
+    let t41: vec2<f32> = hfi_sub(v1_h, t40);
+    let t42: vec2<f32> = hfi_cone_z(0u, 3u, 8u, 3u, vec2<f32>(1.0, 1.0));
+    let t43: vec2<f32> = hfi_inter(t42, t41);
+    let t44: vec2<f32> = hfi_inter(t43, t39);
+    let v7_cham: vec2<f32> = t44;
+    hfi_mem[5u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[6u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[7u] = vec2<f32>(0.0, 0.0);
+    let t45: vec2<f32> = hfi_mul(vec2<f32>(0.12, 0.120000005), v0_w);
+    let v8_p: vec2<f32> = t45;
+    let t46: vec2<f32> = hfi_mem[0u];
+    let t47: vec2<f32> = hfi_mem[1u];
+    let t48: vec2<f32> = hfi_atan2(t47, t46);
+    let t49: vec2<f32> = hfi_mem[2u];
+    let t50: vec2<f32> = hfi_mul(vec2<f32>(2.0, 2.0), vec2<f32>(3.1415925, 3.1415927));
+    let t51: vec2<f32> = hfi_mul(t50, t49);
+    let t52: vec2<f32> = hfi_div(t51, v8_p);
+    let t53: vec2<f32> = hfi_add(t52, t48);
+    let t54: vec2<f32> = hfi_sin(t53);
+    let t55: vec2<f32> = hfi_mul(vec2<f32>(0.024999999, 0.025), v0_w);
+    let t56: vec2<f32> = hfi_mul(t55, t54);
+    let t57: vec2<f32> = hfi_mul(vec2<f32>(0.29999998, 0.3), v0_w);
+    let t58: vec2<f32> = hfi_add(t57, t56);
+    let v9_r: vec2<f32> = t58;
+    let t59: vec2<f32> = hfi_mem[1u];
+    let t60: vec2<f32> = hfi_mem[1u];
+    let t61: vec2<f32> = hfi_mul(t60, t59);
+    let t62: vec2<f32> = hfi_mem[0u];
+    let t63: vec2<f32> = hfi_mem[0u];
+    let t64: vec2<f32> = hfi_mul(t63, t62);
+    let t65: vec2<f32> = hfi_sqr(v9_r);
+    let t66: vec2<f32> = hfi_sub(t65, t64);
+    let t67: vec2<f32> = hfi_sub(t66, t61);
+    let v10_hole: vec2<f32> = t67;
+    let t68: vec2<f32> = hfi_mul(vec2<f32>(0.35, 0.35000002), v0_w);
+    let t69: vec2<f32> = hfi_sub(v1_h, t68);
+    hfi_mem[10u] = t69;
+    let t70: vec2<f32> = hfi_mul(vec2<f32>(0.35, 0.35000002), v0_w);
+    hfi_mem[13u] = t70;
+    let t71: vec2<f32> = hfi_mem[2u];
+    let t72: vec2<f32> = hfi_mul(vec2<f32>(0.35, 0.35000002), v0_w);
+    let t73: vec2<f32> = hfi_sub(t72, t71);
+    let t74: vec2<f32> = hfi_cone_z(0u, 3u, 11u, 3u, vec2<f32>(1.0, 1.0));
+    let t75: vec2<f32> = hfi_inter(t74, t73);
+    let t76: vec2<f32> = hfi_mul(vec2<f32>(0.35, 0.35000002), v0_w);
+    let t77: vec2<f32> = hfi_sub(v1_h, t76);
+    let t78: vec2<f32> = hfi_mem[2u];
+    let t79: vec2<f32> = hfi_sub(t78, t77);
+    let t80: vec2<f32> = hfi_cone_z(0u, 3u, 8u, 3u, vec2<f32>(1.0, 1.0));
+    let t81: vec2<f32> = hfi_inter(t80, t79);
+    let t82: vec2<f32> = hfi_union(t81, t75);
+    let v11_sink: vec2<f32> = t82;
+    let t83: vec2<f32> = hfi_union(v10_hole, v11_sink);
+    let t84: vec2<f32> = hfi_inter(v6_hex, v7_cham);
+    let t85: vec2<f32> = hfi_diff(t84, t83);
+    return t85;
+}
+
+fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
+    hfi_whole = false;
+    hfi_mem[0u] = vec2<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]));
+    hfi_mem[1u] = vec2<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]));
+    hfi_mem[2u] = vec2<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]));
+    hfi_mem[3u] = hfi_c(hf_param(0u));
+    hfi_mem[4u] = hfi_c(0.0);
+    let r = hfi_obj0();
+    return select(r, hfi_entire(), hfi_whole);
+}
 

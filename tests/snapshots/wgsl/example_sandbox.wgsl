@@ -379,4 +379,367 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[4u] = 0.0;
     return hf_obj0();
 }
+// (shaders/interval.wgsl)
+// hfSphere (printed from src/library)
+fn hfi_sphere(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_sqr(p2);
+    let v12 = hfi_sqr(v8);
+    let v13 = hfi_sub(v11, v12);
+    let v14 = hfi_sqr(v9);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_sqr(v10);
+    let v17 = hfi_sub(v15, v16);
+    let v18 = hfi_select(v1, v17, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v18;
+}
+// hfEllipsoid (printed from src/library)
+fn hfi_ellipsoid(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>, p3: vec2<f32>, p4: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_abs(p2);
+    let v6 = hfi_lt(v5, vec2<f32>(1e-6, 1.0000001e-6));
+    let v7 = hfi_abs(p3);
+    let v8 = hfi_lt(v7, vec2<f32>(1e-6, 1.0000001e-6));
+    let v9 = hfi_or(v6, v8);
+    let v10 = hfi_abs(p4);
+    let v11 = hfi_lt(v10, vec2<f32>(1e-6, 1.0000001e-6));
+    let v12 = hfi_or(v9, v11);
+    let v13 = hfi_not(v12);
+    let v14 = hfi_and(v1, v13);
+    let v15 = hfi_at(p1, p1_len, 0u);
+    let v16 = hfi_at(p1, p1_len, 1u);
+    let v17 = hfi_at(p1, p1_len, 2u);
+    let v18 = hfi_sub(v2, v15);
+    let v19 = hfi_sub(v3, v16);
+    let v20 = hfi_sub(v4, v17);
+    let v21 = hfi_div(v18, p2);
+    let v22 = hfi_div(v19, p3);
+    let v23 = hfi_div(v20, p4);
+    let v24 = hfi_sqr(v21);
+    let v25 = hfi_sub(vec2<f32>(1.0, 1.0), v24);
+    let v26 = hfi_sqr(v22);
+    let v27 = hfi_sub(v25, v26);
+    let v28 = hfi_sqr(v23);
+    let v29 = hfi_sub(v27, v28);
+    let v30 = hfi_select(v14, v29, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v30;
+}
+// hfCylinderX (printed from src/library)
+fn hfi_cylinder_x(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_sqr(p2);
+    let v12 = hfi_sqr(v9);
+    let v13 = hfi_sub(v11, v12);
+    let v14 = hfi_sqr(v10);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_select(v1, v15, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v16;
+}
+// hfCylinderZ (printed from src/library)
+fn hfi_cylinder_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_sqr(p2);
+    let v12 = hfi_sqr(v8);
+    let v13 = hfi_sub(v11, v12);
+    let v14 = hfi_sqr(v9);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_select(v1, v15, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v16;
+}
+// hfTorusX (printed from src/library)
+fn hfi_torus_x(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>, p3: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_sqr(p3);
+    let v12 = hfi_sqr(v8);
+    let v13 = hfi_sub(v11, v12);
+    let v14 = hfi_sqr(v9);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_sqr(v10);
+    let v17 = hfi_sub(v15, v16);
+    let v18 = hfi_sqr(p2);
+    let v19 = hfi_sub(v17, v18);
+    let v20 = hfi_mul(vec2<f32>(2.0, 2.0), p2);
+    let v21 = hfi_add(v16, v14);
+    let v22 = hfi_sqrt(v21);
+    let v23 = hfi_mul(v20, v22);
+    let v24 = hfi_add(v19, v23);
+    let v25 = hfi_select(v1, v24, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v25;
+}
+// hfConeZ (printed from src/library)
+fn hfi_cone_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_div(v8, p2);
+    let v12 = hfi_div(v9, p2);
+    let v13 = hfi_sqr(v10);
+    let v14 = hfi_sqr(v11);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_sqr(v12);
+    let v17 = hfi_sub(v15, v16);
+    let v18 = hfi_select(v1, v17, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v18;
+}
+// hfBlock (printed from src/library)
+fn hfi_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>, p3: vec2<f32>, p4: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_lt(p2, vec2<f32>(0.0, 0.0));
+    let v6 = hfi_lt(p3, vec2<f32>(0.0, 0.0));
+    let v7 = hfi_or(v5, v6);
+    let v8 = hfi_lt(p4, vec2<f32>(0.0, 0.0));
+    let v9 = hfi_or(v7, v8);
+    let v10 = hfi_not(v9);
+    let v11 = hfi_and(v1, v10);
+    let v12 = hfi_at(p1, p1_len, 0u);
+    let v13 = hfi_at(p1, p1_len, 1u);
+    let v14 = hfi_at(p1, p1_len, 2u);
+    let v15 = hfi_sub(v2, v12);
+    let v16 = hfi_add(v12, p2);
+    let v17 = hfi_sub(v16, v2);
+    let v18 = hfi_mul(v15, v17);
+    let v19 = hfi_sub(v3, v13);
+    let v20 = hfi_add(v13, p3);
+    let v21 = hfi_sub(v20, v3);
+    let v22 = hfi_mul(v19, v21);
+    let v23 = hfi_sub(v4, v14);
+    let v24 = hfi_add(v14, p4);
+    let v25 = hfi_sub(v24, v4);
+    let v26 = hfi_mul(v23, v25);
+    let v27 = hfi_r_int(v18, v22);
+    let v28 = hfi_r_int(v27, v26);
+    let v29 = hfi_select(v11, v28, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v29;
+}
+// hfBlendUni (printed from src/library)
+fn hfi_blend_uni(p0: vec2<f32>, p1: vec2<f32>, p2: vec2<f32>, p3: vec2<f32>, p4: vec2<f32>) -> vec2<f32> {
+    let v1 = hfi_div(p0, p3);
+    let v2 = hfi_sqr(v1);
+    let v3 = hfi_add(vec2<f32>(1.0, 1.0), v2);
+    let v4 = hfi_div(p1, p4);
+    let v5 = hfi_sqr(v4);
+    let v6 = hfi_add(v3, v5);
+    let v7 = hfi_div(p2, v6);
+    let v8 = hfi_neg(p1);
+    let v9 = hfi_neg(p0);
+    let v10 = hfi_r_int(v8, v9);
+    let v11 = hfi_neg(v10);
+    let v12 = hfi_add(v11, v7);
+    return v12;
+}
+// hfShift3D (printed from src/library)
+fn hfi_shift3d(p0: u32, p0_len: u32, p1: vec2<f32>, p2: vec2<f32>, p3: vec2<f32>) -> vec2<f32> {
+    let v1 = hfi_at(p0, p0_len, 0u);
+    let v2 = hfi_at(p0, p0_len, 1u);
+    let v3 = hfi_at(p0, p0_len, 2u);
+    let v4 = hfi_sub(v1, p1);
+    let v5 = hfi_sub(v2, p2);
+    let v6 = hfi_sub(v3, p3);
+    hfi_set(p0, p0_len, 0u, v4);
+    hfi_set(p0, p0_len, 1u, v5);
+    hfi_set(p0, p0_len, 2u, v6);
+    return vec2<f32>(1.0, 1.0);
+}
+// hfRotate3DY (printed from src/library)
+fn hfi_rotate3d_y(p0: u32, p0_len: u32, p1: vec2<f32>) -> vec2<f32> {
+    let v1 = hfi_at(p0, p0_len, 0u);
+    let v2 = hfi_at(p0, p0_len, 1u);
+    let v3 = hfi_at(p0, p0_len, 2u);
+    let v4 = hfi_cos(p1);
+    let v5 = hfi_sin(p1);
+    let v6 = hfi_mul(v3, v4);
+    let v7 = hfi_mul(v1, v5);
+    let v8 = hfi_add(v6, v7);
+    let v9 = hfi_neg(v3);
+    let v10 = hfi_mul(v9, v5);
+    let v11 = hfi_mul(v1, v4);
+    let v12 = hfi_add(v10, v11);
+    hfi_set(p0, p0_len, 0u, v12);
+    hfi_set(p0, p0_len, 1u, v2);
+    hfi_set(p0, p0_len, 2u, v8);
+    return vec2<f32>(1.0, 1.0);
+}
+// object sandbox
+fn hfi_obj0() -> vec2<f32> {
+    for (var i = 5u; i < 41u; i++) { hfi_mem[i] = hfi_nan(); }
+    var v5_sand: vec2<f32> = hfi_nan();
+    var v7_bucket: vec2<f32> = hfi_nan();
+    var v9_q: vec2<f32> = hfi_nan();
+    hfi_mem[5u] = vec2<f32>((-4.0), (-4.0));
+    hfi_mem[6u] = vec2<f32>((-3.0), (-3.0));
+    hfi_mem[7u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[8u] = vec2<f32>((-3.7), (-3.6999998));
+    hfi_mem[9u] = vec2<f32>((-2.7), (-2.6999998));
+    hfi_mem[10u] = vec2<f32>(0.29999998, 0.3);
+    let t0: vec2<f32> = hfi_block(0u, 3u, 8u, 3u, vec2<f32>(7.3999996, 7.4), vec2<f32>(5.3999996, 5.4), vec2<f32>(2.0, 2.0));
+    let t1: vec2<f32> = hfi_block(0u, 3u, 5u, 3u, vec2<f32>(8.0, 8.0), vec2<f32>(6.0, 6.0), vec2<f32>(1.4, 1.4000001));
+    let t2: vec2<f32> = hfi_diff(t1, t0);
+    let v0_box: vec2<f32> = t2;
+    hfi_mem[11u] = vec2<f32>((-4.2000003), (-4.2));
+    hfi_mem[12u] = vec2<f32>((-3.2), (-3.1999998));
+    hfi_mem[13u] = vec2<f32>(1.4, 1.4000001);
+    let t3: vec2<f32> = hfi_block(0u, 3u, 8u, 3u, vec2<f32>(7.3999996, 7.4), vec2<f32>(5.3999996, 5.4), vec2<f32>(2.0, 2.0));
+    let t4: vec2<f32> = hfi_block(0u, 3u, 11u, 3u, vec2<f32>(8.4, 8.400001), vec2<f32>(6.3999996, 6.4), vec2<f32>(0.14999999, 0.15));
+    let t5: vec2<f32> = hfi_diff(t4, t3);
+    let v1_seat: vec2<f32> = t5;
+    let t6: vec2<f32> = hfi_union(v0_box, v1_seat);
+    let v2_tray: vec2<f32> = t6;
+    hfi_mem[14u] = vec2<f32>(1.1999999, 1.2);
+    hfi_mem[15u] = vec2<f32>(0.39999998, 0.4);
+    hfi_mem[16u] = vec2<f32>(0.7, 0.70000005);
+    let t7: vec2<f32> = hfi_mem[2u];
+    let t8: vec2<f32> = hfi_sub(vec2<f32>(0.7, 0.70000005), t7);
+    let v3_layer: vec2<f32> = t8;
+    let t9: vec2<f32> = hfi_ellipsoid(0u, 3u, 14u, 3u, vec2<f32>(2.0, 2.0), vec2<f32>(1.5999999, 1.6), vec2<f32>(1.3, 1.3000001));
+    let t10: vec2<f32> = hfi_mul(vec2<f32>(0.59999996, 0.6), t9);
+    let v4_heap: vec2<f32> = t10;
+    let t11: vec2<f32> = hfi_blend_uni(v3_layer, v4_heap, vec2<f32>(0.39999998, 0.4), vec2<f32>(0.5, 0.5), vec2<f32>(0.5, 0.5));
+    v5_sand = t11;
+    hfi_mem[17u] = vec2<f32>((-3.75), (-3.75));
+    hfi_mem[18u] = vec2<f32>((-2.75), (-2.75));
+    hfi_mem[19u] = vec2<f32>(0.25, 0.25);
+    let t12: vec2<f32> = hfi_block(0u, 3u, 17u, 3u, vec2<f32>(7.5, 7.5), vec2<f32>(5.5, 5.5), vec2<f32>(3.0, 3.0));
+    let t13: vec2<f32> = hfi_inter(v5_sand, t12);
+    v5_sand = t13;
+    hfi_mem[20u] = vec2<f32>((-2.3000002), (-2.3));
+    hfi_mem[21u] = vec2<f32>((-1.4000001), (-1.4));
+    hfi_mem[22u] = vec2<f32>(1.15, 1.1500001);
+    let t14: vec2<f32> = hfi_sphere(0u, 3u, 20u, 3u, vec2<f32>(0.59999996, 0.6));
+    let v6_ball: vec2<f32> = t14;
+    hfi_mem[23u] = vec2<f32>((-2.0), (-2.0));
+    hfi_mem[24u] = vec2<f32>(1.4, 1.4000001);
+    hfi_mem[25u] = vec2<f32>((-1.5500001), (-1.55));
+    hfi_mem[26u] = vec2<f32>((-2.0), (-2.0));
+    hfi_mem[27u] = vec2<f32>(1.4, 1.4000001);
+    hfi_mem[28u] = vec2<f32>((-1.19), (-1.1899999));
+    let t15: vec2<f32> = hfi_mem[2u];
+    let t16: vec2<f32> = hfi_sub(t15, vec2<f32>(0.79999995, 0.8));
+    let t17: vec2<f32> = hfi_cone_z(0u, 3u, 26u, 3u, vec2<f32>(0.22219999, 0.2222));
+    let t18: vec2<f32> = hfi_inter(t17, t16);
+    let t19: vec2<f32> = hfi_mem[2u];
+    let t20: vec2<f32> = hfi_sub(t19, vec2<f32>(0.59999996, 0.6));
+    let t21: vec2<f32> = hfi_mem[2u];
+    let t22: vec2<f32> = hfi_sub(vec2<f32>(1.5999999, 1.6), t21);
+    let t23: vec2<f32> = hfi_cone_z(0u, 3u, 23u, 3u, vec2<f32>(0.22219999, 0.2222));
+    let t24: vec2<f32> = hfi_inter(t23, t22);
+    let t25: vec2<f32> = hfi_inter(t24, t20);
+    let t26: vec2<f32> = hfi_diff(t25, t18);
+    v7_bucket = t26;
+    hfi_mem[29u] = vec2<f32>((-2.0), (-2.0));
+    hfi_mem[30u] = vec2<f32>(1.4, 1.4000001);
+    hfi_mem[31u] = vec2<f32>(1.5999999, 1.6);
+    let t27: vec2<f32> = hfi_mem[2u];
+    let t28: vec2<f32> = hfi_sub(t27, vec2<f32>(1.5999999, 1.6));
+    let t29: vec2<f32> = hfi_torus_x(0u, 3u, 29u, 3u, vec2<f32>(0.7, 0.70000005), vec2<f32>(0.04, 0.040000003));
+    let t30: vec2<f32> = hfi_inter(t29, t28);
+    let v8_handle: vec2<f32> = t30;
+    let t31: vec2<f32> = hfi_union(v7_bucket, v8_handle);
+    v7_bucket = t31;
+    let t32: vec2<f32> = hfi_mem[0u];
+    hfi_mem[32u] = t32;
+    let t33: vec2<f32> = hfi_mem[1u];
+    hfi_mem[33u] = t33;
+    let t34: vec2<f32> = hfi_mem[2u];
+    hfi_mem[34u] = t34;
+    let t35: vec2<f32> = hfi_neg(vec2<f32>(0.5, 0.5));
+    let t36: vec2<f32> = hfi_shift3d(32u, 3u, vec2<f32>(2.3, 2.3000002), t35, vec2<f32>(1.4499999, 1.45));
+    v9_q = t36;
+    let t37: vec2<f32> = hfi_rotate3d_y(32u, 3u, vec2<f32>(0.45, 0.45000002));
+    v9_q = t37;
+    hfi_mem[29u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[30u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[31u] = vec2<f32>(0.0, 0.0);
+    let t38: vec2<f32> = hfi_mem[34u];
+    let t39: vec2<f32> = hfi_sub(vec2<f32>(1.6999999, 1.7), t38);
+    let t40: vec2<f32> = hfi_mem[34u];
+    let t41: vec2<f32> = hfi_sub(t40, vec2<f32>(0.45, 0.45000002));
+    let t42: vec2<f32> = hfi_cylinder_z(32u, 3u, 29u, 3u, vec2<f32>(0.06999999, 0.07));
+    let t43: vec2<f32> = hfi_inter(t42, t41);
+    let t44: vec2<f32> = hfi_inter(t43, t39);
+    let v10_shaft: vec2<f32> = t44;
+    hfi_mem[38u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[39u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[40u] = vec2<f32>(1.6999999, 1.7);
+    let t45: vec2<f32> = hfi_mem[32u];
+    let t46: vec2<f32> = hfi_add(t45, vec2<f32>(0.25, 0.25));
+    let t47: vec2<f32> = hfi_mem[32u];
+    let t48: vec2<f32> = hfi_sub(vec2<f32>(0.25, 0.25), t47);
+    let t49: vec2<f32> = hfi_cylinder_x(32u, 3u, 38u, 3u, vec2<f32>(0.06999999, 0.07));
+    let t50: vec2<f32> = hfi_inter(t49, t48);
+    let t51: vec2<f32> = hfi_inter(t50, t46);
+    let v11_grip: vec2<f32> = t51;
+    hfi_mem[35u] = vec2<f32>((-0.28), (-0.27999997));
+    hfi_mem[36u] = vec2<f32>((-0.030000001), (-0.03));
+    hfi_mem[37u] = vec2<f32>(0.0, 0.0);
+    let t52: vec2<f32> = hfi_block(32u, 3u, 35u, 3u, vec2<f32>(0.55999994, 0.56), vec2<f32>(0.06, 0.060000002), vec2<f32>(0.5, 0.5));
+    let v12_blade: vec2<f32> = t52;
+    let t53: vec2<f32> = hfi_union(v10_shaft, v11_grip);
+    let t54: vec2<f32> = hfi_union(t53, v12_blade);
+    let v13_spade: vec2<f32> = t54;
+    let t55: vec2<f32> = hfi_union(v2_tray, v5_sand);
+    let t56: vec2<f32> = hfi_union(t55, v6_ball);
+    let t57: vec2<f32> = hfi_union(t56, v7_bucket);
+    let t58: vec2<f32> = hfi_union(t57, v13_spade);
+    return t58;
+}
+
+fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
+    hfi_whole = false;
+    hfi_mem[0u] = vec2<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]));
+    hfi_mem[1u] = vec2<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]));
+    hfi_mem[2u] = vec2<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]));
+    hfi_mem[3u] = hfi_c(hf_param(0u));
+    hfi_mem[4u] = hfi_c(0.0);
+    let r = hfi_obj0();
+    return select(r, hfi_entire(), hfi_whole);
+}
 

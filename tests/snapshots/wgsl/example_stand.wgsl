@@ -166,4 +166,154 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[4u] = 0.0;
     return hf_obj0();
 }
+// (shaders/interval.wgsl)
+// hfCylinderY (printed from src/library)
+fn hfi_cylinder_y(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_sqr(p2);
+    let v12 = hfi_sqr(v8);
+    let v13 = hfi_sub(v11, v12);
+    let v14 = hfi_sqr(v10);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_select(v1, v15, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v16;
+}
+// hfBlock (printed from src/library)
+fn hfi_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>, p3: vec2<f32>, p4: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_lt(p2, vec2<f32>(0.0, 0.0));
+    let v6 = hfi_lt(p3, vec2<f32>(0.0, 0.0));
+    let v7 = hfi_or(v5, v6);
+    let v8 = hfi_lt(p4, vec2<f32>(0.0, 0.0));
+    let v9 = hfi_or(v7, v8);
+    let v10 = hfi_not(v9);
+    let v11 = hfi_and(v1, v10);
+    let v12 = hfi_at(p1, p1_len, 0u);
+    let v13 = hfi_at(p1, p1_len, 1u);
+    let v14 = hfi_at(p1, p1_len, 2u);
+    let v15 = hfi_sub(v2, v12);
+    let v16 = hfi_add(v12, p2);
+    let v17 = hfi_sub(v16, v2);
+    let v18 = hfi_mul(v15, v17);
+    let v19 = hfi_sub(v3, v13);
+    let v20 = hfi_add(v13, p3);
+    let v21 = hfi_sub(v20, v3);
+    let v22 = hfi_mul(v19, v21);
+    let v23 = hfi_sub(v4, v14);
+    let v24 = hfi_add(v14, p4);
+    let v25 = hfi_sub(v24, v4);
+    let v26 = hfi_mul(v23, v25);
+    let v27 = hfi_r_int(v18, v22);
+    let v28 = hfi_r_int(v27, v26);
+    let v29 = hfi_select(v11, v28, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v29;
+}
+// object stand
+fn hfi_obj0() -> vec2<f32> {
+    for (var i = 5u; i < 14u; i++) { hfi_mem[i] = hfi_nan(); }
+    var v3_shell: vec2<f32> = hfi_nan();
+    var v4_legs: vec2<f32> = hfi_nan();
+    hfi_mem[5u] = vec2<f32>((-3.0), (-3.0));
+    hfi_mem[6u] = vec2<f32>((-2.0), (-2.0));
+    hfi_mem[7u] = vec2<f32>(2.75, 2.75);
+    hfi_mem[8u] = vec2<f32>((-2.8500001), (-2.85));
+    hfi_mem[9u] = vec2<f32>((-1.85), (-1.8499999));
+    hfi_mem[10u] = vec2<f32>(3.0, 3.0);
+    let t0: vec2<f32> = hfi_block(0u, 3u, 8u, 3u, vec2<f32>(5.7, 5.7000003), vec2<f32>(3.6999998, 3.7), vec2<f32>(1.0, 1.0));
+    let t1: vec2<f32> = hfi_block(0u, 3u, 5u, 3u, vec2<f32>(6.0, 6.0), vec2<f32>(4.0, 4.0), vec2<f32>(0.54999995, 0.55));
+    let t2: vec2<f32> = hfi_diff(t1, t0);
+    let v0_tray: vec2<f32> = t2;
+    hfi_mem[5u] = vec2<f32>((-3.0800002), (-3.08));
+    hfi_mem[6u] = vec2<f32>((-2.0800002), (-2.08));
+    hfi_mem[7u] = vec2<f32>(3.2199998, 3.22);
+    let t3: vec2<f32> = hfi_block(0u, 3u, 8u, 3u, vec2<f32>(5.7, 5.7000003), vec2<f32>(3.6999998, 3.7), vec2<f32>(1.0, 1.0));
+    let t4: vec2<f32> = hfi_block(0u, 3u, 5u, 3u, vec2<f32>(6.16, 6.1600003), vec2<f32>(4.16, 4.1600003), vec2<f32>(0.08, 0.080000006));
+    let t5: vec2<f32> = hfi_diff(t4, t3);
+    let v1_lip: vec2<f32> = t5;
+    hfi_mem[5u] = vec2<f32>((-2.7), (-2.6999998));
+    hfi_mem[6u] = vec2<f32>((-1.7), (-1.6999999));
+    hfi_mem[7u] = vec2<f32>(2.4499998, 2.45);
+    hfi_mem[8u] = vec2<f32>((-2.5500002), (-2.55));
+    hfi_mem[9u] = vec2<f32>((-1.5500001), (-1.55));
+    hfi_mem[10u] = vec2<f32>(2.3, 2.3000002);
+    let t6: vec2<f32> = hfi_block(0u, 3u, 8u, 3u, vec2<f32>(5.1, 5.1000004), vec2<f32>(3.1, 3.1000001), vec2<f32>(0.5, 0.5));
+    let t7: vec2<f32> = hfi_block(0u, 3u, 5u, 3u, vec2<f32>(5.3999996, 5.4), vec2<f32>(3.3999999, 3.4), vec2<f32>(0.30999997, 0.31));
+    let t8: vec2<f32> = hfi_diff(t7, t6);
+    let v2_apron: vec2<f32> = t8;
+    hfi_mem[11u] = vec2<f32>(10.3029995, 10.303);
+    hfi_mem[12u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[13u] = vec2<f32>(2.4499998, 2.45);
+    let t9: vec2<f32> = hfi_cylinder_y(0u, 3u, 11u, 3u, vec2<f32>(7.6029997, 7.603));
+    let t10: vec2<f32> = hfi_cylinder_y(0u, 3u, 11u, 3u, vec2<f32>(7.803, 7.8030005));
+    let t11: vec2<f32> = hfi_diff(t10, t9);
+    v3_shell = t11;
+    hfi_mem[5u] = vec2<f32>(2.3, 2.3000002);
+    hfi_mem[6u] = vec2<f32>(1.4, 1.4000001);
+    hfi_mem[7u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[8u] = vec2<f32>(2.3, 2.3000002);
+    hfi_mem[9u] = vec2<f32>((-1.7), (-1.6999999));
+    hfi_mem[10u] = vec2<f32>(0.0, 0.0);
+    let t12: vec2<f32> = hfi_block(0u, 3u, 8u, 3u, vec2<f32>(1.1999999, 1.2), vec2<f32>(0.29999998, 0.3), vec2<f32>(2.76, 2.7600002));
+    let t13: vec2<f32> = hfi_block(0u, 3u, 5u, 3u, vec2<f32>(1.1999999, 1.2), vec2<f32>(0.29999998, 0.3), vec2<f32>(2.76, 2.7600002));
+    let t14: vec2<f32> = hfi_union(t13, t12);
+    let t15: vec2<f32> = hfi_inter(v3_shell, t14);
+    v4_legs = t15;
+    hfi_mem[11u] = vec2<f32>((-10.303), (-10.3029995));
+    hfi_mem[12u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[13u] = vec2<f32>(2.4499998, 2.45);
+    let t16: vec2<f32> = hfi_cylinder_y(0u, 3u, 11u, 3u, vec2<f32>(7.6029997, 7.603));
+    let t17: vec2<f32> = hfi_cylinder_y(0u, 3u, 11u, 3u, vec2<f32>(7.803, 7.8030005));
+    let t18: vec2<f32> = hfi_diff(t17, t16);
+    v3_shell = t18;
+    hfi_mem[5u] = vec2<f32>((-3.5), (-3.5));
+    hfi_mem[6u] = vec2<f32>(1.4, 1.4000001);
+    hfi_mem[7u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[8u] = vec2<f32>((-3.5), (-3.5));
+    hfi_mem[9u] = vec2<f32>((-1.7), (-1.6999999));
+    hfi_mem[10u] = vec2<f32>(0.0, 0.0);
+    let t19: vec2<f32> = hfi_block(0u, 3u, 8u, 3u, vec2<f32>(1.1999999, 1.2), vec2<f32>(0.29999998, 0.3), vec2<f32>(2.76, 2.7600002));
+    let t20: vec2<f32> = hfi_block(0u, 3u, 5u, 3u, vec2<f32>(1.1999999, 1.2), vec2<f32>(0.29999998, 0.3), vec2<f32>(2.76, 2.7600002));
+    let t21: vec2<f32> = hfi_union(t20, t19);
+    let t22: vec2<f32> = hfi_inter(v3_shell, t21);
+    let t23: vec2<f32> = hfi_union(v4_legs, t22);
+    v4_legs = t23;
+    hfi_mem[5u] = vec2<f32>(2.8, 2.8000002);
+    hfi_mem[6u] = vec2<f32>((-1.8000001), (-1.8));
+    hfi_mem[7u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[8u] = vec2<f32>((-3.2), (-3.1999998));
+    hfi_mem[9u] = vec2<f32>((-1.8000001), (-1.8));
+    hfi_mem[10u] = vec2<f32>(0.0, 0.0);
+    let t24: vec2<f32> = hfi_block(0u, 3u, 8u, 3u, vec2<f32>(0.39999998, 0.4), vec2<f32>(3.6, 3.6000001), vec2<f32>(0.17999999, 0.18));
+    let t25: vec2<f32> = hfi_block(0u, 3u, 5u, 3u, vec2<f32>(0.39999998, 0.4), vec2<f32>(3.6, 3.6000001), vec2<f32>(0.17999999, 0.18));
+    let t26: vec2<f32> = hfi_union(t25, t24);
+    let v5_runners: vec2<f32> = t26;
+    let t27: vec2<f32> = hfi_union(v0_tray, v1_lip);
+    let t28: vec2<f32> = hfi_union(t27, v2_apron);
+    let t29: vec2<f32> = hfi_union(t28, v4_legs);
+    let t30: vec2<f32> = hfi_union(t29, v5_runners);
+    return t30;
+}
+
+fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
+    hfi_whole = false;
+    hfi_mem[0u] = vec2<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]));
+    hfi_mem[1u] = vec2<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]));
+    hfi_mem[2u] = vec2<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]));
+    hfi_mem[3u] = hfi_c(hf_param(0u));
+    hfi_mem[4u] = hfi_c(0.0);
+    let r = hfi_obj0();
+    return select(r, hfi_entire(), hfi_whole);
+}
 

@@ -109,4 +109,97 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[4u] = 0.0;
     return hf_obj0();
 }
+// (shaders/interval.wgsl)
+// hfSuperell (printed from src/library)
+fn hfi_superell(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>, p3: vec2<f32>, p4: vec2<f32>, p5: vec2<f32>, p6: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_abs(p2);
+    let v6 = hfi_lt(v5, vec2<f32>(1e-6, 1.0000001e-6));
+    let v7 = hfi_abs(p3);
+    let v8 = hfi_lt(v7, vec2<f32>(1e-6, 1.0000001e-6));
+    let v9 = hfi_or(v6, v8);
+    let v10 = hfi_abs(p4);
+    let v11 = hfi_lt(v10, vec2<f32>(1e-6, 1.0000001e-6));
+    let v12 = hfi_or(v9, v11);
+    let v13 = hfi_abs(p5);
+    let v14 = hfi_lt(v13, vec2<f32>(1e-6, 1.0000001e-6));
+    let v15 = hfi_or(v12, v14);
+    let v16 = hfi_abs(p6);
+    let v17 = hfi_lt(v16, vec2<f32>(1e-6, 1.0000001e-6));
+    let v18 = hfi_or(v15, v17);
+    let v19 = hfi_not(v18);
+    let v20 = hfi_and(v1, v19);
+    let v21 = hfi_at(p1, p1_len, 0u);
+    let v22 = hfi_at(p1, p1_len, 1u);
+    let v23 = hfi_at(p1, p1_len, 2u);
+    let v24 = hfi_sub(v2, v21);
+    let v25 = hfi_sub(v3, v22);
+    let v26 = hfi_sub(v4, v23);
+    let v27 = hfi_div(v24, p2);
+    let v28 = hfi_div(v25, p3);
+    let v29 = hfi_div(v26, p4);
+    let v30 = hfi_div(vec2<f32>(2.0, 2.0), p6);
+    let v31 = hfi_abs(v27);
+    let v32 = hfi_powf(v31, v30);
+    let v33 = hfi_abs(v28);
+    let v34 = hfi_powf(v33, v30);
+    let v35 = hfi_add(v32, v34);
+    let v36 = hfi_div(p6, p5);
+    let v37 = hfi_powf(v35, v36);
+    let v38 = hfi_sub(vec2<f32>(1.0, 1.0), v37);
+    let v39 = hfi_abs(v29);
+    let v40 = hfi_div(vec2<f32>(2.0, 2.0), p5);
+    let v41 = hfi_powf(v39, v40);
+    let v42 = hfi_sub(v38, v41);
+    let v43 = hfi_select(v20, v42, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v43;
+}
+// object superell
+fn hfi_obj0() -> vec2<f32> {
+    for (var i = 5u; i < 8u; i++) { hfi_mem[i] = hfi_nan(); }
+    hfi_mem[5u] = vec2<f32>((-6.0), (-6.0));
+    hfi_mem[6u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[7u] = vec2<f32>(0.0, 0.0);
+    let t0: vec2<f32> = hfi_superell(0u, 3u, 5u, 3u, vec2<f32>(1.1999999, 1.2), vec2<f32>(1.1999999, 1.2), vec2<f32>(1.1999999, 1.2), vec2<f32>(0.19999999, 0.2), vec2<f32>(0.19999999, 0.2));
+    let v0_box: vec2<f32> = t0;
+    hfi_mem[5u] = vec2<f32>((-3.0), (-3.0));
+    hfi_mem[6u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[7u] = vec2<f32>(0.0, 0.0);
+    let t1: vec2<f32> = hfi_superell(0u, 3u, 5u, 3u, vec2<f32>(1.1999999, 1.2), vec2<f32>(1.1999999, 1.2), vec2<f32>(0.79999995, 0.8), vec2<f32>(1.0, 1.0), vec2<f32>(0.19999999, 0.2));
+    let v1_cushion: vec2<f32> = t1;
+    hfi_mem[5u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[6u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[7u] = vec2<f32>(0.0, 0.0);
+    let t2: vec2<f32> = hfi_superell(0u, 3u, 5u, 3u, vec2<f32>(1.1999999, 1.2), vec2<f32>(1.0, 1.0), vec2<f32>(1.3, 1.3000001), vec2<f32>(1.0, 1.0), vec2<f32>(1.0, 1.0));
+    let v2_egg: vec2<f32> = t2;
+    hfi_mem[5u] = vec2<f32>(3.0, 3.0);
+    hfi_mem[6u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[7u] = vec2<f32>(0.0, 0.0);
+    let t3: vec2<f32> = hfi_superell(0u, 3u, 5u, 3u, vec2<f32>(1.3, 1.3000001), vec2<f32>(1.3, 1.3000001), vec2<f32>(1.3, 1.3000001), vec2<f32>(2.0, 2.0), vec2<f32>(2.0, 2.0));
+    let v3_octa: vec2<f32> = t3;
+    hfi_mem[5u] = vec2<f32>(6.0, 6.0);
+    hfi_mem[6u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[7u] = vec2<f32>(0.0, 0.0);
+    let t4: vec2<f32> = hfi_superell(0u, 3u, 5u, 3u, vec2<f32>(1.3, 1.3000001), vec2<f32>(1.3, 1.3000001), vec2<f32>(1.3, 1.3000001), vec2<f32>(3.0, 3.0), vec2<f32>(3.0, 3.0));
+    let v4_star: vec2<f32> = t4;
+    let t5: vec2<f32> = hfi_union(v0_box, v1_cushion);
+    let t6: vec2<f32> = hfi_union(t5, v2_egg);
+    let t7: vec2<f32> = hfi_union(t6, v3_octa);
+    let t8: vec2<f32> = hfi_union(t7, v4_star);
+    return t8;
+}
+
+fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
+    hfi_whole = false;
+    hfi_mem[0u] = vec2<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]));
+    hfi_mem[1u] = vec2<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]));
+    hfi_mem[2u] = vec2<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]));
+    hfi_mem[3u] = hfi_c(hf_param(0u));
+    hfi_mem[4u] = hfi_c(0.0);
+    let r = hfi_obj0();
+    return select(r, hfi_entire(), hfi_whole);
+}
 

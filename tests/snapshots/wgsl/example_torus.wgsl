@@ -48,4 +48,54 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[4u] = 0.0;
     return hf_obj0();
 }
+// (shaders/interval.wgsl)
+// hfTorusZ (printed from src/library)
+fn hfi_torus_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>, p3: vec2<f32>) -> vec2<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfi_at(p0, p0_len, 0u);
+    let v3 = hfi_at(p0, p0_len, 1u);
+    let v4 = hfi_at(p0, p0_len, 2u);
+    let v5 = hfi_at(p1, p1_len, 0u);
+    let v6 = hfi_at(p1, p1_len, 1u);
+    let v7 = hfi_at(p1, p1_len, 2u);
+    let v8 = hfi_sub(v2, v5);
+    let v9 = hfi_sub(v3, v6);
+    let v10 = hfi_sub(v4, v7);
+    let v11 = hfi_sqr(p3);
+    let v12 = hfi_sqr(v8);
+    let v13 = hfi_sub(v11, v12);
+    let v14 = hfi_sqr(v9);
+    let v15 = hfi_sub(v13, v14);
+    let v16 = hfi_sqr(v10);
+    let v17 = hfi_sub(v15, v16);
+    let v18 = hfi_sqr(p2);
+    let v19 = hfi_sub(v17, v18);
+    let v20 = hfi_mul(vec2<f32>(2.0, 2.0), p2);
+    let v21 = hfi_add(v12, v14);
+    let v22 = hfi_sqrt(v21);
+    let v23 = hfi_mul(v20, v22);
+    let v24 = hfi_add(v19, v23);
+    let v25 = hfi_select(v1, v24, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v25;
+}
+// object torus
+fn hfi_obj0() -> vec2<f32> {
+    for (var i = 5u; i < 8u; i++) { hfi_mem[i] = hfi_nan(); }
+    hfi_mem[5u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[6u] = vec2<f32>(0.0, 0.0);
+    hfi_mem[7u] = vec2<f32>(0.0, 0.0);
+    let t0: vec2<f32> = hfi_torus_z(0u, 3u, 5u, 3u, vec2<f32>(2.5, 2.5), vec2<f32>(1.0, 1.0));
+    return t0;
+}
+
+fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
+    hfi_whole = false;
+    hfi_mem[0u] = vec2<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]));
+    hfi_mem[1u] = vec2<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]));
+    hfi_mem[2u] = vec2<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]));
+    hfi_mem[3u] = hfi_c(hf_param(0u));
+    hfi_mem[4u] = hfi_c(0.0);
+    let r = hfi_obj0();
+    return select(r, hfi_entire(), hfi_whole);
+}
 

@@ -166,3 +166,68 @@ pub fn shade(s: &Settings, f: &CpuFrame) -> Vec<u8> {
     }
     out
 }
+
+/// Per pixel, the first inside run along the ray, `(t_in, t_out)`, sampled every `step`: the first
+/// sample where F is finite and >= 0 and the first outside sample after it (the box exit if none).
+/// The accuracy reference of robust mode, where the run's length decides whether a method may miss it.
+///
+/// Dense sampling at a thousandth of a pixel is millions of samples per image. A stretch of samples
+/// whose interval (the CPU interval evaluator, an enclosure) is entirely below 0 holds no inside
+/// sample, and one entirely >= 0 no outside one; both are stepped over (4,096, 512 or 64 samples at a
+/// time), which leaves the answer the same as sampling every one.
+pub fn first_runs(
+    tape: &Tape,
+    program: &crate::ir::Program,
+    s: &Settings,
+    step: f64,
+) -> Vec<Option<(f64, f64)>> {
+    let intervals = crate::eval::interval::IntervalEval::new(program, &s.params, s.loop_cap);
+    let (w, h) = (s.width, s.height);
+    (0..w * h)
+        .into_par_iter()
+        .map_init(
+            || {
+                let mut ev = Evaluator::new(tape);
+                ev.set_params(&s.params);
+                ev
+            },
+            |ev, k| {
+                let (o, d) = s.camera.ray(k % w, k / w, w, h);
+                let (t0, t1) = s.bbox.clip(o, d)?;
+                let n = ((t1 - t0) / step).ceil() as u64;
+                let at = |i: u64| (t0 + i as f64 * step).min(t1);
+                // Whether samples i..=end are all outside (looking for a run) or all inside (in one).
+                let settled = |i: u64, end: u64, in_run: bool| {
+                    let (a, b) = (o + d * at(i), o + d * at(end));
+                    let f = intervals.eval(a.min(b).to_array(), a.max(b).to_array());
+                    if in_run {
+                        f.lo >= 0.0 && f.hi.is_finite()
+                    } else {
+                        f.is_nan() || f.hi < 0.0
+                    }
+                };
+                let mut t_in = None;
+                let mut i = 0;
+                'walk: while i <= n {
+                    for size in [4096, 512, CHUNK as u64] {
+                        let end = (i + size).min(n);
+                        if i % size == 0 && end > i && settled(i, end, t_in.is_some()) {
+                            i = end;
+                            continue 'walk;
+                        }
+                    }
+                    for i in i..(i + CHUNK as u64).min(n + 1) {
+                        let v = ev.eval(&(o + d * at(i)).to_array());
+                        match (t_in, inside(v)) {
+                            (None, true) => t_in = Some(at(i)),
+                            (Some(a), false) => return Some((a, at(i))),
+                            _ => {}
+                        }
+                    }
+                    i += CHUNK as u64;
+                }
+                t_in.map(|a| (a, t1))
+            },
+        )
+        .collect()
+}

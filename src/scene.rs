@@ -221,6 +221,11 @@ impl Mode {
         }
     }
 
+    /// Whether the mode draws the exact-root solution, which only some models have.
+    pub fn needs_roots(self) -> bool {
+        matches!(self, Mode::Exact | Mode::Procedural)
+    }
+
     pub fn parse(s: &str) -> Option<Mode> {
         Mode::ALL.into_iter().find(|m| m.name() == s.trim())
     }

@@ -241,7 +241,7 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
     };
     // A model that does not qualify for exact mode is reported before any GPU work.
     for m in &modes {
-        if *m != Mode::General {
+        if m.needs_roots() {
             roots::analyze(&program, &s.params).map_err(|e| {
                 unavailable(shot::ShotError::Unavailable {
                     mode: *m,

@@ -18,6 +18,7 @@ mod library_edges;
 mod modes;
 mod reference_values;
 mod robustness;
+mod stress;
 mod tidy;
 mod watch;
 mod wgsl;

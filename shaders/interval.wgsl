@@ -299,6 +299,24 @@ fn hfi_sqrt(a: vec2<f32>) -> vec2<f32> {
     return vec2<f32>(max(r.x, 0.0), r.y);
 }
 
+// A value known to lie between lo and hi in exact arithmetic (Num::within): its enclosure cut to them.
+fn hfi_within(v: vec2<f32>, lo: vec2<f32>, hi: vec2<f32>) -> vec2<f32> {
+    if hfi_is_nan(v) || hfi_is_nan(lo) || hfi_is_nan(hi) {
+        return v;
+    }
+    let l = max(v.x, lo.x);
+    let h = min(v.y, hi.y);
+    return select(vec2<f32>(l, h), v, l > h);
+}
+
+// A value >= 0 in exact arithmetic (Num::nonneg): the part below 0 is the dependency problem's.
+fn hfi_nonneg(a: vec2<f32>) -> vec2<f32> {
+    if hfi_is_nan(a) || a.y < 0.0 {
+        return a;
+    }
+    return vec2<f32>(max(a.x, 0.0), a.y);
+}
+
 fn hfi_exp(a: vec2<f32>) -> vec2<f32> {
     if hfi_is_nan(a) {
         return a;

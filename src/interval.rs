@@ -438,6 +438,45 @@ impl Num for Interval {
         }
     }
 
+    fn square(self) -> Interval {
+        if self.is_nan() {
+            return self;
+        }
+        let (l, h) = (self.lo * self.lo, self.hi * self.hi);
+        if self.lo >= 0.0 {
+            Interval::widened(l, h, 1).clamp_low(0.0)
+        } else if self.hi <= 0.0 {
+            Interval::widened(h, l, 1).clamp_low(0.0)
+        } else {
+            Interval::widened(0.0, l.max(h), 1)
+        }
+    }
+
+    /// Where the value's own enclosure is the whole line (a division by an interval holding 0), this
+    /// also drops NaN: the bounds hold the function's value, which a closed form may lose to 0/0 only at
+    /// points of its removable singularities.
+    fn within(self, bounds: impl FnOnce() -> (Interval, Interval)) -> Interval {
+        if self.is_nan() {
+            return self;
+        }
+        let (lo, hi) = bounds();
+        if lo.is_nan() || hi.is_nan() {
+            return self;
+        }
+        let (l, h) = (self.lo.max(lo.lo), self.hi.min(hi.hi));
+        if l > h {
+            return self;
+        }
+        Interval::new(l, h)
+    }
+
+    fn nonneg(self) -> Interval {
+        if self.is_nan() || self.hi < 0.0 {
+            return self;
+        }
+        Interval::new(self.lo.max(0.0), self.hi)
+    }
+
     /// `p + q − sqrt(p² + q²)` is non-decreasing in both arguments (each partial derivative is
     /// `1 − p/sqrt(p² + q²)` ≥ 0), so its range is its value at the two corners. The f64 value at a
     /// point is rounded in four operations; the ends are widened by that much of the operands' size.

@@ -105,16 +105,52 @@ impl Camera {
         }
     }
 
-    /// The default view of a box: from azimuth 30°, elevation 25°, far enough for a 35° field of view to
-    /// hold the whole box.
+    /// The default view of a box: from azimuth 30°, elevation 25°, at the distance where the box's
+    /// corners just fit the view's height (and its width, for an image at least as wide as high), a 35°
+    /// field of view. Fitting the corners rather than the box's bounding sphere makes the model fill the
+    /// view: the sphere's view leaves a cube at about 60% of it, and a round model in its tight box at
+    /// about half.
     pub fn framing(b: &Aabb) -> Camera {
+        let corners = (0..8).map(|k: usize| {
+            let pick = |bit: usize, axis: usize| {
+                if k & bit == 0 {
+                    b.min[axis]
+                } else {
+                    b.max[axis]
+                }
+            };
+            DVec3::new(pick(1, 0), pick(2, 1), pick(4, 2))
+        });
+        Camera::fitting(b, corners, 0.0, 1.0)
+    }
+
+    /// The default direction onto the box `b` (azimuth 30°, elevation 25°, a 35° field of view), at
+    /// the distance where every point, widened by `margin`, fits `fill` of the view's half height (and
+    /// of its half width, for an image at least as wide as high). The eye stays in front of every point.
+    pub fn fitting(
+        b: &Aabb,
+        points: impl IntoIterator<Item = DVec3>,
+        margin: f64,
+        fill: f64,
+    ) -> Camera {
         let fov = 35.0f64;
-        let radius = b.diagonal() * 0.5;
-        let distance = radius / (fov.to_radians() * 0.5).sin() * 1.05;
+        let (azimuth, elevation) = (30.0, 25.0);
+        let c = b.center();
+        let basis = Camera::orbit(c, azimuth, elevation, 1.0, Projection::Perspective(fov)).basis();
+        let fit = fill * (fov.to_radians() * 0.5).tan();
+        let (mut distance, mut behind) = (0.0f64, 0.0f64);
+        for p in points {
+            let q = p - c;
+            // A point at depth D + q·f from the eye projects to (q·r, q·u) / (D + q·f).
+            let side = q.dot(basis.r).abs().max(q.dot(basis.u).abs()) + margin;
+            distance = distance.max(side / fit - q.dot(basis.f) + margin);
+            behind = behind.max(margin - q.dot(basis.f));
+        }
+        let distance = distance.max(behind * 1.05).max(1e-9);
         Camera::orbit(
-            b.center(),
-            30.0,
-            25.0,
+            c,
+            azimuth,
+            elevation,
             distance,
             Projection::Perspective(fov),
         )

@@ -170,8 +170,9 @@ pub struct RenderArgs {
     #[arg(long)]
     pub cpu: bool,
     /// `general` (interval walk and Newton on the GPU), `exact` (roots on the CPU, for CSG of polynomial
-    /// primitives; shading on the GPU) or `procedural` (the same leaves solved per pixel on the GPU).
-    #[arg(long, default_value = "general", value_parser = ["general", "exact", "procedural"])]
+    /// primitives; shading on the GPU), `procedural` (the same leaves solved per pixel on the GPU) or
+    /// `robust` (interval arithmetic over ray segments: no thin feature missed).
+    #[arg(long, default_value = "general", value_parser = ["general", "exact", "procedural", "robust"])]
     pub mode: String,
     /// Draw these modes side by side in one image (each at --size), e.g. `general,exact`; overrides
     /// --mode.

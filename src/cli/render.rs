@@ -4,10 +4,13 @@
 use super::{load_program, parse_list, read_model, RenderArgs};
 use crate::codegen::wgsl;
 use crate::cpu_render;
-use crate::eval::{EvalOptions, Tape};
+use crate::eval::{bounds, EvalOptions, Tape};
+use crate::ir::Program;
 use crate::render::{self, Gpu, RenderError};
 use crate::roots;
-use crate::scene::{self, bbox_from, numbers, Camera, Light, Mode, Projection, Sampling, Settings};
+use crate::scene::{
+    self, bbox_from, numbers, Aabb, Camera, Light, Mode, Projection, Sampling, Settings,
+};
 use crate::shot;
 use anyhow::{anyhow, bail, Context, Result};
 use glam::DVec3;
@@ -48,9 +51,12 @@ fn positive(v: Option<f64>, flag: &str) -> Result<Option<f64>> {
     }
 }
 
-/// The settings a render of `text` uses: flags first, then the model's directives, then defaults.
-pub fn settings(args: &RenderArgs, text: &str) -> Result<Settings> {
+/// The settings a render of `text` uses: flags first, then the model's directives, then defaults. The
+/// default box is the bounds of `program` (with the `-a` values) within hfp's [-10,10]³, where it has
+/// any; without a program, or where the intervals find no solid, it is hfp's box.
+pub fn settings(args: &RenderArgs, text: &str, program: Option<&Program>) -> Result<Settings> {
     let file = args.file.display();
+    let params = parse_list(args.params.as_deref().unwrap_or(""), "-a")?;
     let d = scene::directives(text).map_err(|(line, e)| anyhow!("{file}:{line}:1: {e}"))?;
     let (w, h) = args
         .size
@@ -68,10 +74,15 @@ pub fn settings(args: &RenderArgs, text: &str) -> Result<Settings> {
             render::MAX_SIZE
         );
     }
+    // The model's bounds, where neither the flags nor the model give a box.
+    let auto = match (&args.bbox, d.bbox, program) {
+        (None, None, Some(p)) => bounds::of(p, &params, &Aabb::default()).map(|b| (p, b)),
+        _ => None,
+    };
     let bbox = match &args.bbox {
         Some(b) => bbox_from(&numbers(b).map_err(|e| anyhow!("--bbox: {e}"))?)
             .map_err(|e| anyhow!("--bbox: {e}"))?,
-        None => d.bbox.unwrap_or_default(),
+        None => d.bbox.or(auto.map(|(_, b)| b)).unwrap_or_default(),
     };
     let fov = positive(args.fov, "fov")?;
     if fov.is_some_and(|f| f >= 179.0) {
@@ -82,7 +93,10 @@ pub fn settings(args: &RenderArgs, text: &str) -> Result<Settings> {
         (None, Some(f)) => Projection::Perspective(f),
         (None, None) => Projection::Perspective(35.0),
     };
-    let mut camera = Camera::framing(&bbox);
+    let mut camera = match auto {
+        Some((p, b)) => bounds::framing(p, &params, &b),
+        None => Camera::framing(&bbox),
+    };
     camera.projection = projection;
     if let Some((az, el, dist)) = d.orbit {
         camera = Camera::orbit(bbox.center(), az, el, dist, projection);
@@ -154,7 +168,7 @@ pub fn settings(args: &RenderArgs, text: &str) -> Result<Settings> {
             *slot = v;
         }
     }
-    s.params = parse_list(args.params.as_deref().unwrap_or(""), "-a")?;
+    s.params = params;
     s.loop_cap = args.loop_cap;
     Ok(s)
 }
@@ -193,8 +207,8 @@ fn json_string(s: &str) -> String {
 
 pub fn render(args: &RenderArgs) -> Result<ExitCode> {
     let text = read_model(&args.file)?;
-    let s = settings(args, &text)?;
     let program = load_program(&args.file, args.object.clone())?;
+    let s = settings(args, &text, Some(&program))?;
     let name = args.file.display().to_string();
     if args.cpu {
         let tape = Tape::new(
@@ -223,10 +237,8 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
             .split(',')
             .map(|m| {
                 Mode::parse(m).ok_or_else(|| {
-                    anyhow!(
-                        "--panes: `{}` is not a mode (general, exact, procedural)",
-                        m.trim()
-                    )
+                    let all: Vec<&str> = Mode::ALL.iter().map(|m| m.name()).collect();
+                    anyhow!("--panes: `{}` is not a mode ({})", m.trim(), all.join(", "))
                 })
             })
             .collect::<Result<Vec<Mode>>>()?,
@@ -376,7 +388,7 @@ mod tests {
             let Some(super::super::Command::Render(args)) = cli.command else {
                 panic!("not a render command")
             };
-            let got = settings(&args, "m(x[3], a[1]) { m = 1; }").unwrap();
+            let got = settings(&args, "m(x[3], a[1]) { m = 1; }", None).unwrap();
             assert_eq!(got, want, "{argv:?}");
         }
     }

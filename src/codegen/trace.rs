@@ -358,6 +358,23 @@ impl Num for Val {
         Val(emit(format!("hf_lib_pow({}, {})", self.0, e.0)))
     }
 
+    /// The interval form's `hfi_within`; nothing at a point (the bounds are not even traced).
+    fn within(self, bounds: impl FnOnce() -> (Val, Val)) -> Val {
+        if interval() {
+            let (lo, hi) = bounds();
+            return Val(emit(format!("hfi_within({}, {}, {})", self.0, lo.0, hi.0)));
+        }
+        self
+    }
+
+    /// The interval form's `hfi_nonneg`; nothing at a point.
+    fn nonneg(self) -> Val {
+        if interval() {
+            return Val(emit(format!("hfi_nonneg({})", self.0)));
+        }
+        self
+    }
+
     fn lt(self, o: Val) -> Bool {
         compare(self, o, "<")
     }

@@ -7,8 +7,17 @@
 //! is entirely inside, or that may hold solid at the finest size, bounds the solid on that side: every
 //! cell left has a smaller largest x. So the search only refines the cells near that face, a few
 //! thousand interval evaluations for the whole box rather than an octree of the surface.
+//!
+//! Point samples bound the answer from below: F >= 0 at a point with a larger x than any found so far
+//! (a coarse grid over the box first, then the middle of each cell's far face as the search goes). Once
+//! the cell on top of the heap reaches no further than that plus a tolerance, it is the answer: no
+//! finer search would move it by more. The tolerance is 2% of the distance between the inside points
+//! furthest along the axis either way, which a first, short search of both faces finds. Without it the
+//! search refines the whole band of cells along the face where intervals stay undecided (the top of a
+//! torus is a ring of them) and runs out of budget first.
 
 use super::interval::IntervalEval;
+use super::{Evaluator, Tape};
 use crate::scene::Aabb;
 use glam::DVec3;
 use std::cmp::Ordering;
@@ -18,6 +27,8 @@ use std::collections::BinaryHeap;
 const DEPTH: u32 = 11;
 /// Interval evaluations a face may take before it settles for the cell it reached.
 const BUDGET: usize = 100_000;
+/// The first, short search of each face, for the tolerance.
+const FIRST_BUDGET: usize = 2_000;
 
 /// A cell, ordered by how far its face reaches in the searched direction.
 struct Cell {
@@ -46,12 +57,28 @@ impl Ord for Cell {
 
 /// The bounds of the solid within `within`, padded by 1% of their size on each side (and never past
 /// `within`), or `None` where the interval evaluator finds no point that may be inside.
-pub fn tight(eval: &IntervalEval, within: &Aabb) -> Option<Aabb> {
+pub fn tight(eval: &IntervalEval, points: &mut Evaluator, within: &Aabb) -> Option<Aabb> {
+    let sampled = sample(points, within);
     let mut lo = DVec3::ZERO;
     let mut hi = DVec3::ZERO;
     for axis in 0..3 {
-        lo[axis] = -extent(eval, within, axis, -1.0)?;
-        hi[axis] = extent(eval, within, axis, 1.0)?;
+        let finest = (within.max[axis] - within.min[axis]) / f64::from(1u32 << DEPTH);
+        let (mut down, mut up) = match sampled {
+            Some((l, h)) => (-l[axis], h[axis]),
+            None => (f64::NEG_INFINITY, f64::NEG_INFINITY),
+        };
+        let mut face = |sign: f64, reached: &mut f64, tol: f64, budget: usize| {
+            extent(eval, points, within, axis, sign, reached, tol, budget)
+        };
+        face(-1.0, &mut down, finest, FIRST_BUDGET)?;
+        face(1.0, &mut up, finest, FIRST_BUDGET)?;
+        let tol = if (up + down).is_finite() {
+            (0.02 * (up + down)).max(finest)
+        } else {
+            finest
+        };
+        lo[axis] = -face(-1.0, &mut down, tol, BUDGET)?;
+        hi[axis] = face(1.0, &mut up, tol, BUDGET)?;
     }
     let pad = (hi - lo).max(DVec3::splat(within.diagonal() * 1e-6)) * 0.01;
     Some(Aabb {
@@ -63,12 +90,78 @@ pub fn tight(eval: &IntervalEval, within: &Aabb) -> Option<Aabb> {
 /// The bounds of `program` with the `a` values `params` within `within` (what `check --bounds` reports:
 /// within the model's `-- @bbox`, else hfp's [-10,10]³).
 pub fn of(program: &crate::ir::Program, params: &[f64], within: &Aabb) -> Option<Aabb> {
-    let eval = IntervalEval::new(program, params, super::EvalOptions::default().loop_cap);
-    tight(&eval, within)
+    let options = super::EvalOptions::default();
+    let eval = IntervalEval::new(program, params, options.loop_cap);
+    let tape = Tape::new(program, &options);
+    let mut points = Evaluator::new(&tape);
+    points.set_params(params);
+    tight(&eval, &mut points, within)
 }
 
-/// The largest `sign·x[axis]` over the cells that may hold solid.
-fn extent(eval: &IntervalEval, within: &Aabb, axis: usize, sign: f64) -> Option<f64> {
+/// The default view of `program` in the box `b` (its bounds): [`Camera::fitting`] the points of a 24³
+/// grid over the box where F >= 0, each widened by a quarter of a cell (the view keeps 4% more), so that the model rather than its box fills
+/// the view (a round model in a tight box leaves its corners empty). `Camera::framing(b)` where no grid
+/// point is inside.
+pub fn framing(program: &crate::ir::Program, params: &[f64], b: &Aabb) -> crate::scene::Camera {
+    let tape = Tape::new(program, &super::EvalOptions::default());
+    let mut points = Evaluator::new(&tape);
+    points.set_params(params);
+    let n = 24;
+    let cell = (b.max - b.min) / f64::from(n);
+    let mut inside_points = Vec::new();
+    for i in 0..=n {
+        for j in 0..=n {
+            for k in 0..=n {
+                let p = b.min + DVec3::new(f64::from(i), f64::from(j), f64::from(k)) * cell;
+                if inside(&mut points, p) {
+                    inside_points.push(p);
+                }
+            }
+        }
+    }
+    if inside_points.is_empty() {
+        return crate::scene::Camera::framing(b);
+    }
+    crate::scene::Camera::fitting(b, inside_points, 0.25 * cell.length(), 0.96)
+}
+
+/// Points of a 17³ grid over the box: the hull of those where F >= 0, if any.
+fn sample(points: &mut Evaluator, within: &Aabb) -> Option<(DVec3, DVec3)> {
+    let n = 16;
+    let cell = (within.max - within.min) / f64::from(n);
+    let mut hull: Option<(DVec3, DVec3)> = None;
+    for i in 0..=n {
+        for j in 0..=n {
+            for k in 0..=n {
+                let p = within.min + DVec3::new(f64::from(i), f64::from(j), f64::from(k)) * cell;
+                if inside(points, p) {
+                    hull = Some(hull.map_or((p, p), |(l, h)| (l.min(p), h.max(p))));
+                }
+            }
+        }
+    }
+    hull
+}
+
+fn inside(points: &mut Evaluator, p: DVec3) -> bool {
+    let v = points.eval(&p.to_array());
+    v.is_finite() && v >= 0.0
+}
+
+/// An upper bound of `sign·x[axis]` over the solid: the largest over the cells that may hold solid,
+/// or the first within `tol` of `reached`, the largest `sign·x[axis]` of a point known to be inside
+/// (which the search raises as it samples).
+#[allow(clippy::too_many_arguments)]
+fn extent(
+    eval: &IntervalEval,
+    points: &mut Evaluator,
+    within: &Aabb,
+    axis: usize,
+    sign: f64,
+    reached: &mut f64,
+    tol: f64,
+    budget: usize,
+) -> Option<f64> {
     let key = |min: DVec3, max: DVec3| if sign > 0.0 { max[axis] } else { -min[axis] };
     let mut heap = BinaryHeap::new();
     heap.push(Cell {
@@ -85,8 +178,18 @@ fn extent(eval: &IntervalEval, within: &Aabb, axis: usize, sign: f64) -> Option<
         if f.hi < 0.0 || f.is_nan() {
             continue;
         }
-        if f.lo >= 0.0 || c.depth >= DEPTH || spent >= BUDGET {
+        if f.lo >= 0.0 || c.depth >= DEPTH || spent >= budget || c.key <= *reached + tol {
             return Some(c.key);
+        }
+        // The middle of the cell, and of its far face.
+        let mid = (c.min + c.max) * 0.5;
+        let mut far = mid;
+        far[axis] = if sign > 0.0 { c.max[axis] } else { c.min[axis] };
+        for p in [far, mid] {
+            if inside(points, p) {
+                *reached = reached.max(sign * p[axis]);
+                break;
+            }
         }
         let mid = (c.min + c.max) * 0.5;
         for k in 0..8 {
@@ -162,13 +265,13 @@ mod tests {
     fn a_sphere_is_bounded_by_its_box_within_the_padding() {
         let p = sphere([1.0, -2.0, 0.5], 1.5);
         let eval = IntervalEval::new(&p, &[], 1000);
-        let b = tight(&eval, &Aabb::default()).unwrap();
+        let tape = Tape::new(&p, &crate::eval::EvalOptions::default());
+        let b = tight(&eval, &mut Evaluator::new(&tape), &Aabb::default()).unwrap();
         let want_min = DVec3::new(-0.5, -3.5, -1.0);
         let want_max = DVec3::new(2.5, -0.5, 2.0);
         for k in 0..3 {
-            // Enclosing, and at most the 1% padding plus two finest cells larger on each side (the
-            // interval over a cell that only touches the sphere may still reach 0).
-            let slack = 3.0 * 0.01 + 2.0 * 20.0 / 2048.0;
+            // Enclosing, and at most the 1% padding plus the 2% tolerance larger on each side.
+            let slack = 3.0 * 0.03 + 2.0 * 20.0 / 2048.0;
             assert!(
                 b.min[k] <= want_min[k] && b.min[k] >= want_min[k] - slack,
                 "{b:?}"
@@ -180,6 +283,8 @@ mod tests {
         }
         // Nothing inside the box: no bounds.
         let far = sphere([50.0, 0.0, 0.0], 1.0);
-        assert!(tight(&IntervalEval::new(&far, &[], 1000), &Aabb::default()).is_none());
+        let tape = Tape::new(&far, &crate::eval::EvalOptions::default());
+        let eval = IntervalEval::new(&far, &[], 1000);
+        assert!(tight(&eval, &mut Evaluator::new(&tape), &Aabb::default()).is_none());
     }
 }

@@ -2,6 +2,7 @@
 //! outcomes and typing and renders what changed; [`IdeApp::apply`] carries out the [`Command`]s that the
 //! panels ([`super::ui`]) return. Tests drive both without a window.
 
+use super::bounds::{Bounds, Framed};
 use super::compile::{Compiler, LastGood, Waker};
 use super::document::{Document, External, Resolution};
 use super::examples;
@@ -208,6 +209,12 @@ pub struct IdeApp {
     pub on_save_only: bool,
     /// The model's a[] values, kept across reloads.
     pub params: Vec<f64>,
+    bounds: Bounds,
+    /// The bounds that frame a model without `-- @bbox` (or override), set when it is opened and on F,
+    /// never after an edit.
+    pub framed: Option<Framed>,
+    /// Opening a model or F asked for its bounds, and they are not in yet.
+    frame_pending: bool,
     /// A cursor position (byte offset) the editor should move to on its next frame.
     pub(super) jump: Option<u32>,
     pub pending: Option<Pending>,
@@ -296,6 +303,7 @@ impl IdeApp {
         let renderer = gpu
             .clone()
             .map(|g| Renderer::spawn(g, wake.clone()).expect("the render thread starts"));
+        let bounds = Bounds::spawn(wake.clone()).expect("the bounds thread starts");
         let (example_name, example_text) = examples::default_example();
         let mut app = IdeApp {
             doc: Document::scratch(example_text),
@@ -323,6 +331,9 @@ impl IdeApp {
             show_diff: false,
             on_save_only: session.on_save_only,
             params: Vec::new(),
+            bounds,
+            framed: None,
+            frame_pending: true,
             jump: None,
             pending: None,
             export: session.export,
@@ -410,6 +421,8 @@ impl IdeApp {
                 p.state.view = self.view;
             }
             self.look.bbox = None;
+            self.framed = None;
+            self.frame_pending = true;
         }
         self.submit(Instant::now());
     }
@@ -432,19 +445,52 @@ impl IdeApp {
         self.compiler.submit(self.doc.text(), None, since, warm)
     }
 
-    /// The box of the current model (the settings' override, its `-- @bbox`, else [-10,10]³) and the
-    /// distance that frames it.
-    fn frame(&self) -> (Aabb, f64) {
+    /// The box of the current model (the settings' override, its `-- @bbox`, the bounds it was framed
+    /// by, else [-10,10]³) and the distance that frames it.
+    pub fn frame(&self) -> (Aabb, f64) {
         let d = scene::directives(self.doc.text()).unwrap_or_default();
-        let bbox = self.look.bbox.or(d.bbox).unwrap_or_default();
-        let dist = match d.orbit {
-            Some((_, _, dist)) if self.look.bbox.is_none() => dist,
+        let framed = self
+            .framed
+            .filter(|_| self.look.bbox.is_none() && d.bbox.is_none());
+        let bbox = self
+            .look
+            .bbox
+            .or(d.bbox)
+            .or(framed.map(|f| f.bbox))
+            .unwrap_or_default();
+        let dist = match (d.orbit, framed) {
+            (Some((_, _, dist)), _) if self.look.bbox.is_none() => dist,
+            (_, Some(f)) => f.distance,
             _ => {
                 let base = Camera::framing(&bbox);
                 (base.eye - base.target).length()
             }
         };
         (bbox, dist)
+    }
+
+    /// Frames the model by the bounds of the program shown, once they are known, where opening it or F
+    /// asked for that (a model with `-- @bbox` or an overriding box needs none).
+    fn frame_by_bounds(&mut self) {
+        if !self.frame_pending {
+            return;
+        }
+        let explicit = self.look.bbox.is_some()
+            || scene::directives(self.doc.text()).is_ok_and(|d| d.bbox.is_some());
+        let Some(program) = self.shown.good.as_ref().and_then(|g| g.program.clone()) else {
+            return;
+        };
+        if explicit {
+            self.frame_pending = false;
+            return;
+        }
+        if let Some(b) = self.bounds.get(&program, &self.params) {
+            self.frame_pending = false;
+            if b != self.framed {
+                self.framed = b;
+                self.redraw_all();
+            }
+        }
     }
 
     /// The view the model asks for with its `-- @camera` directive.
@@ -616,6 +662,7 @@ impl IdeApp {
             }
             ctx.request_repaint();
         }
+        self.frame_by_bounds();
         match self.interacting_until {
             Some(t) if Instant::now() >= t => {
                 self.interacting_until = None;
@@ -967,6 +1014,8 @@ impl IdeApp {
             Command::Fit => {
                 let i = self.focused;
                 self.view_mut(i).fit();
+                self.frame_pending = true;
+                self.frame_by_bounds();
                 self.view_changed(i);
             }
             Command::ResetView => {

@@ -458,13 +458,27 @@ fn settings(app: &IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>) {
     });
     ui.separator();
     ui.heading("Bounding box");
+    if look.bbox.is_none() {
+        let declared = crate::scene::directives(app.doc.text())
+            .ok()
+            .and_then(|d| d.bbox);
+        let (b, _) = app.frame();
+        let from = match (declared, app.framed) {
+            (Some(_), _) => "the model's -- @bbox",
+            (None, Some(_)) => "the model's bounds (interval arithmetic; F frames again)",
+            (None, None) => "hfp's default box",
+        };
+        let v = |p: glam::DVec3| format!("{:.3}, {:.3}, {:.3}", p.x, p.y, p.z);
+        ui.label(format!("{from}:\n{} to {}", v(b.min), v(b.max)));
+    }
     let mut custom = look.bbox.is_some();
-    if ui.checkbox(&mut custom, "override the model's").changed() {
+    if ui.checkbox(&mut custom, "lock a box of my own").changed() {
         look.bbox = if custom {
             Some(
                 crate::scene::directives(app.doc.text())
                     .ok()
                     .and_then(|d| d.bbox)
+                    .or(app.framed.map(|f| f.bbox))
                     .unwrap_or_default(),
             )
         } else {

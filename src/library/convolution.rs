@@ -38,9 +38,10 @@ fn seg<N: Num>(f: N, p: [N; 3], b: [N; 3], e: [N; 3], s: N) -> N {
     let az = (e[2] - b[2]) / l;
     let [dx, dy, dz] = sub3(p, b);
     let xx = dx * ax + dy * ay + dz * az;
-    let dd = dx * dx + dy * dy + dz * dz;
-    let pp = (one + s * s * (dd - xx * xx)).sqrt();
-    let q = (one + s * s * (dd + l * l - two * l * xx)).sqrt();
+    let dd = sq(dx) + sq(dy) + sq(dz);
+    let pp = (one + sq(s) * (dd - sq(xx)).nonneg()).sqrt();
+    // |P − E|², >= 0 too.
+    let q = (one + s * s * (dd + l * l - two * l * xx).nonneg()).sqrt();
     let v = xx / (two * pp * pp * (pp * pp + s * s * xx * xx))
         + (l - xx) / (two * pp * pp * q * q)
         + ((s * xx / pp).atan() + (s * (l - xx) / pp).atan()) / (two * s * pp * pp * pp);
@@ -107,8 +108,8 @@ pub fn conv_line_r<N: Num, M: Mem<N>>(m: &mut M, x: M::Arr, begin: M::Arr, end: 
         let pt = (one + (s * s) * (r * r)).sqrt();
         let qt2 = one + (s * s) * (r * r + l * l);
         let thr = l / (two * (pt * pt) * qt2) + (s * l / pt).atan() / (two * s * (pt * pt) * pt);
-        let p = (one + (s * s) * (dx * dx + dy * dy + dz * dz - xx * xx)).sqrt();
-        let q2 = one + (s * s) * (dx * dx + dy * dy + dz * dz + l * l - two * l * xx);
+        let p = (one + (s * s) * (sq(dx) + sq(dy) + sq(dz) - sq(xx)).nonneg()).sqrt();
+        let q2 = one + (s * s) * (sq(dx) + sq(dy) + sq(dz) + l * l - two * l * xx).nonneg();
         let ft = xx / (two * p * p * (p * p + s * s * xx * xx))
             + (l - xx) / (two * p * p * q2)
             + ((s * xx / p).atan() + (s * (l - xx) / p).atan()) / (two * s * p * p * p);
@@ -261,7 +262,16 @@ fn arcterm<N: Num>(p: [N; 3], r: N, s: N, th: N) -> N {
         || two * b * ((-a * y / p1).atan() + ((a * y - (a * x + b) * th2) / p1).atan()) / p3,
         || two * b * (arc_at(a * y / p1) + arc_at(((a * x + b) * th2 - a * y) / p1)) / p3,
     );
-    f1 + f2
+    // The closed form is the kernel 1/(1 + s²d²)² integrated along the arc: above 0, and at most the
+    // arc's length (radius times angle, or the angle alone for a radius below 1, whichever is more)
+    // times the kernel at the nearest point of the whole circle. f1 divides by x, so a box that crosses
+    // x = 0, however far from the arc, leaves an interval only this can bound.
+    (f1 + f2).within(|| {
+        let rho = (sq(x) + sq(y)).sqrt();
+        let k = one + sq(s) * (sq(rho - r) + sq(z));
+        let len = N::select(r.gt(one), r, one) * th.abs();
+        (N::lit(0.0), len / sq(k))
+    })
 }
 
 /// hfConvArc(x, center, radius, theta, axis, angle, S, T): arc n has centre `center[3n..]`, radius

@@ -33,7 +33,7 @@ pub use crate::ir::lang::EPS;
 /// `u²`, always the product `u·u`.
 #[inline]
 pub(crate) fn sq<N: Num>(u: N) -> N {
-    u * u
+    u.square()
 }
 
 /// `ok ? v : sentinel`.

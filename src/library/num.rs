@@ -65,6 +65,27 @@ pub trait Num:
     fn r_int(p: Self, q: Self) -> Self {
         p + q - (p * p + q * q).sqrt()
     }
+
+    /// `self * self`, one value times itself: an interval knows it is never below 0 (two different
+    /// values of one interval could be of either sign).
+    fn square(self) -> Self {
+        self * self
+    }
+
+    /// A value that is >= 0 in exact arithmetic (|d|² − (d·a)² of a convolution, with |a| = 1): the
+    /// same value at a point, rounding and all, as in the original; an interval drops the part below 0
+    /// that only its dependency problem put there (|d|² and (d·a)² of one box taken as independent),
+    /// which would otherwise reach a square root or a division and make the whole line.
+    fn nonneg(self) -> Self {
+        self
+    }
+
+    /// A value known to lie between two others in exact arithmetic, which only an interval computes:
+    /// it keeps the part of its own enclosure between them. A point keeps its value, rounding, NaN at a
+    /// removable singularity and all, as in the original.
+    fn within(self, _bounds: impl FnOnce() -> (Self, Self)) -> Self {
+        self
+    }
 }
 
 /// The arrays of one library call: its arguments by position, element reads and writes, and loops over

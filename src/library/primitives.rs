@@ -86,6 +86,13 @@ pub fn torus<N: Num, M: Mem<N>>(
     let [xt, yt, zt] = d;
     let v = r0 * r0 - sq(xt) - sq(yt) - sq(zt) - big_r * big_r
         + N::lit(2.0) * big_r * (sq(pp) + sq(qq)).sqrt();
+    // The same function as r0² − w² − (ρ − R)², without the dependency between −x² and 2R·ρ that
+    // makes the interval of the original's form several times too wide: an interval takes both.
+    let v = v.within(|| {
+        let rho = (sq(pp) + sq(qq)).sqrt();
+        let w = r0 * r0 - sq(d[axis.min(2)]) - sq(rho - big_r);
+        (w, w)
+    });
     guard(ok, v, S13)
 }
 

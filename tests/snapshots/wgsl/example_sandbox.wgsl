@@ -502,8 +502,12 @@ fn hfi_torus_x(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>, p3: ve
     let v22 = hfi_sqrt(v21);
     let v23 = hfi_mul(v20, v22);
     let v24 = hfi_add(v19, v23);
-    let v25 = hfi_select(v1, v24, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
-    return v25;
+    let v25 = hfi_sub(v22, p2);
+    let v26 = hfi_sqr(v25);
+    let v27 = hfi_sub(v13, v26);
+    let v28 = hfi_within(v24, v27, v27);
+    let v29 = hfi_select(v1, v28, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v29;
 }
 // hfConeZ (printed from src/library)
 fn hfi_cone_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {

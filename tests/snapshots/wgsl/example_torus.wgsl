@@ -75,8 +75,13 @@ fn hfi_torus_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>, p3: ve
     let v22 = hfi_sqrt(v21);
     let v23 = hfi_mul(v20, v22);
     let v24 = hfi_add(v19, v23);
-    let v25 = hfi_select(v1, v24, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
-    return v25;
+    let v25 = hfi_sub(v11, v16);
+    let v26 = hfi_sub(v22, p2);
+    let v27 = hfi_sqr(v26);
+    let v28 = hfi_sub(v25, v27);
+    let v29 = hfi_within(v24, v28, v28);
+    let v30 = hfi_select(v1, v29, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
+    return v30;
 }
 // object torus
 fn hfi_obj0() -> vec2<f32> {

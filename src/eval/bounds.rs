@@ -9,12 +9,12 @@
 //! thousand interval evaluations for the whole box rather than an octree of the surface.
 //!
 //! Point samples bound the answer from below: F >= 0 at a point with a larger x than any found so far
-//! (a coarse grid over the box first, then the middle of each cell's far face as the search goes). Once
-//! the cell on top of the heap reaches no further than that plus a tolerance, it is the answer: no
-//! finer search would move it by more. The tolerance is 2% of the distance between the inside points
-//! furthest along the axis either way, which a first, short search of both faces finds. Without it the
-//! search refines the whole band of cells along the face where intervals stay undecided (the top of a
-//! torus is a ring of them) and runs out of budget first.
+//! (a coarse grid over the box, each face's best grid point climbed towards the face, then the middle of
+//! each cell and of its far face as the search goes). Once the cell on top of the heap reaches no
+//! further than that plus a tolerance, it is the answer: no finer search would move it by more. The
+//! tolerance is 2% of the distance between the inside points furthest along the axis either way.
+//! Without it the search refines the whole band of cells along the face where intervals stay
+//! undecided (the top of a torus is a ring of them) and runs out of budget first.
 
 use super::interval::IntervalEval;
 use super::{Evaluator, Tape};
@@ -26,9 +26,9 @@ use std::collections::BinaryHeap;
 /// The finest cell is this fraction of the starting box along each axis (2^-11).
 const DEPTH: u32 = 11;
 /// Interval evaluations a face may take before it settles for the cell it reached.
-const BUDGET: usize = 100_000;
-/// The first, short search of each face, for the tolerance.
-const FIRST_BUDGET: usize = 2_000;
+const BUDGET: usize = 20_000;
+/// Point evaluations a face's climb may take.
+const CLIMB: usize = 400;
 
 /// A cell, ordered by how far its face reaches in the searched direction.
 struct Cell {
@@ -58,27 +58,32 @@ impl Ord for Cell {
 /// The bounds of the solid within `within`, padded by 1% of their size on each side (and never past
 /// `within`), or `None` where the interval evaluator finds no point that may be inside.
 pub fn tight(eval: &IntervalEval, points: &mut Evaluator, within: &Aabb) -> Option<Aabb> {
-    let sampled = sample(points, within);
+    let n = 16;
+    let cell = (within.max - within.min) / f64::from(n);
+    let inside_points = grid(points, within, n);
     let mut lo = DVec3::ZERO;
     let mut hi = DVec3::ZERO;
     for axis in 0..3 {
         let finest = (within.max[axis] - within.min[axis]) / f64::from(1u32 << DEPTH);
-        let (mut down, mut up) = match sampled {
-            Some((l, h)) => (-l[axis], h[axis]),
-            None => (f64::NEG_INFINITY, f64::NEG_INFINITY),
+        // The furthest inside point each way, climbed from the best grid point.
+        let mut reach = |sign: f64| {
+            let best = inside_points
+                .iter()
+                .copied()
+                .max_by(|a, b| (sign * a[axis]).total_cmp(&(sign * b[axis])))?;
+            Some(sign * climb(points, within, best, axis, sign, cell, finest)[axis])
         };
-        let mut face = |sign: f64, reached: &mut f64, tol: f64, budget: usize| {
-            extent(eval, points, within, axis, sign, reached, tol, budget)
-        };
-        face(-1.0, &mut down, finest, FIRST_BUDGET)?;
-        face(1.0, &mut up, finest, FIRST_BUDGET)?;
+        let (mut down, mut up) = (
+            reach(-1.0).unwrap_or(f64::NEG_INFINITY),
+            reach(1.0).unwrap_or(f64::NEG_INFINITY),
+        );
         let tol = if (up + down).is_finite() {
             (0.02 * (up + down)).max(finest)
         } else {
             finest
         };
-        lo[axis] = -face(-1.0, &mut down, tol, BUDGET)?;
-        hi[axis] = face(1.0, &mut up, tol, BUDGET)?;
+        lo[axis] = -extent(eval, points, within, axis, -1.0, &mut down, tol)?;
+        hi[axis] = extent(eval, points, within, axis, 1.0, &mut up, tol)?;
     }
     let pad = (hi - lo).max(DVec3::splat(within.diagonal() * 1e-6)) * 0.01;
     Some(Aabb {
@@ -125,22 +130,59 @@ pub fn framing(program: &crate::ir::Program, params: &[f64], b: &Aabb) -> crate:
     crate::scene::Camera::fitting(b, inside_points, 0.25 * cell.length(), 0.96)
 }
 
-/// Points of a 17³ grid over the box: the hull of those where F >= 0, if any.
-fn sample(points: &mut Evaluator, within: &Aabb) -> Option<(DVec3, DVec3)> {
-    let n = 16;
+/// The points of an (n + 1)³ grid over the box where F >= 0.
+fn grid(points: &mut Evaluator, within: &Aabb, n: u32) -> Vec<DVec3> {
     let cell = (within.max - within.min) / f64::from(n);
-    let mut hull: Option<(DVec3, DVec3)> = None;
+    let mut out = Vec::new();
     for i in 0..=n {
         for j in 0..=n {
             for k in 0..=n {
                 let p = within.min + DVec3::new(f64::from(i), f64::from(j), f64::from(k)) * cell;
                 if inside(points, p) {
-                    hull = Some(hull.map_or((p, p), |(l, h)| (l.min(p), h.max(p))));
+                    out.push(p);
                 }
             }
         }
     }
-    hull
+    out
+}
+
+/// From an inside point, steps towards the face (`sign` along `axis`), straight or sideways by as much,
+/// while the step lands inside and in the box, halving the step when none does: an inside point near
+/// the solid's furthest one that way, in a few hundred evaluations.
+fn climb(
+    points: &mut Evaluator,
+    within: &Aabb,
+    start: DVec3,
+    axis: usize,
+    sign: f64,
+    cell: DVec3,
+    finest: f64,
+) -> DVec3 {
+    let (a, b) = ((axis + 1) % 3, (axis + 2) % 3);
+    let mut p = start;
+    let mut h = 0.5;
+    let mut spent = 0;
+    while h * cell[axis] > finest && spent < CLIMB {
+        let mut moved = false;
+        for (da, db) in [(0.0, 0.0), (1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
+            let mut q = p;
+            q[axis] += sign * h * cell[axis];
+            q[a] += da * h * cell[a];
+            q[b] += db * h * cell[b];
+            let in_box = (0..3).all(|k| q[k] >= within.min[k] && q[k] <= within.max[k]);
+            spent += 1;
+            if in_box && inside(points, q) {
+                p = q;
+                moved = true;
+                break;
+            }
+        }
+        if !moved {
+            h *= 0.5;
+        }
+    }
+    p
 }
 
 fn inside(points: &mut Evaluator, p: DVec3) -> bool {
@@ -151,7 +193,6 @@ fn inside(points: &mut Evaluator, p: DVec3) -> bool {
 /// An upper bound of `sign·x[axis]` over the solid: the largest over the cells that may hold solid,
 /// or the first within `tol` of `reached`, the largest `sign·x[axis]` of a point known to be inside
 /// (which the search raises as it samples).
-#[allow(clippy::too_many_arguments)]
 fn extent(
     eval: &IntervalEval,
     points: &mut Evaluator,
@@ -160,7 +201,6 @@ fn extent(
     sign: f64,
     reached: &mut f64,
     tol: f64,
-    budget: usize,
 ) -> Option<f64> {
     let key = |min: DVec3, max: DVec3| if sign > 0.0 { max[axis] } else { -min[axis] };
     let mut heap = BinaryHeap::new();
@@ -178,7 +218,7 @@ fn extent(
         if f.hi < 0.0 || f.is_nan() {
             continue;
         }
-        if f.lo >= 0.0 || c.depth >= DEPTH || spent >= budget || c.key <= *reached + tol {
+        if f.lo >= 0.0 || c.depth >= DEPTH || spent >= BUDGET || c.key <= *reached + tol {
             return Some(c.key);
         }
         // The middle of the cell, and of its far face.

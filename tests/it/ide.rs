@@ -502,3 +502,43 @@ fn a_new_material_lights_the_panes_again_without_tracing_them() {
         })
     });
 }
+
+/// A model without `-- @bbox` is framed by its bounds (from the bounds thread) when it is opened and on
+/// F (fit), never after an edit: the view must not jump while the user types.
+#[test]
+fn a_model_without_a_box_is_framed_by_its_bounds_on_open_and_on_fit_only() {
+    let dir = temp_dir("bounds");
+    let model = dir.join("small.hf");
+    let ball = |x: f64| {
+        format!("ball(x[3], a[1])\n{{\n  array c[3];\n  c = [{x}, 0, 0];\n  ball = hfSphere(x, c, 0.5);\n}}\n")
+    };
+    std::fs::write(&model, ball(1.0)).unwrap();
+    let mut app = IdeApp::with_session(Some(model.clone()), None, None);
+    tick_until(&mut app, "the bounds", |a| a.framed.is_some());
+    let b = app.framed.unwrap().bbox;
+    assert!(
+        (b.min.x - 0.5).abs() < 0.05 && (b.max.x - 1.5).abs() < 0.05,
+        "{b:?}"
+    );
+    assert_eq!(
+        app.frame().0,
+        b,
+        "the view frames the bounds, not hfp's box"
+    );
+    // An edit that moves the ball keeps the view where it was.
+    let generation = |a: &IdeApp| a.shown.good.as_ref().map_or(0, |g| g.generation);
+    let before = generation(&app);
+    app.type_text(&ball(4.0));
+    tick_until(&mut app, "the edit", |a| generation(a) > before);
+    for _ in 0..20 {
+        app.tick(&egui::Context::default());
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    assert_eq!(app.frame().0, b, "an edit does not frame the model again");
+    // F frames it again, by the new bounds.
+    app.apply(Command::Fit);
+    tick_until(&mut app, "the new bounds", |a| {
+        a.framed.is_some_and(|f| (f.bbox.max.x - 4.5).abs() < 0.05)
+    });
+    assert_eq!(app.frame().0, app.framed.unwrap().bbox);
+}

@@ -415,6 +415,13 @@ fn hfi_atan(a: vec2<f32>) -> vec2<f32> {
     return hfi_rising(hf_atan(a.x), hf_atan(a.y));
 }
 
+// WGSL's pow(b, e) is exp2(e · log2 b): exp2's 3 + 2|z| ulps at z = e · log2 b, plus log2's error
+// carried through (3 ulps of it, or 2^-21 absolute for b in [0.5, 2]): 8 + 8|z| + 3|e| ulps covers both.
+fn hfi_pow_ulps(e: f32, b: f32) -> f32 {
+    let z = min(abs(e) * abs(log2(b)), 150.0);
+    return 8.0 + 8.0 * z + 3.0 * min(abs(e), 1e6);
+}
+
 // C pow for a base >= 0 (the library's), over intervals: exp(e·ln b) is bilinear in e and ln b, so its
 // extremes are at the corners.
 fn hfi_powf(b: vec2<f32>, e: vec2<f32>) -> vec2<f32> {
@@ -424,15 +431,17 @@ fn hfi_powf(b: vec2<f32>, e: vec2<f32>) -> vec2<f32> {
     if !hfi_finite(b) || !hfi_finite(e) {
         return hfi_entire();
     }
-    let n = 3.0 + 2.0 * min(max(max(abs(e.x), abs(e.y)) * max(abs(log(max(b.x, HFI_TINY))), abs(log(b.y))), 1e6), 1e6);
+    let em = max(abs(e.x), abs(e.y));
+    let n_hi = hfi_pow_ulps(em, b.y);
     if b.x > 0.0 {
         let p = vec4<f32>(pow(b.x, e.x), pow(b.x, e.y), pow(b.y, e.x), pow(b.y, e.y));
-        let r = hfi_hull4(p, n + 4.0);
+        let r = hfi_hull4(p, max(n_hi, hfi_pow_ulps(em, b.x)));
         return vec2<f32>(max(r.x, 0.0), r.y);
     }
+    // A base down to 0 with a positive exponent: 0 is the least value, and exact.
     if b.x == 0.0 && e.x > 0.0 {
         let h = select(max(pow(b.y, e.x), pow(b.y, e.y)), 0.0, b.y == 0.0);
-        return vec2<f32>(0.0, hfi_up(h, n + 4.0));
+        return vec2<f32>(0.0, hfi_up(h, n_hi));
     }
     return hfi_entire();
 }

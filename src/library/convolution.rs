@@ -262,16 +262,25 @@ fn arcterm<N: Num>(p: [N; 3], r: N, s: N, th: N) -> N {
         || two * b * ((-a * y / p1).atan() + ((a * y - (a * x + b) * th2) / p1).atan()) / p3,
         || two * b * (arc_at(a * y / p1) + arc_at(((a * x + b) * th2 - a * y) / p1)) / p3,
     );
-    // The closed form is the kernel 1/(1 + s²d²)² integrated along the arc: above 0, and at most the
-    // arc's length (radius times angle, or the angle alone for a radius below 1, whichever is more)
-    // times the kernel at the nearest point of the whole circle. f1 divides by x, so a box that crosses
-    // x = 0, however far from the arc, leaves an interval only this can bound.
-    (f1 + f2).within(|| {
-        let rho = (sq(x) + sq(y)).sqrt();
-        let k = one + sq(s) * (sq(rho - r) + sq(z));
-        let len = N::select(r.gt(one), r, one) * th.abs();
-        (N::lit(0.0), len / sq(k))
-    })
+    // The closed form is the kernel 1/(1 + s²d²)² integrated along the arc: above 0, at most the arc's
+    // length (radius times angle, or the angle alone for a radius below 1, whichever is more) times the
+    // kernel at the nearest point of the whole circle, and at most the integral over the whole circle:
+    // with d² = dmin² + 4ρr·sin²(Δ/2), k = 1 + s²·dmin² and m = 4s²ρr, that is r·π(2k + m)/(k(k + m))^1.5
+    // (near the circle, about π/(2s), what a line gives). f1 divides by x, so a box that crosses x = 0,
+    // however far from the arc, leaves an interval only these can bound.
+    let rho = || (sq(x) + sq(y)).sqrt();
+    let k = |rho: N| one + sq(s) * (sq(rho - r) + sq(z));
+    (f1 + f2)
+        .within(|| {
+            let len = N::select(r.gt(one), r, one) * th.abs();
+            (N::lit(0.0), len / sq(k(rho())))
+        })
+        .within(|| {
+            let (rho, pi) = (rho(), N::lit(std::f64::consts::PI));
+            let (k, m) = (k(rho), N::lit(4.0) * sq(s) * rho * r);
+            let q = k * (k + m);
+            (N::lit(0.0), r.abs() * pi * (two * k + m) / (q * q.sqrt()))
+        })
 }
 
 /// hfConvArc(x, center, radius, theta, axis, angle, S, T): arc n has centre `center[3n..]`, radius

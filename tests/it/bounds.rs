@@ -59,7 +59,7 @@ fn bounds_hold_every_inside_point() {
 /// 96³ grid over the bounds finds inside (which is itself at most the true extent), and holding every
 /// hit of a reference render of the example in its own box.
 #[test]
-#[ignore = "issue 12, open: convolution.hf (the arc's interval) is 41% over along y and 100% along z, rabbit.hf (blended ellipsoids) 20% along y; every other example holds"]
+#[ignore = "issue 12, open: convolution.hf is 17% over along y and 100% along z (its intervals), rabbit.hf (blended ellipsoids) 20% along y; every other example holds"]
 fn bounds_are_within_a_tenth_of_the_extent_and_hold_every_hit() {
     use hypercast::cpu_render;
     use hypercast::scene::{self, Camera, Settings};

@@ -564,3 +564,59 @@ fn a_new_look_is_shaded_again_without_tracing_again() {
         assert!(gpu.reshade(first, &moved).is_err(), "{backend}");
     }
 }
+
+/// Robust mode against the CPU reference (8 samples per pixel footprint), beside general mode: on every
+/// example, corpus and tour model whose functions all have an interval form, it misclassifies (hit
+/// against miss, away from silhouettes) at most as many pixels as general mode does, give or take 0.5%
+/// of the image, at 64² on Vulkan.
+#[test]
+fn robust_mode_agrees_with_the_reference_at_least_as_well_as_general_mode() {
+    let gpus = common::gpus();
+    let Some((_, gpu)) = gpus.first() else {
+        return;
+    };
+    let size = 64;
+    let mut paths = corpus_and_examples();
+    if let Some(shared) = common::shared_dir() {
+        paths.extend(common::hf_files(&shared.join("hyperfun/tour")));
+    }
+    let (mut failures, mut compared) = (Vec::new(), 0);
+    for path in paths {
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let Some(program) = compile(&text, &Options::default()).program else {
+            continue;
+        };
+        if hypercast::eval::interval::without_interval_form(&program).is_some() {
+            continue;
+        }
+        let s = settings_for(&text, &program, size);
+        let tape = Tape::new(
+            &program,
+            &EvalOptions {
+                loop_cap: s.loop_cap,
+            },
+        );
+        let reference = cpu_render::render(&tape, &s, 8);
+        let near = near_silhouette(&reference.depth, size as usize, size as usize);
+        let pipeline = gpu.pipeline(&wgsl::generate(&program)).unwrap();
+        let wrong = |mode| {
+            let f = hypercast::shot::render_mode(gpu, &pipeline, &program, &s, mode, 1)
+                .unwrap()
+                .frame;
+            (0..f.depth.len())
+                .filter(|&k| !near[k] && f.depth[k].is_finite() != reference.depth[k].is_finite())
+                .count()
+        };
+        let (general, robust) = (wrong(Mode::General), wrong(Mode::Robust));
+        eprintln!("{name}: misclassified pixels: general {general}, robust {robust}");
+        compared += 1;
+        if robust > general + (size * size) as usize / 200 {
+            failures.push(format!(
+                "{name}: robust mode misclassifies {robust} pixels, general mode {general}"
+            ));
+        }
+    }
+    assert!(compared > 20, "{compared}");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -68,7 +68,8 @@ enum Command {
     Render(Box<RenderArgs>),
     /// Measure front-end and evaluator speed on a model.
     Bench {
-        file: PathBuf,
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
         #[arg(long)]
         object: Option<String>,
         /// Points to evaluate on one thread.
@@ -77,6 +78,16 @@ enum Command {
         /// Repetitions of parse + sema; the median is reported.
         #[arg(long, default_value_t = 200)]
         runs: usize,
+        /// Render the models in these modes instead (e.g. `general,robust`) and print a Markdown table of
+        /// frame time and evaluations per pixel, each mode beside the first.
+        #[arg(long)]
+        modes: Option<String>,
+        /// The rendered image's side, with `--modes`.
+        #[arg(long, default_value_t = 256)]
+        size: u32,
+        /// Frames per mode (the median is reported), with `--modes`.
+        #[arg(long, default_value_t = 3)]
+        frames: u32,
     },
 }
 
@@ -301,20 +312,32 @@ fn run(cli: Cli) -> Result<ExitCode> {
         }
         Some(Command::Render(args)) => render::render(&args),
         Some(Command::Bench {
-            file,
+            files,
             object,
             points,
             runs,
+            modes,
+            size,
+            frames,
         }) => {
-            let text = read_model(&file)?;
-            let options = Options { object };
-            bench(
-                &file.display().to_string(),
-                &text,
-                &options,
-                points,
-                runs.max(1),
-            )
+            if let Some(modes) = modes {
+                return render::bench(&files, &modes, size, frames);
+            }
+            let mut code = ExitCode::SUCCESS;
+            for file in files {
+                let text = read_model(&file)?;
+                let options = Options {
+                    object: object.clone(),
+                };
+                code = bench(
+                    &file.display().to_string(),
+                    &text,
+                    &options,
+                    points,
+                    runs.max(1),
+                )?;
+            }
+            Ok(code)
         }
     }
 }

@@ -205,6 +205,88 @@ fn json_string(s: &str) -> String {
     o
 }
 
+/// `hypercast bench --modes`: each model rendered at `size`² in every mode, as `render` would with no
+/// other flags, and a Markdown table of the median frame time and the evaluations per pixel, each mode
+/// beside the first (the ratio of frame times).
+pub fn bench(
+    files: &[std::path::PathBuf],
+    modes: &str,
+    size: u32,
+    frames: u32,
+) -> Result<ExitCode> {
+    #[derive(clap::Parser)]
+    struct Flags {
+        #[command(flatten)]
+        args: RenderArgs,
+    }
+    use clap::Parser as _;
+    let modes = modes
+        .split(',')
+        .map(|m| Mode::parse(m).ok_or_else(|| anyhow!("--modes: `{}` is not a mode", m.trim())))
+        .collect::<Result<Vec<Mode>>>()?;
+    let gpu = Gpu::new()?;
+    let mut head = vec!["model".to_string()];
+    for (i, m) in modes.iter().enumerate() {
+        head.push(format!("{} ms", m.name()));
+        head.push(format!("{} evals/px", m.name()));
+        if *m == Mode::Robust {
+            head.push("of them interval".into());
+        }
+        if i > 0 {
+            head.push(format!("{} / {}", m.name(), modes[0].name()));
+        }
+    }
+    println!("| {} |", head.join(" | "));
+    println!("|{}", "---|".repeat(head.len()));
+    for file in files {
+        let name = file.display().to_string();
+        let text = read_model(file)?;
+        let program = load_program(file, None)?;
+        let size_flag = format!("{size}x{size}");
+        let flags = Flags::try_parse_from([
+            std::ffi::OsStr::new("bench"),
+            file.as_os_str(),
+            "-o".as_ref(),
+            "-".as_ref(),
+            "--size".as_ref(),
+            size_flag.as_ref(),
+        ])?;
+        let s = settings(&flags.args, &text, Some(&program))?;
+        let pipeline = gpu
+            .pipeline(&wgsl::generate(&program))
+            .map_err(|e| anyhow!("{name}: {e}"))?;
+        let mut row = vec![file
+            .file_name()
+            .map_or(name.clone(), |n| n.to_string_lossy().into_owned())];
+        let mut first_ms = None;
+        for m in &modes {
+            match shot::render_mode(&gpu, &pipeline, &program, &s, *m, frames.max(1)) {
+                Ok(p) => {
+                    let ms = p.frame.median_frame_ms() + p.cpu_roots_ms.unwrap_or(0.0);
+                    row.push(format!("{ms:.1}"));
+                    row.push(format!("{:.1}", p.frame.mean_evals()));
+                    if *m == Mode::Robust {
+                        row.push(format!("{:.1}", p.frame.mean_interval_evals()));
+                    }
+                    match first_ms {
+                        None => first_ms = Some(ms),
+                        Some(f) => row.push(format!("{:.2}", ms / f)),
+                    }
+                }
+                Err(e) => {
+                    eprintln!("{name}: {} mode: {e}", m.name());
+                    let cells =
+                        2 + usize::from(*m == Mode::Robust) + usize::from(first_ms.is_some());
+                    row.extend(std::iter::repeat_n("–".to_string(), cells));
+                    first_ms.get_or_insert(f64::NAN);
+                }
+            }
+        }
+        println!("| {} |", row.join(" | "));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
 pub fn render(args: &RenderArgs) -> Result<ExitCode> {
     let text = read_model(&args.file)?;
     let program = load_program(&args.file, args.object.clone())?;

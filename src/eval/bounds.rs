@@ -103,7 +103,7 @@ pub fn of(program: &crate::ir::Program, params: &[f64], within: &Aabb) -> Option
     tight(&eval, &mut points, within)
 }
 
-/// The default view of `program` in the box `b` (its bounds): [`Camera::fitting`] the points of a 24³
+/// The default view of `program` in the box `b` (its bounds): [`Camera::fitting`] the points of a 32³
 /// grid over the box where F >= 0, each widened by a quarter of a cell (the view keeps 4% more), so that the model rather than its box fills
 /// the view (a round model in a tight box leaves its corners empty). `Camera::framing(b)` where no grid
 /// point is inside.
@@ -111,7 +111,7 @@ pub fn framing(program: &crate::ir::Program, params: &[f64], b: &Aabb) -> crate:
     let tape = Tape::new(program, &super::EvalOptions::default());
     let mut points = Evaluator::new(&tape);
     points.set_params(params);
-    let n = 24;
+    let n = 32;
     let cell = (b.max - b.min) / f64::from(n);
     let mut inside_points = Vec::new();
     for i in 0..=n {

@@ -258,3 +258,48 @@ fn panes_side_by_side_with_metadata() {
     ]);
     assert!(String::from_utf8_lossy(&o.stderr).contains("`sideways` is not a mode"));
 }
+
+/// `bench --modes` renders each model in each mode and prints one Markdown row per model: frame times,
+/// evaluations per pixel (interval ones apart for robust mode) and the ratio to the first mode.
+#[test]
+fn bench_compares_modes_in_a_table() {
+    if common::gpus().is_empty() {
+        return;
+    }
+    let torus = common::examples_dir().join("torus.hf");
+    let out = hypercast(&[
+        "bench",
+        "--modes",
+        "general,robust",
+        "--size",
+        "32",
+        "--frames",
+        "1",
+        torus.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(
+        lines[0],
+        "| model | general ms | general evals/px | robust ms | robust evals/px | of them interval | robust / general |"
+    );
+    let cells: Vec<&str> = lines[2]
+        .trim_matches('|')
+        .split('|')
+        .map(str::trim)
+        .collect();
+    assert_eq!(cells[0], "torus.hf");
+    let numbers: Vec<f64> = cells[1..].iter().map(|c| c.parse().unwrap()).collect();
+    assert!(numbers.iter().all(|v| *v > 0.0), "{text}");
+    // Robust mode's interval evaluations are among its evaluations.
+    assert!(numbers[4] <= numbers[3], "{text}");
+    // A mode that is not one is an error.
+    let bad = hypercast(&["bench", "--modes", "fast", torus.to_str().unwrap()]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("`fast` is not a mode"));
+}

@@ -557,31 +557,18 @@ fn hfi_mod(a: vec2<f32>, b: vec2<f32>) -> vec2<f32> {
     return vec2<f32>(select(-m, 0.0, x.x >= 0.0), select(m, 0.0, x.y <= 0.0));
 }
 
-// `a > b ? a : b` (and `<` for min): a NaN b gives b, a NaN a gives b.
+// `a > b ? a : b` (and `<` for min) gives b where either is NaN: b, where a or b is NaN for certain or
+// b may be NaN.
+fn hfi_gives_b(a: vec2<f32>, b: vec2<f32>) -> bool {
+    return hfi_is_nan(a) || hfi_is_nan(b) || hfi_is_entire(b);
+}
+
 fn hfi_max(a: vec2<f32>, b: vec2<f32>) -> vec2<f32> {
-    if hfi_is_nan(b) {
-        return b;
-    }
-    if hfi_is_nan(a) {
-        return b;
-    }
-    if hfi_is_entire(b) {
-        return b;
-    }
-    return vec2<f32>(max(a.x, b.x), max(a.y, b.y));
+    return select(vec2<f32>(max(a.x, b.x), max(a.y, b.y)), b, hfi_gives_b(a, b));
 }
 
 fn hfi_min(a: vec2<f32>, b: vec2<f32>) -> vec2<f32> {
-    if hfi_is_nan(b) {
-        return b;
-    }
-    if hfi_is_nan(a) {
-        return b;
-    }
-    if hfi_is_entire(b) {
-        return b;
-    }
-    return vec2<f32>(min(a.x, b.x), min(a.y, b.y));
+    return select(vec2<f32>(min(a.x, b.x), min(a.y, b.y)), b, hfi_gives_b(a, b));
 }
 
 fn hfi_atan2(a: vec2<f32>, b: vec2<f32>) -> vec2<f32> {

@@ -525,6 +525,18 @@ fn bench(
         "eval             {points} points in {eval_s:.3} s on one thread ({:.1} ns/point; checksum {checksum:.6e})",
         eval_s * 1e9 / points.max(1) as f64
     );
+    // What `render` and the IDE compute for a model without a box (goal: 50 ms for an example).
+    let within = crate::scene::directives(text)
+        .ok()
+        .and_then(|d| d.bbox)
+        .unwrap_or_default();
+    let t = Instant::now();
+    let b = crate::eval::bounds::of(&program, &[], &within);
+    let bounds_ms = t.elapsed().as_secs_f64() * 1e3;
+    println!(
+        "bounds           {bounds_ms:.1} ms ({})",
+        b.map_or("no solid found".to_string(), |b| format!("{b:?}"))
+    );
     Ok(ExitCode::SUCCESS)
 }
 

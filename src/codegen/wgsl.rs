@@ -439,7 +439,13 @@ impl FnEmitter<'_, '_> {
                 }
                 StmtKind::SetElem(arr, i, e) => {
                     let slot = self.const_slot(*arr, *i);
-                    let i = self.index(*i);
+                    // A number index is resolved here: not a number of the model's text, which
+                    // both forms must visit in the same order to share the lifted ones.
+                    let i = if slot.is_none() {
+                        self.index(*i)
+                    } else {
+                        String::new()
+                    };
                     let v = self.expr(*e);
                     let (b, l) = self.arr(*arr);
                     let mem = self.e.mem();

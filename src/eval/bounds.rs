@@ -103,27 +103,17 @@ pub fn of(program: &crate::ir::Program, params: &[f64], within: &Aabb) -> Option
     tight(&eval, &mut points, within)
 }
 
-/// The default view of `program` in the box `b` (its bounds): [`Camera::fitting`] the points of a 32³
-/// grid over the box where F >= 0, each widened by a quarter of a cell (the view keeps 4% more), so that the model rather than its box fills
-/// the view (a round model in a tight box leaves its corners empty). `Camera::framing(b)` where no grid
-/// point is inside.
+/// The default view of `program` in the box `b` (its bounds): [`Camera::fitting`] the points of a 33³
+/// grid over the box where F >= 0, each widened by a quarter of a cell (the view keeps 4% more), so
+/// that the model rather than its box fills the view (a round model in a tight box leaves its corners
+/// empty). `Camera::framing(b)` where no grid point is inside.
 pub fn framing(program: &crate::ir::Program, params: &[f64], b: &Aabb) -> crate::scene::Camera {
     let tape = Tape::new(program, &super::EvalOptions::default());
     let mut points = Evaluator::new(&tape);
     points.set_params(params);
     let n = 32;
     let cell = (b.max - b.min) / f64::from(n);
-    let mut inside_points = Vec::new();
-    for i in 0..=n {
-        for j in 0..=n {
-            for k in 0..=n {
-                let p = b.min + DVec3::new(f64::from(i), f64::from(j), f64::from(k)) * cell;
-                if inside(&mut points, p) {
-                    inside_points.push(p);
-                }
-            }
-        }
-    }
+    let inside_points = grid(&mut points, b, n);
     if inside_points.is_empty() {
         return crate::scene::Camera::framing(b);
     }

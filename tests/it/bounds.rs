@@ -56,13 +56,10 @@ fn bounds_hold_every_inside_point() {
 }
 
 /// The bounds against the extent F >= 0 really has: at most 10% more along each axis than what a
-/// 96³ grid over the bounds finds inside (which is itself at most the true extent), and holding every
-/// hit of a reference render of the example in its own box.
+/// 96³ grid over the bounds finds inside (which is itself at most the true extent).
 #[test]
 #[ignore = "issue 12, open: convolution.hf is 17% over along y and 100% along z (its intervals), rabbit.hf (blended ellipsoids) 20% along y; every other example holds"]
-fn bounds_are_within_a_tenth_of_the_extent_and_hold_every_hit() {
-    use hypercast::cpu_render;
-    use hypercast::scene::{self, Camera, Settings};
+fn bounds_are_within_a_tenth_of_the_extent() {
     let mut failures = Vec::new();
     for path in common::hf_files(&common::examples_dir()) {
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
@@ -95,6 +92,22 @@ fn bounds_are_within_a_tenth_of_the_extent_and_hold_every_hit() {
                 ));
             }
         }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// The bounds hold every hit of a reference render of each example in its own box and view.
+#[test]
+fn bounds_hold_every_hit_of_the_reference() {
+    use hypercast::cpu_render;
+    use hypercast::scene::{self, Camera, Settings};
+    let mut failures = Vec::new();
+    for path in common::hf_files(&common::examples_dir()) {
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let program = compile(&text, &Options::default()).program.unwrap();
+        let b = bounds::of(&program, &[], &Aabb::default()).expect("a solid in the box");
+        let tape = Tape::new(&program, &EvalOptions::default());
         // Every hit of the reference render in the model's own box and view.
         let d = scene::directives(&text).unwrap();
         let bbox = d.bbox.unwrap();

@@ -57,6 +57,26 @@ fn settings_for(text: &str, program: &Program, size: u32) -> Settings {
     Settings::new(size, size, bbox, camera)
 }
 
+/// The settings of a `size`² render, the CPU reference at `oversample` samples per interval, and which
+/// of its pixels are near a silhouette.
+fn reference(
+    text: &str,
+    program: &Program,
+    size: u32,
+    oversample: u32,
+) -> (Settings, cpu_render::CpuFrame, Vec<bool>) {
+    let s = settings_for(text, program, size);
+    let tape = Tape::new(
+        program,
+        &EvalOptions {
+            loop_cap: s.loop_cap,
+        },
+    );
+    let frame = cpu_render::render(&tape, &s, oversample);
+    let near = near_silhouette(&frame.depth, size as usize, size as usize);
+    (s, frame, near)
+}
+
 fn corpus_and_examples() -> Vec<PathBuf> {
     let mut v = common::hf_files(&common::examples_dir());
     if let Some(shared) = common::shared_dir() {
@@ -105,15 +125,7 @@ fn gpu_depth_agrees_with_the_cpu_reference_on_every_model() {
         let Some(program) = compile(&text, &Options::default()).program else {
             continue;
         };
-        let s = settings_for(&text, &program, size);
-        let tape = Tape::new(
-            &program,
-            &EvalOptions {
-                loop_cap: s.loop_cap,
-            },
-        );
-        let reference = cpu_render::render(&tape, &s, 4);
-        let near = near_silhouette(&reference.depth, size as usize, size as usize);
+        let (s, reference, near) = reference(&text, &program, size, 4);
         let model = wgsl::generate(&program);
         let diag = s.bbox.diagonal();
         for (backend, gpu) in &gpus {
@@ -590,15 +602,7 @@ fn robust_mode_agrees_with_the_reference_at_least_as_well_as_general_mode() {
         if hypercast::eval::interval::without_interval_form(&program).is_some() {
             continue;
         }
-        let s = settings_for(&text, &program, size);
-        let tape = Tape::new(
-            &program,
-            &EvalOptions {
-                loop_cap: s.loop_cap,
-            },
-        );
-        let reference = cpu_render::render(&tape, &s, 8);
-        let near = near_silhouette(&reference.depth, size as usize, size as usize);
+        let (s, reference, near) = reference(&text, &program, size, 8);
         let pipeline = gpu.pipeline(&wgsl::generate(&program)).unwrap();
         let wrong = |mode| {
             let f = hypercast::shot::render_mode(gpu, &pipeline, &program, &s, mode, 1)

@@ -154,6 +154,40 @@ fn lifted_numbers_leave_one_shader_per_shape() {
         base.source,
         "a changed operation is another shape"
     );
+    // The interval form reads the very numbers the point form lifted, in the same order, even where
+    // an element is written at a number index (`s[2] = ...`: that number is an index, not lifted).
+    let reads = |src: &str, pat: &str| -> Vec<u32> {
+        src.match_indices(pat)
+            .filter_map(|(i, _)| {
+                let rest = &src[i + pat.len()..];
+                rest[..rest.find('u')?].parse().ok()
+            })
+            .collect()
+    };
+    for path in models() {
+        for (object, program) in programs(&path) {
+            let Some(m) = wgsl::generate_lifted(&program) else {
+                continue;
+            };
+            let (point, interval) = m.source.split_at(m.source.find("fn hfi_obj").unwrap());
+            let point_reads = reads(point, "hf_k(");
+            let mut each = point_reads.clone();
+            each.sort_unstable();
+            let want: Vec<u32> = (0..m.constants.len() as u32).collect();
+            assert_eq!(each, want, "{} {object}", path.display());
+            // The same numbers at the same places of the text: the interval form's reads, in text
+            // order, are the point form's, but for a comparison's interval naming each operand twice
+            // (`hfi_cmp(hfi_lt(a, b), a, b)`) and a twin's call, which gives up without its arguments.
+            let mut interval_reads = reads(interval, "hfi_k(hf_k(");
+            interval_reads.dedup();
+            let mut rest = point_reads.iter();
+            assert!(
+                interval_reads.iter().all(|k| rest.any(|p| p == k)),
+                "{} {object}: {interval_reads:?} is not in {point_reads:?}",
+                path.display()
+            );
+        }
+    }
     // No number in the text: nothing to lift.
     let none = compile("m(x[3], a[1]) { m = x[1]; }", &Options::default())
         .program

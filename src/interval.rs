@@ -99,13 +99,22 @@ impl Interval {
         }
     }
 
-    /// The smallest interval holding all of `vals`, one ulp wider each way (the whole line if one is NaN).
+    /// The smallest interval holding all of `vals`, `ulps` wider each way (the whole line if one is
+    /// NaN). One pass of plain comparisons: every interval product comes through here, and it was the
+    /// bounds search's hottest function with three passes and NaN-aware `min`/`max`.
     fn hull_of(vals: &[f64], ulps: u32) -> Interval {
-        if vals.iter().any(|v| v.is_nan()) {
-            return Interval::ENTIRE;
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for &v in vals {
+            if v.is_nan() {
+                return Interval::ENTIRE;
+            }
+            if v < lo {
+                lo = v;
+            }
+            if v > hi {
+                hi = v;
+            }
         }
-        let lo = vals.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         Interval::widened(lo, hi, ulps)
     }
 

@@ -446,9 +446,12 @@ fn hfi_powf(b: vec2<f32>, e: vec2<f32>) -> vec2<f32> {
     return hfi_entire();
 }
 
+// The language's `&`, `|` and `\`, and the library's R-intersection with ALPHA = 0 (trace's `r_int`).
 // The cancellation-free R-functions of the prelude (hf_inter) are monotone in both arguments: the range is
 // the value at the two corners. All their terms have one sign, so each end is good to 10 of its own ulps.
-fn hfi_inter_finite(l: vec2<f32>, r: vec2<f32>) -> vec2<f32> {
+// An infinite operand gives the whole line: NaN for the language's `&`, and a superset of the f64
+// library's IEEE values for its R-intersection.
+fn hfi_inter(l: vec2<f32>, r: vec2<f32>) -> vec2<f32> {
     if hfi_is_nan(l) || hfi_is_nan(r) {
         return hfi_nan();
     }
@@ -458,23 +461,12 @@ fn hfi_inter_finite(l: vec2<f32>, r: vec2<f32>) -> vec2<f32> {
     return hfi_out(hf_inter(l.x, r.x), hf_inter(l.y, r.y), 10.0);
 }
 
-// The language's `&`, `|` and `\`.
-fn hfi_inter(l: vec2<f32>, r: vec2<f32>) -> vec2<f32> {
-    return hfi_inter_finite(l, r);
-}
-
 fn hfi_union(l: vec2<f32>, r: vec2<f32>) -> vec2<f32> {
-    return hfi_neg(hfi_inter_finite(hfi_neg(l), hfi_neg(r)));
+    return hfi_neg(hfi_inter(hfi_neg(l), hfi_neg(r)));
 }
 
 fn hfi_diff(l: vec2<f32>, r: vec2<f32>) -> vec2<f32> {
-    return hfi_inter_finite(l, hfi_neg(r));
-}
-
-// The library's R-intersection with ALPHA = 0 (an infinite operand: the whole line, a superset of the
-// f64 library's IEEE values).
-fn hfi_r_int(p: vec2<f32>, q: vec2<f32>) -> vec2<f32> {
-    return hfi_inter_finite(p, q);
+    return hfi_inter(l, hfi_neg(r));
 }
 
 // b^n for an integer n >= 0, as the prelude's product, with the sign cases of even and odd powers.

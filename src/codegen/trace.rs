@@ -433,7 +433,8 @@ impl Num for Val {
     /// operands.
     fn r_int(p: Val, q: Val) -> Val {
         if interval() {
-            return Val(emit(format!("hfi_r_int({}, {})", p.0, q.0)));
+            // The interval prelude's one R-intersection serves the language's `&` and this.
+            return Val(emit(format!("hfi_inter({}, {})", p.0, q.0)));
         }
         need("hf_lib_r_int");
         Val(emit(format!("hf_lib_r_int({}, {})", p.0, q.0)))

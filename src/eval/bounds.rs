@@ -57,7 +57,7 @@ impl Ord for Cell {
 
 /// The bounds of the solid within `within`, padded by 1% of their size on each side (and never past
 /// `within`), or `None` where the interval evaluator finds no point that may be inside.
-pub fn tight(eval: &IntervalEval, points: &mut Evaluator, within: &Aabb) -> Option<Aabb> {
+fn tight(eval: &IntervalEval, points: &mut Evaluator, within: &Aabb) -> Option<Aabb> {
     let n = 16;
     let cell = (within.max - within.min) / f64::from(n);
     let inside_points = grid(points, within, n);

@@ -5,6 +5,7 @@ use glam::DVec3;
 use hypercast::eval::bounds;
 use hypercast::eval::{EvalOptions, Evaluator, Tape};
 use hypercast::hyperfun::{compile, Options};
+use hypercast::ir::Program;
 use hypercast::scene::Aabb;
 
 /// Our examples without their `-- @bbox` and `-- @camera` lines, as a new user types a model.
@@ -55,17 +56,27 @@ fn bounds_hold_every_inside_point() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
+/// Each example (name, text, program) with its bounds in hfp's box.
+fn examples_with_bounds() -> Vec<(String, String, Program, Aabb)> {
+    common::hf_files(&common::examples_dir())
+        .into_iter()
+        .map(|path| {
+            let name = path.file_name().unwrap().to_string_lossy().into_owned();
+            let text = std::fs::read_to_string(&path).unwrap();
+            let program = compile(&text, &Options::default()).program.unwrap();
+            let b = bounds::of(&program, &[], &Aabb::default()).expect("a solid in the box");
+            (name, text, program, b)
+        })
+        .collect()
+}
+
 /// The bounds against the extent F >= 0 really has: at most 10% more along each axis than what a
 /// 96³ grid over the bounds finds inside (which is itself at most the true extent).
 #[test]
 #[ignore = "issue 12, open: convolution.hf is 17% over along y and 100% along z (its intervals), rabbit.hf (blended ellipsoids) 20% along y; every other example holds"]
 fn bounds_are_within_a_tenth_of_the_extent() {
     let mut failures = Vec::new();
-    for path in common::hf_files(&common::examples_dir()) {
-        let name = path.file_name().unwrap().to_string_lossy().into_owned();
-        let text = std::fs::read_to_string(&path).unwrap();
-        let program = compile(&text, &Options::default()).program.unwrap();
-        let b = bounds::of(&program, &[], &Aabb::default()).expect("a solid in the box");
+    for (name, _, program, b) in examples_with_bounds() {
         let tape = Tape::new(&program, &EvalOptions::default());
         let mut ev = Evaluator::new(&tape);
         let n = 96;
@@ -102,11 +113,7 @@ fn bounds_hold_every_hit_of_the_reference() {
     use hypercast::cpu_render;
     use hypercast::scene::{self, Camera, Settings};
     let mut failures = Vec::new();
-    for path in common::hf_files(&common::examples_dir()) {
-        let name = path.file_name().unwrap().to_string_lossy().into_owned();
-        let text = std::fs::read_to_string(&path).unwrap();
-        let program = compile(&text, &Options::default()).program.unwrap();
-        let b = bounds::of(&program, &[], &Aabb::default()).expect("a solid in the box");
+    for (name, text, program, b) in examples_with_bounds() {
         let tape = Tape::new(&program, &EvalOptions::default());
         // Every hit of the reference render in the model's own box and view.
         let d = scene::directives(&text).unwrap();

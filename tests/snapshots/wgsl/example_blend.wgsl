@@ -257,7 +257,7 @@ fn hfi_blend_uni(p0: vec2<f32>, p1: vec2<f32>, p2: vec2<f32>, p3: vec2<f32>, p4:
     let v7 = hfi_div(p2, v6);
     let v8 = hfi_neg(p1);
     let v9 = hfi_neg(p0);
-    let v10 = hfi_r_int(v8, v9);
+    let v10 = hfi_inter(v8, v9);
     let v11 = hfi_neg(v10);
     let v12 = hfi_add(v11, v7);
     return v12;

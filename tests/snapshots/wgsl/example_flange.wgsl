@@ -195,8 +195,8 @@ fn hfi_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>, p3: vec2
     let v24 = hfi_add(v14, p4);
     let v25 = hfi_sub(v24, v4);
     let v26 = hfi_mul(v23, v25);
-    let v27 = hfi_r_int(v18, v22);
-    let v28 = hfi_r_int(v27, v26);
+    let v27 = hfi_inter(v18, v22);
+    let v28 = hfi_inter(v27, v26);
     let v29 = hfi_select(v11, v28, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
     return v29;
 }

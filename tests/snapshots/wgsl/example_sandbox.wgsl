@@ -559,8 +559,8 @@ fn hfi_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>, p3: vec2
     let v24 = hfi_add(v14, p4);
     let v25 = hfi_sub(v24, v4);
     let v26 = hfi_mul(v23, v25);
-    let v27 = hfi_r_int(v18, v22);
-    let v28 = hfi_r_int(v27, v26);
+    let v27 = hfi_inter(v18, v22);
+    let v28 = hfi_inter(v27, v26);
     let v29 = hfi_select(v11, v28, vec2<f32>((-1111111200000.0), (-1111111100000.0)));
     return v29;
 }
@@ -575,7 +575,7 @@ fn hfi_blend_uni(p0: vec2<f32>, p1: vec2<f32>, p2: vec2<f32>, p3: vec2<f32>, p4:
     let v7 = hfi_div(p2, v6);
     let v8 = hfi_neg(p1);
     let v9 = hfi_neg(p0);
-    let v10 = hfi_r_int(v8, v9);
+    let v10 = hfi_inter(v8, v9);
     let v11 = hfi_neg(v10);
     let v12 = hfi_add(v11, v7);
     return v12;

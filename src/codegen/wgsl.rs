@@ -330,20 +330,9 @@ impl Emitter<'_> {
 /// with `var`s, 16 ms with `let`s).
 fn single_assigned(o: &ir::Object) -> Vec<bool> {
     fn reads(o: &ir::Object, id: ExprId, out: &mut Vec<u32>) {
-        match o.expr(id) {
-            Expr::Const(_) | Expr::Object(..) => {}
-            Expr::Scalar(v) => out.push(*v),
-            Expr::Elem(_, e) | Expr::Neg(e) | Expr::Not(e) => reads(o, *e, out),
-            Expr::Binary(_, l, r) | Expr::Compare(_, l, r) | Expr::And(l, r) | Expr::Or(l, r) => {
-                reads(o, *l, out);
-                reads(o, *r, out);
-            }
-            Expr::Call(_, args) => {
-                for a in args {
-                    if let Arg::Real(e) = a {
-                        reads(o, *e, out);
-                    }
-                }
+        for e in o.eval_order(id, |_| false) {
+            if let Expr::Scalar(v) = o.expr(e) {
+                out.push(*v);
             }
         }
     }
@@ -619,8 +608,25 @@ impl FnEmitter<'_, '_> {
 
     /// Emits the `let`s for an expression and returns the WGSL expression (a temporary, a variable or a
     /// literal) holding its value.
-    fn expr(&mut self, id: ExprId) -> String {
+    fn expr(&mut self, root: ExprId) -> String {
         let iv = self.iv();
+        // An element at a number index reads its slot: the index is not visited as a number.
+        let order = self.o.eval_order(
+            root,
+            |id| matches!(self.o.expr(id), Expr::Elem(a, i) if self.const_slot(*a, *i).is_some()),
+        );
+        let mut done: Vec<String> = Vec::new();
+        for id in order {
+            let v = self.node(id, iv, &mut done);
+            done.push(v);
+        }
+        done.pop().expect("the root comes last")
+    }
+
+    /// One node of [`Self::expr`]'s walk; its operands' values are on top of `done`, the leftmost on
+    /// top (see [`ir::Object::eval_order`]).
+    fn node(&mut self, id: ExprId, iv: bool, done: &mut Vec<String>) -> String {
+        let mut pop = || done.pop().expect("operands come first");
         match self.o.expr(id) {
             Expr::Const(v) => self.e.number(*v),
             Expr::Scalar(v) => self.var(*v),
@@ -628,7 +634,7 @@ impl FnEmitter<'_, '_> {
                 Some(Some(k)) => self.temp(id, format!("{}[{k}u]", self.e.mem())),
                 Some(None) => self.temp(id, self.e.nan().to_string()),
                 None => {
-                    let i = self.index(*i);
+                    let i = pop();
                     let (b, l) = self.arr(*a);
                     if iv {
                         self.temp(id, format!("hfi_elem({b}u, {l}u, {i})"))
@@ -637,8 +643,8 @@ impl FnEmitter<'_, '_> {
                     }
                 }
             },
-            Expr::Neg(e) => {
-                let a = self.expr(*e);
+            Expr::Neg(_) => {
+                let a = pop();
                 self.temp(
                     id,
                     if iv {
@@ -648,9 +654,8 @@ impl FnEmitter<'_, '_> {
                     },
                 )
             }
-            Expr::Binary(op, l, r) => {
-                let b = self.expr(*r);
-                let a = self.expr(*l);
+            Expr::Binary(op, ..) => {
+                let (a, b) = (pop(), pop());
                 let v = if iv {
                     interval_binary(*op, &a, &b)
                 } else {
@@ -667,9 +672,8 @@ impl FnEmitter<'_, '_> {
                 };
                 self.temp(id, v)
             }
-            Expr::Compare(op, l, r) => {
-                let b = self.expr(*r);
-                let a = self.expr(*l);
+            Expr::Compare(op, ..) => {
+                let (a, b) = (pop(), pop());
                 let v = if iv {
                     let c = match op {
                         CmpOp::Lt => format!("hfi_lt({a}, {b})"),
@@ -692,10 +696,9 @@ impl FnEmitter<'_, '_> {
                 };
                 self.temp(id, v)
             }
-            Expr::And(l, r) | Expr::Or(l, r) => {
+            Expr::And(..) | Expr::Or(..) => {
                 let and = matches!(self.o.expr(id), Expr::And(..));
-                let b = self.expr(*r);
-                let a = self.expr(*l);
+                let (a, b) = (pop(), pop());
                 let v = match (iv, and) {
                     (true, true) => format!("hfi_value(hfi_and(hfi_truth({a}), hfi_truth({b})))"),
                     (true, false) => format!("hfi_value(hfi_or(hfi_truth({a}), hfi_truth({b})))"),
@@ -704,8 +707,8 @@ impl FnEmitter<'_, '_> {
                 };
                 self.temp(id, v)
             }
-            Expr::Not(e) => {
-                let a = self.expr(*e);
+            Expr::Not(_) => {
+                let a = pop();
                 let v = if iv {
                     format!("hfi_value(hfi_not(hfi_truth({a})))")
                 } else {
@@ -714,17 +717,18 @@ impl FnEmitter<'_, '_> {
                 self.temp(id, v)
             }
             Expr::Call(f, args) => {
-                let mut vals = vec![String::new(); args.len()];
-                for (i, a) in args.iter().enumerate().rev() {
-                    vals[i] = match a {
-                        Arg::Real(e) => self.expr(*e),
+                // Popped in argument order: the first argument was evaluated last.
+                let vals: Vec<String> = args
+                    .iter()
+                    .map(|a| match a {
+                        Arg::Real(_) => pop(),
                         Arg::Array(arr) => {
                             let (b, l) = self.arr(*arr);
                             format!("{b}u, {l}u")
                         }
                         Arg::Str(_) => self.e.nan().to_string(),
-                    };
-                }
+                    })
+                    .collect();
                 let v = match (f.info().group == Group::Math, iv) {
                     (true, false) => math_call(*f, &vals),
                     (true, true) => interval_math_call(*f, &vals),
@@ -770,20 +774,13 @@ impl FnEmitter<'_, '_> {
 /// call, which copies `s` back, or a library function that writes an array).
 fn branch_effects(o: &ir::Object, s: &ir::Stmt, vars: &mut Vec<u32>, writes: &mut bool) {
     fn expr_writes(o: &ir::Object, id: ExprId) -> bool {
-        match o.expr(id) {
-            Expr::Const(_) | Expr::Scalar(_) => false,
-            Expr::Object(..) => true,
-            Expr::Call(f, args) => {
-                !f.info().mutates.is_empty()
-                    || args
-                        .iter()
-                        .any(|a| matches!(a, Arg::Real(e) if expr_writes(o, *e)))
-            }
-            Expr::Elem(_, e) | Expr::Neg(e) | Expr::Not(e) => expr_writes(o, *e),
-            Expr::Binary(_, l, r) | Expr::Compare(_, l, r) | Expr::And(l, r) | Expr::Or(l, r) => {
-                expr_writes(o, *l) || expr_writes(o, *r)
-            }
-        }
+        o.eval_order(id, |_| false)
+            .into_iter()
+            .any(|e| match o.expr(e) {
+                Expr::Object(..) => true,
+                Expr::Call(f, _) => !f.info().mutates.is_empty(),
+                _ => false,
+            })
     }
     match &s.kind {
         StmtKind::Assign(v, e) => {

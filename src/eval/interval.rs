@@ -213,71 +213,82 @@ impl<'p> IntervalEval<'p> {
         Ok(())
     }
 
-    /// Operands right to left, as the f64 evaluator computes them.
-    fn expr(&self, o: &ir::Object, f: &mut Frame, id: ExprId) -> R<Interval> {
-        Ok(match o.expr(id) {
-            Expr::Const(v) => Interval::point(*v),
-            Expr::Scalar(v) => f.scalars[*v as usize],
-            Expr::Elem(arr, i) => {
-                let i = self.expr(o, f, *i)?;
-                let a = f.array(*arr);
-                let (_, range) = indices(i, a.len());
-                let mut v: Option<Interval> = None;
-                for k in range.clone() {
-                    v = Some(v.map_or(a[k], |v| v.hull(a[k])));
+    /// Operands right to left, as the f64 evaluator computes them, without recursion
+    /// ([`ir::Object::eval_order`]).
+    fn expr(&self, o: &ir::Object, f: &mut Frame, root: ExprId) -> R<Interval> {
+        let mut done: Vec<Interval> = Vec::new();
+        for id in o.eval_order(root, |_| false) {
+            let mut pop = || done.pop().expect("operands come first");
+            let v = match o.expr(id) {
+                Expr::Const(v) => Interval::point(*v),
+                Expr::Scalar(v) => f.scalars[*v as usize],
+                Expr::Elem(arr, _) => {
+                    let i = pop();
+                    let a = f.array(*arr);
+                    let (_, range) = indices(i, a.len());
+                    let mut v: Option<Interval> = None;
+                    for k in range.clone() {
+                        v = Some(v.map_or(a[k], |v| v.hull(a[k])));
+                    }
+                    let whole = !i.is_entire() && range_is_all(i, &range);
+                    match v {
+                        Some(v) if whole => v,
+                        // An index that may fall outside the array may read NaN.
+                        Some(v) => v.hull(Interval::NAN),
+                        // Every index it may be is outside: NaN for certain.
+                        None if !i.is_entire() => Interval::NAN,
+                        None => nan(),
+                    }
                 }
-                let whole = !i.is_entire() && range_is_all(i, &range);
-                match v {
-                    Some(v) if whole => v,
-                    // An index that may fall outside the array may read NaN.
-                    Some(v) => v.hull(Interval::NAN),
-                    // Every index it may be is outside: NaN for certain.
-                    None if !i.is_entire() => Interval::NAN,
-                    None => nan(),
+                Expr::Neg(_) => -pop(),
+                Expr::Binary(op, ..) => {
+                    let (a, b) = (pop(), pop());
+                    binary(*op, a, b)
                 }
-            }
-            Expr::Neg(e) => -self.expr(o, f, *e)?,
-            Expr::Binary(op, l, r) => {
-                let b = self.expr(o, f, *r)?;
-                let a = self.expr(o, f, *l)?;
-                binary(*op, a, b)
-            }
-            Expr::Compare(op, l, r) => {
-                let b = self.expr(o, f, *r)?;
-                let a = self.expr(o, f, *l)?;
-                value(compare(*op, a, b))
-            }
-            Expr::And(l, r) => {
-                let b = self.expr(o, f, *r)?;
-                let a = self.expr(o, f, *l)?;
-                value(Interval::and(truth(a), truth(b)))
-            }
-            Expr::Or(l, r) => {
-                let b = self.expr(o, f, *r)?;
-                let a = self.expr(o, f, *l)?;
-                value(Interval::or(truth(a), truth(b)))
-            }
-            Expr::Not(e) => value(Interval::not(truth(self.expr(o, f, *e)?))),
-            Expr::Call(func, args) => self.call(o, f, *func, args)?,
-            Expr::Object(callee, arrays) => {
-                let c = &self.program.objects[callee.0 as usize];
-                let x = f.array(arrays[0]).clone();
-                let a = f.array(arrays[1]).clone();
-                let s = f.array(arrays[2]).clone();
-                let (v, s_out) = self.run(c, x, a, s)?;
-                *f.array(arrays[2]) = s_out;
-                v
-            }
-        })
+                Expr::Compare(op, ..) => {
+                    let (a, b) = (pop(), pop());
+                    value(compare(*op, a, b))
+                }
+                Expr::And(..) => {
+                    let (a, b) = (pop(), pop());
+                    value(Interval::and(truth(a), truth(b)))
+                }
+                Expr::Or(..) => {
+                    let (a, b) = (pop(), pop());
+                    value(Interval::or(truth(a), truth(b)))
+                }
+                Expr::Not(_) => value(Interval::not(truth(pop()))),
+                Expr::Call(func, args) => {
+                    let n = args.iter().filter(|a| matches!(a, Arg::Real(_))).count();
+                    // Popped in argument order: the first argument was evaluated last.
+                    let vals: Vec<Interval> = (0..n).map(|_| pop()).collect();
+                    self.call(f, *func, args, &vals)?
+                }
+                Expr::Object(callee, arrays) => {
+                    let c = &self.program.objects[callee.0 as usize];
+                    let x = f.array(arrays[0]).clone();
+                    let a = f.array(arrays[1]).clone();
+                    let s = f.array(arrays[2]).clone();
+                    let (v, s_out) = self.run(c, x, a, s)?;
+                    *f.array(arrays[2]) = s_out;
+                    v
+                }
+            };
+            done.push(v);
+        }
+        Ok(done.pop().expect("the root comes last"))
     }
 
-    fn call(&self, o: &ir::Object, f: &mut Frame, func: Func, args: &[Arg]) -> R<Interval> {
-        let mut reals = vec![nan(); args.len()];
-        for (i, a) in args.iter().enumerate().rev() {
-            if let Arg::Real(e) = a {
-                reals[i] = self.expr(o, f, *e)?;
-            }
-        }
+    /// A call whose real arguments, in `vals` in argument order, are evaluated already.
+    fn call(&self, f: &mut Frame, func: Func, args: &[Arg], vals: &[Interval]) -> R<Interval> {
+        let mut vals = vals.iter();
+        let reals: Vec<Interval> = args
+            .iter()
+            .map(|a| match a {
+                Arg::Real(_) => *vals.next().expect("one value per real argument"),
+                _ => nan(),
+            })
+            .collect();
         if func.info().group == crate::builtins::Group::Math {
             return Ok(match reals.as_slice() {
                 [v] => math1(func, *v),

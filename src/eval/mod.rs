@@ -452,88 +452,99 @@ impl FnBuilder<'_> {
     }
 
     /// Emits code for an expression and returns the slot holding its value. Operands are evaluated right
-    /// to left, as in the original.
-    fn expr(&mut self, id: ExprId) -> Slot {
-        match self.o.expr(id) {
-            Expr::Const(v) => self.b.constant(*v),
-            Expr::Scalar(v) => self.frame.scalars + v,
-            Expr::Elem(arr, i) => {
-                let idx = self.expr(*i);
-                let dst = self.temp();
-                self.ops.push(Op::Load {
-                    dst,
-                    base: self.frame.array(*arr),
-                    len: self.o.array_len(*arr),
-                    idx,
-                });
-                dst
-            }
-            Expr::Neg(e) => {
-                let a = self.expr(*e);
-                let dst = self.temp();
-                self.ops.push(Op::Neg { dst, a });
-                dst
-            }
-            Expr::Binary(op, l, r) => {
-                let b = self.expr(*r);
-                let a = self.expr(*l);
-                let dst = self.temp();
-                self.ops.push(match op {
-                    BinOp::Add => Op::Add { dst, a, b },
-                    BinOp::Sub => Op::Sub { dst, a, b },
-                    BinOp::Mul => Op::Mul { dst, a, b },
-                    BinOp::Div => Op::Div { dst, a, b },
-                    BinOp::Pow => Op::Pow { dst, a, b },
-                    BinOp::Union => Op::Union { dst, a, b },
-                    BinOp::Inter | BinOp::Cart => Op::Inter { dst, a, b },
-                    BinOp::Diff => Op::Diff { dst, a, b },
-                });
-                dst
-            }
-            Expr::Compare(op, l, r) => {
-                let b = self.expr(*r);
-                let a = self.expr(*l);
-                let dst = self.temp();
-                self.ops.push(Op::Cmp { op: *op, dst, a, b });
-                dst
-            }
-            Expr::And(l, r) | Expr::Or(l, r) => {
-                let is_and = matches!(self.o.expr(id), Expr::And(..));
-                let b = self.expr(*r);
-                let a = self.expr(*l);
-                let dst = self.temp();
-                self.ops.push(if is_and {
-                    Op::And { dst, a, b }
-                } else {
-                    Op::Or { dst, a, b }
-                });
-                dst
-            }
-            Expr::Not(e) => {
-                let a = self.expr(*e);
-                let dst = self.temp();
-                self.ops.push(Op::Not { dst, a });
-                dst
-            }
-            Expr::Call(f, args) => self.call(*f, args),
-            Expr::Object(callee, arrays) => {
-                let callee = self.b.code_of[callee.0 as usize].expect("callees are compiled first");
-                let dst = self.temp();
-                let args = arrays.map(|a| self.frame.array(a));
-                self.ops.push(Op::Call { callee, dst, args });
-                dst
-            }
+    /// to left, as in the original, and without recursion ([`ir::Object::eval_order`]).
+    fn expr(&mut self, root: ExprId) -> Slot {
+        let mut done: Vec<Slot> = Vec::new();
+        for id in self.o.eval_order(root, |_| false) {
+            let mut pop = || done.pop().expect("operands come first");
+            let slot = match self.o.expr(id) {
+                Expr::Const(v) => self.b.constant(*v),
+                Expr::Scalar(v) => self.frame.scalars + v,
+                Expr::Elem(arr, _) => {
+                    let idx = pop();
+                    let dst = self.temp();
+                    self.ops.push(Op::Load {
+                        dst,
+                        base: self.frame.array(*arr),
+                        len: self.o.array_len(*arr),
+                        idx,
+                    });
+                    dst
+                }
+                Expr::Neg(_) => {
+                    let a = pop();
+                    let dst = self.temp();
+                    self.ops.push(Op::Neg { dst, a });
+                    dst
+                }
+                Expr::Binary(op, ..) => {
+                    let (a, b) = (pop(), pop());
+                    let dst = self.temp();
+                    self.ops.push(match op {
+                        BinOp::Add => Op::Add { dst, a, b },
+                        BinOp::Sub => Op::Sub { dst, a, b },
+                        BinOp::Mul => Op::Mul { dst, a, b },
+                        BinOp::Div => Op::Div { dst, a, b },
+                        BinOp::Pow => Op::Pow { dst, a, b },
+                        BinOp::Union => Op::Union { dst, a, b },
+                        BinOp::Inter | BinOp::Cart => Op::Inter { dst, a, b },
+                        BinOp::Diff => Op::Diff { dst, a, b },
+                    });
+                    dst
+                }
+                Expr::Compare(op, ..) => {
+                    let (a, b) = (pop(), pop());
+                    let dst = self.temp();
+                    self.ops.push(Op::Cmp { op: *op, dst, a, b });
+                    dst
+                }
+                Expr::And(..) | Expr::Or(..) => {
+                    let is_and = matches!(self.o.expr(id), Expr::And(..));
+                    let (a, b) = (pop(), pop());
+                    let dst = self.temp();
+                    self.ops.push(if is_and {
+                        Op::And { dst, a, b }
+                    } else {
+                        Op::Or { dst, a, b }
+                    });
+                    dst
+                }
+                Expr::Not(_) => {
+                    let a = pop();
+                    let dst = self.temp();
+                    self.ops.push(Op::Not { dst, a });
+                    dst
+                }
+                Expr::Call(f, args) => {
+                    let reals = args.iter().filter(|a| matches!(a, Arg::Real(_))).count();
+                    // Popped in argument order: the first argument was evaluated last.
+                    let vals: Vec<Slot> = (0..reals).map(|_| pop()).collect();
+                    self.call(*f, args, &vals)
+                }
+                Expr::Object(callee, arrays) => {
+                    let callee =
+                        self.b.code_of[callee.0 as usize].expect("callees are compiled first");
+                    let dst = self.temp();
+                    let args = arrays.map(|a| self.frame.array(a));
+                    self.ops.push(Op::Call { callee, dst, args });
+                    dst
+                }
+            };
+            done.push(slot);
         }
+        done.pop().expect("the root comes last")
     }
 
-    fn call(&mut self, f: Func, args: &[Arg]) -> Slot {
-        // Evaluate real arguments last to first, then lay the argument list out in order.
-        let mut slots = vec![0; args.len()];
-        for (i, a) in args.iter().enumerate().rev() {
-            if let Arg::Real(e) = a {
-                slots[i] = self.expr(*e);
-            }
-        }
+    /// A call whose real arguments, in `reals` in argument order, are evaluated already.
+    fn call(&mut self, f: Func, args: &[Arg], reals: &[Slot]) -> Slot {
+        let mut reals = reals.iter();
+        let slots: Vec<Slot> = args
+            .iter()
+            .map(|a| match a {
+                Arg::Real(_) => *reals.next().expect("one slot per real argument"),
+                _ => 0,
+            })
+            .collect();
         let dst = self.temp();
         if f.info().group == crate::builtins::Group::Math {
             self.ops.push(match slots.as_slice() {

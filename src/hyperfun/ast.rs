@@ -105,3 +105,80 @@ pub enum ExprKind {
     Or(Box<Expr>, Box<Expr>),
     Not(Box<Expr>),
 }
+
+impl Expr {
+    /// The node's sub-expressions, in source order.
+    pub fn operands(&self) -> Vec<&Expr> {
+        match &self.kind {
+            ExprKind::Number(_) | ExprKind::Var(_) | ExprKind::Object(..) => Vec::new(),
+            ExprKind::Index(_, e) | ExprKind::Neg(e) | ExprKind::Not(e) => vec![&**e],
+            ExprKind::Binary(_, l, r)
+            | ExprKind::Compare(_, l, r)
+            | ExprKind::And(l, r)
+            | ExprKind::Or(l, r) => vec![&**l, &**r],
+            ExprKind::Call(_, args) => args
+                .iter()
+                .filter_map(|a| match a {
+                    CallArg::Real(e) => Some(e),
+                    _ => None,
+                })
+                .collect(),
+        }
+    }
+
+    /// The node's kind, leaving a placeholder: for the parser, which rewraps a parenthesised
+    /// expression in a wider span (a type with `Drop` can't be taken apart by a move).
+    pub fn take_kind(&mut self) -> ExprKind {
+        std::mem::replace(&mut self.kind, ExprKind::Number(0.0))
+    }
+
+    fn is_leaf(&self) -> bool {
+        matches!(
+            self.kind,
+            ExprKind::Number(_) | ExprKind::Var(_) | ExprKind::Object(..)
+        )
+    }
+}
+
+/// Drops a tree without recursion: the derived drop would take a stack frame per level, and a
+/// machine-written chain of 20,000 terms is a tree 20,000 deep.
+impl Drop for Expr {
+    fn drop(&mut self) {
+        fn detach(e: &mut Expr, out: &mut Vec<Expr>) {
+            let mut take = |b: &mut Expr| {
+                if !b.is_leaf() {
+                    out.push(Expr {
+                        kind: b.take_kind(),
+                        span: b.span,
+                    });
+                }
+            };
+            match &mut e.kind {
+                ExprKind::Number(_) | ExprKind::Var(_) | ExprKind::Object(..) => {}
+                ExprKind::Index(_, b) | ExprKind::Neg(b) | ExprKind::Not(b) => take(b),
+                ExprKind::Binary(_, l, r)
+                | ExprKind::Compare(_, l, r)
+                | ExprKind::And(l, r)
+                | ExprKind::Or(l, r) => {
+                    take(l);
+                    take(r);
+                }
+                ExprKind::Call(_, args) => {
+                    for a in args {
+                        if let CallArg::Real(b) = a {
+                            take(b);
+                        }
+                    }
+                }
+            }
+        }
+        if self.is_leaf() {
+            return;
+        }
+        let mut detached = Vec::new();
+        detach(self, &mut detached);
+        while let Some(mut e) = detached.pop() {
+            detach(&mut e, &mut detached);
+        }
+    }
+}

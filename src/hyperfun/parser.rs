@@ -1013,10 +1013,10 @@ impl<'t> Parser<'t> {
             T::LParen => {
                 // In a condition a parenthesis always opens a sub-condition, as in the original.
                 self.bump();
-                let e = self.condition()?;
+                let mut e = self.condition()?;
                 let end = self.expect(T::RParen, "Right parenthes expected")?.span;
                 Ok(Expr {
-                    kind: e.kind,
+                    kind: e.take_kind(),
                     span: start.to(end),
                 })
             }
@@ -1133,10 +1133,10 @@ impl<'t> Parser<'t> {
             }
             T::Plus => {
                 self.bump();
-                let e = self.unary()?;
+                let mut e = self.unary()?;
                 Ok(Expr {
                     span: t.span.to(e.span),
-                    kind: e.kind,
+                    kind: e.take_kind(),
                 })
             }
             _ => self.primary(),
@@ -1155,10 +1155,10 @@ impl<'t> Parser<'t> {
             }
             T::LParen => {
                 self.bump();
-                let e = self.expr()?;
+                let mut e = self.expr()?;
                 let end = self.expect(T::RParen, "Right parenthes expected")?.span;
                 Ok(Expr {
-                    kind: e.kind,
+                    kind: e.take_kind(),
                     span: t.span.to(end),
                 })
             }

@@ -146,49 +146,65 @@ impl Lowerer {
             .collect()
     }
 
-    fn expr(&mut self, e: &ast::Expr) -> ExprId {
-        let lowered = match &e.kind {
-            ExprKind::Number(v) => Expr::Const(*v),
-            ExprKind::Var(name) => Expr::Scalar(self.slot(name)),
-            ExprKind::Index(a, i) => Expr::Elem(*a, self.expr(i)),
-            ExprKind::Neg(x) => Expr::Neg(self.expr(x)),
-            ExprKind::Binary(op, l, r) => {
-                let l = self.expr(l);
-                let r = self.expr(r);
-                Expr::Binary(*op, l, r)
+    /// Lowers an expression without recursion (a machine-written chain of 20,000 terms is a tree
+    /// 20,000 deep), each node after its operands, left to right.
+    fn expr(&mut self, root: &ast::Expr) -> ExprId {
+        let mut todo = vec![(root, false)];
+        // The lowered operands of the nodes in progress, the rightmost on top.
+        let mut done: Vec<ExprId> = Vec::new();
+        while let Some((e, expanded)) = todo.pop() {
+            if !expanded {
+                todo.push((e, true));
+                todo.extend(e.operands().into_iter().rev().map(|o| (o, false)));
+                continue;
             }
-            ExprKind::Call(f, args) => {
-                let args = args
-                    .iter()
-                    .map(|a| match a {
-                        CallArg::Real(e) => Arg::Real(self.expr(e)),
-                        CallArg::Array(a, _) => Arg::Array(*a),
-                        CallArg::Str(s, _) => Arg::Str(s.clone()),
-                    })
-                    .collect();
-                Expr::Call(*f, args)
-            }
-            ExprKind::Object(callee, args) => {
-                let third = args.get(2).map_or(ArrayRef::S, |a| a.0);
-                Expr::Object(ObjectId(*callee), [args[0].0, args[1].0, third])
-            }
-            ExprKind::Compare(op, l, r) => {
-                let l = self.expr(l);
-                let r = self.expr(r);
-                Expr::Compare(*op, l, r)
-            }
-            ExprKind::And(l, r) => {
-                let l = self.expr(l);
-                let r = self.expr(r);
-                Expr::And(l, r)
-            }
-            ExprKind::Or(l, r) => {
-                let l = self.expr(l);
-                let r = self.expr(r);
-                Expr::Or(l, r)
-            }
-            ExprKind::Not(x) => Expr::Not(self.expr(x)),
-        };
-        self.push(lowered, e.span)
+            let mut pop = || done.pop().expect("operands are lowered first");
+            let lowered = match &e.kind {
+                ExprKind::Number(v) => Expr::Const(*v),
+                ExprKind::Var(name) => Expr::Scalar(self.slot(name)),
+                ExprKind::Index(a, _) => Expr::Elem(*a, pop()),
+                ExprKind::Neg(_) => Expr::Neg(pop()),
+                ExprKind::Not(_) => Expr::Not(pop()),
+                ExprKind::Binary(op, ..) => {
+                    let r = pop();
+                    Expr::Binary(*op, pop(), r)
+                }
+                ExprKind::Compare(op, ..) => {
+                    let r = pop();
+                    Expr::Compare(*op, pop(), r)
+                }
+                ExprKind::And(..) => {
+                    let r = pop();
+                    Expr::And(pop(), r)
+                }
+                ExprKind::Or(..) => {
+                    let r = pop();
+                    Expr::Or(pop(), r)
+                }
+                ExprKind::Call(f, args) => {
+                    let reals = args
+                        .iter()
+                        .filter(|a| matches!(a, CallArg::Real(_)))
+                        .count();
+                    let mut reals = done.split_off(done.len() - reals).into_iter();
+                    let args = args
+                        .iter()
+                        .map(|a| match a {
+                            CallArg::Real(_) => Arg::Real(reals.next().expect("counted above")),
+                            CallArg::Array(a, _) => Arg::Array(*a),
+                            CallArg::Str(s, _) => Arg::Str(s.clone()),
+                        })
+                        .collect();
+                    Expr::Call(*f, args)
+                }
+                ExprKind::Object(callee, args) => {
+                    let third = args.get(2).map_or(ArrayRef::S, |a| a.0);
+                    Expr::Object(ObjectId(*callee), [args[0].0, args[1].0, third])
+                }
+            };
+            let id = self.push(lowered, e.span);
+            done.push(id);
+        }
+        done.pop().expect("the root is lowered last")
     }
 }

@@ -88,6 +88,10 @@ pub enum Expr {
     Not(ExprId),
 }
 
+/// A node's operands (see [`Object::operands`]).
+#[derive(Clone, Debug, Default)]
+pub struct Operands(pub Vec<ExprId>);
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct Stmt {
     pub kind: StmtKind,
@@ -110,6 +114,42 @@ impl Object {
 
     pub fn span(&self, id: ExprId) -> Span {
         self.expr_spans[id.0 as usize]
+    }
+
+    /// A node's operands in evaluation order: right to left, a call's real arguments last to first.
+    pub fn operands(&self, id: ExprId) -> Operands {
+        let mut out = Operands::default();
+        match self.expr(id) {
+            Expr::Const(_) | Expr::Scalar(_) | Expr::Object(..) => {}
+            Expr::Elem(_, e) | Expr::Neg(e) | Expr::Not(e) => out.0.push(*e),
+            Expr::Binary(_, l, r) | Expr::Compare(_, l, r) | Expr::And(l, r) | Expr::Or(l, r) => {
+                out.0.extend([*r, *l])
+            }
+            Expr::Call(_, args) => out.0.extend(args.iter().rev().filter_map(|a| match a {
+                Arg::Real(e) => Some(*e),
+                _ => None,
+            })),
+        }
+        out
+    }
+
+    /// `root`'s tree in evaluation order: every node after its operands, operands as [`Self::operands`]
+    /// orders them, without recursion (a machine-written sum of 20,000 terms is a tree 20,000 deep). A
+    /// pass that keeps a stack of values pops a node's operands in source order, left to right, because
+    /// the last one evaluated is the leftmost. `prune(id)` true yields the node but not its operands.
+    pub fn eval_order(&self, root: ExprId, mut prune: impl FnMut(ExprId) -> bool) -> Vec<ExprId> {
+        let mut out = Vec::new();
+        let mut stack = vec![(root, false)];
+        while let Some((id, expanded)) = stack.pop() {
+            if expanded || prune(id) {
+                out.push(id);
+                continue;
+            }
+            stack.push((id, true));
+            // Pushed last to first, so that the first operand to evaluate is on top.
+            stack.extend(self.operands(id).0.iter().rev().map(|&e| (e, false)));
+        }
+        out
     }
 
     pub fn array_len(&self, a: ArrayRef) -> u32 {
@@ -248,65 +288,93 @@ fn dump_stmt(p: &Program, o: &Object, s: &Stmt, depth: usize, out: &mut String) 
     }
 }
 
-/// Fully parenthesised expression text.
+/// Fully parenthesised expression text, written without recursion (see [`Object::eval_order`]).
 struct Show<'a>(&'a Program, &'a Object, ExprId);
 
 impl fmt::Display for Show<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let Show(p, o, id) = *self;
-        let sub = |e: ExprId| Show(p, o, e);
-        match o.expr(id) {
-            // `{:?}` keeps a `.0` on integers, so constants read as reals and round-trip exactly.
-            Expr::Const(v) => write!(f, "{v:?}"),
-            Expr::Scalar(v) => write!(f, "{}", o.scalars[*v as usize].name),
-            Expr::Elem(a, i) => write!(f, "{}[{}]", o.array_name(*a), sub(*i)),
-            Expr::Neg(e) => write!(f, "(-{})", sub(*e)),
-            Expr::Binary(op, l, r) => {
-                let op = match op {
-                    BinOp::Add => "+",
-                    BinOp::Sub => "-",
-                    BinOp::Mul => "*",
-                    BinOp::Div => "/",
-                    BinOp::Pow => "^",
-                    BinOp::Union => "|",
-                    BinOp::Inter => "&",
-                    BinOp::Diff => "\\",
-                    BinOp::Cart => "@",
-                };
-                write!(f, "({} {op} {})", sub(*l), sub(*r))
-            }
-            Expr::Call(func, args) => {
-                write!(f, "{}(", func.name())?;
-                for (i, a) in args.iter().enumerate() {
-                    if i > 0 {
-                        f.write_str(", ")?;
-                    }
-                    match a {
-                        Arg::Real(e) => write!(f, "{}", sub(*e))?,
-                        Arg::Array(a) => f.write_str(o.array_name(*a))?,
-                        Arg::Str(s) => write!(f, "{s:?}")?,
-                    }
-                }
-                f.write_str(")")
-            }
-            Expr::Object(c, args) => {
-                let names: Vec<&str> = args.iter().map(|a| o.array_name(*a)).collect();
-                write!(f, "{}({})", p.objects[c.0 as usize].name, names.join(", "))
-            }
-            Expr::Compare(op, l, r) => {
-                let op = match op {
-                    CmpOp::Lt => "<",
-                    CmpOp::Gt => ">",
-                    CmpOp::Le => "<=",
-                    CmpOp::Ge => ">=",
-                    CmpOp::Eq => "=",
-                    CmpOp::Ne => "/=",
-                };
-                write!(f, "({} {op} {})", sub(*l), sub(*r))
-            }
-            Expr::And(l, r) => write!(f, "({} and {})", sub(*l), sub(*r)),
-            Expr::Or(l, r) => write!(f, "({} or {})", sub(*l), sub(*r)),
-            Expr::Not(e) => write!(f, "(not {})", sub(*e)),
+        enum Part<'a> {
+            Node(ExprId),
+            Text(&'a str),
+            Quoted(&'a str),
         }
+        use Part::{Node, Quoted, Text};
+        let Show(p, o, root) = *self;
+        let mut todo = vec![Node(root)];
+        while let Some(part) = todo.pop() {
+            let id = match part {
+                Text(t) => {
+                    f.write_str(t)?;
+                    continue;
+                }
+                Quoted(t) => {
+                    write!(f, "{t:?}")?;
+                    continue;
+                }
+                Node(id) => id,
+            };
+            // What the node writes, in order; pushed onto `todo` last first.
+            let parts: Vec<Part> = match o.expr(id) {
+                // `{:?}` keeps a `.0` on integers, so constants read as reals and round-trip exactly.
+                Expr::Const(v) => {
+                    write!(f, "{v:?}")?;
+                    continue;
+                }
+                Expr::Scalar(v) => vec![Text(&o.scalars[*v as usize].name)],
+                Expr::Elem(a, i) => vec![Text(o.array_name(*a)), Text("["), Node(*i), Text("]")],
+                Expr::Neg(e) => vec![Text("(-"), Node(*e), Text(")")],
+                Expr::Not(e) => vec![Text("(not "), Node(*e), Text(")")],
+                Expr::Binary(op, l, r) => {
+                    let op = match op {
+                        BinOp::Add => " + ",
+                        BinOp::Sub => " - ",
+                        BinOp::Mul => " * ",
+                        BinOp::Div => " / ",
+                        BinOp::Pow => " ^ ",
+                        BinOp::Union => " | ",
+                        BinOp::Inter => " & ",
+                        BinOp::Diff => " \\ ",
+                        BinOp::Cart => " @ ",
+                    };
+                    vec![Text("("), Node(*l), Text(op), Node(*r), Text(")")]
+                }
+                Expr::Compare(op, l, r) => {
+                    let op = match op {
+                        CmpOp::Lt => " < ",
+                        CmpOp::Gt => " > ",
+                        CmpOp::Le => " <= ",
+                        CmpOp::Ge => " >= ",
+                        CmpOp::Eq => " = ",
+                        CmpOp::Ne => " /= ",
+                    };
+                    vec![Text("("), Node(*l), Text(op), Node(*r), Text(")")]
+                }
+                Expr::And(l, r) => vec![Text("("), Node(*l), Text(" and "), Node(*r), Text(")")],
+                Expr::Or(l, r) => vec![Text("("), Node(*l), Text(" or "), Node(*r), Text(")")],
+                Expr::Call(func, args) => {
+                    write!(f, "{}(", func.name())?;
+                    let mut parts = Vec::new();
+                    for (i, a) in args.iter().enumerate() {
+                        if i > 0 {
+                            parts.push(Text(", "));
+                        }
+                        match a {
+                            Arg::Real(e) => parts.push(Node(*e)),
+                            Arg::Array(a) => parts.push(Text(o.array_name(*a))),
+                            Arg::Str(s) => parts.push(Quoted(s)),
+                        }
+                    }
+                    parts.push(Text(")"));
+                    parts
+                }
+                Expr::Object(c, args) => {
+                    let names: Vec<&str> = args.iter().map(|a| o.array_name(*a)).collect();
+                    write!(f, "{}({})", p.objects[c.0 as usize].name, names.join(", "))?;
+                    continue;
+                }
+            };
+            todo.extend(parts.into_iter().rev());
+        }
+        Ok(())
     }
 }

@@ -276,7 +276,19 @@ fn arith(o: &ir::Object, id: ExprId, op: BinOp, a: Av, b: Av) -> R<Av> {
     }
 }
 
-fn expr(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId) -> R<Av> {
+/// Operands right to left, as everywhere, and without recursion ([`ir::Object::eval_order`]).
+fn expr(p: &Program, o: &ir::Object, f: &mut Frame, root: ExprId) -> R<Av> {
+    let mut done: Vec<Av> = Vec::new();
+    for id in o.eval_order(root, |_| false) {
+        let v = node(p, o, f, id, &mut done)?;
+        done.push(v);
+    }
+    Ok(done.pop().expect("the root comes last"))
+}
+
+/// One node of [`expr`]'s walk; its operands' values are on top of `done`, the leftmost on top.
+fn node(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId, done: &mut Vec<Av>) -> R<Av> {
+    let mut pop = || done.pop().expect("operands come first");
     Ok(match o.expr(id) {
         Expr::Const(v) => Av::Const(*v),
         Expr::Scalar(v) => match &f.scalars[*v as usize] {
@@ -284,14 +296,14 @@ fn expr(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId) -> R<Av> {
             None => Av::Const(f64::NAN),
         },
         Expr::Elem(arr, i) => {
-            let Some(i) = expr(p, o, f, *i)?.constant() else {
+            let Some(value) = pop().constant() else {
                 return fail(
                     o,
                     *i,
                     "an array index that depends on the point can't be analysed",
                 );
             };
-            let idx = crate::ir::hf_round(i);
+            let idx = crate::ir::hf_round(value);
             let a = f.array(*arr);
             if idx >= 1.0 && idx <= a.len() as f64 {
                 a[idx as usize - 1].clone()
@@ -299,14 +311,13 @@ fn expr(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId) -> R<Av> {
                 Av::Const(f64::NAN)
             }
         }
-        Expr::Neg(e) => match expr(p, o, f, *e)? {
+        Expr::Neg(_) => match pop() {
             Av::Const(c) => Av::Const(-c),
             Av::Poly(q) => Av::Poly(q.scale(-1.0)),
             Av::Set(s) => Av::Set(Csg::Not(Box::new(s))),
         },
-        Expr::Binary(op, l, r) => {
-            let b = expr(p, o, f, *r)?;
-            let a = expr(p, o, f, *l)?;
+        Expr::Binary(op, ..) => {
+            let (a, b) = (pop(), pop());
             match op {
                 BinOp::Union => Av::Set(Csg::Union(Box::new(a.csg()), Box::new(b.csg()))),
                 BinOp::Inter | BinOp::Cart => {
@@ -319,7 +330,14 @@ fn expr(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId) -> R<Av> {
                 _ => arith(o, id, *op, a, b)?,
             }
         }
-        Expr::Call(func, args) => call(p, o, f, id, *func, args)?,
+        Expr::Call(func, args) => {
+            // Popped in argument order: the first argument was evaluated last.
+            let vals: Vec<Option<Av>> = args
+                .iter()
+                .map(|a| matches!(a, Arg::Real(_)).then(&mut pop))
+                .collect();
+            call(o, f, id, *func, args, vals)?
+        }
         Expr::Object(callee, arrays) => {
             let c = &p.objects[callee.0 as usize];
             let x = f.array(arrays[0]).clone();
@@ -358,14 +376,15 @@ fn sq(o: &ir::Object, id: ExprId, p: &Poly) -> R<Poly> {
         .map_or_else(|| fail(o, id, format!("a degree above {MAX_DEGREE}")), Ok)
 }
 
-fn call(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId, func: Func, args: &[Arg]) -> R<Av> {
-    // Arguments right to left, as everywhere.
-    let mut vals: Vec<Option<Av>> = vec![None; args.len()];
-    for (i, a) in args.iter().enumerate().rev() {
-        if let Arg::Real(e) = a {
-            vals[i] = Some(expr(p, o, f, *e)?);
-        }
-    }
+/// A call whose real arguments, `Some` in `vals`, are analysed already.
+fn call(
+    o: &ir::Object,
+    f: &mut Frame,
+    id: ExprId,
+    func: Func,
+    args: &[Arg],
+    vals: Vec<Option<Av>>,
+) -> R<Av> {
     let name = func.name();
     let real = |i: usize| -> R<f64> {
         match vals[i].as_ref().and_then(Av::constant) {

@@ -32,6 +32,15 @@ const RECOVERY: &[T] = &[
 /// exhaust it: then tests panic, and release builds stop parsing instead of hanging.
 const FUEL: u32 = 256;
 
+/// How deep parentheses, brackets, call arguments and signs may nest in one expression. Deeper is a
+/// diagnostic: every stage after the parser walks expressions without recursion, but the parser itself
+/// is a recursive descent, and this keeps it well within a 2 MiB thread stack (a test checks it).
+pub const MAX_EXPR_DEPTH: u32 = 1000;
+
+/// How deep `if` and `while` may nest. WGSL allows 127 nested braces (naga enforces it), and each level
+/// costs codegen one.
+pub const MAX_STMT_DEPTH: u32 = 64;
+
 /// An error has been reported; unwind to the nearest recovery point.
 struct Fail;
 type PResult<T> = Result<T, Fail>;
@@ -65,6 +74,9 @@ struct Parser<'t> {
     scope: Scope,
     /// Whether the last [`Parser::report`] kept its diagnostic, so a hint goes to the right one.
     last_kept: bool,
+    /// Nesting of the expression being parsed ([`MAX_EXPR_DEPTH`]) and of statements ([`MAX_STMT_DEPTH`]).
+    expr_depth: u32,
+    stmt_depth: u32,
 }
 
 pub fn parse(text: &str, tokens: &[Token]) -> (File, Vec<Diagnostic>) {
@@ -77,6 +89,8 @@ pub fn parse(text: &str, tokens: &[Token]) -> (File, Vec<Diagnostic>) {
         objects: Vec::new(),
         scope: Scope::default(),
         last_kept: false,
+        expr_depth: 0,
+        stmt_depth: 0,
     };
     let file = p.file();
     (file, p.diags)
@@ -186,6 +200,64 @@ impl<'t> Parser<'t> {
                 format!("expected {}, found {found}", kind.describe()),
                 original,
             ))
+        }
+    }
+
+    /// Parses one level of expression nesting (a parenthesis, a bracket, a call's argument, a sign), or
+    /// reports that the expression nests too deep.
+    fn nested<R>(&mut self, parse: impl FnOnce(&mut Self) -> PResult<R>) -> PResult<R> {
+        if self.expr_depth >= MAX_EXPR_DEPTH {
+            return Err(self.too_deep_expression());
+        }
+        self.expr_depth += 1;
+        let r = parse(self);
+        self.expr_depth -= 1;
+        r
+    }
+
+    // The recursive descent's diagnostics are out of line, and so out of its frames, which the limit
+    // stacks a thousand times deep.
+    #[cold]
+    #[inline(never)]
+    fn too_deep_expression(&mut self) -> Fail {
+        let span = self.peek().span;
+        self.report(
+            Diagnostic::error(
+                span,
+                format!("this expression nests more than {MAX_EXPR_DEPTH} levels deep"),
+            )
+            .with_hint(
+                "parentheses, brackets, calls and signs nest; split the expression into assignments",
+            ),
+        );
+        Fail
+    }
+
+    /// At an `if` or `while` nested past [`MAX_STMT_DEPTH`]: reports it and skips the whole construct,
+    /// through its matching `endif` or `endloop`, leaving the `;` after it to the caller's skip.
+    fn too_deep_statement(&mut self) -> Fail {
+        let span = self.peek().span;
+        self.report(
+            Diagnostic::error(
+                span,
+                format!("`if` and `while` nest more than {MAX_STMT_DEPTH} levels deep here"),
+            )
+            .with_hint(
+                "move the inner part into an object of its own, or combine conditions with `and`",
+            ),
+        );
+        let mut open = 0u32;
+        loop {
+            match self.kind() {
+                T::KwIf | T::KwWhile => open += 1,
+                T::KwEndif | T::KwEndloop => open = open.saturating_sub(1),
+                T::RBrace | T::Eof => return Fail,
+                _ => {}
+            }
+            self.bump();
+            if open == 0 {
+                return Fail;
+            }
         }
     }
 
@@ -717,8 +789,19 @@ impl<'t> Parser<'t> {
     fn statement(&mut self) -> PResult<Stmt> {
         let start = self.peek().span;
         let kind = match self.kind() {
-            T::KwIf => self.if_statement()?,
-            T::KwWhile => self.while_statement()?,
+            T::KwIf | T::KwWhile if self.stmt_depth >= MAX_STMT_DEPTH => {
+                return Err(self.too_deep_statement())
+            }
+            T::KwIf | T::KwWhile => {
+                self.stmt_depth += 1;
+                let kind = if self.kind() == T::KwIf {
+                    self.if_statement()
+                } else {
+                    self.while_statement()
+                };
+                self.stmt_depth -= 1;
+                kind?
+            }
             _ => self.assignment()?,
         };
         let end = self.tokens[self.pos.saturating_sub(1)].span;
@@ -1003,7 +1086,7 @@ impl<'t> Parser<'t> {
         match self.kind() {
             T::KwNot => {
                 self.bump();
-                let e = self.cond_primary()?;
+                let e = self.nested(Self::cond_primary)?;
                 let span = start.to(e.span);
                 Ok(Expr {
                     kind: ExprKind::Not(Box::new(e)),
@@ -1013,7 +1096,7 @@ impl<'t> Parser<'t> {
             T::LParen => {
                 // In a condition a parenthesis always opens a sub-condition, as in the original.
                 self.bump();
-                let mut e = self.condition()?;
+                let mut e = self.nested(Self::condition)?;
                 let end = self.expect(T::RParen, "Right parenthes expected")?.span;
                 Ok(Expr {
                     kind: e.take_kind(),
@@ -1026,121 +1109,131 @@ impl<'t> Parser<'t> {
 
     // ---- expressions ----
 
+    /// An expression: HyperFun's three binary levels (`+ - | & \\ @`, then `* /`, then `^`, each left
+    /// to right, as in the original) by precedence climbing, so that a parenthesis costs the stack one
+    /// call of this instead of one per level.
     fn expr(&mut self) -> PResult<Expr> {
-        let mut lhs = self.term()?;
+        self.binary(1)
+    }
+
+    /// Operators of precedence `min` and above, with their operands.
+    fn binary(&mut self, min: u8) -> PResult<Expr> {
+        let mut lhs = self.unary()?;
         // Which operator kinds this chain has seen, to warn where CSG and arithmetic mix unparenthesised.
         let mut first_csg: Option<Span> = None;
         let mut first_arith: Option<Span> = None;
         let mut warned = false;
         loop {
             let t = self.peek();
-            let op = match t.kind {
-                T::Plus => BinOp::Add,
-                T::Minus => BinOp::Sub,
-                T::Pipe => BinOp::Union,
-                T::Amp => BinOp::Inter,
-                T::Backslash => BinOp::Diff,
-                T::At => BinOp::Cart,
+            let (op, prec) = match t.kind {
+                T::Plus => (BinOp::Add, 1),
+                T::Minus => (BinOp::Sub, 1),
+                T::Pipe => (BinOp::Union, 1),
+                T::Amp => (BinOp::Inter, 1),
+                T::Backslash => (BinOp::Diff, 1),
+                T::At => (BinOp::Cart, 1),
+                T::Star => (BinOp::Mul, 2),
+                T::Slash => (BinOp::Div, 2),
+                T::Caret => (BinOp::Pow, 3),
                 _ => return Ok(lhs),
             };
-            self.bump();
-            let is_csg = !matches!(op, BinOp::Add | BinOp::Sub);
-            let (mine, other) = if is_csg {
-                (&mut first_csg, first_arith)
-            } else {
-                (&mut first_arith, first_csg)
-            };
-            if mine.is_none() {
-                *mine = Some(t.span);
+            if prec < min {
+                return Ok(lhs);
             }
-            if let (Some(o), false) = (other, warned) {
-                warned = true;
-                let other_text = self.text[o.range()].to_string();
-                let this_text = self.text_of(t).to_string();
-                self.report(
-                    Diagnostic::warning(
-                        t.span,
-                        format!(
-                            "`{this_text}` and `{other_text}` share one precedence level in HyperFun: \
-                             this reads left to right"
-                        ),
-                    )
-                    .with_label(o, "the earlier operator applies first")
-                    .with_hint("add parentheses to say which operation comes first"),
-                );
-            }
-            let rhs = self.term()?;
-            let span = lhs.span.to(rhs.span);
-            lhs = Expr {
-                kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)),
-                span,
-            };
-        }
-    }
-
-    fn term(&mut self) -> PResult<Expr> {
-        let mut lhs = self.power()?;
-        loop {
-            let op = match self.kind() {
-                T::Star => BinOp::Mul,
-                T::Slash => BinOp::Div,
-                _ => return Ok(lhs),
-            };
             self.bump();
-            let rhs = self.power()?;
-            let span = lhs.span.to(rhs.span);
-            lhs = Expr {
-                kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)),
-                span,
-            };
-        }
-    }
-
-    fn power(&mut self) -> PResult<Expr> {
-        let mut lhs = self.unary()?;
-        while self.kind() == T::Caret {
-            let caret = self.bump();
-            if matches!(lhs.kind, ExprKind::Neg(_))
+            if prec == 1 {
+                let is_csg = !matches!(op, BinOp::Add | BinOp::Sub);
+                let (mine, other) = if is_csg {
+                    (&mut first_csg, first_arith)
+                } else {
+                    (&mut first_arith, first_csg)
+                };
+                if mine.is_none() {
+                    *mine = Some(t.span);
+                }
+                if let (Some(o), false) = (other, warned) {
+                    warned = true;
+                    self.warn_mixed_operators(t, o);
+                }
+            }
+            // A `^` meets its left operand here only as a sign's operand or a chain of `^`: a lower
+            // operator's right operand takes the `^` with it.
+            if op == BinOp::Pow
+                && matches!(lhs.kind, ExprKind::Neg(_))
                 && self.text.as_bytes()[lhs.span.start as usize] != b'('
             {
-                self.report(
-                    Diagnostic::warning(caret.span, "a leading `-` or `~` binds tighter than `^` in HyperFun")
-                        .with_label(lhs.span, "this is negated first, then raised to the power")
-                        .with_hint("`-x[1]^2` is `(-x[1])^2`; write `0 - x[1]^2` or `-(x[1]^2)` for the negative square"),
-                );
+                self.warn_negated_base(t.span, lhs.span);
             }
-            let rhs = self.unary()?;
+            let rhs = self.binary(prec + 1)?;
             let span = lhs.span.to(rhs.span);
             lhs = Expr {
-                kind: ExprKind::Binary(BinOp::Pow, Box::new(lhs), Box::new(rhs)),
+                kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)),
                 span,
             };
         }
-        Ok(lhs)
     }
 
+    #[cold]
+    #[inline(never)]
+    fn warn_mixed_operators(&mut self, t: Token, other: Span) {
+        let other_text = self.text[other.range()].to_string();
+        let this_text = self.text_of(t).to_string();
+        self.report(
+            Diagnostic::warning(
+                t.span,
+                format!(
+                    "`{this_text}` and `{other_text}` share one precedence level in HyperFun: \
+                     this reads left to right"
+                ),
+            )
+            .with_label(other, "the earlier operator applies first")
+            .with_hint("add parentheses to say which operation comes first"),
+        );
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn warn_negated_base(&mut self, caret: Span, base: Span) {
+        self.report(
+            Diagnostic::warning(caret, "a leading `-` or `~` binds tighter than `^` in HyperFun")
+                .with_label(base, "this is negated first, then raised to the power")
+                .with_hint("`-x[1]^2` is `(-x[1])^2`; write `0 - x[1]^2` or `-(x[1]^2)` for the negative square"),
+        );
+    }
+
+    /// Signs, then a primary. The signs are a loop, not a recursion, but each is a level of nesting.
     fn unary(&mut self) -> PResult<Expr> {
-        let t = self.peek();
-        match t.kind {
-            T::Minus | T::Tilde => {
-                self.bump();
-                let e = self.unary()?;
-                let span = t.span.to(e.span);
-                Ok(Expr {
+        let mut signs: Vec<Token> = Vec::new();
+        let mut failed = None;
+        while matches!(self.kind(), T::Minus | T::Tilde | T::Plus) {
+            if self.expr_depth >= MAX_EXPR_DEPTH {
+                failed = Some(self.too_deep_expression());
+                break;
+            }
+            self.expr_depth += 1;
+            signs.push(self.bump());
+        }
+        let inner = match failed {
+            Some(f) => Err(f),
+            None => self.primary(),
+        };
+        self.expr_depth -= signs.len() as u32;
+        let mut e = inner?;
+        for t in signs.iter().rev() {
+            let span = t.span.to(e.span);
+            e = if t.kind == T::Plus {
+                Expr {
+                    kind: e.take_kind(),
+                    span,
+                }
+            } else {
+                Expr {
                     kind: ExprKind::Neg(Box::new(e)),
                     span,
-                })
-            }
-            T::Plus => {
-                self.bump();
-                let mut e = self.unary()?;
-                Ok(Expr {
-                    span: t.span.to(e.span),
-                    kind: e.take_kind(),
-                })
-            }
-            _ => self.primary(),
+                }
+            };
         }
+        Ok(e)
     }
 
     fn primary(&mut self) -> PResult<Expr> {
@@ -1155,7 +1248,7 @@ impl<'t> Parser<'t> {
             }
             T::LParen => {
                 self.bump();
-                let mut e = self.expr()?;
+                let mut e = self.nested(Self::expr)?;
                 let end = self.expect(T::RParen, "Right parenthes expected")?.span;
                 Ok(Expr {
                     kind: e.take_kind(),
@@ -1163,14 +1256,18 @@ impl<'t> Parser<'t> {
                 })
             }
             T::Ident => self.name_expr(),
-            _ => {
-                let found = self.found();
-                Err(self.error_here(
-                    format!("expected an expression, found {found}"),
-                    "Expression expected",
-                ))
-            }
+            _ => Err(self.expected_expression()),
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn expected_expression(&mut self) -> Fail {
+        let found = self.found();
+        self.error_here(
+            format!("expected an expression, found {found}"),
+            "Expression expected",
+        )
     }
 
     fn name_expr(&mut self) -> PResult<Expr> {
@@ -1180,31 +1277,19 @@ impl<'t> Parser<'t> {
             return self.call(t, f);
         }
         if let Some(f) = builtins::lookup_unsupported(&lower) {
-            self.report(
-                Diagnostic::error(t.span, format!("`{f}` is not supported by hypercast yet"))
-                    .with_hint(if f == "hfR" {
-                        "hfR calls back into R; it exists only in the R package"
-                    } else {
-                        "the attribute library comes with procedural textures"
-                    }),
-            );
-            return Err(Fail);
+            return Err(self.unsupported(t, f));
         }
         if let Some((array, _)) = self.array_named(&lower) {
             if self.kind() != T::LBracket {
-                let found = self.found();
-                return Err(self
-                    .error_here(
-                        format!("expected `[` after the array `{lower}`, found {found}"),
-                        "Left bracket expected",
-                    )
-                    .hint_last(
-                        self,
-                        "an array is read one element at a time, as `name[index]`",
-                    ));
+                return Err(self.array_without_bracket(&lower));
             }
             self.bump();
-            let index = self.expr()?;
+            // `x[1]` is not nesting: a number index costs no level.
+            let index = if self.kind() == T::Number && self.nth_kind(1) == T::RBracket {
+                self.primary()?
+            } else {
+                self.nested(Self::expr)?
+            };
             let end = self.expect(T::RBracket, "Right bracket expected")?.span;
             return Ok(Expr {
                 kind: ExprKind::Index(array, Box::new(index)),
@@ -1223,6 +1308,40 @@ impl<'t> Parser<'t> {
         if let Some(i) = self.objects.iter().position(|o| o.name == lower) {
             return self.object_call(t, i);
         }
+        Err(self.unassigned(t, &lower))
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn unsupported(&mut self, t: Token, f: &str) -> Fail {
+        self.report(
+            Diagnostic::error(t.span, format!("`{f}` is not supported by hypercast yet"))
+                .with_hint(if f == "hfR" {
+                    "hfR calls back into R; it exists only in the R package"
+                } else {
+                    "the attribute library comes with procedural textures"
+                }),
+        );
+        Fail
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn array_without_bracket(&mut self, lower: &str) -> Fail {
+        let found = self.found();
+        self.error_here(
+            format!("expected `[` after the array `{lower}`, found {found}"),
+            "Left bracket expected",
+        )
+        .hint_last(
+            self,
+            "an array is read one element at a time, as `name[index]`",
+        )
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn unassigned(&mut self, t: Token, lower: &str) -> Fail {
         let msg = if lower == self.scope.body_name {
             format!("the object's own name `{lower}` can't be read inside its body")
         } else {
@@ -1236,19 +1355,12 @@ impl<'t> Parser<'t> {
             ));
         }
         self.report(d);
-        Err(Fail)
+        Fail
     }
 
     fn call(&mut self, name: Token, f: &'static builtins::FuncInfo) -> PResult<Expr> {
         if self.kind() != T::LParen {
-            let found = self.found();
-            return Err(self.error_here(
-                format!(
-                    "expected `(` after the function `{}`, found {found}",
-                    f.name
-                ),
-                "Left parenthes expected",
-            ));
+            return Err(self.call_without_paren(f));
         }
         self.bump();
         let n = f.params.len();
@@ -1257,49 +1369,14 @@ impl<'t> Parser<'t> {
             args.push(self.call_arg(f.name, i, *param)?);
             if i + 1 < n {
                 if self.kind() == T::RParen {
-                    let span = self.peek().span;
-                    self.report(
-                        Diagnostic::error(
-                            span,
-                            format!(
-                                "`{}` takes {}, but {} given",
-                                f.name,
-                                plural(n, "argument"),
-                                match i + 1 {
-                                    1 => "1 was".to_string(),
-                                    k => format!("{k} were"),
-                                }
-                            ),
-                        )
-                        .with_hint(signature(f))
-                        .with_original("Comma expected"),
-                    );
-                    return Err(Fail);
+                    return Err(self.too_few_arguments(f, i + 1));
                 }
                 self.expect(T::Comma, "Comma expected")?;
             }
         }
         let end = self.peek().span;
         if self.kind() != T::RParen {
-            let msg = if self.kind() == T::Comma {
-                format!(
-                    "`{}` takes {}, but more were given",
-                    f.name,
-                    plural(n, "argument")
-                )
-            } else {
-                let found = self.found();
-                format!(
-                    "expected `)` to end the call of `{}`, found {found}",
-                    f.name
-                )
-            };
-            let mut d = Diagnostic::error(end, msg).with_original("Right parenthes expected");
-            if self.kind() == T::Comma {
-                d = d.with_hint(signature(f));
-            }
-            self.report(d);
-            return Err(Fail);
+            return Err(self.call_not_closed(f, end));
         }
         self.bump();
         Ok(Expr {
@@ -1308,9 +1385,69 @@ impl<'t> Parser<'t> {
         })
     }
 
+    #[cold]
+    #[inline(never)]
+    fn call_without_paren(&mut self, f: &builtins::FuncInfo) -> Fail {
+        let found = self.found();
+        self.error_here(
+            format!(
+                "expected `(` after the function `{}`, found {found}",
+                f.name
+            ),
+            "Left parenthes expected",
+        )
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn too_few_arguments(&mut self, f: &builtins::FuncInfo, given: usize) -> Fail {
+        let span = self.peek().span;
+        self.report(
+            Diagnostic::error(
+                span,
+                format!(
+                    "`{}` takes {}, but {} given",
+                    f.name,
+                    plural(f.params.len(), "argument"),
+                    match given {
+                        1 => "1 was".to_string(),
+                        k => format!("{k} were"),
+                    }
+                ),
+            )
+            .with_hint(signature(f))
+            .with_original("Comma expected"),
+        );
+        Fail
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn call_not_closed(&mut self, f: &builtins::FuncInfo, end: Span) -> Fail {
+        let msg = if self.kind() == T::Comma {
+            format!(
+                "`{}` takes {}, but more were given",
+                f.name,
+                plural(f.params.len(), "argument")
+            )
+        } else {
+            let found = self.found();
+            format!(
+                "expected `)` to end the call of `{}`, found {found}",
+                f.name
+            )
+        };
+        let mut d = Diagnostic::error(end, msg).with_original("Right parenthes expected");
+        if self.kind() == T::Comma {
+            d = d.with_hint(signature(f));
+        }
+        self.report(d);
+        Fail
+    }
+
     fn call_arg(&mut self, func: &str, i: usize, param: Param) -> PResult<CallArg> {
         match param {
-            Param::Real => Ok(CallArg::Real(self.expr()?)),
+            Param::Real => Ok(CallArg::Real(self.nested(Self::expr)?)),
             Param::Str => {
                 let t = self.peek();
                 if t.kind != T::Str {
@@ -1334,6 +1471,8 @@ impl<'t> Parser<'t> {
         }
     }
 
+    // Out of line: not on the path that nesting repeats (see `too_deep_expression`).
+    #[inline(never)]
     fn array_arg(&mut self, func: &str, i: usize) -> PResult<(ArrayName, Span, u32)> {
         let t = self.peek();
         if t.kind != T::Ident {
@@ -1370,6 +1509,8 @@ impl<'t> Parser<'t> {
         }
     }
 
+    // Out of line: not on the path that nesting repeats (see `too_deep_expression`).
+    #[inline(never)]
     fn object_call(&mut self, name: Token, callee: usize) -> PResult<Expr> {
         let cname = self.objects[callee].name.clone();
         if self.kind() != T::LParen {

@@ -7,6 +7,7 @@ mod cli;
 mod cli_render;
 mod common;
 mod corpus;
+mod deep;
 mod diagnostics;
 mod exact;
 mod gpu;

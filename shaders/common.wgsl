@@ -18,7 +18,7 @@ struct Params {
     color: vec4<f32>,        // w: specular
     background: vec4<f32>,
     counts: vec4<u32>,       // x: Newton iterations, y: loop cap, z: NaN bits, w: max intervals
-    flags: vec4<u32>,        // x: transparent misses, y: robust mode's most segments, z: bits of its final length
+    flags: vec4<u32>,        // x: transparent misses, y: robust mode's most segments, z: bits of its final length, w: 0 (hf_zero)
     params: array<vec4<f32>, 16>,
 }
 

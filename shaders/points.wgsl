@@ -6,7 +6,7 @@ struct PointParams {
     count: u32,
     loop_cap: u32,
     nan_bits: u32,
-    pad: u32,
+    zero: u32,
     params: array<vec4<f32>, 16>,
 }
 
@@ -23,6 +23,10 @@ fn hf_param(i: u32) -> f32 {
 
 fn hf_loop_cap() -> u32 {
     return Q.loop_cap;
+}
+
+fn hf_zero() -> u32 {
+    return Q.zero;
 }
 
 @compute @workgroup_size(64)

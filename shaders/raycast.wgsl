@@ -18,6 +18,11 @@ fn hf_loop_cap() -> u32 {
     return P.counts.y;
 }
 
+// 0, from the uniform block: the bound of codegen's chain barriers, loops the driver can't prove empty.
+fn hf_zero() -> u32 {
+    return P.flags.w;
+}
+
 // Per-pixel counters: F evaluations, and flags (bit 1: a non-finite F was seen, bit 2: a loop hit its cap).
 var<private> rc_evals: u32;
 var<private> rc_flags: u32;

@@ -1,7 +1,8 @@
 //! WGSL generation: an [`ir::Program`] in, the model's WGSL functions and a source map out.
 //!
-//! The output is spliced into a host shader (the ray caster in `shaders/raycast.wgsl`), which provides two
-//! functions the model calls: `hf_param(i: u32) -> f32` (the `a` array) and `hf_loop_cap() -> u32`. The
+//! The output is spliced into a host shader (the ray caster in `shaders/raycast.wgsl`), which provides three
+//! functions the model calls: `hf_param(i: u32) -> f32` (the `a` array), `hf_loop_cap() -> u32` and
+//! `hf_zero() -> u32` (0, from a uniform: the bound of the chain barriers, see [`CHAIN_LIMIT`]). The
 //! model's entry point is `fn hf_model(p: vec3<f32>) -> f32`; after it returns, `hf_status` bit 0 says
 //! whether a `while` loop hit its cap.
 //!
@@ -214,7 +215,14 @@ struct Emitter<'p> {
     /// The span attributed to lines written now.
     span: Option<Span>,
     indent: usize,
+    /// Per object: how long a chain of operations its result ends (see [`CHAIN_LIMIT`]).
+    result_depth: Vec<u32>,
 }
+
+/// The longest chain of dependent operations a value may end before it passes through a loop that
+/// Mesa can't see through (one to `hf_zero()`, which is 0 at run time): lavapipe's compiler recurses
+/// along such chains, and a sum of 20,000 terms overflowed a 2 MiB stack inside the driver.
+const CHAIN_LIMIT: u32 = 512;
 
 impl Emitter<'_> {
     /// A number of the model: a literal, or a read of the constants block when lifting.
@@ -312,9 +320,12 @@ impl Emitter<'_> {
             next_temp: 0,
             next_loop: 0,
             next_if: 0,
+            scalar_depth: vec![0; o.scalars.len()],
+            in_block: 0,
         };
         f.stmts(&o.body);
-        let r = f.expr(o.result);
+        let (r, depth) = f.expr_depth(o.result);
+        self.result_depth[id.0 as usize] = depth;
         self.span = Some(o.span);
         self.line(&format!("return {r};"));
         self.indent -= 1;
@@ -397,6 +408,10 @@ struct FnEmitter<'e, 'p> {
     next_temp: u32,
     next_loop: u32,
     next_if: u32,
+    /// The chain length each scalar's value ends ([`CHAIN_LIMIT`]).
+    scalar_depth: Vec<u32>,
+    /// How deep in `if` and `while` blocks the emitter is.
+    in_block: u32,
 }
 
 impl FnEmitter<'_, '_> {
@@ -417,7 +432,10 @@ impl FnEmitter<'_, '_> {
             self.e.span = Some(s.span);
             match &s.kind {
                 StmtKind::Assign(v, e) => {
-                    let t = self.expr(*e);
+                    let (t, d) = self.expr_depth(*e);
+                    // In a block the scalar may keep its earlier value: the longer chain counts.
+                    let sd = &mut self.scalar_depth[*v as usize];
+                    *sd = if self.in_block == 0 { d } else { (*sd).max(d) };
                     self.e.span = Some(s.span);
                     let line = if self.lets[*v as usize] {
                         format!("let {}: {} = {t};", self.var(*v), self.e.ty())
@@ -479,6 +497,7 @@ impl FnEmitter<'_, '_> {
                     self.e.line(&format!("var hf_iter{n} = 0u;"));
                     self.e.line("loop {");
                     self.e.indent += 1;
+                    self.in_block += 1;
                     let c = self.expr(*c);
                     self.e.span = Some(s.span);
                     if self.iv() {
@@ -501,6 +520,7 @@ impl FnEmitter<'_, '_> {
                         }
                     ));
                     self.stmts(body);
+                    self.in_block -= 1;
                     self.e.indent -= 1;
                     self.e.span = Some(s.span);
                     self.e.line("}");
@@ -511,7 +531,9 @@ impl FnEmitter<'_, '_> {
 
     fn block(&mut self, stmts: &[ir::Stmt]) {
         self.e.indent += 1;
+        self.in_block += 1;
         self.stmts(stmts);
+        self.in_block -= 1;
         self.e.indent -= 1;
     }
 
@@ -609,22 +631,58 @@ impl FnEmitter<'_, '_> {
     /// Emits the `let`s for an expression and returns the WGSL expression (a temporary, a variable or a
     /// literal) holding its value.
     fn expr(&mut self, root: ExprId) -> String {
+        self.expr_depth(root).0
+    }
+
+    /// [`Self::expr`], and the length of the chain of operations its value ends.
+    fn expr_depth(&mut self, root: ExprId) -> (String, u32) {
         let iv = self.iv();
         // An element at a number index reads its slot: the index is not visited as a number.
-        let order = self.o.eval_order(
-            root,
-            |id| matches!(self.o.expr(id), Expr::Elem(a, i) if self.const_slot(*a, *i).is_some()),
-        );
-        let mut done: Vec<String> = Vec::new();
+        let at_slot = |e: &Self, id: ExprId| matches!(e.o.expr(id), Expr::Elem(a, i) if e.const_slot(*a, *i).is_some());
+        let order = self.o.eval_order(root, |id| at_slot(self, id));
+        let mut done: Vec<(String, u32)> = Vec::new();
         for id in order {
-            let v = self.node(id, iv, &mut done);
-            done.push(v);
+            let n = if at_slot(self, id) {
+                0
+            } else {
+                self.o.operands(id).0.len()
+            };
+            let operands = done.split_off(done.len() - n);
+            let below = operands.iter().map(|d| d.1).max().unwrap_or(0);
+            let mut values: Vec<String> = operands.into_iter().map(|d| d.0).collect();
+            let v = self.node(id, iv, &mut values);
+            let d = match self.o.expr(id) {
+                Expr::Const(_) => 0,
+                Expr::Scalar(v) => self.scalar_depth[*v as usize],
+                // Memory ends a chain as far as this count goes.
+                Expr::Elem(..) => 0,
+                Expr::Object(callee, _) => self.e.result_depth[callee.0 as usize] + 1,
+                _ => below + 1,
+            };
+            done.push(if d > CHAIN_LIMIT {
+                (self.barrier(v), 0)
+            } else {
+                (v, d)
+            });
         }
         done.pop().expect("the root comes last")
     }
 
-    /// One node of [`Self::expr`]'s walk; its operands' values are on top of `done`, the leftmost on
-    /// top (see [`ir::Object::eval_order`]).
+    /// The value, through a loop that runs no times but that Mesa can't prove runs none, so that its
+    /// passes' recursion along a chain of operations stops there ([`CHAIN_LIMIT`]).
+    fn barrier(&mut self, v: String) -> String {
+        let t = format!("t{}", self.next_temp);
+        self.next_temp += 1;
+        let ty = self.e.ty();
+        self.e.line(&format!("var {t}: {ty} = {v};"));
+        self.e.line(&format!(
+            "for (var i = 0u; i < hf_zero(); i++) {{ {t} = {t} + {t}; }}"
+        ));
+        t
+    }
+
+    /// One node of [`Self::expr`]'s walk; its operands' values are in `done`, the leftmost last (see
+    /// [`ir::Object::eval_order`]).
     fn node(&mut self, id: ExprId, iv: bool, done: &mut Vec<String>) -> String {
         let mut pop = || done.pop().expect("operands come first");
         match self.o.expr(id) {
@@ -966,6 +1024,7 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
         line_spans: Vec::new(),
         span: None,
         indent: 0,
+        result_depth: vec![0; program.objects.len()],
     };
     e.line(&format!("const HF_MEM_SIZE: u32 = {}u;", layout.size));
     for l in PRELUDE.lines() {

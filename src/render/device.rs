@@ -78,6 +78,9 @@ impl Gpu {
 
     pub fn open(backend: Backend) -> Result<Gpu, RenderError> {
         let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+        // Not even in debug builds: naga's SPIR-V debug information places each statement by scanning
+        // the WGSL from its start, which is quadratic in the length of machine-written models.
+        desc.flags.remove(wgpu::InstanceFlags::DEBUG);
         desc.backends = match backend {
             Backend::Any => {
                 wgpu::Backends::from_env().unwrap_or(wgpu::Backends::VULKAN | wgpu::Backends::GL)

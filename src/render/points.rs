@@ -111,7 +111,7 @@ impl Gpu {
                     count: items as u32,
                     loop_cap,
                     nan_bits: f32::NAN.to_bits(),
-                    pad: 0,
+                    zero: 0,
                     params: a,
                 }),
                 usage: wgpu::BufferUsages::UNIFORM,

@@ -16,7 +16,8 @@ pub(super) struct PointParams {
     pub count: u32,
     pub loop_cap: u32,
     pub nan_bits: u32,
-    pub pad: u32,
+    /// Always 0: `hf_zero()`, the bound of codegen's chain barriers.
+    pub zero: u32,
     pub params: [[f32; 4]; 16],
 }
 

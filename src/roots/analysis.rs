@@ -281,9 +281,39 @@ fn expr(p: &Program, o: &ir::Object, f: &mut Frame, root: ExprId) -> R<Av> {
     let mut done: Vec<Av> = Vec::new();
     for id in o.eval_order(root, |_| false) {
         let v = node(p, o, f, id, &mut done)?;
+        let made = !matches!(
+            o.expr(id),
+            Expr::Scalar(_) | Expr::Elem(..) | Expr::Const(_)
+        );
+        if let (Av::Set(s), true) = (&v, made) {
+            if deeper_than(s, MAX_SET_DEPTH) {
+                return fail(
+                    o,
+                    id,
+                    format!("set operations nest more than {MAX_SET_DEPTH} deep here"),
+                );
+            }
+        }
         done.push(v);
     }
     Ok(done.pop().expect("the root comes last"))
+}
+
+/// How deep set operations may nest for exact roots. The solver, and the tree's own clone and drop,
+/// recurse along it on the render's worker threads; a union folded over 3,300 statements overflowed
+/// their stacks.
+const MAX_SET_DEPTH: u32 = 512;
+
+/// Whether the tree nests deeper than `limit`, recursing at most `limit` levels.
+fn deeper_than(s: &Csg, limit: u32) -> bool {
+    match s {
+        Csg::Leaf(_) | Csg::Soft(_) => false,
+        _ if limit == 0 => true,
+        Csg::Not(a) => deeper_than(a, limit - 1),
+        Csg::Union(a, b) | Csg::Inter(a, b) => {
+            deeper_than(a, limit - 1) || deeper_than(b, limit - 1)
+        }
+    }
 }
 
 /// One node of [`expr`]'s walk; its operands' values are on top of `done`, the leftmost on top.

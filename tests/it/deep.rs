@@ -302,3 +302,25 @@ fn a_sum_of_20000_terms_renders_and_agrees_with_the_cpu() {
         assert!(wrong <= 8, "{wrong} pixels differ from the CPU");
     });
 }
+
+#[test]
+fn set_operations_past_the_exact_modes_limit_make_it_unavailable_not_a_crash() {
+    // A union folded over statements, as machine-written models do: each statement is shallow, the set
+    // tree they build is not.
+    let fold = |n: usize| {
+        let mut body = String::from("array c[3];\nc = [0, 0, 0];\nu = hfSphere(x, c, 0.3);\n");
+        for i in 0..n {
+            body.push_str(&format!(
+                "c = [{}, 0, 0];\nsp = hfSphere(x, c, 0.3);\nu = u | sp;\n",
+                i % 7
+            ));
+        }
+        model(&format!("{body}my = u;"))
+    };
+    let (shallow, deep) = (program(&fold(100)), program(&fold(600)));
+    on_small_stack(move || {
+        assert!(hypercast::roots::analyze(&shallow, &[]).is_ok());
+        let e = hypercast::roots::analyze(&deep, &[]).unwrap_err();
+        assert!(e.reason.contains("nest more than 512"), "{}", e.reason);
+    });
+}

@@ -41,6 +41,11 @@ pub const MAX_EXPR_DEPTH: u32 = 1000;
 /// costs codegen one.
 pub const MAX_STMT_DEPTH: u32 = 64;
 
+/// How long a chain of object calls may be (an object calling one that calls another...): the CPU
+/// evaluators and the exact analysis recurse once per call, and a driver inlines every call, at a cost
+/// that grows about as the cube of the chain (lavapipe: 32 objects 0.7 s, 64 2.2 s, 256 115 s and 4.5 GB).
+pub const MAX_CALL_DEPTH: u32 = 64;
+
 /// An error has been reported; unwind to the nearest recovery point.
 struct Fail;
 type PResult<T> = Result<T, Fail>;
@@ -51,6 +56,8 @@ struct ObjectSig {
     x_dim: u32,
     a_dim: u32,
     s_dim: u32,
+    /// The longest chain of object calls it starts, itself included.
+    depth: u32,
 }
 
 /// Declarations of the object being parsed.
@@ -62,6 +69,8 @@ struct Scope {
     s_dim: u32,
     arrays: Vec<(String, u32)>,
     assigned: HashSet<String>,
+    /// The deepest callee's [`ObjectSig::depth`] so far.
+    callee_depth: u32,
 }
 
 struct Parser<'t> {
@@ -519,6 +528,7 @@ impl<'t> Parser<'t> {
                 x_dim,
                 a_dim,
                 s_dim: s_dim.unwrap_or(1),
+                depth: self.scope.callee_depth + 1,
             });
         }
         let span = start.to(end);
@@ -1513,6 +1523,20 @@ impl<'t> Parser<'t> {
     #[inline(never)]
     fn object_call(&mut self, name: Token, callee: usize) -> PResult<Expr> {
         let cname = self.objects[callee].name.clone();
+        let depth = self.objects[callee].depth;
+        if depth >= MAX_CALL_DEPTH {
+            self.report(
+                Diagnostic::error(
+                    name.span,
+                    format!("objects call one another more than {MAX_CALL_DEPTH} deep here"),
+                )
+                .with_hint(format!(
+                    "`{cname}` starts a chain of {depth} object calls; call an earlier object of the chain instead"
+                )),
+            );
+            return Err(Fail);
+        }
+        self.scope.callee_depth = self.scope.callee_depth.max(depth);
         if self.kind() != T::LParen {
             let found = self.found();
             return Err(self

@@ -6,7 +6,7 @@ use crate::common;
 use hypercast::codegen::wgsl;
 use hypercast::cpu_render;
 use hypercast::eval::{EvalOptions, Tape};
-use hypercast::hyperfun::parser::{MAX_EXPR_DEPTH, MAX_STMT_DEPTH};
+use hypercast::hyperfun::parser::{MAX_CALL_DEPTH, MAX_EXPR_DEPTH, MAX_STMT_DEPTH};
 use hypercast::hyperfun::{compile, Options};
 use hypercast::ir::Program;
 use hypercast::scene::{Aabb, Camera, Settings};
@@ -322,5 +322,44 @@ fn set_operations_past_the_exact_modes_limit_make_it_unavailable_not_a_crash() {
         assert!(hypercast::roots::analyze(&shallow, &[]).is_ok());
         let e = hypercast::roots::analyze(&deep, &[]).unwrap_err();
         assert!(e.reason.contains("nest more than 512"), "{}", e.reason);
+    });
+}
+
+/// `n` objects, each calling the one before it; the first is the sphere, the last is rendered.
+fn object_chain(n: u32) -> String {
+    let mut text = format!("o0(x[3], a[1]) {{\no0 = {SPHERE};\n}}\n");
+    for i in 1..n {
+        text.push_str(&format!(
+            "o{i}(x[3], a[1]) {{\no{i} = o{}(x, a) * 1;\n}}\n",
+            i - 1
+        ));
+    }
+    text.push_str(&format!(
+        "my_model(x[3], a[1]) {{\nmy_model = o{}(x, a);\n}}\n",
+        n - 1
+    ));
+    text
+}
+
+#[test]
+fn chains_of_object_calls_stop_at_their_limit() {
+    // The root adds one call to the chain: MAX_CALL_DEPTH objects in all, the root included.
+    let at = object_chain(MAX_CALL_DEPTH - 1);
+    let past = object_chain(20_000);
+    on_small_stack(move || {
+        let p = program(&at);
+        let plain = program(&model(&format!("my = {SPHERE};")));
+        assert_eq!(values(&p), values(&plain));
+        let c = compile(&past, &Options::default());
+        let e = c.first_error().expect("refused");
+        assert!(e.message.contains("more than 64 deep"), "{}", e.message);
+        let s = settings(64);
+        for (backend, gpu) in common::gpus() {
+            let depth = |p: &Program| {
+                let pipeline = gpu.pipeline(&wgsl::generate(p)).unwrap();
+                gpu.render(&pipeline, &s, 1).unwrap().depth
+            };
+            assert!(depth(&p) == depth(&plain), "{backend}");
+        }
     });
 }

@@ -642,11 +642,10 @@ impl FnEmitter<'_, '_> {
         let order = self.o.eval_order(root, |id| at_slot(self, id));
         let mut done: Vec<(String, u32)> = Vec::new();
         for id in order {
-            let n = if at_slot(self, id) {
-                0
-            } else {
-                self.o.operands(id).0.len()
-            };
+            let mut n = 0;
+            if !at_slot(self, id) {
+                self.o.operands(id, |_| n += 1);
+            }
             let operands = done.split_off(done.len() - n);
             let below = operands.iter().map(|d| d.1).max().unwrap_or(0);
             let mut values: Vec<String> = operands.into_iter().map(|d| d.0).collect();

@@ -88,10 +88,6 @@ pub enum Expr {
     Not(ExprId),
 }
 
-/// A node's operands (see [`Object::operands`]).
-#[derive(Clone, Debug, Default)]
-pub struct Operands(pub Vec<ExprId>);
-
 #[derive(Clone, Debug, PartialEq)]
 pub struct Stmt {
     pub kind: StmtKind,
@@ -116,25 +112,28 @@ impl Object {
         self.expr_spans[id.0 as usize]
     }
 
-    /// A node's operands in evaluation order: right to left, a call's real arguments last to first.
-    pub fn operands(&self, id: ExprId) -> Operands {
-        let mut out = Operands::default();
+    /// Calls `f` on each of a node's operands in source order, left to right: the reverse of the order
+    /// they are evaluated in. Nothing is allocated: the interval evaluator walks every expression per box.
+    pub fn operands(&self, id: ExprId, mut f: impl FnMut(ExprId)) {
         match self.expr(id) {
             Expr::Const(_) | Expr::Scalar(_) | Expr::Object(..) => {}
-            Expr::Elem(_, e) | Expr::Neg(e) | Expr::Not(e) => out.0.push(*e),
+            Expr::Elem(_, e) | Expr::Neg(e) | Expr::Not(e) => f(*e),
             Expr::Binary(_, l, r) | Expr::Compare(_, l, r) | Expr::And(l, r) | Expr::Or(l, r) => {
-                out.0.extend([*r, *l])
+                f(*l);
+                f(*r);
             }
-            Expr::Call(_, args) => out.0.extend(args.iter().rev().filter_map(|a| match a {
-                Arg::Real(e) => Some(*e),
-                _ => None,
-            })),
+            Expr::Call(_, args) => {
+                for a in args {
+                    if let Arg::Real(e) = a {
+                        f(*e);
+                    }
+                }
+            }
         }
-        out
     }
 
-    /// `root`'s tree in evaluation order: every node after its operands, operands as [`Self::operands`]
-    /// orders them, without recursion (a machine-written sum of 20,000 terms is a tree 20,000 deep). A
+    /// `root`'s tree in evaluation order: every node after its operands, operands right to left (a
+    /// call's real arguments last to first), without recursion (a machine-written sum of 20,000 terms is a tree 20,000 deep). A
     /// pass that keeps a stack of values pops a node's operands in source order, left to right, because
     /// the last one evaluated is the leftmost. `prune(id)` true yields the node but not its operands.
     pub fn eval_order(&self, root: ExprId, mut prune: impl FnMut(ExprId) -> bool) -> Vec<ExprId> {
@@ -146,8 +145,8 @@ impl Object {
                 continue;
             }
             stack.push((id, true));
-            // Pushed last to first, so that the first operand to evaluate is on top.
-            stack.extend(self.operands(id).0.iter().rev().map(|&e| (e, false)));
+            // Pushed in source order, so that the rightmost, evaluated first, is on top.
+            self.operands(id, |e| stack.push((e, false)));
         }
         out
     }

@@ -214,8 +214,14 @@ fn models_at_the_limits_compile_and_render_on_a_2_mib_stack() {
         for p in &deep {
             // Every level leaves F exactly as it is.
             assert_eq!(values(p), want);
-            // The exact-root analysis walks them too (the loops make them not exact).
-            let _ = hypercast::roots::analyze(p, &[]);
+        }
+        // The exact-root analysis walks them too, and says what keeps each from exact roots.
+        for (p, why) in deep
+            .iter()
+            .zip(["adding to the result of a set operation", "`if`"])
+        {
+            let e = hypercast::roots::analyze(p, &[]).unwrap_err();
+            assert!(e.reason.contains(why), "{}", e.reason);
         }
         let gpus = common::gpus();
         let s = settings(64);

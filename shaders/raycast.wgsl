@@ -80,6 +80,9 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>) -> Traced {
     if !(t0 <= t1) {
         return out;
     }
+    // The rows of the model's culled folds this ray can meet, within the reach of Newton's and the
+    // normal's samples (twice the normal's step).
+    hf_cull(o, d, t0, t1, 2.0 * P.light0_pos.w);
     let step = P.box_min.w;
     let n = min(u32(ceil((t1 - t0) / step)), P.counts.w);
     var ta = t0;

@@ -9,7 +9,8 @@
 //! - [`interval`]: intervals with outward rounding, one more number type of the library;
 //! - [`scene`]: box, camera and settings shared by [`render`] (wgpu) and [`cpu_render`] (the reference);
 //! - [`ide`]: the editor's state and live reload (watcher → document → compiler);
-//! - [`cli`]: the `hypercast` command line.
+//! - [`cli`]: the `hypercast` command line;
+//! - [`generate`]: machine-written models for benchmarks and tests.
 //!
 //! [`builtins`] is the one table of built-in and library functions that every stage reads.
 
@@ -19,6 +20,7 @@ pub mod codegen;
 pub mod cpu_render;
 pub mod diag;
 pub mod eval;
+pub mod generate;
 pub mod hyperfun;
 pub mod ide;
 pub mod interval;

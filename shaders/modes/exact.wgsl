@@ -14,5 +14,7 @@ fn fs_exact(@builtin(position) pos: vec4<f32>) -> FsOut {
     } else if t <= -2.0 {
         hit = Hit(-t - 2.0, rc_entry_face(r.o, r.d), true);
     }
+    // The normal's samples lie within its step of the hit: only the rows of culled folds near it count.
+    hf_cull(r.o, r.d, hit.t, hit.t, 2.0 * P.light0_pos.w);
     return rc_finish(hit, rc_hit_normal(r, hit));
 }

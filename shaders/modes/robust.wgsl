@@ -82,6 +82,9 @@ fn fs_robust(@builtin(position) pos: vec4<f32>) -> FsOut {
     var hit = Hit(0.0, vec3<f32>(0.0), false);
     let clip = rc_clip(r.o, r.d);
     if clip.x <= clip.y {
+        // Rows of culled folds that can't reach the ray are left out: F keeps its sign along the ray,
+        // and the interval over each segment's box still holds F on the segment.
+        hf_cull(r.o, r.d, clip.x, clip.y, 2.0 * P.light0_pos.w);
         let s = rb_walk(r.o, r.d, clip.x, clip.y);
         if s.found {
             hit = Hit(s.ta, vec3<f32>(0.0), true);

@@ -89,6 +89,22 @@ enum Command {
         #[arg(long, default_value_t = 3)]
         frames: u32,
     },
+    /// Write a machine-generated model to standard output: a union of SPHERES spheres of radius 0.3
+    /// with centres uniform in [-5,5]³, as a converter writes one (for benchmarks of big models).
+    Generate {
+        /// How many spheres.
+        spheres: usize,
+        /// The random generator's seed: the same seed gives the same model everywhere.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Give each sphere its own variable, so that the run does not fold into a table (slow: the
+        /// shader grows with the count).
+        #[arg(long)]
+        distinct: bool,
+        /// Join the spheres with `max` instead of `|` (whose value overflows over a few hundred terms).
+        #[arg(long)]
+        max: bool,
+    },
 }
 
 #[derive(clap::Args, Debug, Clone)]
@@ -311,6 +327,22 @@ fn run(cli: Cli) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Render(args)) => render::render(&args),
+        Some(Command::Generate {
+            spheres,
+            seed,
+            distinct,
+            max,
+        }) => {
+            use crate::generate::{sphere_union, Join, Spelling};
+            let spelling = if distinct {
+                Spelling::Distinct
+            } else {
+                Spelling::Run
+            };
+            let join = if max { Join::Max } else { Join::RUnion };
+            print!("{}", sphere_union(spheres, 0.3, seed, join, spelling));
+            Ok(ExitCode::SUCCESS)
+        }
         Some(Command::Bench {
             files,
             object,

@@ -49,6 +49,12 @@ pub struct ModelWgsl {
     /// With [`generate_lifted`], the model's numbers, read through `hf_k(i)` from the uniform block at
     /// `@group(0) @binding(4)`; empty when the numbers are in the text.
     pub constants: Vec<f32>,
+    /// The folded runs' tables (`ir::fold`), read from the storage buffer `hf_tables` at
+    /// `@group(0) @binding(5)`; empty (and the binding absent) when the model has none.
+    pub tables: Vec<f32>,
+    /// The program, when the root has folds a ray culls: the renderer bounds their rows
+    /// (`eval::cull::row_boxes`) for the scene's box and fills `hf_boxes` at `@group(0) @binding(6)`.
+    pub cull: Option<std::sync::Arc<Program>>,
 }
 
 impl ModelWgsl {
@@ -138,6 +144,8 @@ struct Layout {
     /// Per object: base of x, a, s and each local array.
     frames: Vec<Option<Frame>>,
     size: u32,
+    /// Every folded run's table, row-major, one after another in `hf_tables` ([`ModelWgsl::tables`]).
+    tables: Vec<f32>,
 }
 
 #[derive(Clone)]
@@ -146,6 +154,8 @@ struct Frame {
     a: u32,
     s: u32,
     arrays: Vec<u32>,
+    /// Where each of the object's tables starts in `hf_tables`.
+    tables: Vec<u32>,
 }
 
 impl Frame {
@@ -162,6 +172,7 @@ impl Frame {
 fn layout(p: &Program) -> Layout {
     let mut frames = vec![None; p.objects.len()];
     let mut next = 0u32;
+    let mut data = Vec::new();
     for id in p.reachable() {
         let o = &p.objects[id.0 as usize];
         let mut alloc = |n: u32| {
@@ -173,11 +184,28 @@ fn layout(p: &Program) -> Layout {
         let a = alloc(o.a_dim);
         let s = alloc(o.s_dim);
         let arrays = o.arrays.iter().map(|arr| alloc(arr.len)).collect();
-        frames[id.0 as usize] = Some(Frame { x, a, s, arrays });
+        let tables = o
+            .tables
+            .iter()
+            .map(|t| {
+                let base = data.len() as u32;
+                // Rounded as a literal of the text would be, so a fold computes what its run did.
+                data.extend(t.data.iter().map(|&v| v as f32));
+                base
+            })
+            .collect();
+        frames[id.0 as usize] = Some(Frame {
+            x,
+            a,
+            s,
+            arrays,
+            tables,
+        });
     }
     Layout {
         frames,
         size: next.max(1),
+        tables: data,
     }
 }
 
@@ -217,7 +245,18 @@ struct Emitter<'p> {
     indent: usize,
     /// Per object: how long a chain of operations its result ends (see [`CHAIN_LIMIT`]).
     result_depth: Vec<u32>,
+    /// The root's tables whose folds a ray culls ([`ir::fold::cullable`]), in `hf_cull`'s order.
+    culled: Vec<u32>,
 }
+
+/// The most rows a ray's list of a culled fold holds; a ray that meets more runs every row.
+const CULL_LIST: u32 = 128;
+
+/// Rows a fold over every row runs per turn of its loop. Mesa's software drivers end all the loops of
+/// one invocation after 65,535 turns in all (gallivm's `LP_MAX_TGSI_LOOP_ITERATIONS`, silently: the
+/// model's value comes out wrong), and a fold of 3,300 rows, evaluated 30 times along a ray, took
+/// 99,000 turns one row at a time.
+const UNROLL: u32 = 4;
 
 /// The longest chain of dependent operations a value may end before it passes through a loop that
 /// Mesa can't see through (one to `hf_zero()`, which is 0 at run time): lavapipe's compiler recurses
@@ -312,9 +351,15 @@ impl Emitter<'_> {
                 self.line(&format!("var v{i}_{}: {ty} = {nan};", s.name));
             }
         }
+        let culled = if id == self.program.root {
+            self.culled.clone()
+        } else {
+            Vec::new()
+        };
         let mut f = FnEmitter {
             e: self,
             o,
+            culled,
             frame: &frame,
             lets,
             next_temp: 0,
@@ -371,6 +416,11 @@ fn single_assigned(o: &ir::Object) -> Vec<bool> {
                     walk(o, s, read, assigned);
                 }
             }
+            StmtKind::Fold(_, body) => {
+                for s in body {
+                    walk(o, s, read, assigned);
+                }
+            }
         }
     }
     let n = o.scalars.len();
@@ -402,6 +452,8 @@ fn single_assigned(o: &ir::Object) -> Vec<bool> {
 struct FnEmitter<'e, 'p> {
     e: &'e mut Emitter<'p>,
     o: &'p ir::Object,
+    /// The tables of this object's culled folds (the root's only), in `hf_cull`'s order.
+    culled: Vec<u32>,
     frame: &'e Frame,
     /// The scalars emitted as `let`s ([`single_assigned`]).
     lets: Vec<bool>,
@@ -525,7 +577,63 @@ impl FnEmitter<'_, '_> {
                     self.e.span = Some(s.span);
                     self.e.line("}");
                 }
+                StmtKind::Fold(t, body) => {
+                    let culled = self.culled.iter().position(|c| c == t);
+                    self.fold(s.span, *t, body, culled);
+                }
             }
+        }
+    }
+
+    /// A fold: every row in order, [`UNROLL`] rows a turn; or, for a culled fold whose ray made a list
+    /// that didn't overflow, the listed rows, one a turn.
+    fn fold(&mut self, span: Span, t: u32, body: &[ir::Stmt], culled: Option<usize>) {
+        let rows = self.o.tables[t as usize].rows();
+        if let Some(k) = culled {
+            self.e.line(&format!("if hf_nlist{k} <= {CULL_LIST}u {{"));
+            self.e.indent += 1;
+            self.e.line(&format!(
+                "for (var hf_i{k} = 0u; hf_i{k} < hf_nlist{k}; hf_i{k}++) {{"
+            ));
+            // Clamped, though the loop reads only below the list's length: a driver may take an
+            // unguarded index as a bound on the loop.
+            self.e.line(&format!(
+                "    let hf_row{t} = hf_list{k}[min(hf_i{k}, {}u)];",
+                CULL_LIST - 1
+            ));
+            self.block(body);
+            self.e.span = Some(span);
+            self.e.line("}");
+            self.e.indent -= 1;
+            self.e.line("} else {");
+            self.e.indent += 1;
+        }
+        let whole = rows - rows % UNROLL;
+        if whole > 0 {
+            self.e.line(&format!(
+                "for (var hf_b{t} = 0u; hf_b{t} < {whole}u; hf_b{t} += {UNROLL}u) {{"
+            ));
+            for j in 0..UNROLL {
+                self.e.indent += 1;
+                self.e.line("{");
+                self.e.line(&format!("    let hf_row{t} = hf_b{t} + {j}u;"));
+                self.block(body);
+                self.e.span = Some(span);
+                self.e.line("}");
+                self.e.indent -= 1;
+            }
+            self.e.line("}");
+        }
+        for r in whole..rows {
+            self.e.line("{");
+            self.e.line(&format!("    let hf_row{t} = {r}u;"));
+            self.block(body);
+            self.e.span = Some(span);
+            self.e.line("}");
+        }
+        if culled.is_some() {
+            self.e.indent -= 1;
+            self.e.line("}");
         }
     }
 
@@ -686,6 +794,19 @@ impl FnEmitter<'_, '_> {
         let mut pop = || done.pop().expect("operands come first");
         match self.o.expr(id) {
             Expr::Const(v) => self.e.number(*v),
+            Expr::Table(t, c) => {
+                let table = &self.o.tables[*t as usize];
+                let at = format!(
+                    "hf_tables[{}u + hf_row{t} * {}u + {c}u]",
+                    self.frame.tables[*t as usize], table.cols
+                );
+                // The f32 of a table is rounded as a lifted number is: one ulp each way.
+                if iv {
+                    self.temp(id, format!("hfi_k({at})"))
+                } else {
+                    self.temp(id, at)
+                }
+            }
             Expr::Scalar(v) => self.var(*v),
             Expr::Elem(a, i) => match self.const_slot(*a, *i) {
                 Some(Some(k)) => self.temp(id, format!("{}[{k}u]", self.e.mem())),
@@ -857,6 +978,11 @@ fn branch_effects(o: &ir::Object, s: &ir::Stmt, vars: &mut Vec<u32>, writes: &mu
                 branch_effects(o, s, vars, writes);
             }
         }
+        StmtKind::Fold(_, body) => {
+            for s in body {
+                branch_effects(o, s, vars, writes);
+            }
+        }
     }
 }
 
@@ -1024,6 +1150,10 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
         span: None,
         indent: 0,
         result_depth: vec![0; program.objects.len()],
+        culled: ir::fold::cullable(program.root())
+            .iter()
+            .map(|c| c.table)
+            .collect(),
     };
     e.line(&format!("const HF_MEM_SIZE: u32 = {}u;", layout.size));
     for l in PRELUDE.lines() {
@@ -1043,9 +1173,14 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
             e.line(l);
         }
     }
+    if !layout.tables.is_empty() {
+        // `render::modes::TABLES` names this binding; a test reads it back with naga.
+        e.line("@group(0) @binding(5) var<storage, read> hf_tables: array<f32>;");
+    }
     for l in library_text(&used).lines() {
         e.line(l);
     }
+    cull_function(&mut e);
     for id in program.reachable() {
         e.object(id);
     }
@@ -1083,6 +1218,83 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
         line_spans: e.line_spans,
         used,
         constants: e.lifted.unwrap_or_default(),
+        tables: layout.tables.clone(),
+        cull: (!e.culled.is_empty()).then(|| std::sync::Arc::new(program.clone())),
+    }
+}
+
+/// `fn hf_cull(o, d, t0, t1, margin)`, which a host calls once per ray before it evaluates the model
+/// along `o + t d`, t in [t0, t1]: for each culled fold it lists the rows whose box (`hf_boxes`, two
+/// vec4 per row: min with w = 1 for a row that matters nowhere, max; [`ModelWgsl::cull`]), grown by `margin`, the ray meets. Points off the ray
+/// by less than `margin` (Newton's and the normal's samples) see the same rows. Empty when nothing is
+/// culled; a host that doesn't call it evaluates every row.
+fn cull_function(e: &mut Emitter) {
+    let root = e.program.root();
+    let culled = e.culled.clone();
+    if !culled.is_empty() {
+        // `render::modes::BOXES` names this binding; a test reads it back with naga.
+        e.line("@group(0) @binding(6) var<storage, read> hf_boxes: array<vec4<f32>>;");
+    }
+    for k in 0..culled.len() {
+        e.line(&format!(
+            "var<private> hf_list{k}: array<u32, {CULL_LIST}>;"
+        ));
+        e.line(&format!("var<private> hf_nlist{k}: u32 = 4294967295u;"));
+    }
+    e.line("fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) {");
+    e.indent += 1;
+    if !culled.is_empty() {
+        e.line("let inv = 1.0 / d;");
+        e.line("let m = vec3<f32>(margin);");
+    }
+    let mut base = 0u32;
+    for (k, t) in culled.iter().enumerate() {
+        let rows = root.tables[*t as usize].rows();
+        for l in [
+            format!("hf_nlist{k} = 0u;"),
+            // UNROLL boxes a turn (see UNROLL), then the rest: the rows stay in order.
+            format!(
+                "for (var q = 0u; q < {}u; q += {UNROLL}u) {{",
+                rows - rows % UNROLL
+            ),
+        ] {
+            e.line(&l);
+        }
+        e.indent += 1;
+        for j in 0..UNROLL {
+            cull_box(e, k, base, &format!("q + {j}u"));
+        }
+        e.indent -= 1;
+        e.line("}");
+        for r in rows - rows % UNROLL..rows {
+            cull_box(e, k, base, &format!("{r}u"));
+        }
+        base += 2 * rows;
+    }
+    e.indent -= 1;
+    e.line("}");
+}
+
+/// One row's box test of `hf_cull`: the row `r` joins the list of fold `k` when the ray meets its box.
+fn cull_box(e: &mut Emitter, k: usize, base: u32, r: &str) {
+    for l in [
+        "{".to_string(),
+        format!("    let r = {r};"),
+        format!("    let lo_w = hf_boxes[{base}u + 2u * r];"),
+        "    let a = (lo_w.xyz - m - o) * inv;".into(),
+        format!("    let b = (hf_boxes[{base}u + 2u * r + 1u].xyz + m - o) * inv;"),
+        "    let lo = min(a, b);".into(),
+        "    let hi = max(a, b);".into(),
+        "    let s = max(max(max(lo.x, lo.y), lo.z), t0 - margin);".into(),
+        "    let e = min(min(min(hi.x, hi.y), hi.z), t1 + margin);".into(),
+        // w = 1: the row matters nowhere in the box.
+        "    if s <= e && lo_w.w == 0.0 {".into(),
+        format!("        if hf_nlist{k} < {CULL_LIST}u {{ hf_list{k}[hf_nlist{k}] = r; }}"),
+        format!("        hf_nlist{k} = hf_nlist{k} + 1u;"),
+        "    }".into(),
+        "}".into(),
+    ] {
+        e.line(&l);
     }
 }
 

@@ -281,6 +281,7 @@ mod tests {
                 scalars: Vec::new(),
                 expr_spans: vec![s; exprs.len()],
                 exprs,
+                tables: Vec::new(),
                 body: vec![Stmt {
                     kind: StmtKind::SetArray(ArrayRef::Local(0), c.to_vec()),
                     span: s,

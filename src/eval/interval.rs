@@ -55,6 +55,8 @@ pub struct IntervalEval<'p> {
 struct Frame {
     arrays: Vec<Vec<Interval>>,
     scalars: Vec<Interval>,
+    /// Each table's current row, while its fold runs.
+    rows: Vec<u32>,
 }
 
 impl Frame {
@@ -136,6 +138,49 @@ impl<'p> IntervalEval<'p> {
         self.run(root, x, a, s).map_or(Interval::ENTIRE, |(v, _)| v)
     }
 
+    /// An interval that holds a cullable fold's entry for `row` over the box (`ir::fold::Cull`): the
+    /// fold's setup statements from a fresh frame, then the entry. The whole line where it can't be
+    /// bounded.
+    pub fn fold_entry(
+        &self,
+        cull: &ir::fold::Cull,
+        row: u32,
+        lo: [f64; 3],
+        hi: [f64; 3],
+    ) -> Interval {
+        let root = self.program.root();
+        let StmtKind::Fold(_, body) = &root.body[cull.stmt].kind else {
+            return Interval::ENTIRE;
+        };
+        let mut arrays = vec![
+            (0..root.x_dim as usize)
+                .map(|i| match (lo.get(i), hi.get(i)) {
+                    (Some(l), Some(h)) => Interval::new(l.min(*h), l.max(*h)),
+                    _ => Interval::point(0.0),
+                })
+                .collect(),
+            (0..root.a_dim as usize)
+                .map(|i| Interval::point(self.params.get(i).copied().unwrap_or(0.0)))
+                .collect(),
+            vec![Interval::point(0.0); root.s_dim as usize],
+        ];
+        arrays.extend(
+            root.arrays
+                .iter()
+                .map(|arr| vec![Interval::NAN; arr.len as usize]),
+        );
+        let mut f = Frame {
+            arrays,
+            scalars: vec![Interval::NAN; root.scalars.len()],
+            rows: vec![0; root.tables.len()],
+        };
+        f.rows[cull.table as usize] = row;
+        let setup = &body[..body.len().saturating_sub(1)];
+        self.block(root, &mut f, setup)
+            .and_then(|()| self.expr(root, &mut f, cull.entry))
+            .unwrap_or(Interval::ENTIRE)
+    }
+
     fn run(
         &self,
         o: &ir::Object,
@@ -153,6 +198,7 @@ impl<'p> IntervalEval<'p> {
         let mut f = Frame {
             arrays,
             scalars: vec![Interval::NAN; o.scalars.len()],
+            rows: vec![0; o.tables.len()],
         };
         self.block(o, &mut f, &o.body)?;
         let v = self.expr(o, &mut f, o.result)?;
@@ -209,6 +255,12 @@ impl<'p> IntervalEval<'p> {
                 }
                 return Err(Unbounded);
             }
+            StmtKind::Fold(t, body) => {
+                for row in 0..o.tables[*t as usize].rows() {
+                    f.rows[*t as usize] = row;
+                    self.block(o, f, body)?;
+                }
+            }
         }
         Ok(())
     }
@@ -221,6 +273,9 @@ impl<'p> IntervalEval<'p> {
             let mut pop = || done.pop().expect("operands come first");
             let v = match o.expr(id) {
                 Expr::Const(v) => Interval::point(*v),
+                Expr::Table(t, c) => {
+                    Interval::point(o.tables[*t as usize].get(f.rows[*t as usize], *c))
+                }
                 Expr::Scalar(v) => f.scalars[*v as usize],
                 Expr::Elem(arr, _) => {
                     let i = pop();

@@ -13,6 +13,7 @@
 //! errors, `sign`, NaN for out-of-range indices, a cap on `while` iterations).
 
 pub mod bounds;
+pub mod cull;
 mod dispatch;
 pub mod interval;
 mod lanes;
@@ -251,6 +252,15 @@ struct FrameMap {
     s: Slot,
     arrays: Vec<Slot>,
     scalars: Slot,
+    tables: Vec<TableMap>,
+}
+
+/// A folded run's table in memory, column after column so that a column reads like an array indexed by
+/// the row (1-based in `row`, as `Load` expects).
+struct TableMap {
+    base: Slot,
+    rows: u32,
+    row: Slot,
 }
 
 impl FrameMap {
@@ -330,12 +340,31 @@ impl Builder {
         let arrays = o.arrays.iter().map(|arr| self.alloc(arr.len)).collect();
         let scalars = self.alloc(o.scalars.len() as u32);
         let locals = locals_start..self.init.len();
+        let tables = o
+            .tables
+            .iter()
+            .map(|t| {
+                let rows = t.rows();
+                let base = self.alloc(rows * t.cols);
+                for c in 0..t.cols {
+                    for r in 0..rows {
+                        self.init[(base + c * rows + r) as usize] = t.get(r, c);
+                    }
+                }
+                TableMap {
+                    base,
+                    rows,
+                    row: self.alloc(1),
+                }
+            })
+            .collect();
         let frame = FrameMap {
             x,
             a,
             s,
             arrays,
             scalars,
+            tables,
         };
         let mut ops = Vec::new();
         let mut f = FnBuilder {
@@ -443,6 +472,33 @@ impl FnBuilder<'_> {
                     let end = self.here();
                     self.patch(jf, end);
                 }
+                StmtKind::Fold(t, body) => {
+                    // row = 1, 2, ... rows: a loop with a known count, never capped.
+                    let table = &self.frame.tables[*t as usize];
+                    let (row, rows) = (table.row, table.rows);
+                    let one = self.b.constant(1.0);
+                    let last = self.b.constant(f64::from(rows));
+                    self.ops.push(Op::Zero { dst: row });
+                    let head = self.here();
+                    self.ops.push(Op::Add {
+                        dst: row,
+                        a: row,
+                        b: one,
+                    });
+                    let cond = self.temp();
+                    self.ops.push(Op::Cmp {
+                        op: CmpOp::Le,
+                        dst: cond,
+                        a: row,
+                        b: last,
+                    });
+                    let jf = self.here();
+                    self.ops.push(Op::JumpIfFalse { cond, to: 0 });
+                    self.stmts(body);
+                    self.ops.push(Op::Jump { to: head });
+                    let end = self.here();
+                    self.patch(jf, end);
+                }
             }
         }
     }
@@ -460,6 +516,18 @@ impl FnBuilder<'_> {
             let slot = match self.o.expr(id) {
                 Expr::Const(v) => self.b.constant(*v),
                 Expr::Scalar(v) => self.frame.scalars + v,
+                Expr::Table(t, c) => {
+                    let table = &self.frame.tables[*t as usize];
+                    let (base, len, idx) = (table.base + c * table.rows, table.rows, table.row);
+                    let dst = self.temp();
+                    self.ops.push(Op::Load {
+                        dst,
+                        base,
+                        len,
+                        idx,
+                    });
+                    dst
+                }
                 Expr::Elem(arr, _) => {
                     let idx = pop();
                     let dst = self.temp();

@@ -69,6 +69,7 @@ fn lower_object(o: &ast::Object) -> ir::Object {
             expr_spans: Vec::new(),
             body: Vec::new(),
             result: ExprId(0),
+            tables: Vec::new(),
         },
         scalar_slots: HashMap::new(),
     };
@@ -79,6 +80,7 @@ fn lower_object(o: &ast::Object) -> ir::Object {
         Some(e) => l.expr(e),
         None => l.push(Expr::Const(f64::NAN), o.span),
     };
+    ir::fold::fold_runs(&mut l.obj);
     l.obj
 }
 

@@ -14,6 +14,7 @@
 //!   NaN and the write is dropped;
 //! - conditions are values 1 or 0, and a value is true when `|v| >= 1e-6`.
 
+pub mod fold;
 pub mod lang;
 
 use crate::builtins::Func;
@@ -49,6 +50,31 @@ pub struct Object {
     pub expr_spans: Vec<Span>,
     pub body: Vec<Stmt>,
     pub result: ExprId,
+    /// The numbers of folded runs ([`fold`]), one table per [`StmtKind::Fold`].
+    pub tables: Vec<Table>,
+}
+
+/// A folded run's numbers: one row per group of the run, one column per number that varies.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Table {
+    pub cols: u32,
+    /// Row-major: row `r` is `data[r * cols..(r + 1) * cols]`.
+    pub data: Vec<f64>,
+    /// The run's statements.
+    pub span: Span,
+}
+
+impl Table {
+    pub fn rows(&self) -> u32 {
+        match self.cols {
+            0 => 0,
+            c => self.data.len() as u32 / c,
+        }
+    }
+
+    pub fn get(&self, row: u32, col: u32) -> f64 {
+        self.data[(row * self.cols + col) as usize]
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -86,6 +112,8 @@ pub enum Expr {
     And(ExprId, ExprId),
     Or(ExprId, ExprId),
     Not(ExprId),
+    /// Column `.1` of table `.0` in the current row of its fold.
+    Table(u32, u32),
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -101,6 +129,8 @@ pub enum StmtKind {
     SetArray(ArrayRef, Vec<f64>),
     If(ExprId, Vec<Stmt>, Vec<Stmt>),
     While(ExprId, Vec<Stmt>),
+    /// The body once per row of table `.0`, in row order: a folded run ([`fold`]).
+    Fold(u32, Vec<Stmt>),
 }
 
 impl Object {
@@ -116,7 +146,7 @@ impl Object {
     /// they are evaluated in. Nothing is allocated: the interval evaluator walks every expression per box.
     pub fn operands(&self, id: ExprId, mut f: impl FnMut(ExprId)) {
         match self.expr(id) {
-            Expr::Const(_) | Expr::Scalar(_) | Expr::Object(..) => {}
+            Expr::Const(_) | Expr::Scalar(_) | Expr::Object(..) | Expr::Table(..) => {}
             Expr::Elem(_, e) | Expr::Neg(e) | Expr::Not(e) => f(*e),
             Expr::Binary(_, l, r) | Expr::Compare(_, l, r) | Expr::And(l, r) | Expr::Or(l, r) => {
                 f(*l);
@@ -284,6 +314,19 @@ fn dump_stmt(p: &Program, o: &Object, s: &Stmt, depth: usize, out: &mut String) 
             }
             let _ = writeln!(out, "{pad}endloop");
         }
+        StmtKind::Fold(t, b) => {
+            let table = &o.tables[*t as usize];
+            let _ = writeln!(
+                out,
+                "{pad}fold t{t}[{} rows x {} columns]",
+                table.rows(),
+                table.cols
+            );
+            for s in b {
+                dump_stmt(p, o, s, depth + 1, out);
+            }
+            let _ = writeln!(out, "{pad}endfold");
+        }
     }
 }
 
@@ -320,6 +363,10 @@ impl fmt::Display for Show<'_> {
                     continue;
                 }
                 Expr::Scalar(v) => vec![Text(&o.scalars[*v as usize].name)],
+                Expr::Table(t, c) => {
+                    write!(f, "t{t}.{c}")?;
+                    continue;
+                }
                 Expr::Elem(a, i) => vec![Text(o.array_name(*a)), Text("["), Node(*i), Text("]")],
                 Expr::Neg(e) => vec![Text("(-"), Node(*e), Text(")")],
                 Expr::Not(e) => vec![Text("(not "), Node(*e), Text(")")],

@@ -2,7 +2,7 @@
 //! and reading them back.
 
 use super::device::{wait, Gpu, RenderError};
-use super::modes::{Binding, Input, ModeData, ModeSpec, CONSTANTS, PARAMS};
+use super::modes::{Binding, Input, ModeData, ModeSpec, BOXES, CONSTANTS, PARAMS, TABLES};
 use super::pipelines::{ModelPipeline, Shade};
 use super::MAX_SIZE;
 use crate::scene::{Mode, Settings};
@@ -216,6 +216,19 @@ impl Gpu {
             entries.push(wgpu::BindGroupEntry {
                 binding: CONSTANTS.index,
                 resource: c.as_entire_binding(),
+            });
+        }
+        if let Some(t) = &p.tables {
+            entries.push(wgpu::BindGroupEntry {
+                binding: TABLES.index,
+                resource: t.as_entire_binding(),
+            });
+        }
+        let boxes = self.boxes_buffer(p, s);
+        if let Some(b) = &boxes {
+            entries.push(wgpu::BindGroupEntry {
+                binding: BOXES.index,
+                resource: b.as_entire_binding(),
             });
         }
         let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {

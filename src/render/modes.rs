@@ -23,6 +23,16 @@ pub const CONSTANTS: Binding = Binding {
     name: "hf_constants",
     index: 4,
 };
+/// The boxes of a culled fold's rows (`codegen::wgsl::ModelWgsl::cull`), when the model has one.
+pub const BOXES: Binding = Binding {
+    name: "hf_boxes",
+    index: 6,
+};
+/// The model's folded runs' tables (`codegen::wgsl::ModelWgsl::tables`), when it has any.
+pub const TABLES: Binding = Binding {
+    name: "hf_tables",
+    index: 5,
+};
 
 /// What a mode reads besides the uniform block.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -3,7 +3,7 @@
 
 use super::device::{build_once, Gpu, RenderError};
 use super::frame::{COLOUR, SHADE_INPUTS, STATS, SURFACE};
-use super::modes::{Input, ModeSpec, CONSTANTS, PARAMS, SPECS};
+use super::modes::{Input, ModeSpec, BOXES, CONSTANTS, PARAMS, SPECS, TABLES};
 use super::uniforms::uniform_entry;
 use crate::codegen::{self, wgsl::ModelWgsl};
 use crate::scene::Mode;
@@ -16,6 +16,29 @@ pub(super) struct Shade {
     pub pipeline: wgpu::RenderPipeline,
     pub layout: wgpu::BindGroupLayout,
 }
+
+/// The largest f32 at most `v`.
+fn f32_down(v: f64) -> f32 {
+    let f = v as f32;
+    if f64::from(f) > v {
+        f.next_down()
+    } else {
+        f
+    }
+}
+
+/// The smallest f32 at least `v`.
+fn f32_up(v: f64) -> f32 {
+    let f = v as f32;
+    if f64::from(f) < v {
+        f.next_up()
+    } else {
+        f
+    }
+}
+
+/// The row boxes' buffer, and the bits of the box and `a` values it was made for.
+type RowBoxes = (Vec<u64>, wgpu::Buffer);
 
 /// A model's compiled ray-casting pipelines.
 ///
@@ -38,6 +61,15 @@ pub struct ModelPipeline {
     building: Arc<Mutex<()>>,
     /// The lifted numbers ([`CONSTANTS`]), for a model generated with them lifted.
     pub(super) constants: Option<wgpu::Buffer>,
+    /// The folded runs' tables ([`TABLES`]), for a model that has any.
+    pub(super) tables: Option<wgpu::Buffer>,
+    /// Their values, which are not in the WGSL text: a model of the same text with other tables
+    /// needs only a new buffer.
+    table_values: Vec<f32>,
+    /// The program, for a model whose folds rays cull: their rows' boxes depend on the scene's box
+    /// and the `a` values, so they are made for a frame's settings, and kept for the next.
+    pub(super) cull: Option<Arc<crate::ir::Program>>,
+    pub(super) boxes: Arc<Mutex<Option<RowBoxes>>>,
     /// The model's WGSL, to tell whether a new version of the model needs a new pipeline at all.
     model_source: String,
     /// Size of the whole shader text.
@@ -50,7 +82,7 @@ impl ModelPipeline {
     /// Whether `model` compiles to this very shader (an edit to comments or layout, or one that sema
     /// lowers to the same program), so that this pipeline can be kept.
     pub fn same_shader(&self, model: &ModelWgsl) -> bool {
-        self.model_source == model.source
+        self.model_source == model.source && self.table_values == model.tables
     }
 
     /// Whether this pipeline reads the model's numbers from a uniform buffer.
@@ -65,6 +97,8 @@ impl Gpu {
     pub fn pipeline(&self, model: &ModelWgsl) -> Result<ModelPipeline, RenderError> {
         let source = format!("{}{}", model.source, super::raycast());
         let lifted = !model.constants.is_empty();
+        let tabled = !model.tables.is_empty();
+        let culled = model.cull.is_some();
         let start = Instant::now();
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         // SAFETY: naga's loop bounding is off because every loop in our shaders is bounded already: the
@@ -85,7 +119,7 @@ impl Gpu {
         };
         let layouts: Vec<wgpu::BindGroupLayout> = SPECS
             .iter()
-            .map(|spec| self.mode_layout(spec, lifted))
+            .map(|spec| self.mode_layout(spec, lifted, tabled, culled))
             .collect();
         let modes: Vec<OnceLock<wgpu::RenderPipeline>> =
             SPECS.iter().map(|_| OnceLock::new()).collect();
@@ -107,14 +141,25 @@ impl Gpu {
             modes: Arc::new(modes),
             building: Arc::new(Mutex::new(())),
             constants: lifted.then(|| self.constants_buffer(&model.constants)),
+            tables: self.tables_buffer(&model.tables),
+            table_values: model.tables.clone(),
+            cull: model.cull.clone(),
+            boxes: Arc::default(),
             model_source: model.source.clone(),
             wgsl_bytes: source.len(),
             create_ms: start.elapsed().as_secs_f64() * 1e3,
         })
     }
 
-    /// A mode's bind group layout: the uniform block, the mode's own input, and a lifted model's numbers.
-    fn mode_layout(&self, spec: &ModeSpec, lifted: bool) -> wgpu::BindGroupLayout {
+    /// A mode's bind group layout: the uniform block, the mode's own input, a lifted model's numbers, and
+    /// the model's tables.
+    fn mode_layout(
+        &self,
+        spec: &ModeSpec,
+        lifted: bool,
+        tabled: bool,
+        culled: bool,
+    ) -> wgpu::BindGroupLayout {
         let mut entries = vec![uniform_entry(PARAMS)];
         match spec.input {
             Some(Input::PixelDepths(b)) => entries.push(wgpu::BindGroupLayoutEntry {
@@ -133,6 +178,12 @@ impl Gpu {
         if lifted {
             entries.push(uniform_entry(CONSTANTS));
         }
+        if tabled {
+            entries.push(super::uniforms::storage_entry(TABLES));
+        }
+        if culled {
+            entries.push(super::uniforms::storage_entry(BOXES));
+        }
         self.device
             .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some(spec.entry),
@@ -147,13 +198,17 @@ impl Gpu {
         p: &ModelPipeline,
         model: &ModelWgsl,
     ) -> Result<ModelPipeline, RenderError> {
-        if !p.lifted() || !p.same_shader(model) {
+        if !p.lifted() || p.model_source != model.source {
             return Err(RenderError::Settings(
                 "new numbers need a lifted pipeline of the same shape".into(),
             ));
         }
         Ok(ModelPipeline {
             constants: Some(self.constants_buffer(&model.constants)),
+            tables: self.tables_buffer(&model.tables),
+            table_values: model.tables.clone(),
+            cull: model.cull.clone(),
+            boxes: Arc::default(),
             create_ms: 0.0,
             ..p.clone()
         })
@@ -171,6 +226,68 @@ impl Gpu {
                 usage: wgpu::BufferUsages::UNIFORM,
             },
         )
+    }
+
+    /// The storage buffer of a model's tables; `None` when it has none.
+    pub(super) fn tables_buffer(&self, tables: &[f32]) -> Option<wgpu::Buffer> {
+        (!tables.is_empty()).then(|| {
+            wgpu::util::DeviceExt::create_buffer_init(
+                &self.device,
+                &wgpu::util::BufferInitDescriptor {
+                    label: Some("hypercast tables"),
+                    contents: bytemuck::cast_slice(tables),
+                    usage: wgpu::BufferUsages::STORAGE,
+                },
+            )
+        })
+    }
+
+    /// The buffer of the culled folds' row boxes for these settings, made on the first frame that
+    /// needs it and kept while the box and the `a` values stay.
+    pub(super) fn boxes_buffer(
+        &self,
+        p: &ModelPipeline,
+        s: &crate::scene::Settings,
+    ) -> Option<wgpu::Buffer> {
+        let program = p.cull.as_ref()?;
+        let key: Vec<u64> = [s.bbox.min.to_array(), s.bbox.max.to_array()]
+            .iter()
+            .flatten()
+            .chain(&s.params)
+            .map(|v| v.to_bits())
+            .collect();
+        let mut cache = p.boxes.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((k, buf)) = cache.as_ref() {
+            if *k == key {
+                return Some(buf.clone());
+            }
+        }
+        let mut words: Vec<[f32; 4]> = Vec::new();
+        for fold in crate::eval::cull::row_boxes(program, &s.params, &s.bbox) {
+            for b in fold {
+                // Rounded outward to f32; a row that matters nowhere is marked in w, for no ray.
+                let (lo, hi, nowhere) = match b {
+                    Some(b) => (
+                        b.min.to_array().map(f32_down),
+                        b.max.to_array().map(f32_up),
+                        0.0,
+                    ),
+                    None => ([0.0; 3], [0.0; 3], 1.0),
+                };
+                words.push([lo[0], lo[1], lo[2], nowhere]);
+                words.push([hi[0], hi[1], hi[2], 0.0]);
+            }
+        }
+        let buf = wgpu::util::DeviceExt::create_buffer_init(
+            &self.device,
+            &wgpu::util::BufferInitDescriptor {
+                label: Some("hypercast row boxes"),
+                contents: bytemuck::cast_slice(&words),
+                usage: wgpu::BufferUsages::STORAGE,
+            },
+        );
+        *cache = Some((key, buf.clone()));
+        Some(buf)
     }
 
     /// The model pass of one mode: it writes the surface and statistics targets, at locations 0 and 1

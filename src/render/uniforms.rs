@@ -100,6 +100,20 @@ pub(super) fn uniform_entry(binding: Binding) -> wgpu::BindGroupLayoutEntry {
     }
 }
 
+/// A read-only storage buffer's entry in a bind group layout (the model's tables).
+pub(super) fn storage_entry(binding: Binding) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding: binding.index,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only: true },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
 impl Gpu {
     /// The uniform block of a frame's settings.
     pub(super) fn params_buffer(&self, s: &Settings) -> wgpu::Buffer {

@@ -20,10 +20,40 @@ pub enum Csg {
     Leaf(Poly),
     /// hfSoft: piecewise polynomial along a ray (degree 6 between the spheres of influence).
     Soft(SoftLeaf),
-    Union(Box<Csg>, Box<Csg>),
-    Inter(Box<Csg>, Box<Csg>),
+    /// Inside where any operand is, in operand order. A chain `u = u | sp` folded over thousands of
+    /// statements is one flat node ([`Csg::union`]), not a tree thousands deep.
+    Union(Vec<Csg>),
+    Inter(Vec<Csg>),
     /// The closure of the complement (`-F >= 0`).
     Not(Box<Csg>),
+}
+
+impl Csg {
+    /// `a ∪ b`, with the operands of a union among them spliced in.
+    pub fn union(a: Csg, b: Csg) -> Csg {
+        Csg::Union(splice(a, b, |c| match c {
+            Csg::Union(v) => Ok(v),
+            other => Err(other),
+        }))
+    }
+
+    /// `a ∩ b`, with the operands of an intersection among them spliced in.
+    pub fn inter(a: Csg, b: Csg) -> Csg {
+        Csg::Inter(splice(a, b, |c| match c {
+            Csg::Inter(v) => Ok(v),
+            other => Err(other),
+        }))
+    }
+}
+
+/// `a`'s and then `b`'s operands, where `same` opens a node of the same operation.
+fn splice(a: Csg, b: Csg, same: impl Fn(Csg) -> Result<Vec<Csg>, Csg>) -> Vec<Csg> {
+    let mut out = same(a).unwrap_or_else(|a| vec![a]);
+    match same(b) {
+        Ok(v) => out.extend(v),
+        Err(b) => out.push(b),
+    }
+    out
 }
 
 /// Wyvill's soft object (hfSoft): `Σ k(r²ᵢ/dᵢ²) - T` over the terms with `r²ᵢ <= dᵢ²`.
@@ -87,6 +117,8 @@ struct Frame {
     s: Vec<Av>,
     arrays: Vec<Vec<Av>>,
     scalars: Vec<Option<Av>>,
+    /// Each table's current row, while its fold runs.
+    rows: Vec<u32>,
 }
 
 impl Frame {
@@ -140,6 +172,7 @@ fn run(p: &Program, o: &ir::Object, x: Vec<Av>, a: Vec<Av>, s: Vec<Av>) -> R<(Av
             .map(|arr| vec![Av::Const(f64::NAN); arr.len as usize])
             .collect(),
         scalars: vec![None; o.scalars.len()],
+        rows: vec![0; o.tables.len()],
     };
     for st in &o.body {
         stmt(p, o, &mut f, st)?;
@@ -151,7 +184,10 @@ fn run(p: &Program, o: &ir::Object, x: Vec<Av>, a: Vec<Av>, s: Vec<Av>) -> R<(Av
 fn stmt(p: &Program, o: &ir::Object, f: &mut Frame, s: &ir::Stmt) -> R<()> {
     match &s.kind {
         StmtKind::Assign(v, e) => {
-            let val = expr(p, o, f, *e)?;
+            let val = match accumulate(p, o, f, *v, *e)? {
+                Some(val) => val,
+                None => expr(p, o, f, *e)?,
+            };
             f.scalars[*v as usize] = Some(val);
         }
         StmtKind::SetElem(arr, i, e) => {
@@ -185,8 +221,66 @@ fn stmt(p: &Program, o: &ir::Object, f: &mut Frame, s: &ir::Stmt) -> R<()> {
                 span: s.span,
             })
         }
+        // A folded run is analysed as the run it was: its leaves are the table's rows.
+        StmtKind::Fold(t, body) => {
+            for row in 0..o.tables[*t as usize].rows() {
+                f.rows[*t as usize] = row;
+                for st in body {
+                    stmt(p, o, f, st)?;
+                }
+            }
+        }
     }
     Ok(())
+}
+
+/// `u = u | e` (or `&`, `max`, `min`) where `u` holds a set: the set grows in place. A run of thousands
+/// of such statements would otherwise copy the growing set at every read of `u`.
+fn accumulate(p: &Program, o: &ir::Object, f: &mut Frame, v: u32, e: ExprId) -> R<Option<Av>> {
+    let is_acc = |id: ExprId| matches!(o.expr(id), Expr::Scalar(w) if *w == v);
+    let (union, rhs) = match o.expr(e) {
+        Expr::Binary(op @ (BinOp::Union | BinOp::Inter), l, r) if is_acc(*l) => {
+            (*op == BinOp::Union, *r)
+        }
+        Expr::Call(func @ (Func::Max | Func::Min), args) => match args.as_slice() {
+            [Arg::Real(l), Arg::Real(r)] if is_acc(*l) => (*func == Func::Max, *r),
+            _ => return Ok(None),
+        },
+        _ => return Ok(None),
+    };
+    if !matches!(f.scalars[v as usize], Some(Av::Set(_))) {
+        return Ok(None);
+    }
+    // The right operand first, as the evaluator orders them; reading `u` has no effect to order.
+    let r = expr(p, o, f, rhs)?.csg();
+    if deeper_than(&r, MAX_SET_DEPTH - 1) {
+        return fail(
+            o,
+            rhs,
+            format!("set operations nest more than {MAX_SET_DEPTH} deep here"),
+        );
+    }
+    let Some(Av::Set(acc)) = f.scalars[v as usize].take() else {
+        unreachable!("checked above, and `rhs` can't assign `u`")
+    };
+    // Spliced into a node of the same operation, `u` nests no deeper; wrapped in a new node, one
+    // level deeper.
+    let same = matches!(
+        (&acc, union),
+        (Csg::Union(_), true) | (Csg::Inter(_), false)
+    );
+    if !same && deeper_than(&acc, MAX_SET_DEPTH - 1) {
+        return fail(
+            o,
+            e,
+            format!("set operations nest more than {MAX_SET_DEPTH} deep here"),
+        );
+    }
+    Ok(Some(Av::Set(if union {
+        Csg::union(acc, r)
+    } else {
+        Csg::inter(acc, r)
+    })))
 }
 
 fn arith(o: &ir::Object, id: ExprId, op: BinOp, a: Av, b: Av) -> R<Av> {
@@ -310,9 +404,7 @@ fn deeper_than(s: &Csg, limit: u32) -> bool {
         Csg::Leaf(_) | Csg::Soft(_) => false,
         _ if limit == 0 => true,
         Csg::Not(a) => deeper_than(a, limit - 1),
-        Csg::Union(a, b) | Csg::Inter(a, b) => {
-            deeper_than(a, limit - 1) || deeper_than(b, limit - 1)
-        }
+        Csg::Union(v) | Csg::Inter(v) => v.iter().any(|c| deeper_than(c, limit - 1)),
     }
 }
 
@@ -321,6 +413,7 @@ fn node(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId, done: &mut Vec<A
     let mut pop = || done.pop().expect("operands come first");
     Ok(match o.expr(id) {
         Expr::Const(v) => Av::Const(*v),
+        Expr::Table(t, c) => Av::Const(o.tables[*t as usize].get(f.rows[*t as usize], *c)),
         Expr::Scalar(v) => match &f.scalars[*v as usize] {
             Some(v) => v.clone(),
             None => Av::Const(f64::NAN),
@@ -349,14 +442,9 @@ fn node(p: &Program, o: &ir::Object, f: &mut Frame, id: ExprId, done: &mut Vec<A
         Expr::Binary(op, ..) => {
             let (a, b) = (pop(), pop());
             match op {
-                BinOp::Union => Av::Set(Csg::Union(Box::new(a.csg()), Box::new(b.csg()))),
-                BinOp::Inter | BinOp::Cart => {
-                    Av::Set(Csg::Inter(Box::new(a.csg()), Box::new(b.csg())))
-                }
-                BinOp::Diff => Av::Set(Csg::Inter(
-                    Box::new(a.csg()),
-                    Box::new(Csg::Not(Box::new(b.csg()))),
-                )),
+                BinOp::Union => Av::Set(Csg::union(a.csg(), b.csg())),
+                BinOp::Inter | BinOp::Cart => Av::Set(Csg::inter(a.csg(), b.csg())),
+                BinOp::Diff => Av::Set(Csg::inter(a.csg(), Csg::Not(Box::new(b.csg())))),
                 _ => arith(o, id, *op, a, b)?,
             }
         }
@@ -435,9 +523,9 @@ fn call(
                 let a = vals[0].clone().expect("real argument").csg();
                 let b = vals[1].clone().expect("real argument").csg();
                 Ok(Av::Set(if func == Func::Max {
-                    Csg::Union(Box::new(a), Box::new(b))
+                    Csg::union(a, b)
                 } else {
-                    Csg::Inter(Box::new(a), Box::new(b))
+                    Csg::inter(a, b)
                 }))
             }
             _ => {
@@ -563,10 +651,11 @@ fn call(
                     .map(Csg::Leaf)
                     .map_or_else(|| fail(o, id, format!("a degree above {MAX_DEGREE}")), Ok)
             };
-            return Ok(Av::Set(Csg::Inter(
-                Box::new(Csg::Inter(Box::new(slab(0, dx)?), Box::new(slab(1, dy)?))),
-                Box::new(slab(2, dz)?),
-            )));
+            return Ok(Av::Set(Csg::Inter(vec![
+                slab(0, dx)?,
+                slab(1, dy)?,
+                slab(2, dz)?,
+            ])));
         }
     };
     Ok(poly_or_const(leaf))

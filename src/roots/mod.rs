@@ -25,6 +25,7 @@ pub fn analyze(program: &Program, params: &[f64]) -> Result<Solver, NotExact> {
 /// with `face` when the solid is clipped by the box at the entry point.
 pub fn depths(solver: &Solver, s: &Settings) -> Vec<Option<(f64, bool)>> {
     let (w, h) = (s.width, s.height);
+    let solver = &solver.culled(&s.bbox);
     (0..w * h)
         .into_par_iter()
         .map(|k| {

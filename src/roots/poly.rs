@@ -133,6 +133,84 @@ impl Poly {
     }
 }
 
+/// Where a polynomial may be `>= 0` within a box.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Reach {
+    /// Nowhere in the box: negative throughout.
+    Nowhere,
+    /// Only inside this box (a little larger than the cells that may hold `P >= 0`).
+    Within(crate::scene::Aabb),
+    /// Not bounded in reasonable work: anywhere.
+    Anywhere,
+}
+
+/// The most levels of subdivision of [`reach`], and the most cells it examines.
+const REACH_DEPTH: u32 = 6;
+const REACH_CELLS: usize = 4096;
+
+/// Where `p` may be `>= 0` within `within`: an octree over the box whose cells are bounded by the
+/// polynomial's Taylor form about their centre (each monomial of the shifted polynomial ranges over
+/// `[0, M]` or `[-M, M]`), so a quadric is bounded tightly, not with the dependency error of naive
+/// interval arithmetic. The exact-root solver skips a leaf on rays that miss its box.
+pub fn reach(p: &Poly, within: &crate::scene::Aabb) -> Reach {
+    let mut cells = vec![(within.min, within.max, 0u32)];
+    let (mut lo, mut hi) = (DVec3::INFINITY, DVec3::NEG_INFINITY);
+    let mut examined = 0;
+    while let Some((a, b, depth)) = cells.pop() {
+        examined += 1;
+        if examined > REACH_CELLS {
+            return Reach::Anywhere;
+        }
+        let (c, h) = ((a + b) * 0.5, (b - a) * 0.5);
+        let (mut upper, mut scale) = (0.0, 0.0);
+        for (e, k) in p.shifted(c).terms() {
+            let m = k.abs() * h.x.powi(e[0].into()) * h.y.powi(e[1].into()) * h.z.powi(e[2].into());
+            let even = e.iter().all(|x| x % 2 == 0);
+            let constant = e == [0, 0, 0];
+            upper += if constant {
+                k
+            } else if even && k < 0.0 {
+                0.0
+            } else {
+                m
+            };
+            scale += m;
+        }
+        // Rounding in the shift and the sum is far below this margin.
+        if upper < -1e-9 * scale.max(1e-300) {
+            continue;
+        }
+        if depth == REACH_DEPTH {
+            lo = lo.min(a);
+            hi = hi.max(b);
+            continue;
+        }
+        for k in 0..8 {
+            let pick = |bit: u32, axis: usize| {
+                if k & bit == 0 {
+                    (a[axis], c[axis])
+                } else {
+                    (c[axis], b[axis])
+                }
+            };
+            let (x, y, z) = (pick(1, 0), pick(2, 1), pick(4, 2));
+            cells.push((
+                DVec3::new(x.0, y.0, z.0),
+                DVec3::new(x.1, y.1, z.1),
+                depth + 1,
+            ));
+        }
+    }
+    if lo.x > hi.x {
+        return Reach::Nowhere;
+    }
+    let pad = (within.max - within.min).length() * 1e-9;
+    Reach::Within(crate::scene::Aabb {
+        min: lo - DVec3::splat(pad),
+        max: hi + DVec3::splat(pad),
+    })
+}
+
 /// The Chebyshev points `cos(π(j+½)/(n+1))` of [-1, 1], j = 0..=n.
 pub fn chebyshev_nodes(n: usize) -> Vec<f64> {
     (0..=n)

@@ -2,14 +2,16 @@
 //! interval, the inside intervals, combined by the set operations.
 
 use super::analysis::{Csg, SoftLeaf};
-use super::poly::{roots_in, Flat, Interpolator, Poly};
+use super::poly::{reach, roots_in, Flat, Interpolator, Poly, Reach};
+use crate::scene::Aabb;
 use glam::DVec3;
+use rayon::prelude::*;
 
 /// Closed intervals, sorted and disjoint.
 type Spans = Vec<(f64, f64)>;
 
-fn union(a: &Spans, b: &Spans) -> Spans {
-    let mut all: Spans = a.iter().chain(b).copied().collect();
+/// Spans in any order, sorted and merged where they meet.
+fn merged(mut all: Spans) -> Spans {
     all.sort_by(|x, y| x.0.total_cmp(&y.0));
     let mut out: Spans = Vec::with_capacity(all.len());
     for (s, e) in all {
@@ -63,6 +65,9 @@ struct Leaf {
     flat: Flat,
     degree: usize,
     interp: Interpolator,
+    /// Where it may be inside, once [`Solver::culled`] has bounded it: a ray that misses this box
+    /// has no inside span of the leaf, without solving it.
+    reach: Reach,
 }
 
 /// A soft object compiled for rays.
@@ -108,8 +113,8 @@ impl Soft {
 enum Node {
     Leaf(usize),
     Soft(usize),
-    Union(Box<Node>, Box<Node>),
-    Inter(Box<Node>, Box<Node>),
+    Union(Vec<Node>),
+    Inter(Vec<Node>),
     Not(Box<Node>),
 }
 
@@ -158,19 +163,50 @@ impl Solver {
 
     fn spans(&self, n: &Node, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
         match n {
-            Node::Leaf(i) => leaf_spans(&self.leaves[*i], o, d, t0, t1),
-            Node::Soft(i) => soft_spans(&self.softs[*i], &self.soft_interp, o, d, t0, t1),
-            Node::Union(a, b) => union(&self.spans(a, o, d, t0, t1), &self.spans(b, o, d, t0, t1)),
-            Node::Inter(a, b) => {
-                let x = self.spans(a, o, d, t0, t1);
-                if x.is_empty() {
-                    return x;
+            Node::Leaf(i) => {
+                let leaf = &self.leaves[*i];
+                match leaf.reach {
+                    Reach::Nowhere => Vec::new(),
+                    Reach::Within(b) if !meets(&b, o, d, t0, t1) => Vec::new(),
+                    _ => leaf_spans(leaf, o, d, t0, t1),
                 }
-                intersection(&x, &self.spans(b, o, d, t0, t1))
+            }
+            Node::Soft(i) => soft_spans(&self.softs[*i], &self.soft_interp, o, d, t0, t1),
+            Node::Union(v) => {
+                let mut all: Spans = Vec::new();
+                for c in v {
+                    all.extend(self.spans(c, o, d, t0, t1));
+                }
+                merged(all)
+            }
+            Node::Inter(v) => {
+                let mut x = self.spans(&v[0], o, d, t0, t1);
+                for c in &v[1..] {
+                    if x.is_empty() {
+                        break;
+                    }
+                    x = intersection(&x, &self.spans(c, o, d, t0, t1));
+                }
+                x
             }
             Node::Not(a) => complement(&self.spans(a, o, d, t0, t1), t0, t1),
         }
     }
+
+    /// The same solver with each leaf bounded within `within` ([`reach`]), so that a ray skips the
+    /// leaves whose box it misses: a union of thousands of primitives costs a ray the few near it.
+    pub fn culled(&self, within: &Aabb) -> Solver {
+        let mut s = self.clone();
+        s.leaves
+            .par_iter_mut()
+            .for_each(|l| l.reach = reach(&l.poly, within));
+        s
+    }
+}
+
+/// Whether the ray `o + t d`, t in [t0, t1], meets the box.
+fn meets(b: &Aabb, o: DVec3, d: DVec3, t0: f64, t1: f64) -> bool {
+    b.clip(o, d).is_some_and(|(s, e)| s <= t1 && e >= t0)
 }
 
 fn build(c: &Csg, leaves: &mut Vec<Leaf>, softs: &mut Vec<Soft>) -> Node {
@@ -186,17 +222,12 @@ fn build(c: &Csg, leaves: &mut Vec<Leaf>, softs: &mut Vec<Soft>) -> Node {
                 flat: Flat::new(p),
                 degree,
                 interp: Interpolator::new(degree),
+                reach: Reach::Anywhere,
             });
             Node::Leaf(leaves.len() - 1)
         }
-        Csg::Union(a, b) => Node::Union(
-            Box::new(build(a, leaves, softs)),
-            Box::new(build(b, leaves, softs)),
-        ),
-        Csg::Inter(a, b) => Node::Inter(
-            Box::new(build(a, leaves, softs)),
-            Box::new(build(b, leaves, softs)),
-        ),
+        Csg::Union(v) => Node::Union(v.iter().map(|c| build(c, leaves, softs)).collect()),
+        Csg::Inter(v) => Node::Inter(v.iter().map(|c| build(c, leaves, softs)).collect()),
         Csg::Not(a) => Node::Not(Box::new(build(a, leaves, softs))),
     }
 }
@@ -400,16 +431,20 @@ fn postfix(n: &Node, out: &mut Vec<[f32; 4]>, depth: &mut (usize, usize)) {
             push(depth, 1);
         }
         Node::Soft(_) => unreachable!("pack refuses soft objects"),
-        Node::Union(a, b) | Node::Inter(a, b) => {
-            postfix(a, out, depth);
-            postfix(b, out, depth);
+        Node::Union(v) | Node::Inter(v) => {
             let op = if matches!(n, Node::Union(..)) {
                 OP_UNION
             } else {
                 OP_INTER
             };
-            out.push([op, 0.0, 0.0, 0.0]);
-            push(depth, -1);
+            // Pairwise from the left: the stack holds at most one operand more than a child needs.
+            for (i, c) in v.iter().enumerate() {
+                postfix(c, out, depth);
+                if i > 0 {
+                    out.push([op, 0.0, 0.0, 0.0]);
+                    push(depth, -1);
+                }
+            }
         }
         Node::Not(a) => {
             postfix(a, out, depth);
@@ -426,7 +461,7 @@ mod tests {
     fn interval_algebra() {
         let a = vec![(0.0, 2.0), (5.0, 6.0)];
         let b = vec![(1.0, 5.5)];
-        assert_eq!(union(&a, &b), vec![(0.0, 6.0)]);
+        assert_eq!(merged([a.clone(), b.clone()].concat()), vec![(0.0, 6.0)]);
         assert_eq!(intersection(&a, &b), vec![(1.0, 2.0), (5.0, 5.5)]);
         assert_eq!(complement(&a, 0.0, 10.0), vec![(2.0, 5.0), (6.0, 10.0)]);
         assert_eq!(complement(&Vec::new(), 0.0, 1.0), vec![(0.0, 1.0)]);

@@ -310,10 +310,22 @@ fn a_sum_of_20000_terms_renders_and_agrees_with_the_cpu() {
 }
 
 #[test]
-fn set_operations_past_the_exact_modes_limit_make_it_unavailable_not_a_crash() {
-    // A union folded over statements, as machine-written models do: each statement is shallow, the set
-    // tree they build is not.
-    let fold = |n: usize| {
+fn set_operations_nested_past_the_exact_modes_limit_make_it_unavailable_not_a_crash() {
+    // Statements that each nest the set one level deeper: a union, then an intersection with a big
+    // ball, over and over. (A plain `u = u | sp` chain is one flat union, however long.)
+    let nest = |n: usize| {
+        let mut body = String::from(
+            "array c[3], o[3];\no = [0, 0, 0];\nc = [0, 0, 0];\nu = hfSphere(x, c, 0.3);\n",
+        );
+        for i in 0..n {
+            body.push_str(&format!(
+                "c = [{}, 0, 0];\nsp = hfSphere(x, c, 0.3);\nu = u | sp;\nu = u & hfSphere(x, o, 9);\n",
+                i % 7
+            ));
+        }
+        model(&format!("{body}my = u;"))
+    };
+    let flat = |n: usize| {
         let mut body = String::from("array c[3];\nc = [0, 0, 0];\nu = hfSphere(x, c, 0.3);\n");
         for i in 0..n {
             body.push_str(&format!(
@@ -323,11 +335,20 @@ fn set_operations_past_the_exact_modes_limit_make_it_unavailable_not_a_crash() {
         }
         model(&format!("{body}my = u;"))
     };
-    let (shallow, deep) = (program(&fold(100)), program(&fold(600)));
+    let (shallow, deep, long) = (
+        program(&nest(100)),
+        program(&nest(600)),
+        program(&flat(5000)),
+    );
     on_small_stack(move || {
         assert!(hypercast::roots::analyze(&shallow, &[]).is_ok());
-        let e = hypercast::roots::analyze(&deep, &[]).unwrap_err();
+        // (A solver's Debug text runs to megabytes: only the reason is printed.)
+        let Err(e) = hypercast::roots::analyze(&deep, &[]) else {
+            panic!("analysed a set nested 1,200 deep");
+        };
         assert!(e.reason.contains("nest more than 512"), "{}", e.reason);
+        let (leaves, _) = hypercast::roots::analyze(&long, &[]).unwrap().shape();
+        assert_eq!(leaves, 5001);
     });
 }
 

@@ -20,6 +20,7 @@ mod modes;
 mod reference_values;
 mod robustness;
 mod stress;
+mod tables;
 mod tidy;
 mod watch;
 mod wgsl;

@@ -1,0 +1,324 @@
+//! Repeated structure as data (`ir::fold`): a machine-written run folds into a table, and every
+//! backend computes what the run computed. The models are generated here (`hypercast::generate`).
+
+use crate::common;
+use glam::DVec3;
+use hypercast::codegen::wgsl;
+use hypercast::eval::cull::{row_boxes, DEPTH};
+use hypercast::eval::interval::IntervalEval;
+use hypercast::eval::{EvalOptions, Evaluator, Tape};
+use hypercast::generate::{sphere_union, Join, Spelling};
+use hypercast::hyperfun::{compile, Options};
+use hypercast::ir::fold::{cullable, CullOp, MIN_ROWS};
+use hypercast::ir::{Program, StmtKind};
+use hypercast::scene::{Aabb, Camera, Settings};
+
+fn program(text: &str) -> Program {
+    let c = compile(text, &Options::default());
+    if let Some(d) = c.first_error() {
+        panic!("{}", d.message);
+    }
+    c.program.unwrap()
+}
+
+/// Points spread over the spheres' box, and each sphere's centre (inside it).
+fn points(text: &str, n: usize) -> Vec<[f64; 3]> {
+    let mut state = 0x2545_F491_4F6C_DD1Du64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64 * 12.0 - 6.0
+    };
+    let mut out: Vec<[f64; 3]> = (0..n).map(|_| [next(), next(), next()]).collect();
+    for line in text.lines().filter(|l| l.starts_with("c = [")) {
+        let v: Vec<f64> = line[5..line.len() - 2]
+            .split(", ")
+            .map(|s| s.parse().unwrap())
+            .collect();
+        out.push([v[0], v[1], v[2]]);
+    }
+    out
+}
+
+fn folds(p: &Program) -> usize {
+    p.root()
+        .body
+        .iter()
+        .filter(|s| matches!(s.kind, StmtKind::Fold(..)))
+        .count()
+}
+
+#[test]
+fn gpu_folds_agree_with_the_cpu() {
+    for n in [200, 3300] {
+        let text = sphere_union(n, 0.3, 7, Join::Max, Spelling::Run);
+        let p = program(&text);
+        assert_eq!(folds(&p), 1);
+        let tape = Tape::new(&p, &EvalOptions::default());
+        let mut ev = Evaluator::new(&tape);
+        let pts = points(&text, 300);
+        let cpu: Vec<f64> = pts.iter().map(|q| ev.eval(q)).collect();
+        let model = wgsl::generate(&p);
+        for (backend, gpu) in common::gpus() {
+            let got = gpu.eval_points(&model, &[], 100_000, &pts).unwrap();
+            let bad = cpu
+                .iter()
+                .zip(&got)
+                .filter(|(c, g)| (**c - f64::from(**g)).abs() > 1e-4 * c.abs().max(1.0))
+                .count();
+            assert_eq!(bad, 0, "{n} spheres on {backend}: {:?}", &got[300..310]);
+        }
+    }
+}
+
+fn settings(size: u32) -> Settings {
+    let bbox = Aabb {
+        min: DVec3::splat(-6.0),
+        max: DVec3::splat(6.0),
+    };
+    Settings::new(size, size, bbox, Camera::framing(&bbox))
+}
+
+#[test]
+fn a_folded_run_computes_what_the_run_did_on_the_cpu() {
+    for join in [Join::RUnion, Join::Max] {
+        let run = sphere_union(200, 0.3, 11, join, Spelling::Run);
+        let (folded, inline) = (
+            program(&run),
+            program(&sphere_union(200, 0.3, 11, join, Spelling::Distinct)),
+        );
+        assert_eq!((folds(&folded), folds(&inline)), (1, 0));
+        let (ta, tb) = (
+            Tape::new(&folded, &EvalOptions::default()),
+            Tape::new(&inline, &EvalOptions::default()),
+        );
+        let (mut a, mut b) = (Evaluator::new(&ta), Evaluator::new(&tb));
+        for q in points(&run, 300) {
+            assert_eq!(
+                a.eval(&q).to_bits(),
+                b.eval(&q).to_bits(),
+                "{join:?} at {q:?}"
+            );
+        }
+        // Intervals, from the same IR walked over the table.
+        let (ia, ib) = (
+            IntervalEval::new(&folded, &[], 100_000),
+            IntervalEval::new(&inline, &[], 100_000),
+        );
+        for q in points(&run, 40) {
+            let (lo, hi) = (q.map(|v| v - 0.2), q.map(|v| v + 0.3));
+            let (x, y) = (ia.eval(lo, hi), ib.eval(lo, hi));
+            assert_eq!(
+                (x.lo.to_bits(), x.hi.to_bits()),
+                (y.lo.to_bits(), y.hi.to_bits())
+            );
+        }
+        // Exact roots: the table's rows are the union's leaves.
+        let s = settings(24);
+        let (sa, sb) = (
+            hypercast::roots::analyze(&folded, &[]).ok().unwrap(),
+            hypercast::roots::analyze(&inline, &[]).ok().unwrap(),
+        );
+        assert_eq!(sa.shape(), (200, 2));
+        assert_eq!(
+            hypercast::roots::depths(&sa, &s),
+            hypercast::roots::depths(&sb, &s)
+        );
+    }
+}
+
+#[test]
+fn a_culled_fold_renders_the_image_of_the_run() {
+    let s = settings(64);
+    let diag = (s.bbox.max - s.bbox.min).length();
+    for join in [Join::Max, Join::RUnion] {
+        let folded = program(&sphere_union(200, 0.3, 5, join, Spelling::Run));
+        let inline = program(&sphere_union(200, 0.3, 5, join, Spelling::Distinct));
+        let model = wgsl::generate(&folded);
+        assert!(model.cull.is_some(), "{join:?} is culled");
+        for (backend, gpu) in common::gpus() {
+            let depth = |m: &wgsl::ModelWgsl| {
+                let pipeline = gpu.pipeline(m).unwrap();
+                gpu.render(&pipeline, &s, 1).unwrap().depth
+            };
+            let (a, b) = (depth(&model), depth(&wgsl::generate(&inline)));
+            let hits = b.iter().filter(|d| d.is_finite()).count();
+            assert!(hits > 300, "{hits}");
+            let differ = a
+                .iter()
+                .zip(&b)
+                .filter(|(x, y)| {
+                    x.is_finite() != y.is_finite() || (x.is_finite() && (*x - *y).abs() > 1e-3)
+                })
+                .count();
+            match join {
+                // A max over the rows near the ray is the max over all of them near the surface:
+                // the same image, but for Newton's first step, taken from a sample far from it.
+                Join::Max => assert_eq!(differ, 0, "{backend}"),
+                // A `|` without the far rows has another value but the same sign: the same hits,
+                // and depths within Newton's tolerance (a thousandth of the box's diagonal).
+                Join::RUnion => {
+                    let class = a
+                        .iter()
+                        .zip(&b)
+                        .filter(|(x, y)| x.is_finite() != y.is_finite());
+                    assert_eq!(class.count(), 0, "{backend}");
+                    let worst = a
+                        .iter()
+                        .zip(&b)
+                        .filter(|(x, y)| x.is_finite() && y.is_finite())
+                        .map(|(x, y)| (x - y).abs())
+                        .fold(0.0f32, f32::max);
+                    assert!(f64::from(worst) < 1e-3 * diag, "{backend}: {worst}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn a_union_of_3300_spheres_renders_as_exact_mode_solves_it() {
+    let p = program(&sphere_union(3300, 0.3, 1, Join::Max, Spelling::Run));
+    let mut s = settings(80);
+    s.sampling = hypercast::scene::Sampling::Length(0.05);
+    let solver = hypercast::roots::analyze(&p, &[]).ok().unwrap();
+    assert_eq!(solver.shape(), (3300, 2));
+    let exact = hypercast::roots::depths(&solver, &s);
+    let hits = exact.iter().filter(|d| d.is_some()).count();
+    assert!(hits > 2000, "{hits}");
+    let model = wgsl::generate(&p);
+    let diag = (s.bbox.max - s.bbox.min).length();
+    for (backend, gpu) in common::gpus() {
+        let pipeline = gpu.pipeline(&model).unwrap();
+        let frame = gpu.render(&pipeline, &s, 1).unwrap();
+        let (mut class, mut far) = (0, 0);
+        for (g, e) in frame.depth.iter().zip(&exact) {
+            match (g.is_finite(), e) {
+                (true, Some((t, _))) => {
+                    if (f64::from(*g) - t).abs() > 1e-3 * diag {
+                        far += 1;
+                    }
+                }
+                (false, None) => {}
+                _ => class += 1,
+            }
+        }
+        // General mode samples the ray: a sphere it steps over at a silhouette may be missed.
+        assert!(
+            class * 200 <= exact.len(),
+            "{backend}: {class} pixels hit/miss differ"
+        );
+        assert!(
+            far * 100 <= hits,
+            "{backend}: {far} of {hits} depths differ, {class} hit/miss"
+        );
+    }
+}
+
+/// `n` spheres joined by `join` (`|`, `&`, `+` or `max`), each group `c = [..]; sp = ...; u = ..`,
+/// then `after`.
+fn run(n: usize, join: &str, after: &str) -> String {
+    let mut body = String::from("array c[3];\nc = [0, 0, 0];\nu = hfSphere(x, c, 0.5);\n");
+    for i in 0..n {
+        let acc = if join == "max" {
+            "u = max(u, sp);".to_string()
+        } else {
+            format!("u = u {join} sp;")
+        };
+        body.push_str(&format!(
+            "c = [{}, {}, 0];\nsp = hfSphere(x, c, 0.5);\n{acc}\n",
+            i % 5,
+            i % 3
+        ));
+    }
+    format!("m(x[3], a[1]) {{\n{body}{after}m = u;\n}}\n")
+}
+
+/// Each fold of the root: its table's rows and columns.
+fn tables(p: &Program) -> Vec<(u32, u32)> {
+    let o = p.root();
+    o.body
+        .iter()
+        .filter_map(|s| match &s.kind {
+            StmtKind::Fold(t, _) => {
+                let t = &o.tables[*t as usize];
+                Some((t.rows(), t.cols))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn runs_of_at_least_min_rows_fold_and_only_varying_numbers_become_columns() {
+    assert!(tables(&program(&run(MIN_ROWS - 1, "|", ""))).is_empty());
+    // x and y of the centre vary, z and the radius don't.
+    assert_eq!(
+        tables(&program(&run(MIN_ROWS, "|", ""))),
+        vec![(MIN_ROWS as u32, 2)]
+    );
+    let dump = program(&run(40, "|", "")).dump();
+    assert!(dump.contains("c[1.0] = t0.0"), "{dump}");
+    assert!(dump.contains("c[3.0] = 0.0"), "{dump}");
+    assert!(dump.contains("hfSphere(x, c, 0.5)"), "{dump}");
+}
+
+#[test]
+fn a_group_of_another_shape_ends_the_run() {
+    // The 20th group writes its sphere into another variable: two runs of 19 and 20, too short.
+    let text = run(40, "|", "").replacen(
+        "sp = hfSphere(x, c, 0.5);\nu = u | sp;",
+        "q = hfSphere(x, c, 0.5);\nu = u | q;",
+        20,
+    );
+    assert!(tables(&program(&text)).is_empty());
+    // A group that doesn't end by accumulating is not a fold's.
+    let plain: String = (0..40).map(|i| format!("v = x[1] * {i};\n")).collect();
+    let text = format!("m(x[3], a[1]) {{\n{plain}m = v;\n}}\n");
+    assert!(tables(&program(&text)).is_empty());
+}
+
+#[test]
+fn folds_of_union_max_and_sum_are_culled_and_others_not() {
+    let culled = |text: &str| {
+        let p = program(text);
+        cullable(p.root()).iter().map(|c| c.op).collect::<Vec<_>>()
+    };
+    assert_eq!(culled(&run(40, "|", "")), vec![CullOp::Positive]);
+    assert_eq!(culled(&run(40, "max", "")), vec![CullOp::Positive]);
+    assert_eq!(culled(&run(40, "+", "")), vec![CullOp::NonZero]);
+    assert!(culled(&run(40, "&", "")).is_empty());
+    // The last sphere is read after the fold: skipping rows would change it.
+    assert!(culled(&run(40, "|", "u = u + sp * 0;\n")).is_empty());
+    // x moved before the fold: a row's box is not where its entry is.
+    let moved = run(40, "|", "").replacen(
+        "array c[3];\n",
+        "array c[3];\nt = hfShift3D(x, 1, 0, 0);\n",
+        1,
+    );
+    assert!(culled(&moved).is_empty());
+}
+
+#[test]
+fn a_spheres_row_box_holds_the_sphere_and_little_more() {
+    let text = sphere_union(60, 0.3, 3, Join::RUnion, Spelling::Run);
+    let p = program(&text);
+    let within = settings(8).bbox;
+    let boxes = row_boxes(&p, &[], &within);
+    assert_eq!(boxes.len(), 1);
+    // The first sphere is not in the fold; the others are its rows, in order.
+    let centres = &points(&text, 0)[1..];
+    assert_eq!(boxes[0].len(), centres.len());
+    let cell = (within.max.x - within.min.x) / f64::from(1u32 << DEPTH);
+    for (c, b) in centres.iter().zip(&boxes[0]) {
+        let b = b.expect("each sphere is inside the box");
+        let c = DVec3::from_array(*c);
+        assert!(
+            b.min.cmple(c - 0.3).all() && b.max.cmpge(c + 0.3).all(),
+            "{b:?} {c}"
+        );
+        let (lo, hi) = (c - 0.3 - cell, c + 0.3 + cell);
+        assert!(b.min.cmpge(lo).all() && b.max.cmple(hi).all(), "{b:?} {c}");
+    }
+}

@@ -80,10 +80,12 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>) -> Traced {
     if !(t0 <= t1) {
         return out;
     }
-    // The rows of the model's culled folds this ray can meet, within the reach of Newton's and the
-    // normal's samples (twice the normal's step).
-    hf_cull(o, d, t0, t1, 2.0 * P.light0_pos.w);
     let step = P.box_min.w;
+    // The rows of the model's culled folds that the stretch [t0, wb] of the ray can meet, within the
+    // reach of Newton's and the normal's samples (twice the normal's step); the walk culls the next
+    // stretch when it passes wb.
+    var wa = t0;
+    var wb = rc_window(o, d, t0, t1, t1, step);
     let n = min(u32(ceil((t1 - t0) / step)), P.counts.w);
     var ta = t0;
     var fa = 0.0;
@@ -94,6 +96,12 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>) -> Traced {
     var k = 0u;
     for (; k <= n; k++) {
         tb = min(t0 + f32(k) * step, t1);
+        if tb > wb {
+            // From the last sample outside, up to twice as long as the stretch before.
+            let span = wb - wa;
+            wa = ta;
+            wb = rc_window(o, d, wa, min(wa + 2.0 * span, t1), t1, step);
+        }
         fb = rc_f(o + d * tb);
         if rc_inside(fb) {
             found = true;
@@ -184,6 +192,21 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>) -> Traced {
     }
     out.n = rc_gradient_normal(g, d);
     return out;
+}
+
+// Culls the model's folds for the stretch [a, b] of the ray, halving it (down to two steps) while a
+// list overflows: a fold whose list overflows runs every row, and a software driver ends all of an
+// invocation's loops after 65,535 turns in all. Returns the stretch's end. Where the solid is dense
+// the first hit is near, and a short stretch holds it.
+fn rc_window(o: vec3<f32>, d: vec3<f32>, a: f32, b: f32, t1: f32, step: f32) -> f32 {
+    var e = b;
+    loop {
+        if hf_cull(o, d, a, e, 2.0 * P.light0_pos.w) || e - a <= 2.0 * step {
+            break;
+        }
+        e = a + 0.5 * (e - a);
+    }
+    return min(e, t1);
 }
 
 // Newton's first iterate on [ta, tb]: the secant through the bracket when both ends are finite, else the

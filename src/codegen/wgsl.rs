@@ -1223,11 +1223,14 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
     }
 }
 
-/// `fn hf_cull(o, d, t0, t1, margin)`, which a host calls once per ray before it evaluates the model
-/// along `o + t d`, t in [t0, t1]: for each culled fold it lists the rows whose box (`hf_boxes`, two
-/// vec4 per row: min with w = 1 for a row that matters nowhere, max; [`ModelWgsl::cull`]), grown by `margin`, the ray meets. Points off the ray
-/// by less than `margin` (Newton's and the normal's samples) see the same rows. Empty when nothing is
-/// culled; a host that doesn't call it evaluates every row.
+/// `fn hf_cull(o, d, t0, t1, margin) -> bool`, which a host calls before it evaluates the model along
+/// `o + t d`, t in [t0, t1]: for each culled fold it lists the rows whose box (`hf_boxes`, two vec4
+/// per row: min with w = 1 for a row that matters nowhere, max; [`ModelWgsl::cull`]), grown by
+/// `margin`, the ray meets. Points off the ray by less than `margin` (Newton's and the normal's
+/// samples) see the same rows. It returns whether every
+/// list held its rows (a fold whose list overflowed runs every row), so that a host can cull a shorter
+/// stretch of the ray instead. Returns true and lists nothing when nothing is culled; a host that
+/// doesn't call it evaluates every row.
 fn cull_function(e: &mut Emitter) {
     let root = e.program.root();
     let culled = e.culled.clone();
@@ -1241,7 +1244,7 @@ fn cull_function(e: &mut Emitter) {
         ));
         e.line(&format!("var<private> hf_nlist{k}: u32 = 4294967295u;"));
     }
-    e.line("fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) {");
+    e.line("fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {");
     e.indent += 1;
     if !culled.is_empty() {
         e.line("let inv = 1.0 / d;");
@@ -1270,6 +1273,15 @@ fn cull_function(e: &mut Emitter) {
             cull_box(e, k, base, &format!("{r}u"));
         }
         base += 2 * rows;
+    }
+    // Whether every list holds its rows.
+    let fits: Vec<String> = (0..culled.len())
+        .map(|k| format!("hf_nlist{k} <= {CULL_LIST}u"))
+        .collect();
+    if fits.is_empty() {
+        e.line("return true;");
+    } else {
+        e.line(&format!("return {};", fits.join(" && ")));
     }
     e.indent -= 1;
     e.line("}");

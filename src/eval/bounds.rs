@@ -96,7 +96,9 @@ fn tight(eval: &IntervalEval, points: &mut Evaluator, within: &Aabb) -> Option<A
 /// within the model's `-- @bbox`, else hfp's [-10,10]³).
 pub fn of(program: &crate::ir::Program, params: &[f64], within: &Aabb) -> Option<Aabb> {
     let options = super::EvalOptions::default();
-    let eval = IntervalEval::new(program, params, options.loop_cap);
+    // Only where F may be >= 0 matters here: the rows of folds that can't reach a cell are skipped.
+    let eval = IntervalEval::new(program, params, options.loop_cap)
+        .culled(super::cull::row_boxes(program, params, within));
     let tape = Tape::new(program, &options);
     let mut points = Evaluator::new(&tape);
     points.set_params(params);

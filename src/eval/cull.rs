@@ -10,11 +10,12 @@ use crate::scene::Aabb;
 use glam::DVec3;
 use rayon::prelude::*;
 
-/// Levels of the octree over the box that bounds each row: a row's box is at most a cell of the
-/// finest level, 2^-DEPTH of the box, larger than it must be on each side.
-pub const DEPTH: u32 = 7;
-/// The most cells a row may examine before it is given the whole box.
-const CELLS: usize = 4096;
+/// Bisection steps per face of a row's box: each face is within 2^-STEPS of the box's side of the
+/// tightest the interval evaluator can prove.
+pub const STEPS: u32 = 14;
+/// Rounds over the six faces: a face moved in makes the others' slabs thinner, so their bounds
+/// tighter.
+const ROUNDS: usize = 2;
 
 /// Per cullable fold of the root, in body order, per row: the box where the row may matter, or `None`
 /// where it matters nowhere in `within`.
@@ -47,39 +48,47 @@ fn matters(op: CullOp, v: Interval) -> bool {
     }
 }
 
+/// The box where a row may matter: the scene's box with each face moved in as far as the slab it
+/// sweeps is proven not to matter, by bisection. A slab is as wide as the rest of the box, which is
+/// what makes this tight: over a slab that spans a sphere's centre in y and z, the interval of
+/// `r² - (x-cx)² - (y-cy)² - (z-cz)²` has the exact bound in x. About 170 interval evaluations a row.
 fn row_box(eval: &IntervalEval, c: &Cull, row: u32, within: &Aabb) -> Option<Aabb> {
-    let mut cells = vec![(within.min, within.max, 0u32)];
-    let (mut lo, mut hi) = (DVec3::INFINITY, DVec3::NEG_INFINITY);
-    let mut examined = 0;
-    while let Some((a, b, depth)) = cells.pop() {
-        examined += 1;
-        if examined > CELLS {
-            return Some(*within);
-        }
-        if !matters(c.op, eval.fold_entry(c, row, a.to_array(), b.to_array())) {
-            continue;
-        }
-        if depth == DEPTH {
-            lo = lo.min(a);
-            hi = hi.max(b);
-            continue;
-        }
-        let m = (a + b) * 0.5;
-        for k in 0..8u32 {
-            let pick = |axis: usize| {
-                if k >> axis & 1 == 0 {
-                    (a[axis], m[axis])
+    let matters_in =
+        |a: DVec3, b: DVec3| matters(c.op, eval.fold_entry(c, row, a.to_array(), b.to_array()));
+    let (mut lo, mut hi) = (within.min, within.max);
+    if !matters_in(lo, hi) {
+        return None;
+    }
+    for _ in 0..ROUNDS {
+        for axis in 0..3 {
+            for upper in [false, true] {
+                // The furthest the face moves in: the slab between it and `to` doesn't matter.
+                let (mut inside, mut outside) = if upper {
+                    (lo[axis], hi[axis])
                 } else {
-                    (m[axis], b[axis])
+                    (hi[axis], lo[axis])
+                };
+                for _ in 0..STEPS {
+                    let mid = 0.5 * (inside + outside);
+                    let (mut a, mut b) = (lo, hi);
+                    if upper {
+                        a[axis] = mid;
+                    } else {
+                        b[axis] = mid;
+                    }
+                    if matters_in(a, b) {
+                        inside = mid;
+                    } else {
+                        outside = mid;
+                    }
                 }
-            };
-            let (x, y, z) = (pick(0), pick(1), pick(2));
-            cells.push((
-                DVec3::new(x.0, y.0, z.0),
-                DVec3::new(x.1, y.1, z.1),
-                depth + 1,
-            ));
+                if upper {
+                    hi[axis] = outside;
+                } else {
+                    lo[axis] = outside;
+                }
+            }
         }
     }
-    (lo.x <= hi.x).then_some(Aabb { min: lo, max: hi })
+    Some(Aabb { min: lo, max: hi })
 }

@@ -48,6 +48,8 @@ pub struct IntervalEval<'p> {
     program: &'p Program,
     params: Vec<f64>,
     loop_cap: u32,
+    /// Per table of the root: the boxes of its rows, for [`IntervalEval::culled`].
+    rows: Vec<Option<Vec<Option<crate::scene::Aabb>>>>,
 }
 
 /// One object's arrays (x, a, s, then its local arrays) and scalars.
@@ -119,7 +121,21 @@ impl<'p> IntervalEval<'p> {
             program,
             params: params.to_vec(),
             loop_cap,
+            rows: Vec::new(),
         }
+    }
+
+    /// The same evaluator, skipping the rows of the root's culled folds whose box (`boxes`, from
+    /// [`super::cull::row_boxes`] in the same order) a box misses. What it gives then holds a function
+    /// of F's sign over the box, not of its value: for a search of where F may be `>= 0`, such as the
+    /// model's bounds.
+    pub fn culled(mut self, boxes: Vec<Vec<Option<crate::scene::Aabb>>>) -> IntervalEval<'p> {
+        let root = self.program.root();
+        self.rows = vec![None; root.tables.len()];
+        for (c, b) in ir::fold::cullable(root).iter().zip(boxes) {
+            self.rows[c.table as usize] = Some(b);
+        }
+        self
     }
 
     /// An interval that holds F at every point of the box `lo..=hi` (NaN included, as the whole line).
@@ -256,7 +272,24 @@ impl<'p> IntervalEval<'p> {
                 return Err(Unbounded);
             }
             StmtKind::Fold(t, body) => {
+                // A culled fold sits at the top of the root, where x is still the box.
+                let boxes = match self.rows.get(*t as usize) {
+                    Some(Some(b)) if std::ptr::eq(o, self.program.root()) => Some(b),
+                    _ => None,
+                };
+                let (lo, hi) = (
+                    f.arrays[0].iter().map(|v| v.lo).collect::<Vec<_>>(),
+                    f.arrays[0].iter().map(|v| v.hi).collect::<Vec<_>>(),
+                );
+                let meets = |b: &crate::scene::Aabb| {
+                    (0..lo.len().min(3)).all(|i| b.min[i] <= hi[i] && b.max[i] >= lo[i])
+                };
                 for row in 0..o.tables[*t as usize].rows() {
+                    if let Some(b) = boxes {
+                        if !b[row as usize].as_ref().is_some_and(meets) {
+                            continue;
+                        }
+                    }
                     f.rows[*t as usize] = row;
                     self.block(o, f, body)?;
                 }

@@ -23,10 +23,16 @@ pub struct Framed {
 /// A program and `a` values, as the cache knows them.
 pub type Key = u64;
 
-/// The cache key of a program with its `a` values: its stable text form and the values' bits.
+/// The cache key of a program with its `a` values: its stable text form, its folds' tables (which the
+/// text form only sizes) and the values' bits.
 pub fn key(program: &Program, params: &[f64]) -> Key {
     let mut h = std::collections::hash_map::DefaultHasher::new();
     program.dump().hash(&mut h);
+    for t in program.objects.iter().flat_map(|o| &o.tables) {
+        for v in &t.data {
+            v.to_bits().hash(&mut h);
+        }
+    }
     for p in params {
         p.to_bits().hash(&mut h);
     }

@@ -527,14 +527,35 @@ fn settings(app: &IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>) {
     }
 }
 
+/// Past this size the editor shows a model without colours or line numbers ([`editor`]).
+const PLAIN_BYTES: usize = 64 * 1024;
+
 fn editor(app: &mut IdeApp, ui: &mut egui::Ui) {
     let mut text = app.doc.text().to_string();
-    let (output, _) = egui_code_editor::CodeEditor::default()
-        .id_source("hyperfun")
-        .with_fontsize(13.0)
-        .with_numlines(true)
-        .vscroll(true)
-        .show(ui, &mut text, &syntax());
+    let output = if text.len() > PLAIN_BYTES {
+        // egui_code_editor colours the whole text again at every keystroke, and numbers every line
+        // at every frame: 90 ms a keystroke in a machine-written model of 9,906 lines. Such a model
+        // is shown plain, which takes 6.
+        egui::ScrollArea::vertical()
+            .id_salt("hyperfun_plain")
+            .show(ui, |ui| {
+                egui::TextEdit::multiline(&mut text)
+                    .id_source("hyperfun")
+                    .code_editor()
+                    .lock_focus(true)
+                    .desired_width(f32::INFINITY)
+                    .show(ui)
+            })
+            .inner
+    } else {
+        egui_code_editor::CodeEditor::default()
+            .id_source("hyperfun")
+            .with_fontsize(13.0)
+            .with_numlines(true)
+            .vscroll(true)
+            .show(ui, &mut text, &syntax())
+            .0
+    };
     let id = output.response.response.id;
     if let Some(offset) = app.jump.take() {
         let ci = char_index(&text, offset);

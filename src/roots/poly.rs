@@ -140,75 +140,91 @@ pub enum Reach {
     Nowhere,
     /// Only inside this box (a little larger than the cells that may hold `P >= 0`).
     Within(crate::scene::Aabb),
-    /// Not bounded in reasonable work: anywhere.
+    /// Not bounded (yet): anywhere.
     Anywhere,
 }
 
-/// The most levels of subdivision of [`reach`], and the most cells it examines.
-const REACH_DEPTH: u32 = 6;
-const REACH_CELLS: usize = 4096;
+/// Bisection steps per face of [`reach`]'s box, and rounds over the six faces.
+const REACH_STEPS: u32 = 14;
+const REACH_ROUNDS: usize = 2;
 
-/// Where `p` may be `>= 0` within `within`: an octree over the box whose cells are bounded by the
-/// polynomial's Taylor form about their centre (each monomial of the shifted polynomial ranges over
-/// `[0, M]` or `[-M, M]`), so a quadric is bounded tightly, not with the dependency error of naive
-/// interval arithmetic. The exact-root solver skips a leaf on rays that miss its box.
-pub fn reach(p: &Poly, within: &crate::scene::Aabb) -> Reach {
-    let mut cells = vec![(within.min, within.max, 0u32)];
-    let (mut lo, mut hi) = (DVec3::INFINITY, DVec3::NEG_INFINITY);
-    let mut examined = 0;
-    while let Some((a, b, depth)) = cells.pop() {
-        examined += 1;
-        if examined > REACH_CELLS {
-            return Reach::Anywhere;
-        }
-        let (c, h) = ((a + b) * 0.5, (b - a) * 0.5);
-        let (mut upper, mut scale) = (0.0, 0.0);
-        for (e, k) in p.shifted(c).terms() {
-            let m = k.abs() * h.x.powi(e[0].into()) * h.y.powi(e[1].into()) * h.z.powi(e[2].into());
-            let even = e.iter().all(|x| x % 2 == 0);
-            let constant = e == [0, 0, 0];
-            upper += if constant {
-                k
-            } else if even && k < 0.0 {
-                0.0
-            } else {
-                m
-            };
-            scale += m;
-        }
-        // Rounding in the shift and the sum is far below this margin.
-        if upper < -1e-9 * scale.max(1e-300) {
-            continue;
-        }
-        if depth == REACH_DEPTH {
-            lo = lo.min(a);
-            hi = hi.max(b);
-            continue;
-        }
-        for k in 0..8 {
-            let pick = |bit: u32, axis: usize| {
-                if k & bit == 0 {
-                    (a[axis], c[axis])
-                } else {
-                    (c[axis], b[axis])
+/// Whether `p` may be `>= 0` somewhere in the box `a..b`: the polynomial's Taylor form about the box's
+/// centre (each monomial of the shifted polynomial ranges over `[0, M]` or `[-M, M]`), so a quadric is
+/// bounded tightly, not with the dependency error of naive interval arithmetic.
+fn may_reach(p: &Poly, a: DVec3, b: DVec3) -> bool {
+    let (c, h) = ((a + b) * 0.5, (b - a) * 0.5);
+    // The shifted polynomial's coefficients, dense by exponents (each below 9): a shift by the
+    // binomial theorem, without the maps `Poly::shifted` allocates.
+    let mut q = [0.0f64; 729];
+    let binom = |n: u8, k: u8| -> f64 {
+        (0..k).fold(1.0, |acc, i| acc * f64::from(n - i) / f64::from(i + 1))
+    };
+    for (e, k) in p.terms() {
+        for i in 0..=e[0] {
+            let fx = k * binom(e[0], i) * c.x.powi((e[0] - i).into());
+            for j in 0..=e[1] {
+                let fy = fx * binom(e[1], j) * c.y.powi((e[1] - j).into());
+                for l in 0..=e[2] {
+                    let f = fy * binom(e[2], l) * c.z.powi((e[2] - l).into());
+                    q[usize::from(i) * 81 + usize::from(j) * 9 + usize::from(l)] += f;
                 }
-            };
-            let (x, y, z) = (pick(1, 0), pick(2, 1), pick(4, 2));
-            cells.push((
-                DVec3::new(x.0, y.0, z.0),
-                DVec3::new(x.1, y.1, z.1),
-                depth + 1,
-            ));
+            }
         }
     }
-    if lo.x > hi.x {
+    let (mut upper, mut scale) = (q[0], q[0].abs());
+    for (idx, &k) in q.iter().enumerate().skip(1) {
+        if k == 0.0 {
+            continue;
+        }
+        let e = [idx / 81, idx / 9 % 9, idx % 9];
+        let m = k.abs() * h.x.powi(e[0] as i32) * h.y.powi(e[1] as i32) * h.z.powi(e[2] as i32);
+        let even = e.iter().all(|x| x % 2 == 0);
+        upper += if even && k < 0.0 { 0.0 } else { m };
+        scale += m;
+    }
+    // Rounding in the shift and the sum is far below this margin.
+    upper >= -1e-9 * scale.max(1e-300)
+}
+
+/// Where `p` may be `>= 0` within `within`: the box with each face moved in, by bisection, as far as
+/// the slab it sweeps is proven negative ([`may_reach`]). The exact-root solver skips a leaf on rays
+/// that miss its box.
+pub fn reach(p: &Poly, within: &crate::scene::Aabb) -> Reach {
+    let (mut lo, mut hi) = (within.min, within.max);
+    if !may_reach(p, lo, hi) {
         return Reach::Nowhere;
     }
-    let pad = (within.max - within.min).length() * 1e-9;
-    Reach::Within(crate::scene::Aabb {
-        min: lo - DVec3::splat(pad),
-        max: hi + DVec3::splat(pad),
-    })
+    for _ in 0..REACH_ROUNDS {
+        for axis in 0..3 {
+            for upper in [false, true] {
+                let (mut inside, mut outside) = if upper {
+                    (lo[axis], hi[axis])
+                } else {
+                    (hi[axis], lo[axis])
+                };
+                for _ in 0..REACH_STEPS {
+                    let mid = 0.5 * (inside + outside);
+                    let (mut a, mut b) = (lo, hi);
+                    if upper {
+                        a[axis] = mid;
+                    } else {
+                        b[axis] = mid;
+                    }
+                    if may_reach(p, a, b) {
+                        inside = mid;
+                    } else {
+                        outside = mid;
+                    }
+                }
+                if upper {
+                    hi[axis] = outside;
+                } else {
+                    lo[axis] = outside;
+                }
+            }
+        }
+    }
+    Reach::Within(crate::scene::Aabb { min: lo, max: hi })
 }
 
 /// The Chebyshev points `cos(π(j+½)/(n+1))` of [-1, 1], j = 0..=n.

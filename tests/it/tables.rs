@@ -4,7 +4,7 @@
 use crate::common;
 use glam::DVec3;
 use hypercast::codegen::wgsl;
-use hypercast::eval::cull::{row_boxes, DEPTH};
+use hypercast::eval::cull::{row_boxes, STEPS};
 use hypercast::eval::interval::IntervalEval;
 use hypercast::eval::{EvalOptions, Evaluator, Tape};
 use hypercast::generate::{sphere_union, Join, Spelling};
@@ -179,14 +179,25 @@ fn a_culled_fold_renders_the_image_of_the_run() {
 
 #[test]
 fn a_union_of_3300_spheres_renders_as_exact_mode_solves_it() {
-    let p = program(&sphere_union(3300, 0.3, 1, Join::Max, Spelling::Run));
-    let mut s = settings(80);
+    unions_render_as_exact_mode_solves_them(3300, 80);
+}
+
+/// 20,000 spheres: a ray's list overflows over most of the ray, and the walk culls shorter stretches
+/// (one fold over every row for every sample would pass Mesa's loop limit, and come out wrong).
+#[test]
+fn a_dense_union_is_culled_a_stretch_at_a_time() {
+    unions_render_as_exact_mode_solves_them(20_000, 48);
+}
+
+fn unions_render_as_exact_mode_solves_them(n: usize, size: u32) {
+    let p = program(&sphere_union(n, 0.3, 1, Join::Max, Spelling::Run));
+    let mut s = settings(size);
     s.sampling = hypercast::scene::Sampling::Length(0.05);
     let solver = hypercast::roots::analyze(&p, &[]).ok().unwrap();
-    assert_eq!(solver.shape(), (3300, 2));
+    assert_eq!(solver.shape(), (n, 2));
     let exact = hypercast::roots::depths(&solver, &s);
     let hits = exact.iter().filter(|d| d.is_some()).count();
-    assert!(hits > 2000, "{hits}");
+    assert!(hits * 3 > exact.len(), "{hits}");
     let model = wgsl::generate(&p);
     let diag = (s.bbox.max - s.bbox.min).length();
     for (backend, gpu) in common::gpus() {
@@ -310,7 +321,7 @@ fn a_spheres_row_box_holds_the_sphere_and_little_more() {
     // The first sphere is not in the fold; the others are its rows, in order.
     let centres = &points(&text, 0)[1..];
     assert_eq!(boxes[0].len(), centres.len());
-    let cell = (within.max.x - within.min.x) / f64::from(1u32 << DEPTH);
+    let cell = (within.max.x - within.min.x) / f64::from(1u32 << STEPS);
     for (c, b) in centres.iter().zip(&boxes[0]) {
         let b = b.expect("each sphere is inside the box");
         let c = DVec3::from_array(*c);

@@ -116,7 +116,8 @@ fn hf_blend_uni(p0: f32, p1: f32, p2: f32, p3: f32, p4: f32) -> f32 {
     let v12 = v11 + v7;
     return v12;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) {
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    return true;
 }
 // object blend
 fn hf_obj0() -> f32 {

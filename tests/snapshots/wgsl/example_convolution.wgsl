@@ -393,7 +393,8 @@ fn hf_conv_arc(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: u32, p2_len: u32,
     let v292 = select((-1111111100000.0), v291, v1);
     return v292;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) {
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    return true;
 }
 // object convolution
 fn hf_obj0() -> f32 {

@@ -61,7 +61,8 @@ fn hf_noise_g(p0: u32, p0_len: u32, p1: f32, p2: f32, p3: f32) -> f32 {
     let v35 = select((-1111111100000.0), v34, v1);
     return v35;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) {
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    return true;
 }
 // object noise
 fn hf_obj0() -> f32 {

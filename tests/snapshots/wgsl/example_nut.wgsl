@@ -22,7 +22,8 @@ fn hf_cone_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
     let v18 = select((-1111111100000.0), v17, v1);
     return v18;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) {
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    return true;
 }
 // object nut
 fn hf_obj0() -> f32 {

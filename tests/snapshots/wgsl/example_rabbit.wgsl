@@ -44,7 +44,8 @@ fn hf_soft(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: u32, p2_len: u32, p3:
     let v38 = v4 - p5;
     return v38;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) {
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    return true;
 }
 // object rabbit
 fn hf_obj0() -> f32 {

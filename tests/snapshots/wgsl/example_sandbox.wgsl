@@ -246,7 +246,8 @@ fn hf_rotate3d_y(p0: u32, p0_len: u32, p1: f32) -> f32 {
     hf_set(p0, p0_len, 2u, v8);
     return 1.0;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) {
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    return true;
 }
 // object sandbox
 fn hf_obj0() -> f32 {

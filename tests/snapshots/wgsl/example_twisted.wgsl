@@ -96,7 +96,8 @@ fn hf_twist_z(p0: u32, p0_len: u32, p1: f32, p2: f32, p3: f32, p4: f32) -> f32 {
     hf_set(p0, p0_len, 2u, v3);
     return 1.0;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) {
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    return true;
 }
 // object twisted
 fn hf_obj0() -> f32 {

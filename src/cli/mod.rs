@@ -92,8 +92,9 @@ enum Command {
     /// Write a machine-generated model to standard output: a union of SPHERES spheres of radius 0.3
     /// with centres uniform in [-5,5]³, as a converter writes one (for benchmarks of big models).
     Generate {
-        /// How many spheres.
-        spheres: usize,
+        /// How many spheres (at least 1).
+        #[arg(value_parser = clap::value_parser!(u32).range(1..))]
+        spheres: u32,
         /// The random generator's seed: the same seed gives the same model everywhere.
         #[arg(long, default_value_t = 1)]
         seed: u64,
@@ -340,7 +341,10 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 Spelling::Run
             };
             let join = if max { Join::Max } else { Join::RUnion };
-            print!("{}", sphere_union(spheres, 0.3, seed, join, spelling));
+            print!(
+                "{}",
+                sphere_union(spheres as usize, 0.3, seed, join, spelling)
+            );
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Bench {

@@ -192,6 +192,11 @@ impl<'p> IntervalEval<'p> {
         };
         f.rows[cull.table as usize] = row;
         let setup = &body[..body.len().saturating_sub(1)];
+        for &i in &cull.prefix {
+            if self.stmt(root, &mut f, &root.body[i]).is_err() {
+                return Interval::ENTIRE;
+            }
+        }
         self.block(root, &mut f, setup)
             .and_then(|()| self.expr(root, &mut f, cull.entry))
             .unwrap_or(Interval::ENTIRE)

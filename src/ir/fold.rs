@@ -303,7 +303,7 @@ pub enum CullOp {
 /// row is left out. The fold sits at the top of the root's body, and skipping a row changes nothing
 /// but the accumulated value: its entry depends only on x (unchanged before it), `a` and the row, and
 /// nothing it writes is read after the fold.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Cull {
     pub table: u32,
     /// The fold's index in the root's body.
@@ -311,6 +311,9 @@ pub struct Cull {
     pub op: CullOp,
     /// The accumulated entry: the right operand of the fold's last statement.
     pub entry: ExprId,
+    /// The statements before the fold (indices in the root's body) that set what the entry reads to
+    /// numbers: a row's bound runs them first.
+    pub prefix: Vec<usize>,
 }
 
 /// The root object's folds that rays may cull, in body order.
@@ -318,7 +321,8 @@ pub fn cullable(o: &Object) -> Vec<Cull> {
     let mut out = Vec::new();
     for (i, s) in o.body.iter().enumerate() {
         if let StmtKind::Fold(t, body) = &s.kind {
-            if let Some((op, entry)) = cull_of(o, body) {
+            let (known, prefix) = constants_before(o, &o.body[..i]);
+            if let Some((op, entry)) = cull_of(o, body, known) {
                 let before_pure = o.body[..i].iter().all(|s| !writes_x(o, s));
                 // The accumulator is what culling may change; the setup's temporaries must not be read.
                 let written = writes(&body[..body.len() - 1]);
@@ -332,12 +336,102 @@ pub fn cullable(o: &Object) -> Vec<Cull> {
                         stmt: i,
                         op,
                         entry,
+                        prefix,
                     });
                 }
             }
         }
     }
     out
+}
+
+/// The scalars and local arrays that the statements before a fold set exactly once, at their top, to
+/// numbers (`r = 0.3;`, `d = [0.9];`), and nothing else writes: a row's entry may read them. With the
+/// indices of those statements, which a row's bound replays.
+fn constants_before(o: &Object, before: &[Stmt]) -> (Names, Vec<usize>) {
+    let mut writes_of = Names::default();
+    for s in before {
+        stmt_writes(o, s, &mut writes_of);
+    }
+    let once = |v: &u32, all: &[u32]| all.iter().filter(|w| *w == v).count() == 1;
+    let mut known = Names::default();
+    let mut prefix = Vec::new();
+    for (i, s) in before.iter().enumerate() {
+        match &s.kind {
+            StmtKind::Assign(v, e)
+                if matches!(o.expr(*e), Expr::Const(_)) && once(v, &writes_of.scalars) =>
+            {
+                known.scalars.push(*v);
+                prefix.push(i);
+            }
+            StmtKind::SetArray(super::ArrayRef::Local(a), _) if once(a, &writes_of.arrays) => {
+                known.arrays.push(*a);
+                prefix.push(i);
+            }
+            _ => {}
+        }
+    }
+    (known, prefix)
+}
+
+/// Every scalar and local array a statement may write, once per write: assignments, and arrays passed
+/// to a space mapping or an object.
+fn stmt_writes(o: &Object, s: &Stmt, out: &mut Names) {
+    let calls = |e: ExprId, out: &mut Names| {
+        for id in o.eval_order(e, |_| false) {
+            let arrays: Vec<super::ArrayRef> = match o.expr(id) {
+                Expr::Call(f, args) if !f.info().mutates.is_empty() => args
+                    .iter()
+                    .filter_map(|a| match a {
+                        Arg::Array(a) => Some(*a),
+                        _ => None,
+                    })
+                    .collect(),
+                Expr::Object(_, arrays) => arrays.to_vec(),
+                _ => Vec::new(),
+            };
+            for a in arrays {
+                if let super::ArrayRef::Local(i) = a {
+                    out.arrays.push(i);
+                }
+            }
+        }
+    };
+    match &s.kind {
+        StmtKind::Assign(v, e) => {
+            out.scalars.push(*v);
+            calls(*e, out);
+        }
+        StmtKind::SetElem(a, i, e) => {
+            if let super::ArrayRef::Local(a) = a {
+                out.arrays.push(*a);
+            }
+            calls(*i, out);
+            calls(*e, out);
+        }
+        StmtKind::SetArray(a, _) => {
+            if let super::ArrayRef::Local(a) = a {
+                out.arrays.push(*a);
+            }
+        }
+        StmtKind::If(c, t, f) => {
+            calls(*c, out);
+            for s in t.iter().chain(f) {
+                stmt_writes(o, s, out);
+            }
+        }
+        StmtKind::While(c, b) => {
+            calls(*c, out);
+            for s in b {
+                stmt_writes(o, s, out);
+            }
+        }
+        StmtKind::Fold(_, b) => {
+            for s in b {
+                stmt_writes(o, s, out);
+            }
+        }
+    }
 }
 
 /// Names a statement or expression may read or write: scalars and local arrays.
@@ -347,7 +441,7 @@ struct Names {
     arrays: Vec<u32>,
 }
 
-fn cull_of(o: &Object, body: &[Stmt]) -> Option<(CullOp, ExprId)> {
+fn cull_of(o: &Object, body: &[Stmt], known: Names) -> Option<(CullOp, ExprId)> {
     let (last, setup) = body.split_last()?;
     let StmtKind::Assign(acc, e) = &last.kind else {
         return None;
@@ -365,9 +459,10 @@ fn cull_of(o: &Object, body: &[Stmt]) -> Option<(CullOp, ExprId)> {
     if !matches!(o.expr(l), Expr::Scalar(v) if v == acc) {
         return None;
     }
-    // The setup writes scalars and local arrays only, each before it reads them; nothing reads the
-    // accumulator but its own statement.
-    let mut written = Names::default();
+    // The setup writes scalars and local arrays only, each before it reads them (or reads what was set
+    // to numbers before the fold); nothing reads the accumulator but its own statement.
+    let mut written = known;
+    written.scalars.retain(|v| v != acc);
     for s in setup {
         match &s.kind {
             StmtKind::Assign(v, e) if v != acc && reads_only(o, *e, &written) => {

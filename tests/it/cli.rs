@@ -193,3 +193,31 @@ fn check_bounds_prints_a_box_in_bbox_syntax() {
         assert!((0.0..0.04).contains(&outward), "{v:?}");
     }
 }
+
+#[test]
+fn generate_writes_a_model_that_folds_and_refuses_no_spheres() {
+    let out = hypercast(&["generate", "40", "--seed", "3"], "");
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let model = text(&out.stdout);
+    assert_eq!(model.matches("hfSphere").count(), 40);
+    let path = temp_model("generated", &model);
+    let ir = hypercast(&["check", "--dump-ir", path.to_str().unwrap()], "");
+    assert!(ir.status.success(), "{}", text(&ir.stderr));
+    assert!(
+        text(&ir.stdout).contains("fold t0[39 rows x 3 columns]"),
+        "{}",
+        text(&ir.stdout)
+    );
+    // The same seed, the same model.
+    assert_eq!(
+        text(&hypercast(&["generate", "40", "--seed", "3"], "").stdout),
+        model
+    );
+    let none = hypercast(&["generate", "0"], "");
+    assert_eq!(none.status.code(), Some(2));
+    assert!(
+        text(&none.stderr).contains("invalid value '0'"),
+        "{}",
+        text(&none.stderr)
+    );
+}

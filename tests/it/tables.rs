@@ -309,6 +309,14 @@ fn folds_of_union_max_and_sum_are_culled_and_others_not() {
         1,
     );
     assert!(culled(&moved).is_empty());
+    // A radius set to a number before the fold is known to every row; one computed from x is not.
+    let radius = |r: &str| {
+        run(40, "|", "")
+            .replace("sp = hfSphere(x, c, 0.5);", "sp = hfSphere(x, c, r);")
+            .replacen("array c[3];\n", &format!("array c[3];\nr = {r};\n"), 1)
+    };
+    assert_eq!(culled(&radius("0.5")), vec![CullOp::Positive]);
+    assert!(culled(&radius("x[1] * 0 + 0.5")).is_empty());
 }
 
 #[test]
@@ -331,5 +339,54 @@ fn a_spheres_row_box_holds_the_sphere_and_little_more() {
         );
         let (lo, hi) = (c - 0.3 - cell, c + 0.3 + cell);
         assert!(b.min.cmpge(lo).all() && b.max.cmple(hi).all(), "{b:?} {c}");
+    }
+}
+
+/// A sum of `n` one-centre soft objects (Wyvill's kernel, exactly 0 outside its radius), each into
+/// `sp` (a run that folds) or a scalar of its own (`distinct`: nothing folds).
+fn soft_sum(n: usize, distinct: bool) -> String {
+    let mut body = String::from("array px[1], py[1], pz[1], d[1];\nd = [0.9];\nu = 0;\n");
+    for i in 0..n {
+        let k = i as f64;
+        let (x, y, z) = (
+            (k * 0.37).sin() * 4.0,
+            (k * 0.71).cos() * 4.0,
+            (k * 0.13).sin() * 4.0,
+        );
+        let s = if distinct {
+            format!("s{i}")
+        } else {
+            "sp".into()
+        };
+        body.push_str(&format!(
+            "px = [{x:.3}];\npy = [{y:.3}];\npz = [{z:.3}];\n{s} = hfSoft(x, px, py, pz, d, 0);\nu = u + {s};\n"
+        ));
+    }
+    format!("-- @bbox -6,6\nm(x[3], a[1]) {{\n{body}m = u - 0.3;\n}}\n")
+}
+
+#[test]
+fn a_culled_sum_of_soft_objects_is_the_sum_bit_for_bit() {
+    let folded = program(&soft_sum(120, false));
+    let inline = program(&soft_sum(120, true));
+    assert_eq!((folds(&folded), folds(&inline)), (1, 0));
+    assert_eq!(
+        cullable(folded.root())
+            .iter()
+            .map(|c| c.op)
+            .collect::<Vec<_>>(),
+        vec![CullOp::NonZero]
+    );
+    let s = settings(64);
+    let model = wgsl::generate(&folded);
+    for (backend, gpu) in common::gpus() {
+        let depth = |m: &wgsl::ModelWgsl| {
+            let pipeline = gpu.pipeline(m).unwrap();
+            gpu.render(&pipeline, &s, 1).unwrap().depth
+        };
+        let (a, b) = (depth(&model), depth(&wgsl::generate(&inline)));
+        assert!(b.iter().filter(|d| d.is_finite()).count() > 300);
+        // A row left out is a row that adds exactly 0 wherever the ray's samples are.
+        assert!(a == b, "{backend}");
     }
 }

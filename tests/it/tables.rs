@@ -390,3 +390,66 @@ fn a_culled_sum_of_soft_objects_is_the_sum_bit_for_bit() {
         assert!(a == b, "{backend}");
     }
 }
+
+/// The sphere run of [`sphere_union`], inside an `if` of the root (`nested`), or in an object the root
+/// calls: folds that no ray culls.
+fn wrapped(n: usize, distinct: bool, nested: bool) -> String {
+    let spelling = if distinct {
+        Spelling::Distinct
+    } else {
+        Spelling::Run
+    };
+    let inner = sphere_union(n, 0.3, 9, Join::RUnion, spelling);
+    let body = &inner[inner.find("{\n").unwrap() + 2..inner.rfind(" my_model = u;").unwrap()];
+    let body = body
+        .strip_prefix(" array c[3];\n")
+        .expect("the declaration first");
+    if nested {
+        format!("-- @bbox -6,6\nmy_model(x[3], a[1]) {{\narray c[3];\nu = -1;\nif x[3] < 100 then\n{body}endif;\nmy_model = u;\n}}\n")
+    } else {
+        format!(
+            "-- @bbox -6,6\nballs(x[3], a[1]) {{\narray c[3];\n{body}balls = u;\n}}\nmy_model(x[3], a[1]) {{\nmy_model = balls(x, a) * 2;\n}}\n"
+        )
+    }
+}
+
+#[test]
+fn folds_in_blocks_and_called_objects_run_every_row_on_every_backend() {
+    let s = settings(64);
+    for nested in [true, false] {
+        let folded = program(&wrapped(150, false, nested));
+        let inline = program(&wrapped(150, true, nested));
+        let count: usize = folded.objects.iter().map(|o| o.tables.len()).sum();
+        assert_eq!(count, 1, "nested {nested}");
+        assert!(cullable(folded.root()).is_empty());
+        let (ta, tb) = (
+            Tape::new(&folded, &EvalOptions::default()),
+            Tape::new(&inline, &EvalOptions::default()),
+        );
+        let (mut a, mut b) = (Evaluator::new(&ta), Evaluator::new(&tb));
+        for q in points("", 200) {
+            assert_eq!(a.eval(&q).to_bits(), b.eval(&q).to_bits(), "at {q:?}");
+        }
+        // The lifted form (the IDE's pipeline for number edits) validates and draws the same hits.
+        let lifted = wgsl::generate_lifted(&folded).expect("numbers to lift");
+        for (backend, gpu) in common::gpus() {
+            let depth = |m: &wgsl::ModelWgsl| {
+                let pipeline = gpu.pipeline(m).unwrap();
+                gpu.render(&pipeline, &s, 1).unwrap().depth
+            };
+            let (x, y, z) = (
+                depth(&wgsl::generate(&folded)),
+                depth(&wgsl::generate(&inline)),
+                depth(&lifted),
+            );
+            assert!(y.iter().filter(|d| d.is_finite()).count() > 100);
+            assert!(x == y, "{backend}, nested {nested}");
+            let differ = y
+                .iter()
+                .zip(&z)
+                .filter(|(p, q)| p.is_finite() != q.is_finite())
+                .count();
+            assert!(differ <= 2, "{backend}: lifted, {differ} pixels");
+        }
+    }
+}

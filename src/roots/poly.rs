@@ -153,9 +153,17 @@ const REACH_ROUNDS: usize = 2;
 /// bounded tightly, not with the dependency error of naive interval arithmetic.
 fn may_reach(p: &Poly, a: DVec3, b: DVec3) -> bool {
     let (c, h) = ((a + b) * 0.5, (b - a) * 0.5);
-    // The shifted polynomial's coefficients, dense by exponents (each below 9): a shift by the
-    // binomial theorem, without the maps `Poly::shifted` allocates.
-    let mut q = [0.0f64; 729];
+    // The shifted polynomial's coefficients, dense over the exponents it can have (each at most the
+    // highest of its axis): a shift by the binomial theorem, without the maps `Poly::shifted`
+    // allocates. A quadric has 27 of them.
+    let mut top = [0usize; 3];
+    for (e, _) in p.terms() {
+        for axis in 0..3 {
+            top[axis] = top[axis].max(usize::from(e[axis]));
+        }
+    }
+    let (ny, nz) = (top[1] + 1, top[2] + 1);
+    let mut q = vec![0.0f64; (top[0] + 1) * ny * nz];
     let binom = |n: u8, k: u8| -> f64 {
         (0..k).fold(1.0, |acc, i| acc * f64::from(n - i) / f64::from(i + 1))
     };
@@ -166,17 +174,52 @@ fn may_reach(p: &Poly, a: DVec3, b: DVec3) -> bool {
                 let fy = fx * binom(e[1], j) * c.y.powi((e[1] - j).into());
                 for l in 0..=e[2] {
                     let f = fy * binom(e[2], l) * c.z.powi((e[2] - l).into());
-                    q[usize::from(i) * 81 + usize::from(j) * 9 + usize::from(l)] += f;
+                    q[(usize::from(i) * ny + usize::from(j)) * nz + usize::from(l)] += f;
                 }
             }
         }
     }
+    // A quadratic in one coordinate, `a q² + b q` over [-h, h], is bounded exactly (at an end or the
+    // vertex): the Taylor form's `|b| h` there is what made a sphere's box span the whole scene when
+    // a face's slab is centred far from the sphere. Every other monomial gets the Taylor bound.
+    let at = |e: [usize; 3]| q[(e[0] * ny + e[1]) * nz + e[2]];
+    let mut pure = [false; 3];
     let (mut upper, mut scale) = (q[0], q[0].abs());
+    for axis in 0..3 {
+        if top[axis] > 2 {
+            continue;
+        }
+        pure[axis] = true;
+        let unit = |k: usize| {
+            let mut e = [0; 3];
+            e[axis] = k;
+            e
+        };
+        let (a, b) = (
+            if top[axis] == 2 { at(unit(2)) } else { 0.0 },
+            if top[axis] >= 1 { at(unit(1)) } else { 0.0 },
+        );
+        let w = h[axis];
+        let f = |t: f64| a * t * t + b * t;
+        let mut m = f(-w).max(f(w));
+        if a < 0.0 {
+            let v = -b / (2.0 * a);
+            if v.abs() <= w {
+                m = m.max(f(v));
+            }
+        }
+        upper += m;
+        scale += a.abs() * w * w + b.abs() * w;
+    }
     for (idx, &k) in q.iter().enumerate().skip(1) {
         if k == 0.0 {
             continue;
         }
-        let e = [idx / 81, idx / 9 % 9, idx % 9];
+        let e = [idx / (ny * nz), idx / nz % ny, idx % nz];
+        let one_axis = (0..3).find(|&i| e.iter().enumerate().all(|(j, x)| j == i || *x == 0));
+        if one_axis.is_some_and(|i| pure[i]) {
+            continue;
+        }
         let m = k.abs() * h.x.powi(e[0] as i32) * h.y.powi(e[1] as i32) * h.z.powi(e[2] as i32);
         let even = e.iter().all(|x| x % 2 == 0);
         upper += if even && k < 0.0 { 0.0 } else { m };

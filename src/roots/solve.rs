@@ -113,7 +113,8 @@ impl Soft {
 enum Node {
     Leaf(usize),
     Soft(usize),
-    Union(Vec<Node>),
+    /// Its operands, and once culled, a grid of them for a big union.
+    Union(Vec<Node>, Option<Box<Grid>>),
     Inter(Vec<Node>),
     Not(Box<Node>),
 }
@@ -157,8 +158,52 @@ impl Solver {
 
     /// The first t in [t0, t1] where the model is inside, along `o + t d`.
     pub fn first_hit(&self, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Option<f64> {
-        let spans = self.spans(&self.root, o, d, t0, t1);
-        spans.first().map(|s| s.0)
+        self.first(&self.root, o, d, t0, t1)
+    }
+
+    /// Where the ray first enters the node's inside. A union's is the earliest of its operands':
+    /// they are solved in the order the ray enters their boxes, and once one is hit, those whose box
+    /// the ray enters later are not solved at all (in a dense union only the few near the ray's entry
+    /// are).
+    fn first(&self, n: &Node, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Option<f64> {
+        let Node::Union(v, grid) = n else {
+            return self.spans(n, o, d, t0, t1).first().map(|s| s.0);
+        };
+        let candidates: Vec<u32> = match grid {
+            Some(g) => g.visit(o, d, t0, t1),
+            None => (0..v.len() as u32).collect(),
+        };
+        let mut order: Vec<(f64, u32)> = candidates
+            .into_iter()
+            .filter_map(|i| {
+                let entry = match &v[i as usize] {
+                    Node::Leaf(l) => match self.leaves[*l].reach {
+                        Reach::Nowhere => return None,
+                        Reach::Within(b) => {
+                            let (s, e) = b.clip(o, d)?;
+                            if s > t1 || e < t0 {
+                                return None;
+                            }
+                            s.max(t0)
+                        }
+                        Reach::Anywhere => t0,
+                    },
+                    _ => t0,
+                };
+                Some((entry, i))
+            })
+            .collect();
+        order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        let mut best: Option<f64> = None;
+        for (entry, i) in order {
+            if best.is_some_and(|b| entry > b) {
+                break;
+            }
+            if let Some(h) = self.first(&v[i as usize], o, d, t0, t1) {
+                best = Some(best.map_or(h, |b| b.min(h)));
+            }
+        }
+        best
     }
 
     fn spans(&self, n: &Node, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
@@ -172,10 +217,19 @@ impl Solver {
                 }
             }
             Node::Soft(i) => soft_spans(&self.softs[*i], &self.soft_interp, o, d, t0, t1),
-            Node::Union(v) => {
+            Node::Union(v, None) => {
                 let mut all: Spans = Vec::new();
                 for c in v {
                     all.extend(self.spans(c, o, d, t0, t1));
+                }
+                merged(all)
+            }
+            // A union is the same whatever its operands' order: only those in the cells the ray
+            // crosses, and those without a box.
+            Node::Union(v, Some(g)) => {
+                let mut all: Spans = Vec::new();
+                for i in g.visit(o, d, t0, t1) {
+                    all.extend(self.spans(&v[i as usize], o, d, t0, t1));
                 }
                 merged(all)
             }
@@ -200,7 +254,169 @@ impl Solver {
         s.leaves
             .par_iter_mut()
             .for_each(|l| l.reach = reach(&l.poly, within));
+        let leaves = std::mem::take(&mut s.leaves);
+        grids(&mut s.root, &leaves);
+        s.leaves = leaves;
         s
+    }
+}
+
+/// The fewest operands of a union that get a [`Grid`].
+const GRID_MIN: usize = 64;
+
+/// Gives every big union of the tree a grid of its leaves' boxes.
+fn grids(n: &mut Node, leaves: &[Leaf]) {
+    match n {
+        Node::Union(v, g) => {
+            for c in v.iter_mut() {
+                grids(c, leaves);
+            }
+            if v.len() >= GRID_MIN {
+                *g = Grid::new(v, leaves).map(Box::new);
+            }
+        }
+        Node::Inter(v) => v.iter_mut().for_each(|c| grids(c, leaves)),
+        Node::Not(c) => grids(c, leaves),
+        Node::Leaf(_) | Node::Soft(_) => {}
+    }
+}
+
+/// A big union's operands by the cells of a uniform grid over their boxes, so that a ray solves the
+/// operands in the cells it crosses (a 3D DDA), not all of them: 33,000 spheres tested every box
+/// against every ray.
+#[derive(Clone, Debug)]
+struct Grid {
+    min: DVec3,
+    cell: DVec3,
+    n: [usize; 3],
+    /// Operands by cell, cell after cell (`starts` has one entry more than there are cells).
+    starts: Vec<u32>,
+    items: Vec<u32>,
+    /// Operands without a box, which every ray solves.
+    always: Vec<u32>,
+}
+
+impl Grid {
+    /// `None` when fewer than half the operands have a box.
+    fn new(ops: &[Node], leaves: &[Leaf]) -> Option<Grid> {
+        let mut boxed = Vec::new();
+        let mut always = Vec::new();
+        for (i, c) in ops.iter().enumerate() {
+            match c {
+                Node::Leaf(l) => match leaves[*l].reach {
+                    // Never inside: it adds nothing to the union.
+                    Reach::Nowhere => {}
+                    Reach::Within(b) => boxed.push((i as u32, b)),
+                    Reach::Anywhere => always.push(i as u32),
+                },
+                _ => always.push(i as u32),
+            }
+        }
+        if boxed.len() * 2 < ops.len() {
+            return None;
+        }
+        let (mut lo, mut hi) = (DVec3::INFINITY, DVec3::NEG_INFINITY);
+        for (_, b) in &boxed {
+            lo = lo.min(b.min);
+            hi = hi.max(b.max);
+        }
+        let side = (boxed.len() as f64).cbrt().round().clamp(1.0, 64.0) as usize;
+        let n = [side; 3];
+        let cell = ((hi - lo) / side as f64).max(DVec3::splat(1e-300));
+        let index = |p: DVec3, axis: usize| {
+            (((p[axis] - lo[axis]) / cell[axis]).floor().max(0.0) as usize).min(side - 1)
+        };
+        let mut cells: Vec<Vec<u32>> = vec![Vec::new(); side * side * side];
+        for (i, b) in &boxed {
+            // A hundredth of a cell more each way, for rays that cross exactly at a cell's face.
+            let pad = cell * 0.01;
+            let (a, z) = (b.min - pad, b.max + pad);
+            for x in index(a, 0)..=index(z, 0) {
+                for y in index(a, 1)..=index(z, 1) {
+                    for k in index(a, 2)..=index(z, 2) {
+                        cells[(x * side + y) * side + k].push(*i);
+                    }
+                }
+            }
+        }
+        let mut starts = vec![0u32];
+        let mut items = Vec::new();
+        for c in cells {
+            items.extend(c);
+            starts.push(items.len() as u32);
+        }
+        Some(Grid {
+            min: lo,
+            cell,
+            n,
+            starts,
+            items,
+            always,
+        })
+    }
+
+    /// The operands a ray `o + t d`, t in [t0, t1], may meet, in increasing order, each once.
+    fn visit(&self, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Vec<u32> {
+        let mut out = self.always.clone();
+        let hi =
+            self.min + self.cell * DVec3::new(self.n[0] as f64, self.n[1] as f64, self.n[2] as f64);
+        let bounds = Aabb {
+            min: self.min,
+            max: hi,
+        };
+        if let Some((a, b)) = bounds.clip(o, d) {
+            let (ta, tb) = (a.max(t0), b.min(t1));
+            if ta <= tb {
+                self.walk(o, d, ta, tb, &mut out);
+            }
+        }
+        out.sort_unstable();
+        out.dedup();
+        out
+    }
+
+    /// Amanatides and Woo's walk through the cells from `ta` to `tb`.
+    fn walk(&self, o: DVec3, d: DVec3, ta: f64, tb: f64, out: &mut Vec<u32>) {
+        let p = o + d * ta;
+        let mut c = [0i64; 3];
+        let (mut next, mut delta, mut step) = ([f64::INFINITY; 3], [f64::INFINITY; 3], [0i64; 3]);
+        for axis in 0..3 {
+            let n = self.n[axis] as i64;
+            c[axis] =
+                (((p[axis] - self.min[axis]) / self.cell[axis]).floor() as i64).clamp(0, n - 1);
+            if d[axis] > 0.0 {
+                step[axis] = 1;
+                let face = self.min[axis] + (c[axis] + 1) as f64 * self.cell[axis];
+                next[axis] = ta + (face - p[axis]) / d[axis];
+                delta[axis] = self.cell[axis] / d[axis];
+            } else if d[axis] < 0.0 {
+                step[axis] = -1;
+                let face = self.min[axis] + c[axis] as f64 * self.cell[axis];
+                next[axis] = ta + (face - p[axis]) / d[axis];
+                delta[axis] = -self.cell[axis] / d[axis];
+            }
+        }
+        let side = self.n[0] as i64;
+        loop {
+            let k = ((c[0] * side + c[1]) * side + c[2]) as usize;
+            let (s, e) = (self.starts[k] as usize, self.starts[k + 1] as usize);
+            out.extend_from_slice(&self.items[s..e]);
+            let axis = if next[0] <= next[1] && next[0] <= next[2] {
+                0
+            } else if next[1] <= next[2] {
+                1
+            } else {
+                2
+            };
+            if next[axis] > tb {
+                break;
+            }
+            c[axis] += step[axis];
+            if c[axis] < 0 || c[axis] >= self.n[axis] as i64 {
+                break;
+            }
+            next[axis] += delta[axis];
+        }
     }
 }
 
@@ -226,7 +442,7 @@ fn build(c: &Csg, leaves: &mut Vec<Leaf>, softs: &mut Vec<Soft>) -> Node {
             });
             Node::Leaf(leaves.len() - 1)
         }
-        Csg::Union(v) => Node::Union(v.iter().map(|c| build(c, leaves, softs)).collect()),
+        Csg::Union(v) => Node::Union(v.iter().map(|c| build(c, leaves, softs)).collect(), None),
         Csg::Inter(v) => Node::Inter(v.iter().map(|c| build(c, leaves, softs)).collect()),
         Csg::Not(a) => Node::Not(Box::new(build(a, leaves, softs))),
     }
@@ -431,7 +647,7 @@ fn postfix(n: &Node, out: &mut Vec<[f32; 4]>, depth: &mut (usize, usize)) {
             push(depth, 1);
         }
         Node::Soft(_) => unreachable!("pack refuses soft objects"),
-        Node::Union(v) | Node::Inter(v) => {
+        Node::Union(v, _) | Node::Inter(v) => {
             let op = if matches!(n, Node::Union(..)) {
                 OP_UNION
             } else {

@@ -453,3 +453,25 @@ fn folds_in_blocks_and_called_objects_run_every_row_on_every_backend() {
         }
     }
 }
+
+#[test]
+fn exact_modes_grid_and_early_exit_find_what_solving_every_leaf_finds() {
+    let p = program(&sphere_union(3300, 0.3, 4, Join::RUnion, Spelling::Run));
+    let solver = hypercast::roots::analyze(&p, &[]).ok().unwrap();
+    let s = settings(40);
+    // `depths` bounds the leaves, grids the union and stops at the first hit; `first_hit` on the
+    // solver as analysed solves every leaf on every ray.
+    let culled = hypercast::roots::depths(&solver, &s);
+    let (w, h) = (s.width, s.height);
+    let mut hits = 0;
+    for (k, c) in culled.iter().enumerate() {
+        let (o, d) = s.camera.ray(k as u32 % w, k as u32 / w, w, h);
+        let plain = s
+            .bbox
+            .clip(o, d)
+            .and_then(|(t0, t1)| solver.first_hit(o, d, t0, t1));
+        assert_eq!(c.map(|(t, _)| t), plain, "pixel {k}");
+        hits += usize::from(plain.is_some());
+    }
+    assert!(hits * 3 > culled.len(), "{hits}");
+}

@@ -26,6 +26,55 @@ impl Default for Aabb {
 }
 
 impl Aabb {
+    /// The box with each face moved in, by `steps` bisections per face and `rounds` rounds over the
+    /// six, as far as the slab it sweeps is one where `may(min, max)` says nothing can be: `None` when
+    /// nothing can be in the whole box. A slab spans the rest of the box, which keeps an interval
+    /// bound over it tight in the moving axis. What culling bounds a fold's rows and exact mode's
+    /// leaves with.
+    pub fn shrunk(
+        &self,
+        rounds: usize,
+        steps: u32,
+        may: impl Fn(DVec3, DVec3) -> bool,
+    ) -> Option<Aabb> {
+        let (mut lo, mut hi) = (self.min, self.max);
+        if !may(lo, hi) {
+            return None;
+        }
+        for _ in 0..rounds {
+            for axis in 0..3 {
+                for upper in [false, true] {
+                    // The face moves to `outside`: the slab between them was proven empty.
+                    let (mut inside, mut outside) = if upper {
+                        (lo[axis], hi[axis])
+                    } else {
+                        (hi[axis], lo[axis])
+                    };
+                    for _ in 0..steps {
+                        let mid = 0.5 * (inside + outside);
+                        let (mut a, mut b) = (lo, hi);
+                        if upper {
+                            a[axis] = mid;
+                        } else {
+                            b[axis] = mid;
+                        }
+                        if may(a, b) {
+                            inside = mid;
+                        } else {
+                            outside = mid;
+                        }
+                    }
+                    if upper {
+                        hi[axis] = outside;
+                    } else {
+                        lo[axis] = outside;
+                    }
+                }
+            }
+        }
+        Some(Aabb { min: lo, max: hi })
+    }
+
     pub fn center(&self) -> DVec3 {
         (self.min + self.max) * 0.5
     }

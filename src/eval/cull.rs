@@ -7,7 +7,6 @@ use crate::interval::Interval;
 use crate::ir::fold::{cullable, Cull, CullOp};
 use crate::ir::{Program, StmtKind};
 use crate::scene::Aabb;
-use glam::DVec3;
 use rayon::prelude::*;
 
 /// Bisection steps per face of a row's box: each face is within 2^-STEPS of the box's side of the
@@ -53,42 +52,7 @@ fn matters(op: CullOp, v: Interval) -> bool {
 /// what makes this tight: over a slab that spans a sphere's centre in y and z, the interval of
 /// `r² - (x-cx)² - (y-cy)² - (z-cz)²` has the exact bound in x. About 170 interval evaluations a row.
 fn row_box(eval: &IntervalEval, c: &Cull, row: u32, within: &Aabb) -> Option<Aabb> {
-    let matters_in =
-        |a: DVec3, b: DVec3| matters(c.op, eval.fold_entry(c, row, a.to_array(), b.to_array()));
-    let (mut lo, mut hi) = (within.min, within.max);
-    if !matters_in(lo, hi) {
-        return None;
-    }
-    for _ in 0..ROUNDS {
-        for axis in 0..3 {
-            for upper in [false, true] {
-                // The furthest the face moves in: the slab between it and `to` doesn't matter.
-                let (mut inside, mut outside) = if upper {
-                    (lo[axis], hi[axis])
-                } else {
-                    (hi[axis], lo[axis])
-                };
-                for _ in 0..STEPS {
-                    let mid = 0.5 * (inside + outside);
-                    let (mut a, mut b) = (lo, hi);
-                    if upper {
-                        a[axis] = mid;
-                    } else {
-                        b[axis] = mid;
-                    }
-                    if matters_in(a, b) {
-                        inside = mid;
-                    } else {
-                        outside = mid;
-                    }
-                }
-                if upper {
-                    hi[axis] = outside;
-                } else {
-                    lo[axis] = outside;
-                }
-            }
-        }
-    }
-    Some(Aabb { min: lo, max: hi })
+    within.shrunk(ROUNDS, STEPS, |a, b| {
+        matters(c.op, eval.fold_entry(c, row, a.to_array(), b.to_array()))
+    })
 }

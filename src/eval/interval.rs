@@ -62,6 +62,22 @@ struct Frame {
 }
 
 impl Frame {
+    /// An object's frame with its x, a and s; its scalars and local arrays unassigned (NaN, as in the
+    /// f64 evaluator).
+    fn new(o: &ir::Object, x: Vec<Interval>, a: Vec<Interval>, s: Vec<Interval>) -> Frame {
+        let mut arrays = vec![x, a, s];
+        arrays.extend(
+            o.arrays
+                .iter()
+                .map(|arr| vec![Interval::NAN; arr.len as usize]),
+        );
+        Frame {
+            arrays,
+            scalars: vec![Interval::NAN; o.scalars.len()],
+            rows: vec![0; o.tables.len()],
+        }
+    }
+
     fn array(&mut self, a: ArrayRef) -> &mut Vec<Interval> {
         let i = match a {
             ArrayRef::X => 0,
@@ -141,6 +157,16 @@ impl<'p> IntervalEval<'p> {
     /// An interval that holds F at every point of the box `lo..=hi` (NaN included, as the whole line).
     pub fn eval(&self, lo: [f64; 3], hi: [f64; 3]) -> Interval {
         let root = self.program.root();
+        let mut f = self.root_frame(lo, hi);
+        self.block(root, &mut f, &root.body)
+            .and_then(|()| self.expr(root, &mut f, root.result))
+            .unwrap_or(Interval::ENTIRE)
+    }
+
+    /// The root's frame at the start of an evaluation over the box: x the box (coordinates past the
+    /// third 0), `a` the parameters, `s` 0, everything else unassigned (NaN, as in the f64 evaluator).
+    fn root_frame(&self, lo: [f64; 3], hi: [f64; 3]) -> Frame {
+        let root = self.program.root();
         let x = (0..root.x_dim as usize)
             .map(|i| match (lo.get(i), hi.get(i)) {
                 (Some(l), Some(h)) => Interval::new(l.min(*h), l.max(*h)),
@@ -151,7 +177,7 @@ impl<'p> IntervalEval<'p> {
             .map(|i| Interval::point(self.params.get(i).copied().unwrap_or(0.0)))
             .collect();
         let s = vec![Interval::point(0.0); root.s_dim as usize];
-        self.run(root, x, a, s).map_or(Interval::ENTIRE, |(v, _)| v)
+        Frame::new(root, x, a, s)
     }
 
     /// An interval that holds a cullable fold's entry for `row` over the box (`ir::fold::Cull`): the
@@ -168,28 +194,7 @@ impl<'p> IntervalEval<'p> {
         let StmtKind::Fold(_, body) = &root.body[cull.stmt].kind else {
             return Interval::ENTIRE;
         };
-        let mut arrays = vec![
-            (0..root.x_dim as usize)
-                .map(|i| match (lo.get(i), hi.get(i)) {
-                    (Some(l), Some(h)) => Interval::new(l.min(*h), l.max(*h)),
-                    _ => Interval::point(0.0),
-                })
-                .collect(),
-            (0..root.a_dim as usize)
-                .map(|i| Interval::point(self.params.get(i).copied().unwrap_or(0.0)))
-                .collect(),
-            vec![Interval::point(0.0); root.s_dim as usize],
-        ];
-        arrays.extend(
-            root.arrays
-                .iter()
-                .map(|arr| vec![Interval::NAN; arr.len as usize]),
-        );
-        let mut f = Frame {
-            arrays,
-            scalars: vec![Interval::NAN; root.scalars.len()],
-            rows: vec![0; root.tables.len()],
-        };
+        let mut f = self.root_frame(lo, hi);
         f.rows[cull.table as usize] = row;
         let setup = &body[..body.len().saturating_sub(1)];
         for &i in &cull.prefix {
@@ -209,18 +214,7 @@ impl<'p> IntervalEval<'p> {
         a: Vec<Interval>,
         s: Vec<Interval>,
     ) -> R<(Interval, Vec<Interval>)> {
-        let mut arrays = vec![x, a, s];
-        // Unassigned scalars and elements are NaN, as in the f64 evaluator.
-        arrays.extend(
-            o.arrays
-                .iter()
-                .map(|arr| vec![Interval::NAN; arr.len as usize]),
-        );
-        let mut f = Frame {
-            arrays,
-            scalars: vec![Interval::NAN; o.scalars.len()],
-            rows: vec![0; o.tables.len()],
-        };
+        let mut f = Frame::new(o, x, a, s);
         self.block(o, &mut f, &o.body)?;
         let v = self.expr(o, &mut f, o.result)?;
         Ok((v, std::mem::take(&mut f.arrays[2])))

@@ -233,41 +233,10 @@ fn may_reach(p: &Poly, a: DVec3, b: DVec3) -> bool {
 /// the slab it sweeps is proven negative ([`may_reach`]). The exact-root solver skips a leaf on rays
 /// that miss its box.
 pub fn reach(p: &Poly, within: &crate::scene::Aabb) -> Reach {
-    let (mut lo, mut hi) = (within.min, within.max);
-    if !may_reach(p, lo, hi) {
-        return Reach::Nowhere;
+    match within.shrunk(REACH_ROUNDS, REACH_STEPS, |a, b| may_reach(p, a, b)) {
+        Some(b) => Reach::Within(b),
+        None => Reach::Nowhere,
     }
-    for _ in 0..REACH_ROUNDS {
-        for axis in 0..3 {
-            for upper in [false, true] {
-                let (mut inside, mut outside) = if upper {
-                    (lo[axis], hi[axis])
-                } else {
-                    (hi[axis], lo[axis])
-                };
-                for _ in 0..REACH_STEPS {
-                    let mid = 0.5 * (inside + outside);
-                    let (mut a, mut b) = (lo, hi);
-                    if upper {
-                        a[axis] = mid;
-                    } else {
-                        b[axis] = mid;
-                    }
-                    if may_reach(p, a, b) {
-                        inside = mid;
-                    } else {
-                        outside = mid;
-                    }
-                }
-                if upper {
-                    hi[axis] = outside;
-                } else {
-                    lo[axis] = outside;
-                }
-            }
-        }
-    }
-    Reach::Within(crate::scene::Aabb { min: lo, max: hi })
 }
 
 /// The Chebyshev points `cos(π(j+½)/(n+1))` of [-1, 1], j = 0..=n.

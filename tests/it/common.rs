@@ -83,3 +83,15 @@ pub fn snapshot(rel: &str, actual: &str) -> Result<(), String> {
     }
     Ok(())
 }
+
+/// `n` points scattered uniformly over the cube [-half, half]³, the same for a seed on every machine.
+pub fn scattered(n: usize, seed: u64, half: f64) -> Vec<[f64; 3]> {
+    let mut state = seed;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        ((state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * half
+    };
+    (0..n).map(|_| [next(), next(), next()]).collect()
+}

@@ -243,14 +243,7 @@ fn models_at_the_limits_compile_and_render_on_a_2_mib_stack() {
 
 /// Points spread over the box and beyond it.
 fn points(n: usize) -> Vec<[f64; 3]> {
-    let mut state = 0x9E37_79B9_7F4A_7C15u64;
-    let mut next = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
-    };
-    (0..n).map(|_| [next(), next(), next()]).collect()
+    common::scattered(n, 0x9E37_79B9_7F4A_7C15, 2.0)
 }
 
 #[test]

@@ -23,14 +23,7 @@ fn program(text: &str) -> Program {
 
 /// Points spread over the spheres' box, and each sphere's centre (inside it).
 fn points(text: &str, n: usize) -> Vec<[f64; 3]> {
-    let mut state = 0x2545_F491_4F6C_DD1Du64;
-    let mut next = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64 * 12.0 - 6.0
-    };
-    let mut out: Vec<[f64; 3]> = (0..n).map(|_| [next(), next(), next()]).collect();
+    let mut out = common::scattered(n, 0x2545_F491_4F6C_DD1D, 6.0);
     for line in text.lines().filter(|l| l.starts_with("c = [")) {
         let v: Vec<f64> = line[5..line.len() - 2]
             .split(", ")

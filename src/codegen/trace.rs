@@ -55,7 +55,7 @@ pub(super) fn f32_text(v: f32) -> String {
 
 /// An f64 as the f32 interval that holds it: one value where f32 holds it exactly, else the two f32s
 /// around it.
-pub(super) fn interval_ends(v: f64) -> (f32, f32) {
+pub fn interval_ends(v: f64) -> (f32, f32) {
     let f = v as f32;
     if f.is_nan() || f64::from(f) == v {
         return (f, f);

@@ -597,12 +597,8 @@ impl FnEmitter<'_, '_> {
             ));
             // Clamped, though the loop reads only below the list's length: a driver may take an
             // unguarded index as a bound on the loop.
-            self.e.line(&format!(
-                "    let hf_row{t} = hf_list{k}[min(hf_i{k}, {}u)];",
-                CULL_LIST - 1
-            ));
-            self.block(body);
-            self.e.span = Some(span);
+            let row = format!("hf_list{k}[min(hf_i{k}, {}u)]", CULL_LIST - 1);
+            self.fold_row(span, t, &row, body);
             self.e.line("}");
             self.e.indent -= 1;
             self.e.line("} else {");
@@ -614,27 +610,28 @@ impl FnEmitter<'_, '_> {
                 "for (var hf_b{t} = 0u; hf_b{t} < {whole}u; hf_b{t} += {UNROLL}u) {{"
             ));
             for j in 0..UNROLL {
-                self.e.indent += 1;
-                self.e.line("{");
-                self.e.line(&format!("    let hf_row{t} = hf_b{t} + {j}u;"));
-                self.block(body);
-                self.e.span = Some(span);
-                self.e.line("}");
-                self.e.indent -= 1;
+                self.fold_row(span, t, &format!("hf_b{t} + {j}u"), body);
             }
             self.e.line("}");
         }
         for r in whole..rows {
-            self.e.line("{");
-            self.e.line(&format!("    let hf_row{t} = {r}u;"));
-            self.block(body);
-            self.e.span = Some(span);
-            self.e.line("}");
+            self.fold_row(span, t, &format!("{r}u"), body);
         }
         if culled.is_some() {
             self.e.indent -= 1;
             self.e.line("}");
         }
+    }
+
+    /// One turn of a fold's body, in a block of its own, with `hf_row{t}` the row `row`.
+    fn fold_row(&mut self, span: Span, t: u32, row: &str, body: &[ir::Stmt]) {
+        self.e.indent += 1;
+        self.e.line("{");
+        self.e.line(&format!("    let hf_row{t} = {row};"));
+        self.block(body);
+        self.e.span = Some(span);
+        self.e.line("}");
+        self.e.indent -= 1;
     }
 
     fn block(&mut self, stmts: &[ir::Stmt]) {
@@ -1227,10 +1224,9 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
 /// `o + t d`, t in [t0, t1]: for each culled fold it lists the rows whose box (`hf_boxes`, two vec4
 /// per row: min with w = 1 for a row that matters nowhere, max; [`ModelWgsl::cull`]), grown by
 /// `margin`, the ray meets. Points off the ray by less than `margin` (Newton's and the normal's
-/// samples) see the same rows. It returns whether every
-/// list held its rows (a fold whose list overflowed runs every row), so that a host can cull a shorter
-/// stretch of the ray instead. Returns true and lists nothing when nothing is culled; a host that
-/// doesn't call it evaluates every row.
+/// samples) see the same rows. It returns whether every list held its rows (a fold whose list
+/// overflowed runs every row), so that a host can cull a shorter stretch of the ray instead. Returns
+/// true and lists nothing when nothing is culled; a host that doesn't call it evaluates every row.
 fn cull_function(e: &mut Emitter) {
     let root = e.program.root();
     let culled = e.culled.clone();

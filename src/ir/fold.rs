@@ -100,19 +100,52 @@ fn fold_block(o: &mut Object, stmts: Vec<Stmt>) -> Vec<Stmt> {
     out
 }
 
-/// Does the statement accumulate into a scalar: `u = u op e` or `u = max(u, e)`?
-fn accumulates(o: &Object, s: &Stmt) -> bool {
-    let StmtKind::Assign(v, e) = &s.kind else {
-        return false;
+/// How a statement accumulates into a scalar.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AccOp {
+    Union,
+    Inter,
+    Add,
+    Max,
+    Min,
+}
+
+/// A statement that accumulates into a scalar: `u = u op e` (`|`, `&`, `+`) or `u = max(u, e)`
+/// (`min`). Folds end with one, culling reads its operation, and exact mode grows its set in place.
+#[derive(Clone, Copy, Debug)]
+pub struct Accumulation {
+    /// The scalar `u`.
+    pub acc: u32,
+    pub op: AccOp,
+    /// The entry `e`.
+    pub rhs: ExprId,
+}
+
+/// The accumulation `u = e` is, if it is one.
+pub fn accumulation(o: &Object, v: u32, e: ExprId) -> Option<Accumulation> {
+    let (op, l, rhs) = match o.expr(e) {
+        Expr::Binary(BinOp::Union, l, r) => (AccOp::Union, *l, *r),
+        Expr::Binary(BinOp::Inter, l, r) => (AccOp::Inter, *l, *r),
+        Expr::Binary(BinOp::Add, l, r) => (AccOp::Add, *l, *r),
+        Expr::Call(f @ (Func::Max | Func::Min), args) => match args.as_slice() {
+            [Arg::Real(l), Arg::Real(r)] => {
+                let op = if *f == Func::Max {
+                    AccOp::Max
+                } else {
+                    AccOp::Min
+                };
+                (op, *l, *r)
+            }
+            _ => return None,
+        },
+        _ => return None,
     };
-    let reads_acc = |id: ExprId| matches!(o.expr(id), Expr::Scalar(w) if w == v);
-    match o.expr(*e) {
-        Expr::Binary(BinOp::Union | BinOp::Inter | BinOp::Add, l, _) => reads_acc(*l),
-        Expr::Call(Func::Max | Func::Min, args) => {
-            matches!(args.first(), Some(Arg::Real(l)) if reads_acc(*l))
-        }
-        _ => false,
-    }
+    matches!(o.expr(l), Expr::Scalar(w) if *w == v).then_some(Accumulation { acc: v, op, rhs })
+}
+
+/// Does the statement accumulate into a scalar ([`accumulation`])?
+fn accumulates(o: &Object, s: &Stmt) -> bool {
+    matches!(&s.kind, StmtKind::Assign(v, e) if accumulation(o, *v, *e).is_some())
 }
 
 /// How many consecutive groups of `len` statements from `start` have the shape of the first.
@@ -160,7 +193,7 @@ fn fold(o: &mut Object, shapes: &[Shape], run: Vec<Stmt>, start: usize, len: usi
         data,
         span,
     });
-    let mut body: Vec<Stmt> = run.into_iter().take(len).collect();
+    let body = run.into_iter().take(len);
     // Array literals with a varying element become element assignments, one per element.
     let mut literal_cols: Vec<Vec<Option<u32>>> = vec![Vec::new(); len];
     for (col, &k) in varying.iter().enumerate() {
@@ -175,8 +208,8 @@ fn fold(o: &mut Object, shapes: &[Shape], run: Vec<Stmt>, start: usize, len: usi
             }
         }
     }
-    let mut out = Vec::with_capacity(body.len());
-    for (j, s) in body.drain(..).enumerate() {
+    let mut out = Vec::with_capacity(len);
+    for (j, s) in body.enumerate() {
         match s.kind {
             StmtKind::SetArray(arr, vals) if !literal_cols[j].is_empty() => {
                 for (k, v) in vals.iter().enumerate() {
@@ -325,7 +358,7 @@ pub fn cullable(o: &Object) -> Vec<Cull> {
             if let Some((op, entry)) = cull_of(o, body, known) {
                 let before_pure = o.body[..i].iter().all(|s| !writes_x(o, s));
                 // The accumulator is what culling may change; the setup's temporaries must not be read.
-                let written = writes(&body[..body.len() - 1]);
+                let written = writes(o, &body[..body.len() - 1]);
                 let after_reads = o.body[i + 1..]
                     .iter()
                     .any(|s| stmt_mentions(o, s, &written))
@@ -375,27 +408,36 @@ fn constants_before(o: &Object, before: &[Stmt]) -> (Names, Vec<usize>) {
 }
 
 /// Every scalar and local array a statement may write, once per write: assignments, and arrays passed
-/// to a space mapping or an object.
+/// to a space mapping or an object; and whether it may write x (any space mapping or object call
+/// counts, whatever its arguments).
 fn stmt_writes(o: &Object, s: &Stmt, out: &mut Names) {
     let calls = |e: ExprId, out: &mut Names| {
         for id in o.eval_order(e, |_| false) {
-            let arrays: Vec<super::ArrayRef> = match o.expr(id) {
-                Expr::Call(f, args) if !f.info().mutates.is_empty() => args
-                    .iter()
-                    .filter_map(|a| match a {
-                        Arg::Array(a) => Some(*a),
-                        _ => None,
-                    })
-                    .collect(),
-                Expr::Object(_, arrays) => arrays.to_vec(),
-                _ => Vec::new(),
+            let arrays: &[_] = match o.expr(id) {
+                Expr::Call(f, args) if !f.info().mutates.is_empty() => {
+                    out.x = true;
+                    for a in args {
+                        if let Arg::Array(super::ArrayRef::Local(i)) = a {
+                            out.arrays.push(*i);
+                        }
+                    }
+                    continue;
+                }
+                Expr::Object(_, arrays) => arrays,
+                _ => continue,
             };
+            out.x = true;
             for a in arrays {
                 if let super::ArrayRef::Local(i) = a {
-                    out.arrays.push(i);
+                    out.arrays.push(*i);
                 }
             }
         }
+    };
+    let array = |a: &super::ArrayRef, out: &mut Names| match a {
+        super::ArrayRef::Local(i) => out.arrays.push(*i),
+        super::ArrayRef::X => out.x = true,
+        _ => {}
     };
     match &s.kind {
         StmtKind::Assign(v, e) => {
@@ -403,17 +445,11 @@ fn stmt_writes(o: &Object, s: &Stmt, out: &mut Names) {
             calls(*e, out);
         }
         StmtKind::SetElem(a, i, e) => {
-            if let super::ArrayRef::Local(a) = a {
-                out.arrays.push(*a);
-            }
+            array(a, out);
             calls(*i, out);
             calls(*e, out);
         }
-        StmtKind::SetArray(a, _) => {
-            if let super::ArrayRef::Local(a) = a {
-                out.arrays.push(*a);
-            }
-        }
+        StmtKind::SetArray(a, _) => array(a, out),
         StmtKind::If(c, t, f) => {
             calls(*c, out);
             for s in t.iter().chain(f) {
@@ -434,31 +470,26 @@ fn stmt_writes(o: &Object, s: &Stmt, out: &mut Names) {
     }
 }
 
-/// Names a statement or expression may read or write: scalars and local arrays.
+/// Names a statement or expression may read or write: scalars and local arrays, and (as written)
+/// whether x may be.
 #[derive(Default)]
 struct Names {
     scalars: Vec<u32>,
     arrays: Vec<u32>,
+    x: bool,
 }
 
 fn cull_of(o: &Object, body: &[Stmt], known: Names) -> Option<(CullOp, ExprId)> {
     let (last, setup) = body.split_last()?;
-    let StmtKind::Assign(acc, e) = &last.kind else {
+    let StmtKind::Assign(v, e) = &last.kind else {
         return None;
     };
-    let (op, entry) = match o.expr(*e) {
-        Expr::Binary(BinOp::Union, l, r) => (CullOp::Positive, (*l, *r)),
-        Expr::Binary(BinOp::Add, l, r) => (CullOp::NonZero, (*l, *r)),
-        Expr::Call(Func::Max, args) => match args.as_slice() {
-            [Arg::Real(l), Arg::Real(r)] => (CullOp::Positive, (*l, *r)),
-            _ => return None,
-        },
-        _ => return None,
+    let a = accumulation(o, *v, *e)?;
+    let (op, acc, entry) = match a.op {
+        AccOp::Union | AccOp::Max => (CullOp::Positive, &a.acc, a.rhs),
+        AccOp::Add => (CullOp::NonZero, &a.acc, a.rhs),
+        AccOp::Inter | AccOp::Min => return None,
     };
-    let (l, entry) = entry;
-    if !matches!(o.expr(l), Expr::Scalar(v) if v == acc) {
-        return None;
-    }
     // The setup writes scalars and local arrays only, each before it reads them (or reads what was set
     // to numbers before the fold); nothing reads the accumulator but its own statement.
     let mut written = known;
@@ -506,39 +537,20 @@ fn reads_only(o: &Object, e: ExprId, names: &Names) -> bool {
         })
 }
 
-/// The scalars and local arrays statements write.
-fn writes(body: &[Stmt]) -> Names {
+/// The scalars and local arrays statements write ([`stmt_writes`]).
+fn writes(o: &Object, body: &[Stmt]) -> Names {
     let mut n = Names::default();
     for s in body {
-        match &s.kind {
-            StmtKind::Assign(v, _) => n.scalars.push(*v),
-            StmtKind::SetElem(super::ArrayRef::Local(a), ..)
-            | StmtKind::SetArray(super::ArrayRef::Local(a), _) => n.arrays.push(*a),
-            _ => {}
-        }
+        stmt_writes(o, s, &mut n);
     }
     n
 }
 
-/// Whether a statement may change x: writes it, or calls what might.
+/// Whether a statement may change x: writes it, or calls what might ([`stmt_writes`]).
 fn writes_x(o: &Object, s: &Stmt) -> bool {
-    let calls = |e: ExprId| {
-        o.eval_order(e, |_| false)
-            .into_iter()
-            .any(|id| match o.expr(id) {
-                Expr::Object(..) => true,
-                Expr::Call(f, _) => !f.info().mutates.is_empty(),
-                _ => false,
-            })
-    };
-    match &s.kind {
-        StmtKind::Assign(_, e) => calls(*e),
-        StmtKind::SetElem(a, i, e) => *a == super::ArrayRef::X || calls(*i) || calls(*e),
-        StmtKind::SetArray(a, _) => *a == super::ArrayRef::X,
-        StmtKind::If(c, t, e) => calls(*c) || t.iter().chain(e).any(|s| writes_x(o, s)),
-        StmtKind::While(c, b) => calls(*c) || b.iter().any(|s| writes_x(o, s)),
-        StmtKind::Fold(_, b) => b.iter().any(|s| writes_x(o, s)),
-    }
+    let mut n = Names::default();
+    stmt_writes(o, s, &mut n);
+    n.x
 }
 
 /// Whether a statement reads any of `names` (or, for an accumulator, assigns it: conservatively,

@@ -5,7 +5,7 @@ use super::device::{build_once, Gpu, RenderError};
 use super::frame::{COLOUR, SHADE_INPUTS, STATS, SURFACE};
 use super::modes::{Input, ModeSpec, BOXES, CONSTANTS, PARAMS, SPECS, TABLES};
 use super::uniforms::uniform_entry;
-use crate::codegen::{self, wgsl::ModelWgsl};
+use crate::codegen::{self, trace::interval_ends, wgsl::ModelWgsl};
 use crate::scene::Mode;
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Instant;
@@ -15,26 +15,6 @@ use std::time::Instant;
 pub(super) struct Shade {
     pub pipeline: wgpu::RenderPipeline,
     pub layout: wgpu::BindGroupLayout,
-}
-
-/// The largest f32 at most `v`.
-fn f32_down(v: f64) -> f32 {
-    let f = v as f32;
-    if f64::from(f) > v {
-        f.next_down()
-    } else {
-        f
-    }
-}
-
-/// The smallest f32 at least `v`.
-fn f32_up(v: f64) -> f32 {
-    let f = v as f32;
-    if f64::from(f) < v {
-        f.next_up()
-    } else {
-        f
-    }
 }
 
 /// The row boxes' buffer, and the bits of the box and `a` values it was made for.
@@ -268,8 +248,8 @@ impl Gpu {
                 // Rounded outward to f32; a row that matters nowhere is marked in w, for no ray.
                 let (lo, hi, nowhere) = match b {
                     Some(b) => (
-                        b.min.to_array().map(f32_down),
-                        b.max.to_array().map(f32_up),
+                        b.min.to_array().map(|v| interval_ends(v).0),
+                        b.max.to_array().map(|v| interval_ends(v).1),
                         0.0,
                     ),
                     None => ([0.0; 3], [0.0; 3], 1.0),

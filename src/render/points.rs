@@ -4,7 +4,7 @@
 use super::device::{wait, Gpu, RenderError};
 use super::uniforms::PointParams;
 use super::POINTS;
-use crate::codegen::{self, wgsl::ModelWgsl};
+use crate::codegen::{self, trace::interval_ends, wgsl::ModelWgsl};
 
 impl Gpu {
     /// F at each point, in f32 on the GPU, with the model's `a` values and loop cap.
@@ -31,22 +31,7 @@ impl Gpu {
         loop_cap: u32,
         boxes: &[([f64; 3], [f64; 3])],
     ) -> Result<Vec<(f32, f32)>, RenderError> {
-        let down = |v: f64| {
-            let f = v as f32;
-            if f64::from(f) > v {
-                f.next_down()
-            } else {
-                f
-            }
-        };
-        let up = |v: f64| {
-            let f = v as f32;
-            if f64::from(f) < v {
-                f.next_up()
-            } else {
-                f
-            }
-        };
+        let (down, up) = (|v| interval_ends(v).0, |v| interval_ends(v).1);
         let words: Vec<[f32; 4]> = boxes
             .iter()
             .flat_map(|(lo, hi)| {

@@ -237,16 +237,14 @@ fn stmt(p: &Program, o: &ir::Object, f: &mut Frame, s: &ir::Stmt) -> R<()> {
 /// `u = u | e` (or `&`, `max`, `min`) where `u` holds a set: the set grows in place. A run of thousands
 /// of such statements would otherwise copy the growing set at every read of `u`.
 fn accumulate(p: &Program, o: &ir::Object, f: &mut Frame, v: u32, e: ExprId) -> R<Option<Av>> {
-    let is_acc = |id: ExprId| matches!(o.expr(id), Expr::Scalar(w) if *w == v);
-    let (union, rhs) = match o.expr(e) {
-        Expr::Binary(op @ (BinOp::Union | BinOp::Inter), l, r) if is_acc(*l) => {
-            (*op == BinOp::Union, *r)
-        }
-        Expr::Call(func @ (Func::Max | Func::Min), args) => match args.as_slice() {
-            [Arg::Real(l), Arg::Real(r)] if is_acc(*l) => (*func == Func::Max, *r),
-            _ => return Ok(None),
-        },
-        _ => return Ok(None),
+    use ir::fold::AccOp;
+    let Some(a) = ir::fold::accumulation(o, v, e) else {
+        return Ok(None);
+    };
+    let (union, rhs) = match a.op {
+        AccOp::Union | AccOp::Max => (true, a.rhs),
+        AccOp::Inter | AccOp::Min => (false, a.rhs),
+        AccOp::Add => return Ok(None),
     };
     if !matches!(f.scalars[v as usize], Some(Av::Set(_))) {
         return Ok(None);

@@ -479,6 +479,13 @@ impl Num for Interval {
         Interval::new(l, h)
     }
 
+    fn ends(self) -> (Interval, Interval) {
+        if self.is_nan() {
+            return (self, self);
+        }
+        (Interval::point(self.lo), Interval::point(self.hi))
+    }
+
     fn nonneg(self) -> Interval {
         if self.is_nan() || self.hi < 0.0 {
             return self;

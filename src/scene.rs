@@ -176,6 +176,8 @@ impl Camera {
     /// The default direction onto the box `b` (azimuth 30°, elevation 25°, a 35° field of view), at
     /// the distance where every point, widened by `margin`, fits `fill` of the view's half height (and
     /// of its half width, for an image at least as wide as high). The eye stays in front of every point.
+    /// The view is then centred on the points' image: in perspective a long model's near end looks
+    /// larger than its far end, and a view centred on the box would leave the far side empty.
     pub fn fitting(
         b: &Aabb,
         points: impl IntoIterator<Item = DVec3>,
@@ -184,25 +186,48 @@ impl Camera {
     ) -> Camera {
         let fov = 35.0f64;
         let (azimuth, elevation) = (30.0, 25.0);
-        let c = b.center();
-        let basis = Camera::orbit(c, azimuth, elevation, 1.0, Projection::Perspective(fov)).basis();
-        let fit = fill * (fov.to_radians() * 0.5).tan();
-        let (mut distance, mut behind) = (0.0f64, 0.0f64);
-        for p in points {
-            let q = p - c;
-            // A point at depth D + q·f from the eye projects to (q·r, q·u) / (D + q·f).
-            let side = q.dot(basis.r).abs().max(q.dot(basis.u).abs()) + margin;
-            distance = distance.max(side / fit - q.dot(basis.f) + margin);
-            behind = behind.max(margin - q.dot(basis.f));
-        }
-        let distance = distance.max(behind * 1.05).max(1e-9);
-        Camera::orbit(
-            c,
+        let points: Vec<DVec3> = points.into_iter().collect();
+        let basis = Camera::orbit(
+            b.center(),
             azimuth,
             elevation,
-            distance,
+            1.0,
             Projection::Perspective(fov),
         )
+        .basis();
+        let fit = fill * (fov.to_radians() * 0.5).tan();
+        // The distance from `c` at which every point fits; points project as (q·r, q·u) / (D + q·f).
+        let distance = |c: DVec3| {
+            let (mut distance, mut behind) = (0.0f64, 0.0f64);
+            for p in &points {
+                let q = *p - c;
+                let side = q.dot(basis.r).abs().max(q.dot(basis.u).abs()) + margin;
+                distance = distance.max(side / fit - q.dot(basis.f) + margin);
+                behind = behind.max(margin - q.dot(basis.f));
+            }
+            distance.max(behind * 1.05).max(1e-9)
+        };
+        let mut c = b.center();
+        let mut d = distance(c);
+        for _ in 0..3 {
+            // The middle of the points' image at this distance, moved to the centre of the view.
+            let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+            for p in &points {
+                let q = *p - c;
+                let depth = d + q.dot(basis.f);
+                for (k, v) in [q.dot(basis.r), q.dot(basis.u)].into_iter().enumerate() {
+                    lo[k] = lo[k].min(v / depth);
+                    hi[k] = hi[k].max(v / depth);
+                }
+            }
+            if !(lo[0].is_finite() && lo[1].is_finite()) {
+                break;
+            }
+            let (mx, my) = (0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]));
+            c += (mx * basis.r + my * basis.u) * d;
+            d = distance(c);
+        }
+        Camera::orbit(c, azimuth, elevation, d, Projection::Perspective(fov))
     }
 
     pub fn basis(&self) -> Basis {

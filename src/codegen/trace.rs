@@ -367,6 +367,22 @@ impl Num for Val {
         self
     }
 
+    /// f32's: the GPU's point values are rounded in f32.
+    fn epsilon() -> Val {
+        Self::lit(f64::from(f32::EPSILON))
+    }
+
+    /// The interval form's `hfi_lo_end`/`hfi_hi_end`; the value itself at a point.
+    fn ends(self) -> (Val, Val) {
+        if interval() {
+            return (
+                Val(emit(format!("hfi_lo_end({})", self.0))),
+                Val(emit(format!("hfi_hi_end({})", self.0))),
+            );
+        }
+        (self, self)
+    }
+
     /// The interval form's `hfi_nonneg`; nothing at a point.
     fn nonneg(self) -> Val {
         if interval() {

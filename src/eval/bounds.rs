@@ -56,24 +56,31 @@ impl Ord for Cell {
 }
 
 /// The bounds of the solid within `within`, padded by 1% of their size on each side (and never past
-/// `within`), or `None` where the interval evaluator finds no point that may be inside.
-fn tight(eval: &IntervalEval, points: &mut Evaluator, within: &Aabb) -> Option<Aabb> {
+/// `within`), or `None` where the interval evaluator finds no point that may be inside. `points` makes
+/// a point evaluator of the same model (one per thread).
+fn tight<'t>(
+    eval: &IntervalEval,
+    points: &(dyn Fn() -> Evaluator<'t> + Sync),
+    within: &Aabb,
+) -> Option<Aabb> {
+    use rayon::prelude::*;
     let n = 16;
     let cell = (within.max - within.min) / f64::from(n);
-    let inside_points = grid(points, within, n);
-    let mut lo = DVec3::ZERO;
-    let mut hi = DVec3::ZERO;
+    let mut ev = points();
+    let inside_points = grid(&mut ev, within, n);
+    // Per face (axis, sign): the furthest inside point that way, climbed from the best grid point,
+    // and the tolerance of its axis.
+    let mut faces = Vec::with_capacity(6);
     for axis in 0..3 {
         let finest = (within.max[axis] - within.min[axis]) / f64::from(1u32 << DEPTH);
-        // The furthest inside point each way, climbed from the best grid point.
         let mut reach = |sign: f64| {
             let best = inside_points
                 .iter()
                 .copied()
                 .max_by(|a, b| (sign * a[axis]).total_cmp(&(sign * b[axis])))?;
-            Some(sign * climb(points, within, best, axis, sign, cell, finest)[axis])
+            Some(sign * climb(&mut ev, within, best, axis, sign, cell, finest)[axis])
         };
-        let (mut down, mut up) = (
+        let (down, up) = (
             reach(-1.0).unwrap_or(f64::NEG_INFINITY),
             reach(1.0).unwrap_or(f64::NEG_INFINITY),
         );
@@ -82,8 +89,24 @@ fn tight(eval: &IntervalEval, points: &mut Evaluator, within: &Aabb) -> Option<A
         } else {
             finest
         };
-        lo[axis] = -extent(eval, points, within, axis, -1.0, &mut down, tol)?;
-        hi[axis] = extent(eval, points, within, axis, 1.0, &mut up, tol)?;
+        faces.push((axis, -1.0, down, tol));
+        faces.push((axis, 1.0, up, tol));
+    }
+    // The six searches are independent: one thread each, as many as there are cores.
+    let reached: Vec<Option<f64>> = faces
+        .par_iter()
+        .map(|&(axis, sign, mut reached, tol)| {
+            extent(eval, &mut points(), within, axis, sign, &mut reached, tol)
+        })
+        .collect();
+    let mut lo = DVec3::ZERO;
+    let mut hi = DVec3::ZERO;
+    for (&(axis, sign, ..), r) in faces.iter().zip(reached) {
+        if sign < 0.0 {
+            lo[axis] = -r?;
+        } else {
+            hi[axis] = r?;
+        }
     }
     let pad = (hi - lo).max(DVec3::splat(within.diagonal() * 1e-6)) * 0.01;
     Some(Aabb {
@@ -100,9 +123,12 @@ pub fn of(program: &crate::ir::Program, params: &[f64], within: &Aabb) -> Option
     let eval = IntervalEval::new(program, params, options.loop_cap)
         .culled(super::cull::row_boxes(program, params, within));
     let tape = Tape::new(program, &options);
-    let mut points = Evaluator::new(&tape);
-    points.set_params(params);
-    tight(&eval, &mut points, within)
+    let points = || {
+        let mut ev = Evaluator::new(&tape);
+        ev.set_params(params);
+        ev
+    };
+    tight(&eval, &points, within)
 }
 
 /// The default view of `program` in the box `b` (its bounds): [`Camera::fitting`] the points of a 33³
@@ -299,7 +325,7 @@ mod tests {
         let p = sphere([1.0, -2.0, 0.5], 1.5);
         let eval = IntervalEval::new(&p, &[], 1000);
         let tape = Tape::new(&p, &crate::eval::EvalOptions::default());
-        let b = tight(&eval, &mut Evaluator::new(&tape), &Aabb::default()).unwrap();
+        let b = tight(&eval, &|| Evaluator::new(&tape), &Aabb::default()).unwrap();
         let want_min = DVec3::new(-0.5, -3.5, -1.0);
         let want_max = DVec3::new(2.5, -0.5, 2.0);
         for k in 0..3 {
@@ -318,6 +344,6 @@ mod tests {
         let far = sphere([50.0, 0.0, 0.0], 1.0);
         let tape = Tape::new(&far, &crate::eval::EvalOptions::default());
         let eval = IntervalEval::new(&far, &[], 1000);
-        assert!(tight(&eval, &mut Evaluator::new(&tape), &Aabb::default()).is_none());
+        assert!(tight(&eval, &|| Evaluator::new(&tape), &Aabb::default()).is_none());
     }
 }

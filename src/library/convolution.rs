@@ -45,7 +45,31 @@ fn seg<N: Num>(f: N, p: [N; 3], b: [N; 3], e: [N; 3], s: N) -> N {
     let v = xx / (two * pp * pp * (pp * pp + s * s * xx * xx))
         + (l - xx) / (two * pp * pp * q * q)
         + ((s * xx / pp).atan() + (s * (l - xx) / pp).atan()) / (two * s * pp * pp * pp);
+    let v = v.within(|| (v, line_bound([dx, dy, dz], [ax, ay, az], xx, l, s)));
     N::select(l.eq(N::lit(0.0)), N::lit(f64::NAN), f + v)
+}
+
+/// An upper bound of the kernel integrated along a segment of length `l` with the unit direction `a`,
+/// from a point `d` away from its start (`xx` = d·a), for the interval form's [`Num::within`]: with h the
+/// distance to the segment's line and k = 1 + s²h², the integral is F(l − xx) − F(−xx) for
+/// F(u) = ∫_0^u dt/(k + s²t²)² = u/(2k(k + s²u²)) + atan(|s|u/√k)/(2|s|k^1.5). It grows with the
+/// window's upper end and falls with its lower end and with k, so its value at their ends bounds the
+/// whole box, where the closed form's interval spreads over several times that (xx, the distance to
+/// the line and the ends all move with the point).
+fn line_bound<N: Num>(d: [N; 3], a: [N; 3], xx: N, l: N, s: N) -> N {
+    let (one, two) = (N::lit(1.0), N::lit(2.0));
+    // h² = |d × a|²: each component is linear in d, so each has its exact range.
+    let h2 = sq(d[1] * a[2] - d[2] * a[1])
+        + sq(d[2] * a[0] - d[0] * a[2])
+        + sq(d[0] * a[1] - d[1] * a[0]);
+    let s = s.abs();
+    let (k, _) = (one + sq(s) * h2).ends();
+    let (xx_lo, xx_hi) = xx.ends();
+    let rk = k.sqrt();
+    let f = |u: N| u / (two * k * (k + sq(s) * sq(u))) + (s * u / rk).atan() / (two * s * k * rk);
+    let (up, down) = (f(l - xx_lo), f(-xx_hi));
+    // The closed form's point value is rounded in a few dozen operations of numbers about this size.
+    up - down + N::lit(64.0) * N::epsilon() * (up.abs() + down.abs())
 }
 
 /// hfConvLine(x, begin, end, S, T): segment n from `begin[3n..]` to `end[3n..]`, N = len(S).
@@ -262,25 +286,38 @@ fn arcterm<N: Num>(p: [N; 3], r: N, s: N, th: N) -> N {
         || two * b * ((-a * y / p1).atan() + ((a * y - (a * x + b) * th2) / p1).atan()) / p3,
         || two * b * (arc_at(a * y / p1) + arc_at(((a * x + b) * th2 - a * y) / p1)) / p3,
     );
-    // The closed form is the kernel 1/(1 + s²d²)² integrated along the arc: above 0, at most the arc's
-    // length (radius times angle, or the angle alone for a radius below 1, whichever is more) times the
-    // kernel at the nearest point of the whole circle, and at most the integral over the whole circle:
-    // with d² = dmin² + 4ρr·sin²(Δ/2), k = 1 + s²·dmin² and m = 4s²ρr, that is r·π(2k + m)/(k(k + m))^1.5
-    // (near the circle, about π/(2s), what a line gives). f1 divides by x, so a box that crosses x = 0,
-    // however far from the arc, leaves an interval only these can bound.
-    let rho = || (sq(x) + sq(y)).sqrt();
-    let k = |rho: N| one + sq(s) * (sq(rho - r) + sq(z));
-    (f1 + f2)
-        .within(|| {
-            let len = N::select(r.gt(one), r, one) * th.abs();
-            (N::lit(0.0), len / sq(k(rho())))
-        })
-        .within(|| {
-            let (rho, pi) = (rho(), N::lit(std::f64::consts::PI));
-            let (k, m) = (k(rho), N::lit(4.0) * sq(s) * rho * r);
-            let q = k * (k + m);
-            (N::lit(0.0), r.abs() * pi * (two * k + m) / (q * q.sqrt()))
-        })
+    // The closed form is the kernel 1/(1 + s²d²)² integrated along the arc: above 0, and at most the
+    // arc's length (radius times angle, or the angle alone for a radius below 1, whichever is more)
+    // times the kernel at the nearest point of the whole circle (the whole circle's integral bounds
+    // the two halves of an arc over 180° together: `circle_bound`). f1 divides by x, so a box that
+    // crosses x = 0, however far from the arc, leaves an interval only these can bound.
+    (f1 + f2).within(|| {
+        let len = N::select(r.gt(one), r, one) * th.abs();
+        (N::lit(0.0), len / sq(circle_k(p, r, s)))
+    })
+}
+
+/// 1 + s²·dmin², with dmin the distance from `p` (in the arc's plane z = 0, centred) to its circle.
+fn circle_k<N: Num>(p: [N; 3], r: N, s: N) -> N {
+    let rho = (sq(p[0]) + sq(p[1])).sqrt();
+    N::lit(1.0) + sq(s) * (sq(rho - r) + sq(p[2]))
+}
+
+/// The kernel integrated over the whole circle of radius `r` from `p` (in its frame, as for
+/// [`arcterm`]), an upper bound of any arc of it: with d² = dmin² + 4ρr·sin²(Δ/2), k = 1 + s²·dmin²
+/// and m = 4s²ρr, that is r·π(2k + m)/(k(k + m))^1.5 (near the circle, about π/(2s), what a line
+/// gives). (2k + m)/(k(k + m))^1.5 falls as k or m grows (for m >= 0, a radius >= 0), so its value at
+/// their lower ends bounds a box, without the dependency between k and m.
+fn circle_bound<N: Num>(p: [N; 3], r: N, s: N) -> N {
+    let rho = (sq(p[0]) + sq(p[1])).sqrt();
+    let pi = N::lit(std::f64::consts::PI);
+    let (k, m) = (circle_k(p, r, s), N::lit(4.0) * sq(s) * rho * r);
+    let at = |k: N, m: N| {
+        let q = k * (k + m);
+        r.abs() * pi * (N::lit(2.0) * k + m) / (q * q.sqrt())
+    };
+    let (k0, m0) = (k.ends().0, m.ends().0);
+    N::select(r.ge(N::lit(0.0)), at(k0, m0), at(k, m))
 }
 
 /// hfConvArc(x, center, radius, theta, axis, angle, S, T): arc n has centre `center[3n..]`, radius
@@ -336,8 +373,13 @@ pub fn conv_arc<N: Num, M: Mem<N>>(
             let q2 = rot(zero, zero, one, half.cos(), half.sin(), q);
             f + arcterm(q2, r, sn, over)
         };
-        let f = N::select_with(split, beyond, || f);
-        [f + arcterm(rot(i, j, k, ca, sa, p), r, sn, th * rd)]
+        let q = rot(i, j, k, ca, sa, p);
+        let g = N::select_with(split, beyond, || f) + arcterm(q, r, sn, th * rd);
+        // The arc's share, both halves together, is at most the whole circle's.
+        [g.within(|| {
+            let most = circle_bound(q, r, sn);
+            (f, f + most + N::lit(64.0) * N::epsilon() * most.abs())
+        })]
     });
     guard(ok, f - t, S13)
 }

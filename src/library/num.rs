@@ -80,6 +80,21 @@ pub trait Num:
         self
     }
 
+    /// The machine epsilon of the point arithmetic: f64's, and f32's in WGSL. For the slack of
+    /// [`Num::within`]'s bounds, which must hold the point value with its rounding, not only the exact
+    /// value.
+    fn epsilon() -> Self {
+        Self::lit(f64::EPSILON)
+    }
+
+    /// The two ends of the value's enclosure, each as a value of its own: an interval's lower and upper
+    /// end, the value itself twice at a point. For the bounds of [`Num::within`] only, where a function
+    /// known to be monotone in this value is bounded by its value at an end (an interval computes it
+    /// there with the dependency problem gone).
+    fn ends(self) -> (Self, Self) {
+        (self, self)
+    }
+
     /// A value known to lie between two others in exact arithmetic, which only an interval computes:
     /// it keeps the part of its own enclosure between them. A point keeps its value, rounding, NaN at a
     /// removable singularity and all, as in the original.

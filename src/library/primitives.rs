@@ -181,7 +181,7 @@ pub fn blobby<N: Num, M: Mem<N>>(
         let dy = py - yi;
         let dz = pz - zi;
         let (ai, bi) = (m.at(a, i), m.at(b, i));
-        [f + bi * (-ai * (dx * dx + dy * dy + dz * dz)).exp()]
+        [f + bi * (-ai * (sq(dx) + sq(dy) + sq(dz))).exp()]
     });
     N::select(empty, N::lit(S13), f - t)
 }
@@ -207,7 +207,7 @@ pub fn metaball<N: Num, M: Mem<N>>(
         let dx = px - xi;
         let dy = py - yi;
         let dz = pz - zi;
-        let r = (dx * dx + dy * dy + dz * dz).sqrt();
+        let r = (sq(dx) + sq(dy) + sq(dz)).sqrt();
         let rd = r / di;
         let one = N::lit(1.0);
         let near = || mb + bi * (one - N::lit(3.0) * rd * rd);
@@ -240,7 +240,7 @@ pub fn soft<N: Num, M: Mem<N>>(
         let dx = px - xi;
         let dy = py - yi;
         let dz = pz - zi;
-        let r2 = dx * dx + dy * dy + dz * dz;
+        let r2 = sq(dx) + sq(dy) + sq(dz);
         let r4 = r2 * r2;
         let di = m.at(d, i);
         let d2 = di * di;
@@ -251,7 +251,21 @@ pub fn soft<N: Num, M: Mem<N>>(
                 + N::lit(17.0) * r4 / (N::lit(9.0) * d4)
                 - N::lit(4.0) * r4 * r2 / (N::lit(9.0) * d4 * d2)
         };
-        [N::select_with(r2.sqrt().le(di), inside, || s)]
+        let term = N::select_with(r2.sqrt().le(di), inside, || s);
+        // With u = r²/d², the term is 1 − 22u/9 + 17u²/9 − 4u³/9 = c²(5 + 4c)/9 for c = 1 − u in
+        // [0, 1], and 0 past d (c = 0): non-decreasing in c, so its range is its value at c's ends,
+        // where the C form's four powers of one interval spread a box's value over several times
+        // that. A point's value is rounded in about a dozen operations of numbers up to |s| + 5;
+        // the bounds leave that much room.
+        let term = term.within(|| {
+            let u = r2 / d2;
+            let live = N::and(u.lt(N::lit(1.0)), di.gt(N::lit(0.0)));
+            let c = N::select(live, N::lit(1.0) - u, N::lit(0.0)).nonneg();
+            let g = sq(c) * (N::lit(5.0) + N::lit(4.0) * c) / N::lit(9.0);
+            let slack = N::lit(16.0) * N::epsilon() * (s.abs() + N::lit(5.0));
+            (s + g - slack, s + g + slack)
+        });
+        [term]
     });
     s - t
 }

@@ -73,7 +73,6 @@ fn examples_with_bounds() -> Vec<(String, String, Program, Aabb)> {
 /// The bounds against the extent F >= 0 really has: at most 10% more along each axis than what a
 /// 96³ grid over the bounds finds inside (which is itself at most the true extent).
 #[test]
-#[ignore = "issue 12, open: convolution.hf is 17% over along y and 100% along z (its intervals), rabbit.hf (blended ellipsoids) 20% along y; every other example holds"]
 fn bounds_are_within_a_tenth_of_the_extent() {
     let mut failures = Vec::new();
     for (name, _, program, b) in examples_with_bounds() {

@@ -100,12 +100,32 @@ fn twenty_saves_within_200_ms_end_with_the_last() {
             eprintln!("attempt {attempt}: two saves were {widest:?} apart; trying again");
             continue;
         }
+        // Whatever the timing, every event is a whole save, in order, and the last is the final one.
+        let saves: Vec<usize> = events
+            .iter()
+            .map(|e| match e {
+                FileEvent::Changed(t) => t
+                    .strip_prefix("save ")
+                    .and_then(|n| n.parse().ok())
+                    .unwrap_or_else(|| panic!("a half-written or foreign state: {e:?}")),
+                other => panic!("not a save: {other:?}"),
+            })
+            .collect();
+        assert!(saves.windows(2).all(|w| w[0] < w[1]), "{saves:?}");
+        assert_eq!(saves.last(), Some(&19), "{events:?}");
+        // An intermediate save comes out when the watcher's own threads were kept from running for
+        // longer than STABLE (the debouncer hands over a touch late), which the writer's clock can't
+        // see: such a run proves nothing about bursts either.
+        if saves.len() > 1 {
+            eprintln!("attempt {attempt}: the watcher was held up, events {saves:?}; trying again");
+            continue;
+        }
         // Only the final content comes out: no half-written or intermediate state.
         assert_eq!(events, vec![FileEvent::Changed("save 19".into())]);
         assert!(settle(&w, QUIET).is_empty(), "no reload loop");
         return;
     }
-    panic!("no burst of 20 saves came out with every two saves less than {STABLE:?} apart");
+    panic!("no burst of 20 saves came out as its last save alone, with every two saves less than {STABLE:?} apart");
 }
 
 #[test]

@@ -226,10 +226,30 @@ fn hfi_soft(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: u32, p2_len: u32, p3
         let v35 = hfi_div(v33, v34);
         let v36 = hfi_sub(v31, v35);
         let v37 = hfi_select(v22, v36, v4);
-        v4 = v37;
+        let v38 = hfi_div(v16, v19);
+        let v39 = hfi_lt(v38, vec2<f32>(1.0, 1.0));
+        let v40 = hfi_lt(vec2<f32>(0.0, 0.0), v18);
+        let v41 = hfi_and(v39, v40);
+        let v42 = hfi_sub(vec2<f32>(1.0, 1.0), v38);
+        let v43 = hfi_select(v41, v42, vec2<f32>(0.0, 0.0));
+        let v44 = hfi_nonneg(v43);
+        let v45 = hfi_sqr(v44);
+        let v46 = hfi_mul(vec2<f32>(4.0, 4.0), v44);
+        let v47 = hfi_add(vec2<f32>(5.0, 5.0), v46);
+        let v48 = hfi_mul(v45, v47);
+        let v49 = hfi_div(v48, vec2<f32>(9.0, 9.0));
+        let v50 = hfi_mul(vec2<f32>(16.0, 16.0), vec2<f32>(1.1920929e-7, 1.1920929e-7));
+        let v51 = hfi_abs(v4);
+        let v52 = hfi_add(v51, vec2<f32>(5.0, 5.0));
+        let v53 = hfi_mul(v50, v52);
+        let v54 = hfi_add(v4, v49);
+        let v55 = hfi_sub(v54, v53);
+        let v56 = hfi_add(v54, v53);
+        let v57 = hfi_within(v37, v55, v56);
+        v4 = v57;
     }
-    let v38 = hfi_sub(v4, p5);
-    return v38;
+    let v58 = hfi_sub(v4, p5);
+    return v58;
 }
 // object rabbit
 fn hfi_obj0() -> vec2<f32> {

@@ -19,6 +19,7 @@ use crate::builtins::Func;
 use crate::interval::{Interval, Tri};
 use crate::ir::{self, Arg, ArrayRef, BinOp, CmpOp, Expr, ExprId, Program, StmtKind, EPS};
 use crate::library::num::{lay_out, CpuMem, Num, Slot};
+use std::sync::OnceLock;
 
 /// The first call in `program` of a library function without an interval form (a twin), with its span:
 /// wherever it is evaluated the interval is the whole line, so robust mode draws that part as solid.
@@ -50,6 +51,9 @@ pub struct IntervalEval<'p> {
     loop_cap: u32,
     /// Per table of the root: the boxes of its rows, for [`IntervalEval::culled`].
     rows: Vec<Option<Vec<Option<crate::scene::Aabb>>>>,
+    /// Per object, per expression: its evaluation order, made on first use (a search evaluates the
+    /// same expressions thousands of times, and listing them each time was a tenth of its time).
+    orders: Vec<Vec<OnceLock<Vec<ExprId>>>>,
 }
 
 /// One object's arrays (x, a, s, then its local arrays) and scalars.
@@ -138,6 +142,11 @@ impl<'p> IntervalEval<'p> {
             params: params.to_vec(),
             loop_cap,
             rows: Vec::new(),
+            orders: program
+                .objects
+                .iter()
+                .map(|o| (0..o.exprs.len()).map(|_| OnceLock::new()).collect())
+                .collect(),
         }
     }
 
@@ -300,8 +309,22 @@ impl<'p> IntervalEval<'p> {
     /// Operands right to left, as the f64 evaluator computes them, without recursion
     /// ([`ir::Object::eval_order`]).
     fn expr(&self, o: &ir::Object, f: &mut Frame, root: ExprId) -> R<Interval> {
-        let mut done: Vec<Interval> = Vec::new();
-        for id in o.eval_order(root, |_| false) {
+        let order = self
+            .program
+            .objects
+            .iter()
+            .position(|p| std::ptr::eq(p, o))
+            .map(|k| &self.orders[k][root.0 as usize]);
+        let fresh;
+        let order = match order {
+            Some(cell) => cell.get_or_init(|| o.eval_order(root, |_| false)),
+            None => {
+                fresh = o.eval_order(root, |_| false);
+                &fresh
+            }
+        };
+        let mut done: Vec<Interval> = Vec::with_capacity(order.len());
+        for &id in order {
             let mut pop = || done.pop().expect("operands come first");
             let v = match o.expr(id) {
                 Expr::Const(v) => Interval::point(*v),

@@ -17,7 +17,19 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 #[derive(Parser, Debug)]
-#[command(name = "hypercast", version, about = "Ray cast HyperFun (FRep) models", long_about = None)]
+#[command(
+    name = "hypercast",
+    version,
+    about = "Ray cast HyperFun (FRep) models",
+    long_about = None,
+    after_help = "Examples:
+  hypercast                                    open the IDE on the last file, or the bundled torus
+  hypercast edit model.hf                      open the IDE on model.hf (a new file is created on save)
+  hypercast check model.hf --modes --bounds    diagnostics, the modes it takes, its bounds
+  hypercast render model.hf -o out.png --size 256x256 --panes general,exact
+  echo '0 0 0' | hypercast eval model.hf       F at a point
+  hypercast bench --modes general,robust examples/torus.hf"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
@@ -26,9 +38,13 @@ struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Open the IDE on a model (with no command at all, on the bundled example).
-    Edit { file: PathBuf },
+    Edit {
+        /// The model to edit; one that does not exist yet is created on the first save.
+        file: PathBuf,
+    },
     /// Check models and print their diagnostics; exits with 1 if any has an error.
     Check {
+        /// The models (.hf) to check.
         #[arg(required = true)]
         files: Vec<PathBuf>,
         /// The object to check as the rendered one (default: my_model, else the first object).
@@ -50,7 +66,9 @@ enum Command {
     },
     /// Evaluate F at points read as lines `x y z` (coordinates past the model's dimension are ignored).
     Eval {
+        /// The model (.hf) to evaluate.
         file: PathBuf,
+        /// The object to evaluate (default: my_model, else the file's first object).
         #[arg(long)]
         object: Option<String>,
         /// Values of the a[] array, comma separated; missing entries are 0.
@@ -68,8 +86,10 @@ enum Command {
     Render(Box<RenderArgs>),
     /// Measure front-end and evaluator speed on a model.
     Bench {
+        /// The models (.hf) to measure.
         #[arg(required = true)]
         files: Vec<PathBuf>,
+        /// The object to measure (default: my_model, else the file's first object).
         #[arg(long)]
         object: Option<String>,
         /// Points to evaluate on one thread.
@@ -111,26 +131,32 @@ enum Command {
 #[derive(clap::Args, Debug, Clone)]
 #[command(allow_negative_numbers = true)]
 pub struct RenderArgs {
+    /// The HyperFun model (.hf) to render.
     pub file: PathBuf,
     /// The PNG to write.
     #[arg(short = 'o', long = "output")]
     pub output: PathBuf,
-    /// Image size, WxH.
+    /// Image size in pixels, WxH.
     #[arg(long, default_value = "512x512")]
     pub size: String,
+    /// The object to render (case-insensitive; default: my_model, else the file's first object).
     #[arg(long)]
     pub object: Option<String>,
     /// Values of the a[] array, comma separated.
     #[arg(short = 'a', long = "params", value_name = "V1,V2,...")]
     pub params: Option<String>,
     /// The bounding box: xmin,ymin,zmin,xmax,ymax,zmax (or hfp's 1-, 2- and 3-value forms). Default: the
-    /// model's `-- @bbox`, else [-10,10]³.
+    /// model's `-- @bbox`, else the model's bounds (`check --bounds`), else [-10,10]³.
     #[arg(long, allow_hyphen_values = true)]
     pub bbox: Option<String>,
+    /// The camera's position, in model units (default: the model's `-- @camera`, else a view from
+    /// azimuth 30°, elevation 25° at the distance where the model fits).
     #[arg(long, allow_hyphen_values = true, value_name = "X,Y,Z")]
     pub eye: Option<String>,
+    /// The point the camera looks at (default: the middle of the model's image).
     #[arg(long, allow_hyphen_values = true, value_name = "X,Y,Z")]
     pub target: Option<String>,
+    /// The direction that is up in the image (default: 0,0,1, z up).
     #[arg(long, allow_hyphen_values = true, value_name = "X,Y,Z")]
     pub up: Option<String>,
     /// Camera on a sphere around the box centre: azimuth, elevation (degrees), distance.
@@ -142,40 +168,49 @@ pub struct RenderArgs {
     /// Perspective with this vertical field of view in degrees (default 35).
     #[arg(long)]
     pub fov: Option<f64>,
-    /// Number of intervals across the box diagonal.
+    /// Number of intervals across the box diagonal (default: one pixel footprint at the box centre
+    /// per interval).
     #[arg(long, conflicts_with = "step")]
     pub steps: Option<u32>,
-    /// Interval length along rays.
+    /// Interval length along rays, in model units.
     #[arg(long)]
     pub step: Option<f64>,
-    /// Newton iterations.
+    /// Newton iterations after the first bracket (default 8).
     #[arg(long)]
     pub newton: Option<u32>,
-    /// Newton stops when |F| is below this.
+    /// Newton stops when |F| is below this (default 1e-7).
     #[arg(long)]
     pub tol: Option<f64>,
-    /// Central-difference step for normals.
+    /// Central-difference step for normals, in model units (default: a thousandth of the box
+    /// diagonal).
     #[arg(long)]
     pub eps: Option<f64>,
+    /// Background colour r,g,b in [0,1] (default 0.12,0.13,0.15).
     #[arg(long, value_name = "R,G,B")]
     pub background: Option<String>,
     /// Misses get alpha 0.
     #[arg(long)]
     pub transparent: bool,
-    /// Light positions and colours: x,y,z[,r,g,b].
-    #[arg(long, allow_hyphen_values = true)]
+    /// The key light's position and colour: x,y,z[,r,g,b] (default: above and right of the eye,
+    /// 0.85 grey).
+    #[arg(long, allow_hyphen_values = true, value_name = "X,Y,Z[,R,G,B]")]
     pub light0: Option<String>,
-    #[arg(long, allow_hyphen_values = true)]
+    /// The fill light's position and colour: x,y,z[,r,g,b] (default: left of the eye, 0.35 grey).
+    #[arg(long, allow_hyphen_values = true, value_name = "X,Y,Z[,R,G,B]")]
     pub light1: Option<String>,
-    /// Surface colour r,g,b in [0,1].
+    /// Surface colour r,g,b in [0,1] (default 0.86,0.62,0.38).
     #[arg(long, value_name = "R,G,B")]
     pub color: Option<String>,
+    /// Phong ambient weight (default 0.18).
     #[arg(long)]
     pub ambient: Option<f64>,
+    /// Phong diffuse weight (default 0.75).
     #[arg(long)]
     pub diffuse: Option<f64>,
+    /// Phong specular weight (default 0.35).
     #[arg(long)]
     pub specular: Option<f64>,
+    /// Phong shininess exponent (default 32).
     #[arg(long)]
     pub shininess: Option<f64>,
     /// Iterations a `while` loop may run per evaluation.
@@ -209,6 +244,7 @@ pub struct RenderArgs {
 }
 
 pub fn main() -> ExitCode {
+    quiet_device_select();
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
@@ -226,6 +262,20 @@ pub fn main() -> ExitCode {
             eprintln!("error: {e:#}");
             ExitCode::FAILURE
         }
+    }
+}
+
+/// Mesa's Vulkan device-selection layer connects to Wayland while it orders the adapters, and
+/// libwayland prints "error: XDG_RUNTIME_DIR is invalid or not set in the environment." twice when there
+/// is no runtime directory (a headless render, a shell over ssh): not our error, and not one at all, as
+/// the layer then orders the adapters without Wayland. So where that directory is missing, the layer is
+/// switched off (its manifest's `NODEVICE_SELECT`), unless the user set that already. Called first
+/// thing, while the process has no other thread to read the environment.
+fn quiet_device_select() {
+    let runtime_dir = std::env::var_os("XDG_RUNTIME_DIR").map(std::path::PathBuf::from);
+    let usable = runtime_dir.is_some_and(|d| d.is_absolute() && d.is_dir());
+    if !usable && std::env::var_os("NODEVICE_SELECT").is_none() {
+        std::env::set_var("NODEVICE_SELECT", "1");
     }
 }
 
@@ -421,8 +471,23 @@ pub(crate) fn modes_line(text: &str, program: &Program) -> String {
 
 fn ide(file: Option<PathBuf>) -> Result<ExitCode> {
     if let Some(f) = &file {
-        // A missing file is an error here, not an empty editor: a typo should not look like a new model.
-        read_model(f)?;
+        // A file that does not exist yet opens as a new, empty one (the IDE says so and creates it on
+        // the first save), as in other editors; one that can't be read, or is not text, is an error.
+        match std::fs::metadata(f) {
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                let dir = f.parent().filter(|d| !d.as_os_str().is_empty());
+                if let Some(d) = dir.filter(|d| !d.is_dir()) {
+                    bail!(
+                        "can't create `{}`: the directory `{}` does not exist",
+                        f.display(),
+                        d.display()
+                    );
+                }
+            }
+            _ => {
+                read_model(f)?;
+            }
+        }
     }
     crate::ide::app::run(file).map_err(|e| {
         anyhow!(
@@ -579,6 +644,35 @@ fn bench(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every argument of every subcommand says what it is (the help of `hypercast render --help` left
+    /// nine flags and the file without a word).
+    #[test]
+    fn every_argument_has_help() {
+        use clap::CommandFactory;
+        fn walk(c: &clap::Command, path: &str, missing: &mut Vec<String>) {
+            for a in c.get_arguments() {
+                let id = a.get_id().as_str();
+                if id != "help" && id != "version" && a.get_help().is_none() {
+                    missing.push(format!("{path} {id}"));
+                }
+            }
+            for sub in c.get_subcommands() {
+                walk(sub, &format!("{path} {}", sub.get_name()), missing);
+            }
+        }
+        let cli = Cli::command();
+        let mut missing = Vec::new();
+        walk(&cli, "hypercast", &mut missing);
+        assert!(missing.is_empty(), "without help: {missing:?}");
+        // Subcommands too, and the examples at the end of `hypercast --help`.
+        assert!(cli.get_subcommands().all(|s| s.get_about().is_some()));
+        let help = cli.clone().render_help().to_string();
+        assert!(
+            help.contains("Examples:") && help.contains("hypercast render"),
+            "{help}"
+        );
+    }
 
     #[test]
     fn points_and_lists() {

@@ -135,9 +135,30 @@ fn without_a_display_the_ide_says_why() {
     assert!(err.contains("can't open the IDE window"), "{err}");
     assert!(err.contains("`hypercast render`"), "{err}");
 
+    // A new file in a directory that exists gets as far as the window, as in other editors; one in
+    // a directory that doesn't is refused before.
+    let new = std::env::temp_dir().join(format!("hypercast-new-{}.hf", std::process::id()));
+    let out = Command::new(env!("CARGO_BIN_EXE_hypercast"))
+        .args(["edit", new.to_str().unwrap()])
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("can't open the IDE window"),
+        "{out:?}"
+    );
+    assert!(!new.exists(), "nothing is written before a save");
     let out = hypercast(&["edit", "/nonexistent/model.hf"], "");
     assert_eq!(out.status.code(), Some(1));
-    assert!(text(&out.stderr).contains("can't read `/nonexistent/model.hf`"));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains(
+            "can't create `/nonexistent/model.hf`: the directory `/nonexistent` does not exist"
+        ),
+        "{err}"
+    );
 }
 
 #[test]

@@ -113,6 +113,40 @@ fn png_depth_and_stats() {
     }
 }
 
+/// A render that succeeds prints nothing on stderr, even without `XDG_RUNTIME_DIR` (where Mesa's
+/// device-selection layer made libwayland print an error of its own twice).
+#[test]
+fn a_render_without_a_runtime_dir_is_silent() {
+    if !gpu_available() {
+        eprintln!("skipped: no GPU adapter");
+        return;
+    }
+    let model = tmp("quiet.hf");
+    std::fs::write(&model, SPHERE).unwrap();
+    let png = tmp("quiet.png");
+    for backend in ["vulkan", "gl"] {
+        let out = Command::new(env!("CARGO_BIN_EXE_hypercast"))
+            .args([
+                "render",
+                model.to_str().unwrap(),
+                "-o",
+                png.to_str().unwrap(),
+            ])
+            .args(["--size", "32x32", "--frames", "1"])
+            .env_remove("XDG_RUNTIME_DIR")
+            .env_remove("NODEVICE_SELECT")
+            .env("WGPU_BACKEND", backend)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{backend}: {out:?}");
+        assert_eq!(
+            String::from_utf8_lossy(&out.stderr),
+            "",
+            "{backend}: stderr of a successful render"
+        );
+    }
+}
+
 #[test]
 fn cpu_reference_render_writes_a_png() {
     let model = tmp("cpu.hf");

@@ -325,6 +325,21 @@ fn unlinked_panes_move_alone_and_dragging_draws_small_on_software() {
 }
 
 #[test]
+fn a_new_file_opens_empty_and_the_first_save_creates_it() {
+    let dir = temp_dir("new");
+    let path = dir.join("new.hf");
+    let mut app = IdeApp::new(Some(path.clone()), None);
+    assert_eq!(app.doc.text(), "");
+    assert_eq!(app.doc.path.as_deref(), Some(path.as_path()));
+    assert!(app.status.contains("is a new file"), "{}", app.status);
+    assert!(!path.exists(), "nothing is written before a save");
+    app.type_text(MODEL);
+    app.apply(Command::Save);
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), MODEL);
+    assert!(!app.doc.dirty());
+}
+
+#[test]
 fn opening_another_model_never_loses_an_edit() {
     let dir = temp_dir("open");
     let (a, b, c) = (dir.join("a.hf"), dir.join("b.hf"), dir.join("c.hf"));

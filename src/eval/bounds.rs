@@ -14,7 +14,9 @@
 //! further than that plus a tolerance, it is the answer: no finer search would move it by more. The
 //! tolerance is 2% of the distance between the inside points furthest along the axis either way.
 //! Without it the search refines the whole band of cells along the face where intervals stay
-//! undecided (the top of a torus is a ring of them) and runs out of budget first.
+//! undecided (the top of a torus is a ring of them) and runs out of budget first. A cell's outer layer
+//! beyond that tolerance is tested as one box before the cell is split: where it is empty, the cell is
+//! trimmed to the rest, so a flat face is settled in a few evaluations instead of a layer of cubes.
 
 use super::interval::IntervalEval;
 use super::{Evaluator, Tape};
@@ -64,10 +66,16 @@ fn tight<'t>(
     within: &Aabb,
 ) -> Option<Aabb> {
     use rayon::prelude::*;
-    let n = 16;
-    let cell = (within.max - within.min) / f64::from(n);
+    // A coarse grid first; a finer one where it finds nothing inside (a thin model in hfp's big box),
+    // since without inside points the faces get no tolerance and search down to the finest cells.
     let mut ev = points();
-    let inside_points = grid(&mut ev, within, n);
+    let mut n = 16;
+    let mut inside_points = grid(&mut ev, within, n);
+    if inside_points.is_empty() {
+        n = 32;
+        inside_points = grid(&mut ev, within, n);
+    }
+    let cell = (within.max - within.min) / f64::from(n);
     // Per face (axis, sign): the furthest inside point that way, climbed from the best grid point,
     // and the tolerance of its axis.
     let mut faces = Vec::with_capacity(6);
@@ -247,6 +255,35 @@ fn extent(
             if inside(points, p) {
                 *reached = reached.max(sign * p[axis]);
                 break;
+            }
+        }
+        // The cell's outer layer, beyond what an inside point already reaches plus the tolerance, is
+        // all that keeps the search going: where it is empty as a whole (below a flat floor), the
+        // cell is trimmed to the rest in one evaluation, where cubes would tile the whole face.
+        let gap = c.key - (*reached + tol);
+        if gap > 0.0 && gap < c.max[axis] - c.min[axis] {
+            let (mut lo, mut hi) = (c.min, c.max);
+            if sign > 0.0 {
+                lo[axis] = c.max[axis] - gap;
+            } else {
+                hi[axis] = c.min[axis] + gap;
+            }
+            let layer = eval.eval(lo.to_array(), hi.to_array());
+            spent += 1;
+            if layer.hi < 0.0 || layer.is_nan() {
+                let (mut min, mut max) = (c.min, c.max);
+                if sign > 0.0 {
+                    max[axis] = lo[axis];
+                } else {
+                    min[axis] = hi[axis];
+                }
+                heap.push(Cell {
+                    key: key(min, max),
+                    min,
+                    max,
+                    depth: c.depth,
+                });
+                continue;
             }
         }
         let mid = (c.min + c.max) * 0.5;

@@ -297,27 +297,25 @@ fn arcterm<N: Num>(p: [N; 3], r: N, s: N, th: N) -> N {
     })
 }
 
-/// 1 + s²·dmin², with dmin the distance from `p` (in the arc's plane z = 0, centred) to its circle.
+/// 1 + s²·dmin², with dmin the distance from `p` (in the arc's plane z = 0, centred) to its circle
+/// (of radius |r|: a negative radius draws the same circle, turned by half a turn).
 fn circle_k<N: Num>(p: [N; 3], r: N, s: N) -> N {
     let rho = (sq(p[0]) + sq(p[1])).sqrt();
-    N::lit(1.0) + sq(s) * (sq(rho - r) + sq(p[2]))
+    N::lit(1.0) + sq(s) * (sq(rho - r.abs()) + sq(p[2]))
 }
 
-/// The kernel integrated over the whole circle of radius `r` from `p` (in its frame, as for
-/// [`arcterm`]), an upper bound of any arc of it: with d² = dmin² + 4ρr·sin²(Δ/2), k = 1 + s²·dmin²
-/// and m = 4s²ρr, that is r·π(2k + m)/(k(k + m))^1.5 (near the circle, about π/(2s), what a line
-/// gives). (2k + m)/(k(k + m))^1.5 falls as k or m grows (for m >= 0, a radius >= 0), so its value at
-/// their lower ends bounds a box, without the dependency between k and m.
+/// The kernel integrated over the whole circle of radius |r| from `p` (in its frame, as for
+/// [`arcterm`]), an upper bound of any arc of it: with d² = dmin² + 4ρ|r|·sin²(Δ/2), k = 1 + s²·dmin²
+/// and m = 4s²ρ|r|, that is |r|·π(2k + m)/(k(k + m))^1.5 (near the circle, about π/(2s), what a line
+/// gives). (2k + m)/(k(k + m))^1.5 falls as k or m (>= 0) grows, so its value at their lower ends
+/// bounds a box, without the dependency between k and m.
 fn circle_bound<N: Num>(p: [N; 3], r: N, s: N) -> N {
+    let r = r.abs();
     let rho = (sq(p[0]) + sq(p[1])).sqrt();
-    let pi = N::lit(std::f64::consts::PI);
-    let (k, m) = (circle_k(p, r, s), N::lit(4.0) * sq(s) * rho * r);
-    let at = |k: N, m: N| {
-        let q = k * (k + m);
-        r.abs() * pi * (N::lit(2.0) * k + m) / (q * q.sqrt())
-    };
-    let (k0, m0) = (k.ends().0, m.ends().0);
-    N::select(r.ge(N::lit(0.0)), at(k0, m0), at(k, m))
+    let k = circle_k(p, r, s).ends().0;
+    let m = (N::lit(4.0) * sq(s) * rho * r).ends().0;
+    let q = k * (k + m);
+    r * N::lit(std::f64::consts::PI) * (N::lit(2.0) * k + m) / (q * q.sqrt())
 }
 
 /// hfConvArc(x, center, radius, theta, axis, angle, S, T): arc n has centre `center[3n..]`, radius

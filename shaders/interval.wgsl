@@ -309,9 +309,8 @@ fn hfi_within(v: vec2<f32>, lo: vec2<f32>, hi: vec2<f32>) -> vec2<f32> {
     return select(vec2<f32>(l, h), v, l > h);
 }
 
-// A value >= 0 in exact arithmetic (Num::nonneg): the part below 0 is the dependency problem's.
-// An interval's ends as intervals of their own, for the bounds of a function monotone in it (NaN for
-// certain stays NaN).
+// An interval's ends as intervals of their own (Num::ends), for the bounds of a function monotone in
+// it (NaN for certain stays NaN).
 fn hfi_lo_end(a: vec2<f32>) -> vec2<f32> {
     return select(a.xx, a, hfi_is_nan(a));
 }
@@ -320,6 +319,7 @@ fn hfi_hi_end(a: vec2<f32>) -> vec2<f32> {
     return select(a.yy, a, hfi_is_nan(a));
 }
 
+// A value >= 0 in exact arithmetic (Num::nonneg): the part below 0 is the dependency problem's.
 fn hfi_nonneg(a: vec2<f32>) -> vec2<f32> {
     if hfi_is_nan(a) || a.y < 0.0 {
         return a;

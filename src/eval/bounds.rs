@@ -260,27 +260,27 @@ fn extent(
         // The cell's outer layer, beyond what an inside point already reaches plus the tolerance, is
         // all that keeps the search going: where it is empty as a whole (below a flat floor), the
         // cell is trimmed to the rest in one evaluation, where cubes would tile the whole face.
+        // `gap`: how far the cell reaches past that; `cut`: where along the axis the layer starts.
         let gap = c.key - (*reached + tol);
+        let cut = if sign > 0.0 {
+            c.max[axis] - gap
+        } else {
+            c.min[axis] + gap
+        };
         if gap > 0.0 && gap < c.max[axis] - c.min[axis] {
-            let (mut lo, mut hi) = (c.min, c.max);
+            let (mut layer, mut rest) = ((c.min, c.max), (c.min, c.max));
             if sign > 0.0 {
-                lo[axis] = c.max[axis] - gap;
+                (layer.0[axis], rest.1[axis]) = (cut, cut);
             } else {
-                hi[axis] = c.min[axis] + gap;
+                (layer.1[axis], rest.0[axis]) = (cut, cut);
             }
-            let layer = eval.eval(lo.to_array(), hi.to_array());
+            let f = eval.eval(layer.0.to_array(), layer.1.to_array());
             spent += 1;
-            if layer.hi < 0.0 || layer.is_nan() {
-                let (mut min, mut max) = (c.min, c.max);
-                if sign > 0.0 {
-                    max[axis] = lo[axis];
-                } else {
-                    min[axis] = hi[axis];
-                }
+            if f.hi < 0.0 || f.is_nan() {
                 heap.push(Cell {
-                    key: key(min, max),
-                    min,
-                    max,
+                    key: key(rest.0, rest.1),
+                    min: rest.0,
+                    max: rest.1,
                     depth: c.depth,
                 });
                 continue;

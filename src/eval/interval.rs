@@ -63,12 +63,20 @@ struct Frame {
     scalars: Vec<Interval>,
     /// Each table's current row, while its fold runs.
     rows: Vec<u32>,
+    /// The object's index in the program, for its cached evaluation orders.
+    object: usize,
 }
 
 impl Frame {
     /// An object's frame with its x, a and s; its scalars and local arrays unassigned (NaN, as in the
     /// f64 evaluator).
-    fn new(o: &ir::Object, x: Vec<Interval>, a: Vec<Interval>, s: Vec<Interval>) -> Frame {
+    fn new(
+        o: &ir::Object,
+        object: usize,
+        x: Vec<Interval>,
+        a: Vec<Interval>,
+        s: Vec<Interval>,
+    ) -> Frame {
         let mut arrays = vec![x, a, s];
         arrays.extend(
             o.arrays
@@ -79,6 +87,7 @@ impl Frame {
             arrays,
             scalars: vec![Interval::NAN; o.scalars.len()],
             rows: vec![0; o.tables.len()],
+            object,
         }
     }
 
@@ -186,7 +195,7 @@ impl<'p> IntervalEval<'p> {
             .map(|i| Interval::point(self.params.get(i).copied().unwrap_or(0.0)))
             .collect();
         let s = vec![Interval::point(0.0); root.s_dim as usize];
-        Frame::new(root, x, a, s)
+        Frame::new(root, self.program.root.0 as usize, x, a, s)
     }
 
     /// An interval that holds a cullable fold's entry for `row` over the box (`ir::fold::Cull`): the
@@ -218,12 +227,13 @@ impl<'p> IntervalEval<'p> {
 
     fn run(
         &self,
-        o: &ir::Object,
+        object: usize,
         x: Vec<Interval>,
         a: Vec<Interval>,
         s: Vec<Interval>,
     ) -> R<(Interval, Vec<Interval>)> {
-        let mut f = Frame::new(o, x, a, s);
+        let o = &self.program.objects[object];
+        let mut f = Frame::new(o, object, x, a, s);
         self.block(o, &mut f, &o.body)?;
         let v = self.expr(o, &mut f, o.result)?;
         Ok((v, std::mem::take(&mut f.arrays[2])))
@@ -309,20 +319,8 @@ impl<'p> IntervalEval<'p> {
     /// Operands right to left, as the f64 evaluator computes them, without recursion
     /// ([`ir::Object::eval_order`]).
     fn expr(&self, o: &ir::Object, f: &mut Frame, root: ExprId) -> R<Interval> {
-        let order = self
-            .program
-            .objects
-            .iter()
-            .position(|p| std::ptr::eq(p, o))
-            .map(|k| &self.orders[k][root.0 as usize]);
-        let fresh;
-        let order = match order {
-            Some(cell) => cell.get_or_init(|| o.eval_order(root, |_| false)),
-            None => {
-                fresh = o.eval_order(root, |_| false);
-                &fresh
-            }
-        };
+        let order =
+            self.orders[f.object][root.0 as usize].get_or_init(|| o.eval_order(root, |_| false));
         let mut done: Vec<Interval> = Vec::with_capacity(order.len());
         for &id in order {
             let mut pop = || done.pop().expect("operands come first");
@@ -375,11 +373,10 @@ impl<'p> IntervalEval<'p> {
                     self.call(f, *func, args, &vals)?
                 }
                 Expr::Object(callee, arrays) => {
-                    let c = &self.program.objects[callee.0 as usize];
                     let x = f.array(arrays[0]).clone();
                     let a = f.array(arrays[1]).clone();
                     let s = f.array(arrays[2]).clone();
-                    let (v, s_out) = self.run(c, x, a, s)?;
+                    let (v, s_out) = self.run(callee.0 as usize, x, a, s)?;
                     *f.array(arrays[2]) = s_out;
                     v
                 }

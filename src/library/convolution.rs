@@ -364,14 +364,13 @@ pub fn conv_arc<N: Num, M: Mem<N>>(
         let over = (th - N::lit(180.0)) * rd;
         let th = N::select(split, N::lit(180.0), th);
         m.set(theta, n, th);
+        let q = rot(i, j, k, ca, sa, p);
         let beyond = || {
-            let q = rot(i, j, k, ca, sa, p);
             let half = rd * N::lit(-180.0);
             let (zero, one) = (N::lit(0.0), N::lit(1.0));
             let q2 = rot(zero, zero, one, half.cos(), half.sin(), q);
             f + arcterm(q2, r, sn, over)
         };
-        let q = rot(i, j, k, ca, sa, p);
         let g = N::select_with(split, beyond, || f) + arcterm(q, r, sn, th * rd);
         // The arc's share, both halves together, is at most the whole circle's.
         [g.within(|| {

@@ -30,7 +30,8 @@ pub enum Group {
 }
 
 macro_rules! funcs {
-    ($($variant:ident $name:literal $snake:ident $group:ident [$($p:ident)*] $(mut [$($m:literal)*])?;)*) => {
+    ($($variant:ident $name:literal $snake:ident $group:ident [$($p:ident $arg:ident),*] $(mut [$($m:literal)*])?
+        $doc:literal;)*) => {
         /// A built-in or library function, one variant per row of [`FUNCS`].
         #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
         pub enum Func { $($variant,)* }
@@ -43,6 +44,8 @@ macro_rules! funcs {
                 snake: stringify!($snake),
                 group: Group::$group,
                 params: &[$(Param::$p),*],
+                args: &[$(stringify!($arg)),*],
+                doc: $doc,
                 mutates: &[$($($m),*)?],
             },)*
         ];
@@ -58,100 +61,193 @@ pub struct FuncInfo {
     pub snake: &'static str,
     pub group: Group,
     pub params: &'static [Param],
+    /// The arguments' names, as LIBRARY.md's calls name them, for signatures in messages and the IDE.
+    pub args: &'static [&'static str],
+    /// One line on what it gives, for the IDE's hover and library list.
+    pub doc: &'static str,
     /// Indices of the array parameters the function writes to.
     pub mutates: &'static [usize],
 }
 
 funcs! {
-    Sqrt "sqrt" sqrt Math [Real];
-    Exp "exp" exp Math [Real];
-    Log "log" log Math [Real];
-    Logd "logd" logd Math [Real];
-    Sin "sin" sin Math [Real];
-    Cos "cos" cos Math [Real];
-    Tan "tan" tan Math [Real];
-    Asin "asin" asin Math [Real];
-    Acos "acos" acos Math [Real];
-    Atan "atan" atan Math [Real];
-    Abs "abs" abs Math [Real];
-    Sinh "sinh" sinh Math [Real];
-    Cosh "cosh" cosh Math [Real];
-    Tanh "tanh" tanh Math [Real];
-    Sign "sign" sign Math [Real];
-    Ceil "ceil" ceil Math [Real];
-    Floor "floor" floor Math [Real];
-    Int "int" int Math [Real];
-    Frac "frac" frac Math [Real];
-    Mod "mod" mod Math [Real Real];
-    Max "max" max Math [Real Real];
-    Min "min" min Math [Real Real];
-    Atan2 "atan2" atan2 Math [Real Real];
+    Sqrt "sqrt" sqrt Math [Real v]
+        "square root of v (v must be >= 0)";
+    Exp "exp" exp Math [Real v]
+        "e raised to the power v";
+    Log "log" log Math [Real v]
+        "natural logarithm of v (v > 0)";
+    Logd "logd" logd Math [Real v]
+        "base-10 logarithm of v (v > 0)";
+    Sin "sin" sin Math [Real v]
+        "sine of v, v in radians";
+    Cos "cos" cos Math [Real v]
+        "cosine of v, v in radians";
+    Tan "tan" tan Math [Real v]
+        "tangent of v, v in radians";
+    Asin "asin" asin Math [Real v]
+        "arc sine of v (|v| <= 1), result in radians";
+    Acos "acos" acos Math [Real v]
+        "arc cosine of v (|v| <= 1), result in radians";
+    Atan "atan" atan Math [Real v]
+        "arc tangent of v, result in radians";
+    Abs "abs" abs Math [Real v]
+        "absolute value of v";
+    Sinh "sinh" sinh Math [Real v]
+        "hyperbolic sine of v";
+    Cosh "cosh" cosh Math [Real v]
+        "hyperbolic cosine of v";
+    Tanh "tanh" tanh Math [Real v]
+        "hyperbolic tangent of v";
+    Sign "sign" sign Math [Real v]
+        "sign of v: -1, 0 or 1";
+    Ceil "ceil" ceil Math [Real v]
+        "smallest integer >= v";
+    Floor "floor" floor Math [Real v]
+        "largest integer <= v";
+    Int "int" int Math [Real v]
+        "integer part of v, truncated toward zero";
+    Frac "frac" frac Math [Real v]
+        "fractional part of v, v - int(v), with the sign of v";
+    Mod "mod" mod Math [Real a, Real b]
+        "remainder of a divided by b, both first rounded to integers";
+    Max "max" max Math [Real a, Real b]
+        "larger of a and b";
+    Min "min" min Math [Real a, Real b]
+        "smaller of a and b";
+    Atan2 "atan2" atan2 Math [Real y, Real x]
+        "angle of the point (x, y) in radians, C atan2(y, x)";
 
-    Sphere "hfSphere" sphere Primitive [Array Array Real];
-    Ellipsoid "hfEllipsoid" ellipsoid Primitive [Array Array Real Real Real];
-    CylinderX "hfCylinderX" cylinder_x Primitive [Array Array Real];
-    CylinderY "hfCylinderY" cylinder_y Primitive [Array Array Real];
-    CylinderZ "hfCylinderZ" cylinder_z Primitive [Array Array Real];
-    EllCylX "hfEllCylX" ell_cyl_x Primitive [Array Array Real Real];
-    EllCylY "hfEllCylY" ell_cyl_y Primitive [Array Array Real Real];
-    EllCylZ "hfEllCylZ" ell_cyl_z Primitive [Array Array Real Real];
-    TorusX "hfTorusX" torus_x Primitive [Array Array Real Real];
-    TorusY "hfTorusY" torus_y Primitive [Array Array Real Real];
-    TorusZ "hfTorusZ" torus_z Primitive [Array Array Real Real];
-    ConeX "hfConeX" cone_x Primitive [Array Array Real];
-    ConeY "hfConeY" cone_y Primitive [Array Array Real];
-    ConeZ "hfConeZ" cone_z Primitive [Array Array Real];
-    EllConeX "hfEllConeX" ell_cone_x Primitive [Array Array Real Real];
-    EllConeY "hfEllConeY" ell_cone_y Primitive [Array Array Real Real];
-    EllConeZ "hfEllConeZ" ell_cone_z Primitive [Array Array Real Real];
-    Block "hfBlock" block Primitive [Array Array Real Real Real];
-    Superell "hfSuperell" superell Primitive [Array Array Real Real Real Real Real];
-    Blobby "hfBlobby" blobby Primitive [Array Array Array Array Array Array Real];
-    Metaball "hfMetaball" metaball Primitive [Array Array Array Array Array Array Real];
-    Soft "hfSoft" soft Primitive [Array Array Array Array Array Real];
-    NoiseG "hfNoiseG" noise_g Primitive [Array Real Real Real];
+    Sphere "hfSphere" sphere Primitive [Array x, Array center, Real R]
 
-    ConvPoint "hfConvPoint" conv_point Convolution [Array Array Array Real];
-    ConvLine "hfConvLine" conv_line Convolution [Array Array Array Array Real];
-    ConvArc "hfConvArc" conv_arc Convolution [Array Array Array Array Array Array Array Real] mut [3 5];
-    ConvTriangle "hfConvTriangle" conv_triangle Convolution [Array Array Array Real];
-    ConvCurve "hfConvCurve" conv_curve Convolution [Array Array Array Real];
-    ConvMesh "hfConvMesh" conv_mesh Convolution [Array Array Array Array Real];
-    ConvLineR "hfConvLineR" conv_line_r Convolution [Array Array Array Real];
+        "sphere of radius R at center: R^2 - squared distance";
+    Ellipsoid "hfEllipsoid" ellipsoid Primitive [Array x, Array center, Real a, Real b, Real c3]
+        "ellipsoid at center with semi-axes a, b, c3 along x, y, z";
+    CylinderX "hfCylinderX" cylinder_x Primitive [Array x, Array center, Real R]
+        "infinite cylinder of radius R along the x axis through center";
+    CylinderY "hfCylinderY" cylinder_y Primitive [Array x, Array center, Real R]
+        "infinite cylinder of radius R along the y axis through center";
+    CylinderZ "hfCylinderZ" cylinder_z Primitive [Array x, Array center, Real R]
+        "infinite cylinder of radius R along the z axis through center";
+    EllCylX "hfEllCylX" ell_cyl_x Primitive [Array x, Array center, Real a, Real b]
+        "infinite elliptic cylinder along x through center, semi-axes a (y), b (z)";
+    EllCylY "hfEllCylY" ell_cyl_y Primitive [Array x, Array center, Real a, Real b]
+        "infinite elliptic cylinder along y through center, semi-axes a (x), b (z)";
+    EllCylZ "hfEllCylZ" ell_cyl_z Primitive [Array x, Array center, Real a, Real b]
+        "infinite elliptic cylinder along z through center, semi-axes a (x), b (y)";
+    TorusX "hfTorusX" torus_x Primitive [Array x, Array center, Real R, Real r0]
+        "torus around the x axis: major radius R, tube radius r0, at center";
+    TorusY "hfTorusY" torus_y Primitive [Array x, Array center, Real R, Real r0]
+        "torus around the y axis: major radius R, tube radius r0, at center";
+    TorusZ "hfTorusZ" torus_z Primitive [Array x, Array center, Real R, Real r0]
+        "torus around the z axis: major radius R, tube radius r0, at center";
+    ConeX "hfConeX" cone_x Primitive [Array x, Array center, Real R]
+        "double cone along x with apex at center, radius R at unit distance";
+    ConeY "hfConeY" cone_y Primitive [Array x, Array center, Real R]
+        "double cone along y with apex at center, radius R at unit distance";
+    ConeZ "hfConeZ" cone_z Primitive [Array x, Array center, Real R]
+        "double cone along z with apex at center, radius R at unit distance";
+    EllConeX "hfEllConeX" ell_cone_x Primitive [Array x, Array center, Real a, Real b]
+        "elliptic double cone along x, apex at center, semi-axes a (y), b (z)";
+    EllConeY "hfEllConeY" ell_cone_y Primitive [Array x, Array center, Real a, Real b]
+        "elliptic double cone along y, apex at center, semi-axes a (x), b (z)";
+    EllConeZ "hfEllConeZ" ell_cone_z Primitive [Array x, Array center, Real a, Real b]
+        "elliptic double cone along z, apex at center, semi-axes a (x), b (y)";
+    Block "hfBlock" block Primitive [Array x, Array v, Real dx, Real dy, Real dz]
+        "axis-aligned box with min corner v and edge lengths dx, dy, dz";
+    Superell "hfSuperell" superell Primitive [Array x, Array center, Real a, Real b, Real c3, Real s1, Real s2]
+        "superellipsoid at center: semi-axes a, b, c3, shape exponents s1, s2";
+    Blobby "hfBlobby" blobby Primitive [Array x, Array x0, Array y0, Array z0, Array a, Array b, Real T]
+        "sum of Gaussian blobs at (x0,y0,z0), decay a, strength b, minus T";
+    Metaball "hfMetaball" metaball Primitive [Array x, Array x0, Array y0, Array z0, Array b, Array d, Real T]
+        "metaballs at (x0,y0,z0), strength b, radius d, minus threshold T";
+    Soft "hfSoft" soft Primitive [Array x, Array x0, Array y0, Array z0, Array d, Real T]
+        "Wyvill soft objects at (x0,y0,z0) with radius d, minus threshold T";
+    NoiseG "hfNoiseG" noise_g Primitive [Array x, Real amp, Real freq, Real phase]
+        "Gardner sine-series noise (amplitude, frequency, phase), add to a shape";
 
-    BlendUni "hfBlendUni" blend_uni Blend [Real Real Real Real Real];
-    BlendInt "hfBlendInt" blend_int Blend [Real Real Real Real Real];
+    ConvPoint "hfConvPoint" conv_point Convolution [Array x, Array vect, Array S, Real T]
 
-    Scale3D "hfScale3D" scale3d SpaceMap [Array Real Real Real] mut [0];
-    Shift3D "hfShift3D" shift3d SpaceMap [Array Real Real Real] mut [0];
-    Rotate3DX "hfRotate3DX" rotate3d_x SpaceMap [Array Real] mut [0];
-    Rotate3DY "hfRotate3DY" rotate3d_y SpaceMap [Array Real] mut [0];
-    Rotate3DZ "hfRotate3DZ" rotate3d_z SpaceMap [Array Real] mut [0];
-    Stretch3D "hfStretch3D" stretch3d SpaceMap [Array Array Real Real Real] mut [0];
-    TwistX "hfTwistX" twist_x SpaceMap [Array Real Real Real Real] mut [0];
-    TwistY "hfTwistY" twist_y SpaceMap [Array Real Real Real Real] mut [0];
-    TwistZ "hfTwistZ" twist_z SpaceMap [Array Real Real Real Real] mut [0];
-    TaperX "hfTaperX" taper_x SpaceMap [Array Real Real Real Real] mut [0];
-    TaperY "hfTaperY" taper_y SpaceMap [Array Real Real Real Real] mut [0];
-    TaperZ "hfTaperZ" taper_z SpaceMap [Array Real Real Real Real] mut [0];
-    SpaceMapCubic "hfSpaceMapCubic" space_map_cubic SpaceMap [Array Array Array Array] mut [0];
-    SpaceMapExp "hfSpaceMapExp" space_map_exp SpaceMap [Array Array Array Array] mut [0];
+        "convolution surface of points in vect, kernel widths S, threshold T";
+    ConvLine "hfConvLine" conv_line Convolution [Array x, Array begin, Array end, Array S, Real T]
+        "convolution of segments begin->end, kernel widths S, threshold T";
+    ConvArc "hfConvArc" conv_arc Convolution [Array x, Array center, Array radius, Array theta, Array axis, Array angle, Array S, Real T] mut [3 5]
+        "convolution arcs: arc and axis rotation angles in degrees; edits angle,theta";
+    ConvTriangle "hfConvTriangle" conv_triangle Convolution [Array x, Array vect, Array S, Real T]
+        "convolution of triangles (9 coords each) in vect, widths S, threshold T";
+    ConvCurve "hfConvCurve" conv_curve Convolution [Array x, Array vect, Array S, Real T]
+        "convolution of the polyline through the points vect, widths S, threshold T";
+    ConvMesh "hfConvMesh" conv_mesh Convolution [Array x, Array vect, Array tri, Array S, Real T]
+        "convolution of a mesh: vertices vect, 1-based index triples tri, widths S";
+    ConvLineR "hfConvLineR" conv_line_r Convolution [Array x, Array begin, Array end, Real R]
+        "convolution segments begin->end of radius R, automatic threshold";
 
-    BezierVolume "hfBezierVolume" bezier_volume Other [Array Real Real Real Array Array];
-    DConeX "hfDConeX" dcone_x Distance [Array Array Real];
-    DConeY "hfDConeY" dcone_y Distance [Array Array Real];
-    DConeZ "hfDConeZ" dcone_z Distance [Array Array Real];
-    DCylinder "hfDCylinder" dcylinder Distance [Array Array Array Real];
-    DEllipsoid "hfDEllipsoid" dellipsoid Distance [Array Array Real Real Real];
-    DTorusX "hfDTorusX" dtorus_x Distance [Array Array Real Real];
-    DTorusY "hfDTorusY" dtorus_y Distance [Array Array Real Real];
-    DTorusZ "hfDTorusZ" dtorus_z Distance [Array Array Real Real];
-    DUni "hfDUni" d_uni Distance [Real Real Real Real];
-    DInt "hfDInt" d_int Distance [Real Real Real Real];
-    DSub "hfDSub" d_sub Distance [Real Real Real Real];
-    DBlendUni "hfDBlendUni" d_blend_uni Distance [Real Real Real];
-    DBlendInt "hfDBlendInt" d_blend_int Distance [Real Real Real];
-    Sawtooth "hfSawtooth" sawtooth Other [Real Real Real Real];
+    BlendUni "hfBlendUni" blend_uni Blend [Real f1, Real f2, Real a0, Real a1, Real a2]
+
+        "blended union of f1 and f2: bump height a0, spreads a1 and a2";
+    BlendInt "hfBlendInt" blend_int Blend [Real f1, Real f2, Real a0, Real a1, Real a2]
+        "blended intersection of f1 and f2: bump height a0, spreads a1 and a2";
+
+    Scale3D "hfScale3D" scale3d SpaceMap [Array xt, Real sx, Real sy, Real sz] mut [0]
+
+        "scale by sx, sy, sz: moves the point array xt in place, returns 1";
+    Shift3D "hfShift3D" shift3d SpaceMap [Array xt, Real dx, Real dy, Real dz] mut [0]
+        "translate by (dx,dy,dz): moves the point array xt in place, returns 1";
+    Rotate3DX "hfRotate3DX" rotate3d_x SpaceMap [Array xt, Real theta] mut [0]
+        "rotate about x by theta radians: moves xt in place, returns 1";
+    Rotate3DY "hfRotate3DY" rotate3d_y SpaceMap [Array xt, Real theta] mut [0]
+        "rotate about y by theta radians: moves xt in place, returns 1";
+    Rotate3DZ "hfRotate3DZ" rotate3d_z SpaceMap [Array xt, Real theta] mut [0]
+        "rotate about z by theta radians: moves xt in place, returns 1";
+    Stretch3D "hfStretch3D" stretch3d SpaceMap [Array xt, Array x0, Real sx, Real sy, Real sz] mut [0]
+        "stretch about point x0 by sx, sy, sz: moves xt in place, returns 1";
+    TwistX "hfTwistX" twist_x SpaceMap [Array xt, Real x1, Real x2, Real theta1, Real theta2] mut [0]
+        "twist about x, angle theta1 at x1 to theta2 at x2 (radians); xt in place";
+    TwistY "hfTwistY" twist_y SpaceMap [Array xt, Real y1, Real y2, Real theta1, Real theta2] mut [0]
+        "twist about y, angle theta1 at y1 to theta2 at y2 (radians); xt in place";
+    TwistZ "hfTwistZ" twist_z SpaceMap [Array xt, Real z1, Real z2, Real theta1, Real theta2] mut [0]
+        "twist about z, angle theta1 at z1 to theta2 at z2 (radians); xt in place";
+    TaperX "hfTaperX" taper_x SpaceMap [Array xt, Real x1, Real x2, Real s1, Real s2] mut [0]
+        "taper along x, scale s1 at x1 to s2 at x2: moves xt in place, returns 1";
+    TaperY "hfTaperY" taper_y SpaceMap [Array xt, Real y1, Real y2, Real s1, Real s2] mut [0]
+        "taper along y, scale s1 at y1 to s2 at y2: moves xt in place, returns 1";
+    TaperZ "hfTaperZ" taper_z SpaceMap [Array xt, Real z1, Real z2, Real s1, Real s2] mut [0]
+        "taper along z, scale s1 at z1 to s2 at z2: moves xt in place, returns 1";
+    SpaceMapCubic "hfSpaceMapCubic" space_map_cubic SpaceMap [Array xt, Array source, Array target, Array b] mut [0]
+        "cubic warp of source points to target, sizes b: moves xt, returns 1";
+    SpaceMapExp "hfSpaceMapExp" space_map_exp SpaceMap [Array xt, Array source, Array target, Array b] mut [0]
+        "Gaussian warp of source points to target, sizes b: moves xt, returns 1";
+
+    BezierVolume "hfBezierVolume" bezier_volume Other [Array x, Real l, Real m, Real n, Array bbox, Array w]
+
+        "Bezier volume field in box bbox: l, m, n control point counts, weights w";
+    DConeX "hfDConeX" dcone_x Distance [Array x, Array center, Real R]
+        "signed distance to a double cone along x, apex at center, radius R at distance 1";
+    DConeY "hfDConeY" dcone_y Distance [Array x, Array center, Real R]
+        "signed distance to a double cone along y, apex at center, radius R at distance 1";
+    DConeZ "hfDConeZ" dcone_z Distance [Array x, Array center, Real R]
+        "signed distance to a double cone along z, apex at center, radius R at distance 1";
+    DCylinder "hfDCylinder" dcylinder Distance [Array x, Array center, Array u, Real R]
+        "signed distance to a cylinder of radius R, axis through center along u";
+    DEllipsoid "hfDEllipsoid" dellipsoid Distance [Array x, Array center, Real a, Real b, Real c3]
+        "signed distance to an ellipsoid at center with semi-axes a, b, c3";
+    DTorusX "hfDTorusX" dtorus_x Distance [Array x, Array center, Real R, Real r0]
+        "signed distance to a torus around x: major radius R, tube radius r0";
+    DTorusY "hfDTorusY" dtorus_y Distance [Array x, Array center, Real R, Real r0]
+        "signed distance to a torus around y: major radius R, tube radius r0";
+    DTorusZ "hfDTorusZ" dtorus_z Distance [Array x, Array center, Real R, Real r0]
+        "signed distance to a torus around z: major radius R, tube radius r0";
+    DUni "hfDUni" d_uni Distance [Real f1, Real f2, Real r, Real alpha]
+        "distance-preserving union of f1, f2: rounding r, angle alpha in radians";
+    DInt "hfDInt" d_int Distance [Real f1, Real f2, Real r, Real alpha]
+        "distance-preserving intersection of f1, f2: rounding r, angle alpha (rad)";
+    DSub "hfDSub" d_sub Distance [Real f1, Real f2, Real r, Real alpha]
+        "distance-preserving difference f1 minus f2: rounding r, angle alpha (rad)";
+    DBlendUni "hfDBlendUni" d_blend_uni Distance [Real f1, Real f2, Real r]
+        "distance-based blended union of f1 and f2 within a band of width r";
+    DBlendInt "hfDBlendInt" d_blend_int Distance [Real f1, Real f2, Real r]
+        "distance-based blended intersection of f1 and f2 within a band of width r";
+    Sawtooth "hfSawtooth" sawtooth Other [Real t, Real n, Real a, Real f]
+        "Fourier sawtooth at t: n-1 sine terms, frequency f, scaled by 2/(a*pi)";
 }
 
 /// Names the original interpreter reserves for functions hypercast does not implement yet: the attribute
@@ -182,6 +278,13 @@ pub static UNSUPPORTED: &[&str] = &[
     "hfA_RGBToHSV",
     "hfA_HSVToRGB",
 ];
+
+impl FuncInfo {
+    /// The call as users write it, with the arguments' names: `hfTorusZ(x, center, R, r0)`.
+    pub fn signature(&self) -> String {
+        format!("{}({})", self.name, self.args.join(", "))
+    }
+}
 
 impl Func {
     pub fn info(self) -> &'static FuncInfo {

@@ -489,7 +489,7 @@ fn ide(file: Option<PathBuf>) -> Result<ExitCode> {
             }
         }
     }
-    crate::ide::app::run(file).map_err(|e| {
+    crate::ide::window::run(file).map_err(|e| {
         anyhow!(
             "can't open the IDE window: {e}\n(no display? `hypercast render`, `check` and `eval` work without one)"
         )

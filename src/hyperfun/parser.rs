@@ -1376,7 +1376,7 @@ impl<'t> Parser<'t> {
         let n = f.params.len();
         let mut args = Vec::with_capacity(n);
         for (i, param) in f.params.iter().enumerate() {
-            args.push(self.call_arg(f.name, i, *param)?);
+            args.push(self.call_arg(f, i, *param)?);
             if i + 1 < n {
                 if self.kind() == T::RParen {
                     return Err(self.too_few_arguments(f, i + 1));
@@ -1455,7 +1455,8 @@ impl<'t> Parser<'t> {
         Fail
     }
 
-    fn call_arg(&mut self, func: &str, i: usize, param: Param) -> PResult<CallArg> {
+    fn call_arg(&mut self, f: &builtins::FuncInfo, i: usize, param: Param) -> PResult<CallArg> {
+        let func = f.name;
         match param {
             Param::Real => Ok(CallArg::Real(self.nested(Self::expr)?)),
             Param::Str => {
@@ -1464,8 +1465,10 @@ impl<'t> Parser<'t> {
                     let found = self.found();
                     return Err(self.error_here(
                         format!(
-                            "argument {} of `{func}` must be a string in quotes, found {found}",
-                            i + 1
+                            "argument {} of `{func}` must be a string in quotes, as in `{}`, found \
+                             {found}",
+                            i + 1,
+                            f.signature()
                         ),
                         "Error in argument in function call",
                     ));
@@ -1475,7 +1478,7 @@ impl<'t> Parser<'t> {
                 Ok(CallArg::Str(text.to_string(), t.span))
             }
             Param::Array => {
-                let (array, span, _) = self.array_arg(func, i)?;
+                let (array, span, _) = self.array_arg(func, i, &|| f.signature())?;
                 Ok(CallArg::Array(array, span))
             }
         }
@@ -1483,14 +1486,21 @@ impl<'t> Parser<'t> {
 
     // Out of line: not on the path that nesting repeats (see `too_deep_expression`).
     #[inline(never)]
-    fn array_arg(&mut self, func: &str, i: usize) -> PResult<(ArrayName, Span, u32)> {
+    /// An array argument; `like` gives the call written out for the messages.
+    fn array_arg(
+        &mut self,
+        func: &str,
+        i: usize,
+        like: &dyn Fn() -> String,
+    ) -> PResult<(ArrayName, Span, u32)> {
         let t = self.peek();
         if t.kind != T::Ident {
             let found = self.found();
             return Err(self.error_here(
                 format!(
-                    "argument {} of `{func}` must be the name of an array, found {found}",
-                    i + 1
+                    "argument {} of `{func}` must be the name of an array, as in `{}`, found {found}",
+                    i + 1,
+                    like()
                 ),
                 "Error in argument in function call",
             ));
@@ -1506,8 +1516,10 @@ impl<'t> Parser<'t> {
                 let d = Diagnostic::error(
                     span,
                     format!(
-                        "argument {} of `{func}` must be the name of an array, and `{}` is not one",
+                        "argument {} of `{func}` must be the name of an array, as in `{}`, and `{}` is \
+                         not one",
                         i + 1,
+                        like(),
                         self.text_of(t)
                     ),
                 )
@@ -1557,8 +1569,11 @@ impl<'t> Parser<'t> {
         ];
         let roles = ["x", "a", "s"];
         let mut args = Vec::new();
+        // An `s` of one element (the default) may be left out of the call.
+        let with_s = dims[2] != 1;
+        let like = || format!("{cname}(x, a{})", if with_s { ", s" } else { "" });
         for i in 0..3 {
-            let (array, span, len) = self.array_arg(&cname, i)?;
+            let (array, span, len) = self.array_arg(&cname, i, &like)?;
             if len != dims[i] {
                 self.report(
                     Diagnostic::error(
@@ -1622,17 +1637,50 @@ fn header_hint() -> &'static str {
     "an object header reads `name(x[3], a[1])`, or `name(x[3], a[1], s[N])` with attributes"
 }
 
+/// The call written out, and which of its arguments are arrays or strings (the rest are numbers).
 fn signature(f: &builtins::FuncInfo) -> String {
-    let params: Vec<&str> = f
-        .params
-        .iter()
-        .map(|p| match p {
-            Param::Array => "array",
-            Param::Real => "real",
-            Param::Str => "string",
-        })
-        .collect();
-    format!("`{}({})`", f.name, params.join(", "))
+    let of = |kind: Param| -> Vec<String> {
+        f.params
+            .iter()
+            .zip(f.args)
+            .filter(|(p, _)| **p == kind)
+            .map(|(_, a)| format!("`{a}`"))
+            .collect()
+    };
+    let mut kinds = Vec::new();
+    for (kind, one, many) in [
+        (Param::Array, "is an array", "are arrays"),
+        (Param::Str, "is a string", "are strings"),
+    ] {
+        let names = of(kind);
+        if let Some((last, rest)) = names.split_last() {
+            let list = if rest.is_empty() {
+                last.clone()
+            } else {
+                format!("{} and {last}", rest.join(", "))
+            };
+            kinds.push(format!(
+                "{list} {}",
+                if rest.is_empty() { one } else { many }
+            ));
+        }
+    }
+    let reals = f.params.iter().filter(|p| **p == Param::Real).count();
+    if !kinds.is_empty() && reals > 0 {
+        kinds.push(
+            if reals == 1 {
+                "the other is a number"
+            } else {
+                "the others are numbers"
+            }
+            .into(),
+        );
+    }
+    if kinds.is_empty() {
+        format!("`{}`", f.signature())
+    } else {
+        format!("`{}`: {}", f.signature(), kinds.join(", "))
+    }
 }
 
 trait HintLast {

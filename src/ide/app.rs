@@ -420,7 +420,7 @@ impl IdeApp {
             for p in &mut self.panes {
                 p.state.view = self.view;
             }
-            self.look.bbox = None;
+            self.look.tracing.bbox = None;
             self.framed = None;
             self.frame_pending = true;
         }
@@ -451,15 +451,16 @@ impl IdeApp {
         let d = scene::directives(self.doc.text()).unwrap_or_default();
         let framed = self
             .framed
-            .filter(|_| self.look.bbox.is_none() && d.bbox.is_none());
+            .filter(|_| self.look.tracing.bbox.is_none() && d.bbox.is_none());
         let bbox = self
             .look
+            .tracing
             .bbox
             .or(d.bbox)
             .or(framed.map(|f| f.bbox))
             .unwrap_or_default();
         let dist = match (d.orbit, framed) {
-            (Some((_, _, dist)), _) if self.look.bbox.is_none() => dist,
+            (Some((_, _, dist)), _) if self.look.tracing.bbox.is_none() => dist,
             (_, Some(f)) => f.distance,
             _ => {
                 let base = Camera::framing(&bbox);
@@ -475,7 +476,7 @@ impl IdeApp {
         if !self.frame_pending {
             return;
         }
-        let explicit = self.look.bbox.is_some()
+        let explicit = self.look.tracing.bbox.is_some()
             || scene::directives(self.doc.text()).is_ok_and(|d| d.bbox.is_some());
         let Some(program) = self.shown.good.as_ref().and_then(|g| g.program.clone()) else {
             return;
@@ -1195,28 +1196,6 @@ fn file_dialog(kind: &str, ext: &str, near: Option<&Path>, name: bool) -> rfd::F
     d
 }
 
-impl eframe::App for IdeApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
-        let ctx = ui.ctx().clone();
-        self.tick(&ctx);
-        for c in super::ui::panels(self, ui) {
-            self.apply(c);
-        }
-        if self.typed.is_some() {
-            ctx.request_repaint();
-        }
-    }
-
-    fn on_exit(&mut self) {
-        let _ = self.keep_session(true);
-    }
-
-    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
-        // The panels' colour: they leave their backgrounds to the clear (see `ui::panels`).
-        visuals.panel_fill.to_normalized_gamma_f32()
-    }
-}
-
 /// What `rx` holds or receives until an item satisfies `last` or `wait` has passed, then whatever else it
 /// already holds.
 fn take_until<T>(
@@ -1235,34 +1214,4 @@ fn take_until<T>(
     }
     out.extend(rx.try_iter());
     out
-}
-
-/// Opens the IDE window, with the session in the user's state directory.
-pub fn run(path: Option<PathBuf>) -> eframe::Result {
-    let session = Session::default_path();
-    // Only a peek: the app reads the session properly (and reports a broken one).
-    let size = session
-        .as_ref()
-        .and_then(|p| std::fs::read_to_string(p).ok())
-        .and_then(|t| serde_json::from_str::<Session>(&t).ok())
-        .and_then(|s| s.window)
-        .filter(|[w, h]| *w >= 200.0 && *h >= 150.0)
-        .unwrap_or([1280.0, 760.0]);
-    let options = eframe::NativeOptions {
-        viewport: egui::ViewportBuilder::default()
-            .with_inner_size(size)
-            .with_title("hypercast"),
-        ..Default::default()
-    };
-    eframe::run_native(
-        "hypercast",
-        options,
-        Box::new(move |cc| {
-            // A blinking cursor repaints the whole window twice a second, which on a software
-            // renderer costs a core; the IDE should cost nothing while idle.
-            cc.egui_ctx
-                .all_styles_mut(|s| s.visuals.text_cursor.blink = false);
-            Ok(Box::new(IdeApp::for_window(path, cc, session)))
-        }),
-    )
 }

@@ -17,6 +17,7 @@
 pub mod app;
 pub mod bounds;
 pub mod compile;
+pub mod complete;
 pub mod document;
 pub mod examples;
 pub mod renderer;
@@ -24,3 +25,4 @@ pub mod session;
 pub mod ui;
 pub mod view;
 pub mod watch;
+pub mod window;

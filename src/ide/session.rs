@@ -209,8 +209,8 @@ mod tests {
         let mut s = Session::default();
         s.view.azimuth = 123.5;
         s.view.pan = [0.25, -0.5];
-        s.look.newton_iterations = 3;
-        s.look.bbox = Some(crate::scene::Aabb::default());
+        s.look.tracing.newton_iterations = 3;
+        s.look.tracing.bbox = Some(crate::scene::Aabb::default());
         s.panes[1].linked = false;
         s.panes[1].material = Some(Material::default());
         s.window = Some([900.0, 600.0]);

@@ -87,39 +87,69 @@ impl View {
     }
 }
 
-/// The render settings the settings panel edits, shared by the panes (a pane may have its own material).
+/// How the panes find the surface: what a frame's trace depends on besides the camera and the model.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
-pub struct Look {
+pub struct Tracing {
     pub sampling: Sampling,
     pub newton_iterations: u32,
     pub tolerance: f64,
     /// `None` scales the normals' step to the box.
     pub normal_eps: Option<f64>,
+    /// `None`: the model's `-- @bbox`, else hfp's [-10,10]³.
+    pub bbox: Option<Aabb>,
+}
+
+/// How the panes light what they found: a change here shades the frames on screen again, untraced.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Shading {
     /// Lights placed relative to the camera (the default), or fixed in the model's space.
     pub lights_follow_camera: bool,
     pub lights: [Light; 2],
     pub material: Material,
     pub background: DVec3,
-    /// `None`: the model's `-- @bbox`, else hfp's [-10,10]³.
-    pub bbox: Option<Aabb>,
 }
 
-impl Default for Look {
+/// The render settings the settings panel edits, shared by the panes (a pane may have its own material).
+/// Saved flattened, as one object, so sessions written before the split still load.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Look {
+    #[serde(flatten)]
+    pub tracing: Tracing,
+    #[serde(flatten)]
+    pub shading: Shading,
+}
+
+impl Default for Tracing {
     fn default() -> Self {
-        let s = Settings::new(1, 1, Aabb::default(), Camera::framing(&Aabb::default()));
-        Look {
+        let s = defaults();
+        Tracing {
             sampling: s.sampling,
             newton_iterations: s.newton_iterations,
             tolerance: s.tolerance,
             normal_eps: s.normal_eps,
+            bbox: None,
+        }
+    }
+}
+
+impl Default for Shading {
+    fn default() -> Self {
+        let s = defaults();
+        Shading {
             lights_follow_camera: true,
             lights: s.lights,
             material: s.material,
             background: s.background,
-            bbox: None,
         }
     }
+}
+
+/// A render's defaults, which the panel's start from.
+fn defaults() -> Settings {
+    Settings::new(1, 1, Aabb::default(), Camera::framing(&Aabb::default()))
 }
 
 impl Look {
@@ -133,19 +163,20 @@ impl Look {
         material: Option<&Material>,
         params: &[f64],
     ) -> Settings {
+        let (t, sh) = (&self.tracing, &self.shading);
         let mut s = Settings::new(width, height, bbox, camera);
-        s.sampling = self.sampling;
-        s.newton_iterations = self.newton_iterations;
-        s.tolerance = self.tolerance;
-        s.normal_eps = self.normal_eps;
-        for (l, mine) in s.lights.iter_mut().zip(&self.lights) {
+        s.sampling = t.sampling;
+        s.newton_iterations = t.newton_iterations;
+        s.tolerance = t.tolerance;
+        s.normal_eps = t.normal_eps;
+        for (l, mine) in s.lights.iter_mut().zip(&sh.lights) {
             l.color = mine.color;
-            if !self.lights_follow_camera {
+            if !sh.lights_follow_camera {
                 l.position = mine.position;
             }
         }
-        s.material = *material.unwrap_or(&self.material);
-        s.background = self.background;
+        s.material = *material.unwrap_or(&sh.material);
+        s.background = sh.background;
         s.params = params.to_vec();
         s
     }
@@ -177,12 +208,10 @@ mod tests {
 
     #[test]
     fn the_look_reaches_the_settings() {
-        let mut look = Look {
-            lights_follow_camera: false,
-            ..Look::default()
-        };
-        look.lights[0].position = DVec3::new(1.0, 2.0, 3.0);
-        look.background = DVec3::ONE;
+        let mut look = Look::default();
+        look.shading.lights_follow_camera = false;
+        look.shading.lights[0].position = DVec3::new(1.0, 2.0, 3.0);
+        look.shading.background = DVec3::ONE;
         let own = Material {
             shininess: 4.0,
             ..Material::default()
@@ -196,7 +225,7 @@ mod tests {
             (64, DVec3::ONE, vec![2.0])
         );
         // Following the camera, the positions come from the view and only the colours from the look.
-        look.lights_follow_camera = true;
+        look.shading.lights_follow_camera = true;
         let s = look.settings(64, 64, b, Camera::framing(&b), None, &[]);
         assert_ne!(s.lights[0].position, DVec3::new(1.0, 2.0, 3.0));
     }

@@ -233,8 +233,8 @@ fn exported_screenshots_match_hypercast_render() {
     app.apply(Command::Zoom(0, 1.3));
     app.apply(Command::Pan(0, 10.0, 5.0, 200.0));
     let mut look = app.look.clone();
-    look.material.color = glam::DVec3::new(0.2, 0.6, 0.9);
-    look.newton_iterations = 5;
+    look.shading.material.color = glam::DVec3::new(0.2, 0.6, 0.9);
+    look.tracing.newton_iterations = 5;
     app.apply(Command::SetLook(Box::new(look)));
     tick_until(&mut app, "the panes", all_drawn);
 
@@ -400,8 +400,8 @@ fn the_session_is_kept_across_runs() {
     app.apply(Command::SetLinked(1, false));
     app.apply(Command::Zoom(1, 2.0));
     let mut look = app.look.clone();
-    look.background = glam::DVec3::new(1.0, 1.0, 1.0);
-    look.sampling = hypercast::scene::Sampling::Steps(77);
+    look.shading.background = glam::DVec3::new(1.0, 1.0, 1.0);
+    look.tracing.sampling = hypercast::scene::Sampling::Steps(77);
     app.apply(Command::SetLook(Box::new(look)));
     app.apply(Command::SetOnSaveOnly(true));
     let saved = app.session();
@@ -475,8 +475,8 @@ fn a_new_material_lights_the_panes_again_without_tracing_them() {
         .map(|p| p.frame.as_ref().unwrap().rgba.clone())
         .collect();
     let mut look = app.look.clone();
-    look.material.color = glam::DVec3::new(0.9, 0.2, 0.1);
-    look.background = glam::DVec3::new(0.1, 0.1, 0.3);
+    look.shading.material.color = glam::DVec3::new(0.9, 0.2, 0.1);
+    look.shading.background = glam::DVec3::new(0.1, 0.1, 0.3);
     app.apply(Command::SetLook(Box::new(look)));
     let lit_again = |a: &IdeApp| {
         a.panes

@@ -1,0 +1,113 @@
+//! The windows over the panels: a conflict with the file on disk, an open that waits on unsaved edits,
+//! the export.
+
+use super::super::app::{Command, IdeApp, Pending};
+use super::super::document::{diff, Resolution};
+use super::super::examples::EXAMPLES;
+use super::super::session::ExportChoice;
+use eframe::egui;
+
+pub(super) fn dialogs(app: &mut IdeApp, ctx: &egui::Context, out: &mut Vec<Command>) {
+    if let Some(c) = app.doc.conflict.clone() {
+        egui::Window::new("The file changed on disk").show(ctx, |ui| {
+            ui.label("You have unsaved edits, and the file changed on disk.");
+            ui.horizontal(|ui| {
+                if ui.button("Keep mine").clicked() {
+                    out.push(Command::Resolve(Resolution::KeepMine));
+                }
+                if ui.button("Load theirs").clicked() {
+                    out.push(Command::Resolve(Resolution::LoadTheirs));
+                }
+                ui.toggle_value(&mut app.show_diff, "Show the difference");
+            });
+            if app.show_diff {
+                egui::ScrollArea::vertical()
+                    .max_height(300.0)
+                    .show(ui, |ui| {
+                        ui.monospace(diff(app.doc.text(), &c.theirs));
+                    });
+            }
+        });
+    }
+    if let Some(p) = &app.pending {
+        let what = match p {
+            Pending::File(f) => f.display().to_string(),
+            Pending::Example(k) => EXAMPLES.get(*k).map_or("?", |e| e.0).to_string(),
+        };
+        egui::Window::new("Unsaved edits")
+            .collapsible(false)
+            .show(ctx, |ui| {
+                ui.label(format!(
+                    "{} has unsaved edits. Open {what} anyway?",
+                    app.name
+                ));
+                ui.horizontal(|ui| {
+                    if ui
+                        .add_enabled(app.doc.path.is_some(), egui::Button::new("Save, then open"))
+                        .clicked()
+                    {
+                        out.push(Command::SaveThenOpen);
+                    }
+                    if ui.button("Discard my edits").clicked() {
+                        out.push(Command::Discard);
+                    }
+                    if ui.button("Cancel").clicked() {
+                        out.push(Command::CancelOpen);
+                    }
+                });
+            });
+    }
+    if app.show_export {
+        let mut open = true;
+        let mut e: ExportChoice = app.export;
+        egui::Window::new("Export screenshot")
+            .open(&mut open)
+            .collapsible(false)
+            .show(ctx, |ui| {
+                egui::Grid::new("export").num_columns(2).show(ui, |ui| {
+                    ui.label("size");
+                    ui.horizontal(|ui| {
+                        ui.add(
+                            egui::DragValue::new(&mut e.width).range(1..=crate::render::MAX_SIZE),
+                        );
+                        ui.label("×");
+                        ui.add(
+                            egui::DragValue::new(&mut e.height).range(1..=crate::render::MAX_SIZE),
+                        );
+                        for n in [512, 1024, 2048] {
+                            if ui.small_button(n.to_string()).clicked() {
+                                (e.width, e.height) = (n, n);
+                            }
+                        }
+                    });
+                    ui.end_row();
+                    ui.label("panes");
+                    ui.horizontal(|ui| {
+                        ui.radio_value(
+                            &mut e.all_panes,
+                            false,
+                            format!("pane {}", app.focused + 1),
+                        );
+                        ui.radio_value(&mut e.all_panes, true, "all, side by side");
+                    });
+                    ui.end_row();
+                });
+                ui.label("The PNG records the model, the modes and every setting.");
+                ui.horizontal(|ui| {
+                    if ui.button("Save as…").clicked() {
+                        out.push(Command::ExportPick);
+                    }
+                    let path = app.default_export_path();
+                    if ui.button(format!("Save to {}", path.display())).clicked() {
+                        out.push(Command::ExportTo(path));
+                    }
+                });
+            });
+        if e != app.export {
+            out.push(Command::SetExport(e));
+        }
+        if !open {
+            out.push(Command::ExportDialog(false));
+        }
+    }
+}

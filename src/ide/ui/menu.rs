@@ -1,0 +1,105 @@
+//! The menu bar: File, View and Help.
+
+use super::super::app::{Command, IdeApp, MAX_PANES};
+use super::super::examples::EXAMPLES;
+use eframe::egui;
+
+pub(super) fn menu_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>) {
+    egui::MenuBar::new().ui(ui, |ui| {
+        ui.menu_button("File", |ui| {
+            if ui
+                .add(egui::Button::new("Open…").shortcut_text("Ctrl+O"))
+                .clicked()
+            {
+                out.push(Command::OpenDialog);
+            }
+            ui.horizontal(|ui| {
+                let r = ui.add(
+                    egui::TextEdit::singleline(&mut app.open_path)
+                        .hint_text("or type a path")
+                        .desired_width(180.0),
+                );
+                let enter = r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+                if (ui.button("Open").clicked() || enter) && !app.open_path.trim().is_empty() {
+                    out.push(Command::Open(app.open_path.trim().into()));
+                }
+            });
+            ui.menu_button("Open example", |ui| {
+                for (k, (name, _)) in EXAMPLES.iter().enumerate() {
+                    if ui.button(*name).clicked() {
+                        out.push(Command::OpenExample(k));
+                    }
+                }
+            });
+            ui.add_enabled_ui(!app.recent.is_empty(), |ui| {
+                ui.menu_button("Recent files", |ui| {
+                    for f in &app.recent {
+                        if ui.button(f.display().to_string()).clicked() {
+                            out.push(Command::Open(f.clone()));
+                        }
+                    }
+                });
+            });
+            ui.separator();
+            if ui
+                .add(egui::Button::new("Save").shortcut_text("Ctrl+S"))
+                .clicked()
+            {
+                out.push(Command::Save);
+            }
+            if ui
+                .add(egui::Button::new("Save As…").shortcut_text("Ctrl+Shift+S"))
+                .clicked()
+            {
+                out.push(Command::SaveAsDialog);
+            }
+            if ui
+                .add(egui::Button::new("Reload").shortcut_text("Ctrl+R"))
+                .clicked()
+            {
+                out.push(Command::Reload);
+            }
+            ui.separator();
+            if ui.button("Export screenshot…").clicked() {
+                out.push(Command::ExportDialog(true));
+            }
+            if ui
+                .add(egui::Button::new("Export again").shortcut_text("Ctrl+E"))
+                .on_hover_text("with the last choices, to the file beside the model")
+                .clicked()
+            {
+                out.push(Command::Export);
+            }
+        });
+        ui.menu_button("View", |ui| {
+            if ui
+                .add_enabled(app.panes.len() < MAX_PANES, egui::Button::new("Add a pane"))
+                .clicked()
+            {
+                out.push(Command::AddPane);
+            }
+            if ui
+                .add(egui::Button::new("Fit").shortcut_text("F"))
+                .clicked()
+            {
+                out.push(Command::Fit);
+            }
+            if ui.button("Reset the camera").clicked() {
+                out.push(Command::ResetView);
+            }
+            let mut s = app.show_settings;
+            if ui.checkbox(&mut s, "Settings panel").changed() {
+                out.push(Command::ShowSettings(s));
+            }
+        });
+        ui.separator();
+        let mut on_save = app.on_save_only;
+        if ui
+            .checkbox(&mut on_save, "on save only")
+            .on_hover_text("recompile when the file is saved, not after a pause in typing")
+            .changed()
+        {
+            out.push(Command::SetOnSaveOnly(on_save));
+        }
+    });
+}

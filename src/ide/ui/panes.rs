@@ -1,0 +1,147 @@
+//! The viewports: the panes side by side, each with its mode, camera and frame statistics.
+
+use super::super::app::{Command, IdeApp};
+use super::mode_title;
+use crate::scene::Mode;
+use eframe::egui;
+
+pub(super) fn viewports(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>) {
+    let n = app.panes.len();
+    let rects: Vec<Option<egui::Rect>> = ui.columns(n, |cols| {
+        cols.iter_mut()
+            .enumerate()
+            .map(|(i, ui)| pane(app, i, ui, out))
+            .collect()
+    });
+    // Where each image landed: layout the tests and the session read.
+    for (p, r) in app.panes.iter_mut().zip(rects) {
+        p.rect = r;
+    }
+}
+
+/// Draws one pane; returns where its image is.
+fn pane(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) -> Option<egui::Rect> {
+    let p = &app.panes[i];
+    // Measured before the header, which may wrap but must not widen the column.
+    let width = ui.available_width();
+    ui.horizontal_wrapped(|ui| {
+        let mut mode = p.state.mode;
+        egui::ComboBox::from_id_salt(("mode", i))
+            .selected_text(mode_title(mode))
+            .show_ui(ui, |ui| {
+                for m in Mode::ALL {
+                    ui.selectable_value(&mut mode, m, mode_title(m));
+                }
+            });
+        if mode != p.state.mode {
+            out.push(Command::SetPaneMode(i, mode));
+        }
+        let mut linked = p.state.linked;
+        if ui
+            .toggle_value(&mut linked, "linked")
+            .on_hover_text("follow the shared camera; off, this pane has its own")
+            .changed()
+        {
+            out.push(Command::SetLinked(i, linked));
+        }
+        ui.menu_button("...", |ui| {
+            let mut own = p.state.material.is_some();
+            if ui.checkbox(&mut own, "own material").changed() {
+                out.push(Command::SetPaneMaterial(
+                    i,
+                    own.then_some(app.look.shading.material),
+                ));
+            }
+            if ui
+                .add_enabled(app.panes.len() > 1, egui::Button::new("close the pane"))
+                .clicked()
+            {
+                out.push(Command::RemovePane(i));
+            }
+        });
+    });
+    if let Some(m) = p.state.material {
+        let mut m2 = m;
+        egui::CollapsingHeader::new("material")
+            .id_salt(("material", i))
+            .show(ui, |ui| {
+                super::settings::material_edit(ui, &mut m2, &format!("material-{i}"))
+            });
+        if m2 != m {
+            out.push(Command::SetPaneMaterial(i, Some(m2)));
+        }
+    }
+    if let Some(why) = &p.unavailable {
+        ui.add_enabled(
+            false,
+            egui::Label::new(format!(
+                "{} is unavailable: {why}",
+                mode_title(p.state.mode)
+            ))
+            .wrap(),
+        );
+        return None;
+    }
+    let Some(t) = &p.texture else {
+        let why = match &app.gpu_error {
+            Some(e) => format!("nothing can be drawn: {e}"),
+            None if app.shown.good.is_none() && !app.shown.diagnostics.is_empty() => {
+                "fix the errors to see the model".into()
+            }
+            None => "compiling…".into(),
+        };
+        ui.add(egui::Label::new(why).wrap());
+        return None;
+    };
+    let side = width.min(ui.available_height() - 24.0).max(64.0);
+    let r = ui.add(
+        egui::Image::new(t)
+            .fit_to_exact_size(egui::vec2(side, side))
+            .sense(egui::Sense::click_and_drag()),
+    );
+    if app.focused == i && app.panes.len() > 1 {
+        ui.painter().rect_stroke(
+            r.rect,
+            0.0,
+            egui::Stroke::new(1.0, ui.visuals().selection.stroke.color),
+            egui::StrokeKind::Outside,
+        );
+    }
+    let rect = r.rect;
+    if r.clicked() || r.drag_started() {
+        out.push(Command::Focus(i));
+    }
+    let d = r.drag_delta();
+    if d != egui::Vec2::ZERO {
+        let pan = r.dragged_by(egui::PointerButton::Secondary)
+            || r.dragged_by(egui::PointerButton::Middle)
+            || ui.input(|i| i.modifiers.shift);
+        if pan {
+            out.push(Command::Pan(i, d.x, d.y, side));
+        } else if r.dragged_by(egui::PointerButton::Primary) {
+            out.push(Command::Orbit(i, d.x, d.y));
+        }
+    }
+    if r.hovered() {
+        let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+        if scroll != 0.0 {
+            out.push(Command::Zoom(i, (scroll * 0.01).exp()));
+        }
+    }
+    r.on_hover_text("drag to orbit, right-drag or shift-drag to pan, wheel to zoom, F to fit");
+    if let Some(f) = &p.frame {
+        let roots = p
+            .cpu_roots_ms
+            .map_or(String::new(), |ms| format!(" + {ms:.1} ms CPU roots"));
+        let again = f
+            .reshaded_ms
+            .map_or(String::new(), |ms| format!(", lit again in {ms:.1} ms"));
+        ui.label(format!(
+            "{}², {:.1} ms{roots}, {:.1} F-evaluations per pixel{again}",
+            f.width,
+            f.median_frame_ms(),
+            f.mean_evals()
+        ));
+    }
+    Some(rect)
+}

@@ -31,6 +31,23 @@ const SESSION_SAVE: Duration = Duration::from_secs(2);
 const HOT_SWAP_WAIT: Duration = Duration::from_millis(250);
 /// The most panes side by side.
 pub const MAX_PANES: usize = 3;
+/// The longest a pane's full-size frame may be expected to take for the IDE to draw it after the preview:
+/// on a software adapter a window-sized frame of a slow model takes seconds, and nothing else is drawn
+/// meanwhile.
+const FULL_SIZE_WAIT: Duration = Duration::from_millis(400);
+/// The largest side a pane is drawn at.
+const MAX_SIDE: u32 = 4096;
+
+/// `size` scaled down, at its shape, to at most `side`² pixels.
+fn scaled(size: [u32; 2], side: u32) -> [u32; 2] {
+    let pixels = f64::from(size[0]) * f64::from(size[1]);
+    let budget = f64::from(side) * f64::from(side);
+    if pixels <= budget {
+        return size;
+    }
+    let k = (budget / pixels).sqrt();
+    size.map(|n| ((f64::from(n) * k).round() as u32).max(16))
+}
 
 /// One viewport.
 pub struct Pane {
@@ -46,6 +63,12 @@ pub struct Pane {
     pub cpu_roots_ms: Option<f64>,
     /// Where the last frame was drawn in the window, in points.
     pub rect: Option<egui::Rect>,
+    /// The pane's image area in pixels, as last laid out: what a frame is drawn at when idle.
+    pub shown: Option<[u32; 2]>,
+    /// The frame asked for is the full-size one, after the preview was on screen.
+    full: bool,
+    /// How long the last frame took to draw, in ms, to tell whether full size is worth a wait.
+    last_ms: f64,
     /// The newest render request for this pane, and the one whose frame is shown.
     asked: u64,
     drawn: u64,
@@ -61,6 +84,9 @@ impl Pane {
             unavailable: None,
             cpu_roots_ms: None,
             rect: None,
+            shown: None,
+            full: false,
+            last_ms: 0.0,
             asked: 0,
             drawn: 0,
         }
@@ -120,6 +146,82 @@ pub enum Command {
     ShowSettings(bool),
     /// Put the editor's cursor at this byte offset.
     Jump(u32),
+    /// Select this byte range in the editor.
+    Select(u32, u32),
+    /// Open the find bar, with the replace field or without.
+    OpenFind(bool),
+    CloseFind,
+    /// Select the next match of the find bar's text after the cursor (or the one before it).
+    FindNext {
+        backwards: bool,
+    },
+    /// Replace the selected match and select the next one.
+    Replace,
+    ReplaceAll,
+    /// Open the go-to-line field.
+    OpenGoTo,
+    CloseGoTo,
+    /// Put the cursor at the start of this line (from 1).
+    GoToLine(u32),
+    ShowHelp(Option<Help>),
+}
+
+/// The help windows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Help {
+    Shortcuts,
+    Library,
+}
+
+/// The find bar above the editor.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Find {
+    pub query: String,
+    pub with: String,
+    /// Whether the replace field shows.
+    pub replace: bool,
+    /// The bar was just opened: its field takes the keyboard.
+    pub focus: bool,
+}
+
+/// Where the editor's text was laid out on the last frame: for the hover help, the completion list, and
+/// tests that point at a word.
+#[derive(Clone, Debug)]
+pub struct EditorLayout {
+    /// The editor's area in the window, in points.
+    pub rect: egui::Rect,
+    galley: Arc<egui::Galley>,
+    origin: egui::Pos2,
+    /// The selection, as byte offsets into the buffer.
+    pub cursor: Option<(usize, usize)>,
+}
+
+impl EditorLayout {
+    pub fn new(
+        rect: egui::Rect,
+        galley: Arc<egui::Galley>,
+        origin: egui::Pos2,
+        cursor: Option<(usize, usize)>,
+    ) -> EditorLayout {
+        EditorLayout {
+            rect,
+            galley,
+            origin,
+            cursor,
+        }
+    }
+
+    /// The rectangle of the character at this character index, in the window.
+    pub fn char_rect(&self, index: usize) -> egui::Rect {
+        self.galley
+            .pos_from_cursor(egui::text::CCursor::new(index))
+            .translate(self.origin.to_vec2())
+    }
+
+    /// The character index nearest to a point in the window.
+    pub fn index_at(&self, pos: egui::Pos2) -> usize {
+        self.galley.cursor_from_pos(pos - self.origin).index.0
+    }
 }
 
 /// One hot swap on its way to the screen, with the times of its stages, so that the log says where the
@@ -215,8 +317,16 @@ pub struct IdeApp {
     pub framed: Option<Framed>,
     /// Opening a model or F asked for its bounds, and they are not in yet.
     frame_pending: bool,
-    /// A cursor position (byte offset) the editor should move to on its next frame.
-    pub(super) jump: Option<u32>,
+    /// A selection (byte offsets) the editor should make on its next frame.
+    pub(super) jump: Option<(u32, u32)>,
+    pub find: Option<Find>,
+    /// The go-to-line field, while it is open.
+    pub goto: Option<String>,
+    pub help: Option<Help>,
+    /// What the library window's search field holds.
+    pub library_filter: String,
+    /// The editor's layout on the last frame.
+    pub editor: Option<EditorLayout>,
     pub pending: Option<Pending>,
     pub export: ExportChoice,
     pub show_export: bool,
@@ -335,6 +445,11 @@ impl IdeApp {
             framed: None,
             frame_pending: true,
             jump: None,
+            find: None,
+            goto: None,
+            help: None,
+            library_filter: String::new(),
+            editor: None,
             pending: None,
             export: session.export,
             show_export: false,
@@ -439,8 +554,8 @@ impl IdeApp {
             .first()
             .filter(|p| p.state.mode == Mode::General)
             .map(|_| {
-                let size = self.reduced_size();
-                self.pane_settings(0, size, size)
+                let [w, h] = scaled(self.full_size(0), self.reduced_side());
+                self.pane_settings(0, w, h)
             });
         self.compiler.submit(self.doc.text(), None, since, warm)
     }
@@ -524,24 +639,67 @@ impl IdeApp {
         self.interacting_until.is_some_and(|t| Instant::now() < t)
     }
 
-    /// The side panes are drawn at now: reduced on a software adapter while the user drags, and while
-    /// an edit is shown on the lifted pipeline of its shape (whose frames are slower) until its own is
-    /// ready.
-    pub fn render_size(&self) -> u32 {
+    /// The size a pane is drawn at now, width and height in pixels. A pane is drawn at the size it is
+    /// shown, scaled down to the preview's pixel count (`preview`², at the pane's shape); on a software
+    /// adapter to a quarter of that while the user drags, and while an edit is shown on the lifted
+    /// pipeline of its shape (whose frames are slower) until its own is ready. Once a preview is on
+    /// screen and nothing else waits, the pane is drawn again at full size ([`FULL_SIZE_WAIT`]).
+    pub fn render_size(&self, pane: usize) -> [u32; 2] {
+        let full = self.full_size(pane);
         let provisional = self.shown.good.as_ref().is_some_and(|g| g.provisional);
         if self.interacting() || provisional {
-            self.reduced_size()
+            scaled(full, self.reduced_side())
+        } else if self.panes.get(pane).is_some_and(|p| p.full) {
+            full
+        } else {
+            scaled(full, self.preview)
+        }
+    }
+
+    /// The pane's size on screen in pixels; before it was laid out (no window), a preview square.
+    fn full_size(&self, pane: usize) -> [u32; 2] {
+        self.panes
+            .get(pane)
+            .and_then(|p| p.shown)
+            .unwrap_or([self.preview; 2])
+            .map(|n| n.clamp(16, MAX_SIDE))
+    }
+
+    /// The side of the reduced size's pixel count: half on a software adapter, where pixels cost CPU time.
+    fn reduced_side(&self) -> u32 {
+        if self.software() {
+            (self.preview / 2).max(64)
         } else {
             self.preview
         }
     }
 
-    /// The reduced size: half on a software adapter, where the pixels cost CPU time.
-    fn reduced_size(&self) -> u32 {
-        if self.software() {
-            (self.preview / 2).max(64)
-        } else {
-            self.preview
+    /// Asks for a pane at full size where its preview is on screen, nothing is waiting or being typed,
+    /// and the full frame should take at most [`FULL_SIZE_WAIT`] (judged by the preview's time per
+    /// pixel): the render thread draws one frame at a time, and a long one would hold up the next edit.
+    fn upgrade_idle_panes(&mut self) {
+        if !self.idle() || self.interacting() {
+            return;
+        }
+        for i in 0..self.panes.len() {
+            let full = self.full_size(i);
+            let p = &self.panes[i];
+            let Some(f) = p
+                .frame
+                .as_ref()
+                .filter(|_| !p.full && p.unavailable.is_none())
+            else {
+                continue;
+            };
+            let now = [f.width, f.height];
+            if now == full || now != self.render_size(i) {
+                continue;
+            }
+            let ratio = f64::from(full[0] * full[1]) / f64::from(now[0] * now[1]);
+            if p.last_ms * ratio <= FULL_SIZE_WAIT.as_secs_f64() * 1e3 {
+                self.redraw(i);
+                self.panes[i].full = true;
+            }
         }
     }
 
@@ -551,7 +709,11 @@ impl IdeApp {
         }
     }
 
+    /// Queues a pane to be drawn again, as a preview first.
     fn redraw(&mut self, pane: usize) {
+        if let Some(p) = self.panes.get_mut(pane) {
+            p.full = false;
+        }
         if !self.queue.contains(&pane) {
             self.queue.push_back(pane);
         }
@@ -667,13 +829,13 @@ impl IdeApp {
         match self.interacting_until {
             Some(t) if Instant::now() >= t => {
                 self.interacting_until = None;
-                // Back to full resolution once the user lets go.
-                let size = self.render_size();
+                // Back to the preview's resolution once the user lets go.
                 for i in 0..self.panes.len() {
+                    let size = self.render_size(i);
                     if self.panes[i]
                         .frame
                         .as_ref()
-                        .is_some_and(|f| f.width != size)
+                        .is_some_and(|f| [f.width, f.height] != size)
                     {
                         self.redraw(i);
                     }
@@ -682,10 +844,31 @@ impl IdeApp {
             Some(t) => ctx.request_repaint_after(t - Instant::now()),
             None => {}
         }
+        self.resized();
+        self.upgrade_idle_panes();
         self.send_requests();
         self.take_frames(ctx);
         if let Some(later) = self.keep_session(false) {
             ctx.request_repaint_after(later);
+        }
+    }
+
+    /// Draws again a pane whose frame no longer fits where it is shown (the window or the layout changed):
+    /// one of another shape, or of neither the size asked for now nor the full size.
+    fn resized(&mut self) {
+        for i in 0..self.panes.len() {
+            let (size, full) = (self.render_size(i), self.full_size(i));
+            let p = &self.panes[i];
+            if p.asked != p.drawn || self.queue.contains(&i) {
+                continue;
+            }
+            let Some(d) = p.frame.as_ref().map(|f| [f.width, f.height]) else {
+                continue;
+            };
+            let shape = |s: [u32; 2]| f64::from(s[0]) / f64::from(s[1]);
+            if (shape(d) - shape(size)).abs() > 0.02 * shape(size) || (d != size && d != full) {
+                self.redraw(i);
+            }
         }
     }
 
@@ -703,13 +886,26 @@ impl IdeApp {
             return;
         };
         let (pipeline, program) = (pipeline.clone(), program.clone());
-        let size = self.render_size();
         while let Some(i) = self.queue.pop_front() {
             if i >= self.panes.len() {
                 continue;
             }
-            let s = self.pane_settings(i, size, size);
+            let [w, h] = self.render_size(i);
             let pane = &self.panes[i];
+            // A new look is shaded on the frame on screen, at that frame's size, where that size still
+            // fits the pane (a frame of the old layout is traced again).
+            let full = self.full_size(i);
+            let s = match &pane.frame {
+                Some(f) if [f.width, f.height] == full || [f.width, f.height] == [w, h] => {
+                    let same = self.pane_settings(i, f.width, f.height);
+                    if f.can_reshade(&same) {
+                        same
+                    } else {
+                        self.pane_settings(i, w, h)
+                    }
+                }
+                _ => self.pane_settings(i, w, h),
+            };
             let mode = pane.state.mode;
             // Only the look changed (lights, material, background): shade the frame on screen again,
             // which costs a few ms where tracing a slow model takes seconds on a software adapter.
@@ -760,8 +956,8 @@ impl IdeApp {
             None => renderer.done.try_iter().collect(),
         };
         let mut small = Vec::new();
-        let size = self.render_size();
         for d in done {
+            let size = self.render_size(d.pane);
             let Some(pane) = self.panes.get_mut(d.pane) else {
                 continue;
             };
@@ -770,6 +966,7 @@ impl IdeApp {
                 continue;
             }
             pane.drawn = d.id;
+            pane.last_ms = d.ms;
             // The next waiting pane goes out on the next tick, after this frame is painted.
             ctx.request_repaint();
             if let Some(swap) = &mut self.swap {
@@ -801,7 +998,7 @@ impl IdeApp {
                             ))
                         }
                     }
-                    if f.width != size {
+                    if f.width < size[0] {
                         small.push(d.pane);
                     }
                     pane.frame = Some(f);
@@ -1100,7 +1297,101 @@ impl IdeApp {
             }
             Command::SetOnSaveOnly(b) => self.on_save_only = b,
             Command::ShowSettings(b) => self.show_settings = b,
-            Command::Jump(offset) => self.jump = Some(offset),
+            Command::Jump(offset) => self.jump = Some((offset, offset)),
+            Command::Select(a, b) => self.jump = Some((a, b)),
+            Command::OpenFind(replace) => {
+                let f = self.find.get_or_insert_with(Find::default);
+                f.replace |= replace;
+                f.focus = true;
+                // The selection, if it is on one line, is what is looked for.
+                if let Some((a, b)) = self.editor.as_ref().and_then(|e| e.cursor) {
+                    let picked = &self.doc.text()[a.min(b)..a.max(b)];
+                    if !picked.is_empty() && !picked.contains('\n') {
+                        f.query = picked.to_string();
+                    }
+                }
+            }
+            Command::CloseFind => self.find = None,
+            Command::FindNext { backwards } => self.find_next(backwards),
+            Command::Replace => {
+                let Some(f) = self.find.clone().filter(|f| !f.query.is_empty()) else {
+                    return;
+                };
+                if let Some((a, b)) = self.editor.as_ref().and_then(|e| e.cursor) {
+                    let (a, b) = (a.min(b), a.max(b));
+                    let text = self.doc.text();
+                    if text[a..b].eq_ignore_ascii_case(&f.query) {
+                        let new = format!("{}{}{}", &text[..a], f.with, &text[b..]);
+                        self.type_text(&new);
+                        let end = (a + f.with.len()) as u32;
+                        self.jump = Some((end, end));
+                        if let Some(e) = &mut self.editor {
+                            e.cursor = Some((end as usize, end as usize));
+                        }
+                    }
+                }
+                self.find_next(false);
+            }
+            Command::ReplaceAll => {
+                let Some(f) = self.find.clone().filter(|f| !f.query.is_empty()) else {
+                    return;
+                };
+                let (new, n) = replace_all(self.doc.text(), &f.query, &f.with);
+                if n > 0 {
+                    self.type_text(&new);
+                }
+                self.status = format!("replaced {n} of `{}`", f.query);
+            }
+            Command::OpenGoTo => self.goto = Some(String::new()),
+            Command::CloseGoTo => self.goto = None,
+            Command::GoToLine(n) => {
+                self.goto = None;
+                let text = self.doc.text();
+                let lines = text.split('\n').count() as u32;
+                let line = n.clamp(1, lines);
+                let offset: usize = text
+                    .split_inclusive('\n')
+                    .take(line as usize - 1)
+                    .map(str::len)
+                    .sum();
+                self.jump = Some((offset as u32, offset as u32));
+                if n != line {
+                    self.status = format!("the model has {lines} lines");
+                }
+            }
+            Command::ShowHelp(h) => self.help = h,
+        }
+    }
+
+    /// Selects the next (or previous) match of the find bar's text, from the cursor, around the end.
+    fn find_next(&mut self, backwards: bool) {
+        let Some(f) = self.find.as_ref().filter(|f| !f.query.is_empty()) else {
+            return;
+        };
+        let cursor = self.editor.as_ref().and_then(|e| e.cursor);
+        let text = self.doc.text();
+        let matches = find_all(text, &f.query);
+        let Some(&first) = matches.first() else {
+            self.status = format!("no match for `{}`", f.query);
+            return;
+        };
+        let (lo, hi) = cursor.map_or((0, 0), |(a, b)| (a.min(b), a.max(b)));
+        let pick = if backwards {
+            matches
+                .iter()
+                .rev()
+                .find(|&&(a, _)| a < lo)
+                .or(matches.last())
+        } else {
+            matches.iter().find(|&&(a, _)| a >= hi).or(Some(&first))
+        };
+        if let Some(&(a, b)) = pick {
+            let k = matches.iter().position(|m| *m == (a, b)).unwrap_or(0);
+            self.status = format!("match {} of {}", k + 1, matches.len());
+            self.jump = Some((a as u32, b as u32));
+            if let Some(e) = &mut self.editor {
+                e.cursor = Some((a, b));
+            }
         }
     }
 
@@ -1179,6 +1470,32 @@ impl IdeApp {
         };
         Ok(format!("exported {iw}x{ih} to {}{skipped}", path.display()))
     }
+}
+
+/// The byte ranges where `query` occurs in `text`, ignoring ASCII case as HyperFun does, without overlaps.
+pub fn find_all(text: &str, query: &str) -> Vec<(usize, usize)> {
+    if query.is_empty() {
+        return Vec::new();
+    }
+    // ASCII lowering keeps every byte offset.
+    let (hay, needle) = (text.to_ascii_lowercase(), query.to_ascii_lowercase());
+    hay.match_indices(&needle)
+        .map(|(i, m)| (i, i + m.len()))
+        .collect()
+}
+
+/// `text` with every match of `query` replaced by `with`, and how many there were.
+pub fn replace_all(text: &str, query: &str, with: &str) -> (String, usize) {
+    let matches = find_all(text, query);
+    let mut out = String::with_capacity(text.len());
+    let mut at = 0;
+    for &(a, b) in &matches {
+        out.push_str(&text[at..a]);
+        out.push_str(with);
+        at = b;
+    }
+    out.push_str(&text[at..]);
+    (out, matches.len())
 }
 
 /// The system's file dialog for one file type, opened in the folder of `near` (and, to save, proposing

@@ -309,12 +309,12 @@ fn unlinked_panes_move_alone_and_dragging_draws_small_on_software() {
     if app.software() {
         tick_until(&mut app, "every pane", |a| a.idle() && all_drawn(a));
         app.apply(Command::Orbit(0, 5.0, 0.0));
-        assert_eq!(app.render_size(), 80);
+        assert_eq!(app.render_size(0), [80, 80]);
         tick_until(&mut app, "a reduced frame", |a| {
             a.panes[0].frame.as_ref().is_some_and(|f| f.width == 80)
         });
         tick_until(&mut app, "full size again", |a| a.idle() && all_drawn(a));
-        assert_eq!(app.render_size(), 160);
+        assert_eq!(app.render_size(0), [160, 160]);
     }
     app.apply(Command::RemovePane(0));
     assert_eq!(app.panes.len(), 2);

@@ -13,6 +13,7 @@ mod exact;
 mod gpu;
 mod gpu_eval;
 mod ide;
+mod ide_window;
 mod interval_boxes;
 mod ir_snapshots;
 mod library_edges;

@@ -1,13 +1,16 @@
 //! The windows over the panels: a conflict with the file on disk, an open that waits on unsaved edits,
 //! the export.
 
-use super::super::app::{Command, IdeApp, Pending};
+use super::super::app::{Command, Help, IdeApp, Pending};
+use super::super::complete;
 use super::super::document::{diff, Resolution};
 use super::super::examples::EXAMPLES;
 use super::super::session::ExportChoice;
+use crate::builtins;
 use eframe::egui;
 
 pub(super) fn dialogs(app: &mut IdeApp, ctx: &egui::Context, out: &mut Vec<Command>) {
+    help(app, ctx, out);
     if let Some(c) = app.doc.conflict.clone() {
         egui::Window::new("The file changed on disk").show(ctx, |ui| {
             ui.label("You have unsaved edits, and the file changed on disk.");
@@ -109,5 +112,58 @@ pub(super) fn dialogs(app: &mut IdeApp, ctx: &egui::Context, out: &mut Vec<Comma
         if !open {
             out.push(Command::ExportDialog(false));
         }
+    }
+}
+
+/// Help ▸ Keyboard shortcuts and Help ▸ HyperFun library.
+fn help(app: &mut IdeApp, ctx: &egui::Context, out: &mut Vec<Command>) {
+    let mut open = true;
+    match app.help {
+        Some(Help::Shortcuts) => {
+            egui::Window::new("Keyboard shortcuts")
+                .open(&mut open)
+                .resizable(false)
+                .show(ctx, |ui| {
+                    egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
+                        for (key, what) in super::SHORTCUTS {
+                            ui.strong(*key);
+                            ui.label(*what);
+                            ui.end_row();
+                        }
+                    });
+                });
+        }
+        Some(Help::Library) => {
+            egui::Window::new("HyperFun library")
+                .open(&mut open)
+                .default_size([520.0, 420.0])
+                .show(ctx, |ui| {
+                    ui.add(
+                        egui::TextEdit::singleline(&mut app.library_filter)
+                            .hint_text("search names and descriptions"),
+                    );
+                    let filter = app.library_filter.to_ascii_lowercase();
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        let mut shown = 0;
+                        for f in builtins::FUNCS {
+                            let help = complete::describe(f);
+                            if !help.to_ascii_lowercase().contains(&filter) {
+                                continue;
+                            }
+                            shown += 1;
+                            ui.label(egui::RichText::new(f.signature()).monospace().strong());
+                            ui.label(format!("{} ({})", f.doc, complete::group_name(f.group)));
+                            ui.add_space(4.0);
+                        }
+                        if shown == 0 {
+                            ui.weak("nothing matches");
+                        }
+                    });
+                });
+        }
+        None => {}
+    }
+    if !open {
+        out.push(Command::ShowHelp(None));
     }
 }

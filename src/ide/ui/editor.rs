@@ -1,14 +1,49 @@
 //! The editor: the buffer with highlighting, squiggles at the diagnostics' spans.
 
-use super::super::app::IdeApp;
+use super::super::app::{Command, EditorLayout, IdeApp};
+use super::super::complete::{self, Candidate};
 use super::{char_index, severity_color};
 use eframe::egui;
 
 /// Past this size the editor shows a model without colours or line numbers ([`editor`]).
 const PLAIN_BYTES: usize = 64 * 1024;
+/// The editor's font size, in points.
+const FONT_SIZE: f32 = 13.0;
 
-pub(super) fn editor(app: &mut IdeApp, ui: &mut egui::Ui) {
+/// The completion list while it is open, kept in egui's memory from frame to frame.
+#[derive(Clone, Copy, Debug, Default)]
+struct Completing {
+    /// Where the name being completed starts (a byte offset).
+    start: usize,
+    selected: usize,
+}
+
+fn completing_id() -> egui::Id {
+    egui::Id::unique("hyperfun_completion")
+}
+
+/// Where the text edit's id is remembered: it is known only once the editor is shown, and the keys the
+/// completion list takes must be taken before.
+fn edit_id_key() -> egui::Id {
+    egui::Id::unique("hyperfun_edit_id")
+}
+
+pub(super) fn editor(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>) {
+    find_bar(app, ui, out);
+    let ctx = ui.ctx().clone();
     let mut text = app.doc.text().to_string();
+    let edit_id: Option<egui::Id> = ctx.data(|d| d.get_temp(edit_id_key()));
+    // The completion list's keys, before the text edit turns Enter into a new line and the arrows into
+    // cursor moves.
+    let mut placed = None;
+    let mut forced = false;
+    if let Some(id) = edit_id.filter(|id| ctx.memory(|m| m.has_focus(*id))) {
+        forced = ctx.input_mut(|i| i.consume_key(egui::Modifiers::COMMAND, egui::Key::Space));
+        placed = completion_keys(&ctx, id, &mut text);
+    }
+    let row = ui.fonts_mut(|f| f.row_height(&egui::FontId::monospace(FONT_SIZE)));
+    // Rows enough to fill the column, so the editor is as tall as the window lets it be.
+    let rows = ((ui.available_height() - 2.0 * row) / row).floor().max(4.0) as usize;
     let output = if text.len() > PLAIN_BYTES {
         // egui_code_editor colours the whole text again at every keystroke, and numbers every line
         // at every frame: 90 ms a keystroke in a machine-written model of 9,906 lines. Such a model
@@ -20,6 +55,7 @@ pub(super) fn editor(app: &mut IdeApp, ui: &mut egui::Ui) {
                     .id_source("hyperfun")
                     .code_editor()
                     .lock_focus(true)
+                    .desired_rows(rows)
                     .desired_width(f32::INFINITY)
                     .show(ui)
             })
@@ -27,26 +63,273 @@ pub(super) fn editor(app: &mut IdeApp, ui: &mut egui::Ui) {
     } else {
         egui_code_editor::CodeEditor::default()
             .id_source("hyperfun")
-            .with_fontsize(13.0)
+            .with_fontsize(FONT_SIZE)
+            .with_rows(rows)
             .with_numlines(true)
             .vscroll(true)
             .show(ui, &mut text, &syntax())
             .0
     };
     let id = output.response.response.id;
-    if let Some(offset) = app.jump.take() {
-        let ci = char_index(&text, offset);
-        let mut state = output.state.clone();
+    ctx.data_mut(|d| d.insert_temp(edit_id_key(), id));
+    let mut state = output.state.clone();
+    let set_cursor = |state: &mut egui::text_edit::TextEditState, a: usize, b: usize| {
         state
             .cursor
-            .set_char_range(Some(egui::text::CCursorRange::one(
-                egui::text::CCursor::new(ci),
+            .set_char_range(Some(egui::text::CCursorRange::two(
+                egui::text::CCursor::new(a),
+                egui::text::CCursor::new(b),
             )));
-        state.store(ui.ctx(), id);
-        ui.ctx().memory_mut(|m| m.request_focus(id));
+        state.clone().store(&ctx, id);
+    };
+    if let Some(byte) = placed {
+        let ci = char_index(&text, byte as u32);
+        set_cursor(&mut state, ci, ci);
     }
+    if let Some((a, b)) = app.jump.take() {
+        set_cursor(&mut state, char_index(&text, a), char_index(&text, b));
+        ctx.memory_mut(|m| m.request_focus(id));
+    }
+    let cursor = state.cursor.char_range().map(|r| {
+        (
+            byte_index(&text, r.secondary.index.0),
+            byte_index(&text, r.primary.index.0),
+        )
+    });
+    let layout = EditorLayout::new(
+        output.response.response.rect,
+        output.galley.clone(),
+        output.galley_pos,
+        cursor,
+    );
     squiggles(app, ui, &output, &text);
+    let typed = text != app.doc.text();
+    if let Some(byte) = completion_list(&ctx, &layout, &mut text, typed || forced) {
+        let ci = char_index(&text, byte as u32);
+        set_cursor(&mut state, ci, ci);
+        ctx.memory_mut(|m| m.request_focus(id));
+    }
+    hover_help(ui, &output.response.response, &layout, &text);
+    app.editor = Some(layout);
     app.type_text(&text);
+}
+
+/// The character index of a byte offset's character cursor, back to a byte offset.
+fn byte_index(text: &str, chars: usize) -> usize {
+    text.char_indices()
+        .nth(chars)
+        .map_or(text.len(), |(b, _)| b)
+}
+
+/// The name being typed before the byte offset `cursor`, and what completes it.
+fn offered(text: &str, cursor: usize) -> Option<(std::ops::Range<usize>, Vec<Candidate>)> {
+    let r = complete::prefix_at(text, cursor)?;
+    let c = complete::candidates(text, &text[r.clone()], r.clone());
+    (!c.is_empty()).then_some((r, c))
+}
+
+/// Takes the keys of an open completion list: the arrows choose, Enter or Tab puts the choice in `text`,
+/// Escape closes the list. Returns where the cursor goes after a choice was put in.
+fn completion_keys(ctx: &egui::Context, id: egui::Id, text: &mut String) -> Option<usize> {
+    let mut c: Completing = ctx.data(|d| d.get_temp(completing_id()))?;
+    let state = egui::text_edit::TextEditState::load(ctx, id)?;
+    let cursor = byte_index(text, state.cursor.char_range()?.primary.index.0);
+    let Some((range, list)) = offered(text, cursor).filter(|(r, _)| r.start == c.start) else {
+        ctx.data_mut(|d| d.remove::<Completing>(completing_id()));
+        return None;
+    };
+    let none = egui::Modifiers::NONE;
+    let (down, up, accept, close) = ctx.input_mut(|i| {
+        (
+            i.consume_key(none, egui::Key::ArrowDown),
+            i.consume_key(none, egui::Key::ArrowUp),
+            i.consume_key(none, egui::Key::Enter) || i.consume_key(none, egui::Key::Tab),
+            i.consume_key(none, egui::Key::Escape),
+        )
+    });
+    if close {
+        ctx.data_mut(|d| d.remove::<Completing>(completing_id()));
+        return None;
+    }
+    if down {
+        c.selected = (c.selected + 1) % list.len();
+    }
+    if up {
+        c.selected = (c.selected + list.len() - 1) % list.len();
+    }
+    if accept {
+        ctx.data_mut(|d| d.remove::<Completing>(completing_id()));
+        let name = &list[c.selected.min(list.len() - 1)].name;
+        return Some(put(text, range, name));
+    }
+    ctx.data_mut(|d| d.insert_temp(completing_id(), c));
+    None
+}
+
+/// Puts `name` in place of the range; returns the byte offset just after it.
+fn put(text: &mut String, range: std::ops::Range<usize>, name: &str) -> usize {
+    // The rest of a name the cursor is inside goes too: completing `hfSp|here` gives one name.
+    let end = complete::word_at(text, range.end).map_or(range.end, |w| w.end);
+    text.replace_range(range.start..end, name);
+    range.start + name.len()
+}
+
+/// Shows the completion list under the cursor while a name is being typed (`opening`: this frame typed,
+/// or Ctrl+Space asked). Returns where the cursor goes when a choice was clicked.
+fn completion_list(
+    ctx: &egui::Context,
+    layout: &EditorLayout,
+    text: &mut String,
+    opening: bool,
+) -> Option<usize> {
+    let (_, cursor) = layout.cursor?;
+    let open: Option<Completing> = ctx.data(|d| d.get_temp(completing_id()));
+    let (range, list) = offered(text, cursor)?;
+    let mut c = match open {
+        Some(c) if c.start == range.start => c,
+        // A list opens as a name is typed, from its second letter on.
+        _ if opening && range.len() >= 2 => Completing {
+            start: range.start,
+            selected: 0,
+        },
+        _ => {
+            ctx.data_mut(|d| d.remove::<Completing>(completing_id()));
+            return None;
+        }
+    };
+    c.selected = c.selected.min(list.len() - 1);
+    ctx.data_mut(|d| d.insert_temp(completing_id(), c));
+    let at = layout
+        .char_rect(char_index(text, range.start as u32))
+        .left_bottom();
+    let mut chosen = None;
+    egui::Area::new(egui::Id::unique("hyperfun_completion_list"))
+        .order(egui::Order::Foreground)
+        .fixed_pos(at + egui::vec2(0.0, 2.0))
+        .show(ctx, |ui| {
+            egui::Frame::popup(ui.style()).show(ui, |ui| {
+                for (k, cand) in list.iter().enumerate() {
+                    let label = if cand.doc.is_empty() {
+                        format!("{} ({})", cand.name, cand.detail)
+                    } else {
+                        cand.detail.clone()
+                    };
+                    let text = egui::RichText::new(label).monospace();
+                    let mut r = ui.selectable_label(k == c.selected, text);
+                    if !cand.doc.is_empty() {
+                        r = r.on_hover_text(cand.doc);
+                    }
+                    if r.clicked() {
+                        chosen = Some(k);
+                    }
+                }
+                ui.weak("Enter or Tab completes, Esc closes");
+            });
+        });
+    let k = chosen?;
+    ctx.data_mut(|d| d.remove::<Completing>(completing_id()));
+    Some(put(text, range, &list[k].name))
+}
+
+/// The signature and a line of help for the library or built-in function under the pointer.
+fn hover_help(ui: &egui::Ui, edit: &egui::Response, layout: &EditorLayout, text: &str) {
+    let Some(pos) = edit.hover_pos() else {
+        return;
+    };
+    let at = byte_index(text, layout.index_at(pos));
+    let Some(word) = complete::word_at(text, at) else {
+        return;
+    };
+    let Some(help) = complete::hover(text, word.start) else {
+        return;
+    };
+    let (a, b) = (
+        char_index(text, word.start as u32),
+        char_index(text, word.end as u32),
+    );
+    let rect = layout.char_rect(a).union(layout.char_rect(b));
+    if !rect.contains(pos) {
+        return;
+    }
+    ui.interact(
+        rect,
+        ui.scope_id().with(("hover_help", word.start)),
+        egui::Sense::hover(),
+    )
+    .on_hover_text(egui::RichText::new(help).monospace());
+}
+
+/// The find bar (Ctrl+F, with replace on Ctrl+H) and the go-to-line field (Ctrl+G), above the editor.
+fn find_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>) {
+    if let Some(line) = &mut app.goto {
+        ui.horizontal(|ui| {
+            ui.label("Go to line");
+            let r = ui.add(egui::TextEdit::singleline(line).desired_width(80.0));
+            r.request_focus();
+            let (enter, escape) = ui.input(|i| {
+                (
+                    i.key_pressed(egui::Key::Enter),
+                    i.key_pressed(egui::Key::Escape),
+                )
+            });
+            match line.trim().parse::<u32>() {
+                Ok(n) if enter => out.push(Command::GoToLine(n)),
+                Err(_) if enter && !line.trim().is_empty() => {
+                    ui.colored_label(ui.visuals().error_fg_color, "a line number");
+                }
+                _ => {}
+            }
+            if escape || ui.small_button("x").on_hover_text("close (Esc)").clicked() {
+                out.push(Command::CloseGoTo);
+            }
+        });
+    }
+    let Some(f) = &mut app.find else {
+        return;
+    };
+    ui.horizontal(|ui| {
+        let r = ui.add(
+            egui::TextEdit::singleline(&mut f.query)
+                .hint_text("find")
+                .desired_width(150.0),
+        );
+        if std::mem::take(&mut f.focus) {
+            r.request_focus();
+        }
+        let enter = r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+        let shift = ui.input(|i| i.modifiers.shift);
+        if enter || ui.small_button("next").clicked() {
+            out.push(Command::FindNext { backwards: shift });
+            // Enter again finds the one after.
+            r.request_focus();
+        }
+        if ui.small_button("previous").clicked() {
+            out.push(Command::FindNext { backwards: true });
+        }
+        let escape = ui.input(|i| i.key_pressed(egui::Key::Escape));
+        if escape || ui.small_button("x").on_hover_text("close (Esc)").clicked() {
+            out.push(Command::CloseFind);
+        }
+    });
+    if f.replace {
+        ui.horizontal(|ui| {
+            ui.add(
+                egui::TextEdit::singleline(&mut f.with)
+                    .hint_text("replace with")
+                    .desired_width(150.0),
+            );
+            if ui.small_button("replace").clicked() {
+                out.push(Command::Replace);
+            }
+            if ui
+                .small_button("all")
+                .on_hover_text("replace every match")
+                .clicked()
+            {
+                out.push(Command::ReplaceAll);
+            }
+        });
+    }
 }
 
 /// Wavy underlines at the diagnostics' spans, a marker in the gutter, and the message on hover. While the

@@ -1,6 +1,6 @@
 //! The menu bar: File, View and Help.
 
-use super::super::app::{Command, IdeApp, MAX_PANES};
+use super::super::app::{Command, Help, IdeApp, MAX_PANES};
 use super::super::examples::EXAMPLES;
 use eframe::egui;
 
@@ -90,6 +90,28 @@ pub(super) fn menu_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Comman
             let mut s = app.show_settings;
             if ui.checkbox(&mut s, "Settings panel").changed() {
                 out.push(Command::ShowSettings(s));
+            }
+        });
+        ui.menu_button("Edit", |ui| {
+            for (label, key, c) in [
+                ("Find…", "Ctrl+F", Command::OpenFind(false)),
+                ("Find and replace…", "Ctrl+H", Command::OpenFind(true)),
+                ("Go to line…", "Ctrl+G", Command::OpenGoTo),
+            ] {
+                if ui
+                    .add(egui::Button::new(label).shortcut_text(key))
+                    .clicked()
+                {
+                    out.push(c);
+                }
+            }
+        });
+        ui.menu_button("Help", |ui| {
+            if ui.button("Keyboard shortcuts").clicked() {
+                out.push(Command::ShowHelp(Some(Help::Shortcuts)));
+            }
+            if ui.button("HyperFun library").clicked() {
+                out.push(Command::ShowHelp(Some(Help::Library)));
             }
         });
         ui.separator();

@@ -11,6 +11,25 @@ mod status;
 
 pub use editor::syntax;
 
+/// The keyboard shortcuts, as Help lists them.
+const SHORTCUTS: &[(&str, &str)] = &[
+    ("Ctrl+S", "save (the model recompiles and the panes redraw)"),
+    ("Ctrl+Shift+S", "save as"),
+    ("Ctrl+O", "open a model"),
+    ("Ctrl+R", "reload the file from disk"),
+    ("Ctrl+E", "export a screenshot again, with the last choices"),
+    ("Ctrl+F", "find in the model"),
+    ("Ctrl+H", "find and replace"),
+    ("Ctrl+G", "go to a line"),
+    ("Ctrl+Space", "complete the name at the cursor"),
+    ("Enter or Tab", "take the completion chosen"),
+    ("Esc", "close the completion list or the find bar"),
+    ("F", "fit the model in view (outside the editor)"),
+    ("drag", "orbit the camera"),
+    ("right-drag, shift-drag", "pan"),
+    ("wheel", "zoom"),
+];
+
 use super::app::{Command, IdeApp};
 use crate::diag::Severity;
 use crate::scene::Mode;
@@ -54,7 +73,7 @@ pub fn panels(app: &mut IdeApp, ui: &mut egui::Ui) -> Vec<Command> {
         .frame(side)
         .resizable(true)
         .default_size(app.editor_width.unwrap_or(430.0))
-        .show(ui, |ui| editor::editor(app, ui));
+        .show(ui, |ui| editor::editor(app, ui, &mut out));
     app.editor_width = Some(editor.response.rect.width());
     egui::CentralPanel::default()
         .frame(central)
@@ -70,6 +89,9 @@ fn shortcuts(ctx: &egui::Context, out: &mut Vec<Command>) {
             out.push(Command::SaveAsDialog);
         }
         for (key, c) in [
+            (egui::Key::F, Command::OpenFind(false)),
+            (egui::Key::H, Command::OpenFind(true)),
+            (egui::Key::G, Command::OpenGoTo),
             (egui::Key::S, Command::Save),
             (egui::Key::O, Command::OpenDialog),
             (egui::Key::R, Command::Reload),

@@ -7,20 +7,30 @@ use eframe::egui;
 
 pub(super) fn viewports(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>) {
     let n = app.panes.len();
-    let rects: Vec<Option<egui::Rect>> = ui.columns(n, |cols| {
+    let ppp = ui.ctx().pixels_per_point();
+    let laid: Vec<(Option<egui::Rect>, egui::Vec2)> = ui.columns(n, |cols| {
         cols.iter_mut()
             .enumerate()
             .map(|(i, ui)| pane(app, i, ui, out))
             .collect()
     });
-    // Where each image landed: layout the tests and the session read.
-    for (p, r) in app.panes.iter_mut().zip(rects) {
-        p.rect = r;
+    // Where each image landed, and the pixels its area holds: what the pane is drawn at.
+    for (p, (rect, area)) in app.panes.iter_mut().zip(laid) {
+        p.rect = rect;
+        p.shown = Some([area.x, area.y].map(|v| (v * ppp).round().max(16.0) as u32));
     }
 }
 
-/// Draws one pane; returns where its image is.
-fn pane(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) -> Option<egui::Rect> {
+/// The height under a pane's image for its statistics line.
+const STATS_HEIGHT: f32 = 22.0;
+
+/// Draws one pane; returns where its image is, and the area (in points) the image may fill.
+fn pane(
+    app: &IdeApp,
+    i: usize,
+    ui: &mut egui::Ui,
+    out: &mut Vec<Command>,
+) -> (Option<egui::Rect>, egui::Vec2) {
     let p = &app.panes[i];
     // Measured before the header, which may wrap but must not widen the column.
     let width = ui.available_width();
@@ -71,6 +81,7 @@ fn pane(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) -> Op
             out.push(Command::SetPaneMaterial(i, Some(m2)));
         }
     }
+    let area = egui::vec2(width, ui.available_height() - STATS_HEIGHT).max(egui::vec2(64.0, 64.0));
     if let Some(why) = &p.unavailable {
         ui.add_enabled(
             false,
@@ -80,7 +91,7 @@ fn pane(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) -> Op
             ))
             .wrap(),
         );
-        return None;
+        return (None, area);
     }
     let Some(t) = &p.texture else {
         let why = match &app.gpu_error {
@@ -91,12 +102,18 @@ fn pane(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) -> Op
             None => "compiling…".into(),
         };
         ui.add(egui::Label::new(why).wrap());
-        return None;
+        return (None, area);
     };
-    let side = width.min(ui.available_height() - 24.0).max(64.0);
+    // The frame fills the area at its own shape (a frame drawn for the old layout is not stretched).
+    let shape = t.aspect_ratio();
+    let size = if area.x / area.y > shape {
+        egui::vec2(area.y * shape, area.y)
+    } else {
+        egui::vec2(area.x, area.x / shape)
+    };
     let r = ui.add(
         egui::Image::new(t)
-            .fit_to_exact_size(egui::vec2(side, side))
+            .fit_to_exact_size(size)
             .sense(egui::Sense::click_and_drag()),
     );
     if app.focused == i && app.panes.len() > 1 {
@@ -117,7 +134,7 @@ fn pane(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) -> Op
             || r.dragged_by(egui::PointerButton::Middle)
             || ui.input(|i| i.modifiers.shift);
         if pan {
-            out.push(Command::Pan(i, d.x, d.y, side));
+            out.push(Command::Pan(i, d.x, d.y, size.y));
         } else if r.dragged_by(egui::PointerButton::Primary) {
             out.push(Command::Orbit(i, d.x, d.y));
         }
@@ -137,11 +154,12 @@ fn pane(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) -> Op
             .reshaded_ms
             .map_or(String::new(), |ms| format!(", lit again in {ms:.1} ms"));
         ui.label(format!(
-            "{}², {:.1} ms{roots}, {:.1} F-evaluations per pixel{again}",
+            "{}×{}, {:.1} ms{roots}, {:.1} F-evaluations per pixel{again}",
             f.width,
+            f.height,
             f.median_frame_ms(),
             f.mean_evals()
         ));
     }
-    Some(rect)
+    (Some(rect), area)
 }

@@ -1,0 +1,236 @@
+//! The IDE's window as a newcomer meets it, in egui_kittest with the wgpu renderer: a new file, help with
+//! the library while typing, and a layout that follows the window's size.
+
+use eframe::egui;
+use egui_kittest::kittest::Queryable;
+use egui_kittest::Harness;
+use hypercast::ide::app::{Command, IdeApp};
+use std::time::{Duration, Instant};
+
+fn has_gpu() -> bool {
+    if hypercast::render::Gpu::new().is_err() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "no GPU adapter, and CI is set"
+        );
+        eprintln!("skipped: no GPU adapter");
+        return false;
+    }
+    true
+}
+
+fn window(path: std::path::PathBuf, size: [f32; 2]) -> Harness<'static, IdeApp> {
+    Harness::builder()
+        .with_size(size)
+        // egui_code_editor's text input has no accessible name, and we can't give it one from outside.
+        .with_accessibility_check(false)
+        .wgpu()
+        .build_eframe(move |cc| IdeApp::for_window(Some(path), cc, None))
+}
+
+fn step_until(h: &mut Harness<'_, IdeApp>, what: &str, done: impl Fn(&IdeApp) -> bool) {
+    let start = Instant::now();
+    while !done(h.state()) {
+        let a = h.state();
+        assert!(
+            start.elapsed() < Duration::from_secs(90),
+            "timed out waiting for {what}: idle {}, framed {}, panes {:?}",
+            a.idle(),
+            a.framed.is_some(),
+            (0..a.panes.len())
+                .map(|i| {
+                    let p = &a.panes[i];
+                    let f = p.frame.as_ref().map(|f| [f.width, f.height]);
+                    (p.shown, f, a.render_size(i))
+                })
+                .collect::<Vec<_>>()
+        );
+        h.step();
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    h.step();
+}
+
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("hypercast-window-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// The character index of a byte offset in the editor's text.
+fn chars(text: &str, byte: usize) -> usize {
+    text[..byte].chars().count()
+}
+
+#[test]
+fn a_new_file_gets_completion_hover_help_and_find() {
+    if !has_gpu() {
+        return;
+    }
+    let dir = temp_dir("new");
+    let path = dir.join("new.hf");
+    let mut h = window(path.clone(), [1000.0, 640.0]);
+    h.step();
+    // `hypercast edit new.hf` on a missing file: an empty editor, and nothing written yet.
+    assert_eq!(h.state().doc.text(), "");
+    assert!(!path.exists());
+    h.get_by_label_contains("is a new file");
+
+    // Type a model with the keyboard; the first save creates the file.
+    h.state_mut().apply(Command::Jump(0));
+    h.step();
+    let model =
+        "ball(x[3], a[1])\n{\n  array c[3];\n  c = [0, 0, 0];\n  ball = hfSphere(x, c, 1.5);\n";
+    h.event(egui::Event::Text(model.into()));
+    h.step();
+    h.event(egui::Event::Text("  ball = hfBl".into()));
+    h.step();
+    h.step();
+    // The completion list offers both blends, with their arguments.
+    h.get_by_label_contains("hfBlendUni(f1, f2, a0, a1, a2)");
+    h.get_by_label_contains("hfBlendInt(f1, f2, a0, a1, a2)");
+    // Down, then Enter, takes the second: the names are in alphabetical order.
+    h.key_press(egui::Key::ArrowDown);
+    h.step();
+    h.key_press(egui::Key::Enter);
+    h.step();
+    h.step();
+    let text = h.state().doc.text().to_string();
+    assert!(text.ends_with("  ball = hfBlendUni"), "{text:?}");
+    assert!(
+        h.query_by_label_contains("hfBlendInt(f1, f2, a0, a1, a2)")
+            .is_none(),
+        "the list closed"
+    );
+    h.event(egui::Event::Text("(ball, ball, 1, 1, 1);\n}\n".into()));
+    h.step();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::S);
+    h.step();
+    let saved = std::fs::read_to_string(&path).expect("the first save creates the file");
+    assert!(
+        saved.contains("hfBlendUni(ball, ball, 1, 1, 1);"),
+        "{saved}"
+    );
+
+    // Hovering a call shows its signature, the arguments' kinds and what it does.
+    step_until(&mut h, "the editor's layout", |a| a.editor.is_some());
+    let at = saved.find("hfSphere").unwrap() + 3;
+    let pos = h
+        .state()
+        .editor
+        .as_ref()
+        .unwrap()
+        .char_rect(chars(&saved, at))
+        .center();
+    h.hover_at(pos);
+    // The tooltip shows after egui's hover delay (half a second at 60 steps a second).
+    for _ in 0..45 {
+        h.step();
+    }
+    h.get_by_label_contains("x: array, center: array, R: number");
+
+    // Ctrl+F finds, case ignored; replace-all edits the buffer; Ctrl+G goes to a line.
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::F);
+    h.step();
+    assert!(h.state().find.is_some(), "Ctrl+F opens the find bar");
+    h.state_mut().find.as_mut().unwrap().query = "HFSPHERE".into();
+    h.state_mut().apply(Command::FindNext { backwards: false });
+    h.step();
+    h.step();
+    let start = saved.find("hfSphere").unwrap();
+    assert_eq!(
+        h.state().editor.as_ref().unwrap().cursor,
+        Some((start, start + 8)),
+        "the match is selected"
+    );
+    {
+        let f = h.state_mut().find.as_mut().unwrap();
+        f.query = "1.5".into();
+        f.with = "1.25".into();
+    }
+    h.state_mut().apply(Command::ReplaceAll);
+    assert!(h.state().doc.text().contains("hfSphere(x, c, 1.25)"));
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::G);
+    h.step();
+    assert!(h.state().goto.is_some(), "Ctrl+G opens the line field");
+    h.state_mut().apply(Command::GoToLine(3));
+    h.step();
+    h.step();
+    let line3 = saved.find("  array").unwrap();
+    assert_eq!(
+        h.state().editor.as_ref().unwrap().cursor,
+        Some((line3, line3))
+    );
+}
+
+/// The pixels of a frame that hit the model, and the widest extent of its silhouette across the shorter
+/// side, as shares.
+fn coverage(f: &hypercast::render::Frame) -> (f64, f64) {
+    let (w, h) = (f.width as usize, f.height as usize);
+    let hit = |x: usize, y: usize| f.depth[y * w + x].is_finite();
+    let hits = (0..w * h).filter(|&k| hit(k % w, k / w)).count();
+    let xs: Vec<usize> = (0..w).filter(|&x| (0..h).any(|y| hit(x, y))).collect();
+    let ys: Vec<usize> = (0..h).filter(|&y| (0..w).any(|x| hit(x, y))).collect();
+    let span = |v: &[usize]| v.last().map_or(0, |l| l - v[0] + 1);
+    let across = span(&xs).max(span(&ys)) as f64 / w.min(h) as f64;
+    (hits as f64 / (w * h) as f64, across)
+}
+
+#[test]
+fn the_editor_and_the_panes_follow_the_window() {
+    if !has_gpu() {
+        return;
+    }
+    let dir = temp_dir("layout");
+    let path = dir.join("small.hf");
+    // No `-- @bbox`: a small ball far from hfp's [-10,10]³ box's centre.
+    std::fs::write(
+        &path,
+        "ball(x[3], a[1])\n{\n  array c[3];\n  c = [3, 1, 0];\n  ball = hfSphere(x, c, 0.5);\n}\n",
+    )
+    .unwrap();
+    let mut h = window(path, [1000.0, 600.0]);
+    // Settled: framed, nothing waiting, and every pane drawn at the size it is shown.
+    let settled = |a: &IdeApp| {
+        a.idle()
+            && a.framed.is_some()
+            && a.panes.iter().all(|p| {
+                p.frame
+                    .as_ref()
+                    .is_some_and(|f| p.shown == Some([f.width, f.height]))
+            })
+    };
+    step_until(&mut h, "the first frames", settled);
+    let small = h.state().editor.as_ref().unwrap().rect;
+    let shown_small = h.state().panes[0].shown.unwrap();
+    let f = h.state().panes[0].frame.clone().unwrap();
+    // Drawn at the shape and size of its area: a software adapter draws a preview first, and this model
+    // is cheap enough for the full size once idle.
+    assert!(
+        shown_small[1] > shown_small[0],
+        "two panes side by side are tall"
+    );
+    // Framed by its bounds, the ball fills the pane.
+    let (hits, across) = coverage(&f);
+    assert!(hits >= 0.1, "{hits}");
+    assert!(across >= 0.6, "{across}");
+
+    h.set_size(egui::vec2(1000.0, 800.0));
+    step_until(&mut h, "the frames at the new size", |a| {
+        settled(a) && a.panes[0].shown != Some(shown_small)
+    });
+    let app = h.state();
+    let tall = app.editor.as_ref().unwrap().rect;
+    // The editor fills its column: 200 points more window, about 200 points more editor.
+    let grown = tall.height() - small.height();
+    assert!((grown - 200.0).abs() < 30.0, "the editor grew by {grown}");
+    let shown = app.panes[0].shown.unwrap();
+    let ppp = h.ctx.pixels_per_point();
+    assert!(
+        (shown[1] as f32 - shown_small[1] as f32 - 200.0 * ppp).abs() < 30.0 * ppp,
+        "{shown_small:?} -> {shown:?}"
+    );
+    let f = app.panes[0].frame.as_ref().unwrap();
+    assert!(f.height > shown_small[1], "the frame grew with the window");
+}

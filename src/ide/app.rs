@@ -67,7 +67,7 @@ pub struct Pane {
     pub shown: Option<[u32; 2]>,
     /// The frame asked for is the full-size one, after the preview was on screen.
     full: bool,
-    /// How long the last frame took to draw, in ms, to tell whether full size is worth a wait.
+    /// How long the last traced frame took to draw, in ms, to tell whether full size is worth a wait.
     last_ms: f64,
     /// The newest render request for this pane, and the one whose frame is shown.
     asked: u64,
@@ -629,7 +629,10 @@ impl IdeApp {
     /// The render settings of a pane at `width`×`height`.
     pub fn pane_settings(&self, pane: usize, width: u32, height: u32) -> Settings {
         let (bbox, dist) = self.frame();
-        let camera = self.pane_view(pane).camera(&bbox, dist);
+        // The framing distance fits the view's height; a pane taller than wide is seen from further
+        // back, so that the model fits its width as well (two or three panes side by side are tall).
+        let tall = (f64::from(height) / f64::from(width.max(1))).max(1.0);
+        let camera = self.pane_view(pane).camera(&bbox, dist * tall);
         let material = self.panes.get(pane).and_then(|p| p.state.material.as_ref());
         self.look
             .settings(width, height, bbox, camera, material, &self.params)
@@ -966,7 +969,6 @@ impl IdeApp {
                 continue;
             }
             pane.drawn = d.id;
-            pane.last_ms = d.ms;
             // The next waiting pane goes out on the next tick, after this frame is painted.
             ctx.request_repaint();
             if let Some(swap) = &mut self.swap {
@@ -983,6 +985,12 @@ impl IdeApp {
                         pane.cpu_roots_ms = shot.cpu_roots_ms;
                     }
                     pane.traced_by = Some((d.pipeline, shot.mode));
+                    // The frame's own time, without a first use's shader compile: what drawing it
+                    // again at another size costs per pixel.
+                    if shot.frame.reshaded_ms.is_none() {
+                        pane.last_ms =
+                            shot.frame.median_frame_ms() + shot.cpu_roots_ms.unwrap_or(0.0);
+                    }
                     let f = shot.frame;
                     let image = egui::ColorImage::from_rgba_unmultiplied(
                         [f.width as usize, f.height as usize],

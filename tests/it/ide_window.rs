@@ -191,25 +191,34 @@ fn the_editor_and_the_panes_follow_the_window() {
     )
     .unwrap();
     let mut h = window(path, [1000.0, 600.0]);
-    // Settled: framed, nothing waiting, and every pane drawn at the size it is shown.
+    // Settled: framed, nothing waiting, and every pane drawn at the size asked for now (on a software
+    // adapter that may stay the preview's, when the full size would take long).
     let settled = |a: &IdeApp| {
         a.idle()
             && a.framed.is_some()
-            && a.panes.iter().all(|p| {
-                p.frame
+            && a.panes.iter().all(|p| p.shown.is_some())
+            && (0..a.panes.len()).all(|i| {
+                a.panes[i]
+                    .frame
                     .as_ref()
-                    .is_some_and(|f| p.shown == Some([f.width, f.height]))
+                    .is_some_and(|f| [f.width, f.height] == a.render_size(i))
             })
     };
     step_until(&mut h, "the first frames", settled);
     let small = h.state().editor.as_ref().unwrap().rect;
     let shown_small = h.state().panes[0].shown.unwrap();
     let f = h.state().panes[0].frame.clone().unwrap();
-    // Drawn at the shape and size of its area: a software adapter draws a preview first, and this model
-    // is cheap enough for the full size once idle.
+    // Drawn at the shape of its area.
     assert!(
         shown_small[1] > shown_small[0],
         "two panes side by side are tall"
+    );
+    let shape = |s: [u32; 2]| f64::from(s[0]) / f64::from(s[1]);
+    assert!(
+        (shape([f.width, f.height]) - shape(shown_small)).abs() < 0.03 * shape(shown_small),
+        "{}x{} in {shown_small:?}",
+        f.width,
+        f.height
     );
     // Framed by its bounds, the ball fills the pane.
     let (hits, across) = coverage(&f);
@@ -232,5 +241,69 @@ fn the_editor_and_the_panes_follow_the_window() {
         "{shown_small:?} -> {shown:?}"
     );
     let f = app.panes[0].frame.as_ref().unwrap();
-    assert!(f.height > shown_small[1], "the frame grew with the window");
+    assert!(
+        (shape([f.width, f.height]) - shape(shown)).abs() < 0.03 * shape(shown),
+        "{}x{} in {shown:?}",
+        f.width,
+        f.height
+    );
+}
+
+/// A full window on the cup after an edit broke it: the error is listed at its line, the panes keep the
+/// last good frames, filling the centre. With `HYPERCAST_SCREENSHOT=PATH` the window is also written there
+/// as a PNG (the README's picture).
+#[test]
+fn a_broken_edit_keeps_the_last_frames_in_a_full_window() {
+    if !has_gpu() {
+        return;
+    }
+    let dir = temp_dir("cup");
+    let path = dir.join("cup.hf");
+    let cup = include_str!("../../examples/cup.hf");
+    std::fs::write(&path, cup).unwrap();
+    let mut h = window(path, [1280.0, 760.0]);
+    let screenshot = std::env::var_os("HYPERCAST_SCREENSHOT");
+    if screenshot.is_some() {
+        // The picture is worth the wait: previews of the window's full size.
+        h.state_mut().preview = 640;
+    }
+    // On a software adapter the cup's full-size frames would take over FULL_SIZE_WAIT, so the panes
+    // may stay at the preview's size: every pane drawn at the size asked for now.
+    let drawn = |a: &IdeApp| {
+        a.idle()
+            && (0..a.panes.len()).all(|i| {
+                a.panes[i]
+                    .frame
+                    .as_ref()
+                    .is_some_and(|f| [f.width, f.height] == a.render_size(i))
+            })
+    };
+    step_until(&mut h, "the cup", drawn);
+    let before: Vec<_> = h
+        .state()
+        .panes
+        .iter()
+        .map(|p| p.frame.as_ref().unwrap().rgba.clone())
+        .collect();
+    // Break line 27 as a slip of the hand would: a missing operand after `&`.
+    let broken = cup.replace("& (x[3] - 3.05) & lip", "& (x[3] - 3.05) & ");
+    h.state_mut().type_text(&broken);
+    step_until(&mut h, "the error", |a| !a.shown.diagnostics.is_empty());
+    h.get_by_label_contains("27:");
+    for _ in 0..5 {
+        h.step();
+    }
+    let app = h.state();
+    for (p, old) in app.panes.iter().zip(&before) {
+        assert_eq!(
+            &p.frame.as_ref().unwrap().rgba,
+            old,
+            "the last good frame stays"
+        );
+        let r = p.rect.unwrap();
+        assert!(r.height() > 400.0, "the pane fills the centre: {r:?}");
+    }
+    if let Some(out) = screenshot {
+        h.render().unwrap().save(out).unwrap();
+    }
 }

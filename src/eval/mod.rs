@@ -222,6 +222,8 @@ struct Code {
     s_dim: u32,
     /// The slots reset to NaN on entry: local arrays and scalars.
     locals: std::ops::Range<usize>,
+    /// The object's scalar variables, in the IR's order.
+    scalars: std::ops::Range<usize>,
     result: Slot,
 }
 
@@ -382,6 +384,7 @@ impl Builder {
             a_dim: o.a_dim,
             s_dim: o.s_dim,
             locals,
+            scalars: scalars as usize..scalars as usize + o.scalars.len(),
             result,
         }
     }
@@ -731,6 +734,12 @@ impl<'t> Evaluator<'t> {
             lanes.run(tape, &mut self.mem, &self.params, p, o);
         }
         self.status = Status::Ok;
+    }
+
+    /// The root object's scalar variables after the last [`Evaluator::eval`], in the order of its IR's
+    /// `scalars` (NaN for one the evaluation did not assign). For the IDE's look at a model's values.
+    pub fn scalars(&self) -> &[f64] {
+        &self.mem[self.tape.codes[self.tape.root].scalars.clone()]
     }
 
     /// The root's `s` array after the last evaluation (HyperFun attributes).

@@ -6,16 +6,18 @@ use super::bounds::{Bounds, Framed};
 use super::compile::{Compiler, LastGood, Waker};
 use super::document::{Document, External, Resolution};
 use super::examples;
+use super::latency::Latency;
+use super::pane::{Pane, Panes};
+use super::probe::{self, Probe};
 use super::renderer::{Done, Renderer};
-use super::session::{ExportChoice, PaneState, Session};
+use super::session::{ExportChoice, PaneState, Prefs, Session};
 use super::view::{Look, View};
 use super::watch::{FileEvent, Seen, Watcher};
 use crate::diag::LineIndex;
-use crate::render::{Frame, Gpu, ModelPipeline};
+use crate::render::Gpu;
 use crate::scene::{self, Aabb, Camera, Material, Mode, Settings};
-use crate::shot::{self, ShotError};
+use crate::shot::ShotError;
 use eframe::egui;
-use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -47,58 +49,6 @@ fn scaled(size: [u32; 2], side: u32) -> [u32; 2] {
     }
     let k = (budget / pixels).sqrt();
     size.map(|n| ((f64::from(n) * k).round() as u32).max(16))
-}
-
-/// One viewport.
-pub struct Pane {
-    pub state: PaneState,
-    pub texture: Option<egui::TextureHandle>,
-    /// The last frame shown, kept while a newer compile fails.
-    pub frame: Option<Frame>,
-    /// The pipeline and mode that drew it, so that a new look is shaded again only on a frame of the
-    /// pipeline and mode now shown.
-    traced_by: Option<(Arc<ModelPipeline>, Mode)>,
-    /// Why this mode is unavailable for the current model.
-    pub unavailable: Option<String>,
-    pub cpu_roots_ms: Option<f64>,
-    /// Where the last frame was drawn in the window, in points.
-    pub rect: Option<egui::Rect>,
-    /// The pane's image area in pixels, as last laid out: what a frame is drawn at when idle.
-    pub shown: Option<[u32; 2]>,
-    /// The frame asked for is the full-size one, after the preview was on screen.
-    full: bool,
-    /// How long the last traced frame took to draw, in ms, to tell whether full size is worth a wait.
-    last_ms: f64,
-    /// The newest render request for this pane, and the one whose frame is shown.
-    asked: u64,
-    drawn: u64,
-}
-
-impl Pane {
-    fn new(state: PaneState) -> Pane {
-        Pane {
-            state,
-            texture: None,
-            frame: None,
-            traced_by: None,
-            unavailable: None,
-            cpu_roots_ms: None,
-            rect: None,
-            shown: None,
-            full: false,
-            last_ms: 0.0,
-            asked: 0,
-            drawn: 0,
-        }
-    }
-}
-
-impl std::fmt::Debug for Pane {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Pane")
-            .field("state", &self.state)
-            .finish_non_exhaustive()
-    }
 }
 
 /// What a panel asks the app to do.
@@ -164,6 +114,9 @@ pub enum Command {
     /// Put the cursor at the start of this line (from 1).
     GoToLine(u32),
     ShowHelp(Option<Help>),
+    /// A click on pane `.0` at (`.1`, `.2`), fractions of its image from the top left: the model's values
+    /// at the surface point there, for the editor's hover on a variable.
+    Probe(usize, f32, f32),
 }
 
 /// The help windows.
@@ -224,45 +177,25 @@ impl EditorLayout {
     }
 }
 
-/// One hot swap on its way to the screen, with the times of its stages, so that the log says where the
-/// latency goes.
-#[derive(Clone, Copy, Debug)]
-struct Swap {
-    /// The change: the first file-system event of a write, or the keystroke before the typing pause.
-    change: Instant,
-    /// When the UI queued the text for the compile thread.
-    submitted: Instant,
-    compile_ms: f64,
-    /// The first render request that draws the new program.
-    first: Option<u64>,
-    /// Whether the UI already waited for that request's frame.
-    waited: bool,
-    /// When that frame came back, how long it took to draw, and its pane.
-    drawn: Option<(Instant, f64, usize)>,
+/// The workspace part of the IDE's state: the document and the file behind it.
+pub struct Workspace {
+    pub doc: Document,
+    /// The name shown in titles and messages.
+    pub name: String,
+    /// Live reload of the file; `None` for an example or where the file can't be watched.
+    pub(super) watcher: Option<Watcher>,
+    /// An open that waits for an answer about unsaved edits.
+    pub pending: Option<Pending>,
+    /// The path typed into the File menu's open field.
+    pub open_path: String,
 }
 
-impl Swap {
-    /// The whole latency in ms, from the change until the first frame (`drawn`, its draw time and pane)
-    /// was `shown`, and its stages in words.
-    fn report(
-        &self,
-        (drawn, draw_ms, pane): (Instant, f64, usize),
-        shown: Instant,
-    ) -> (f64, String) {
-        let ms = |a: Instant, b: Instant| b.saturating_duration_since(a).as_secs_f64() * 1e3;
-        let total = ms(self.change, shown);
-        let notice = ms(self.change, self.submitted);
-        let painted = ms(drawn, shown);
-        let queued = total - notice - self.compile_ms - draw_ms - painted;
-        (
-            total,
-            format!(
-                "noticing {notice:.1} ms, compiling {:.1} ms, drawing pane {} {draw_ms:.1} ms, painting \
-                 {painted:.1} ms, between the threads {queued:.1} ms",
-                self.compile_ms,
-                pane + 1
-            ),
-        )
+impl std::fmt::Debug for Workspace {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Workspace")
+            .field("name", &self.name)
+            .field("path", &self.doc.path)
+            .finish_non_exhaustive()
     }
 }
 
@@ -275,40 +208,24 @@ pub enum Pending {
 
 /// The IDE's runtime state.
 pub struct IdeApp {
-    pub doc: Document,
-    /// The name shown in titles and messages.
-    pub name: String,
-    watcher: Option<Watcher>,
+    /// The model being edited, its file and what waits to be opened.
+    pub work: Workspace,
     compiler: Compiler,
     wake: Option<Waker>,
     pub shown: LastGood,
-    gpu: Option<Arc<Gpu>>,
+    pub(super) gpu: Option<Arc<Gpu>>,
     pub gpu_error: Option<String>,
-    pub panes: Vec<Pane>,
-    /// The pane that exports and keyboard commands act on.
-    pub focused: usize,
-    /// The camera of the linked panes.
-    pub view: View,
-    pub look: Look,
-    /// The side of preview renders in pixels.
-    pub preview: u32,
+    pub panes: Panes,
+    /// What is kept across runs, as it is saved.
+    pub prefs: Prefs,
     /// When the buffer last changed by typing, if not yet compiled.
     pub(super) typed: Option<Instant>,
-    /// Panes waiting for a render request, in order.
-    queue: VecDeque<usize>,
-    /// The pane renders, off the UI thread; `None` without a GPU.
-    renderer: Option<Renderer>,
-    /// Render results up to this id are dropped (their pane index no longer means the same pane).
-    stale_up_to: u64,
-    /// The hot swap on its way to the screen, for its latency.
-    swap: Option<Swap>,
-    pub swap_latency_ms: Option<f64>,
+    /// The hot swaps' latency.
+    pub latency: Latency,
     /// Until when the user counts as interacting (dragging, zooming): panes render at reduced size.
     interacting_until: Option<Instant>,
     pub status: String,
     pub show_diff: bool,
-    /// Recompile only on save, not after a pause in typing.
-    pub on_save_only: bool,
     /// The model's a[] values, kept across reloads.
     pub params: Vec<f64>,
     bounds: Bounds,
@@ -327,26 +244,21 @@ pub struct IdeApp {
     pub library_filter: String,
     /// The editor's layout on the last frame.
     pub editor: Option<EditorLayout>,
-    pub pending: Option<Pending>,
-    pub export: ExportChoice,
+    /// The model's values at the point last clicked in a pane.
+    pub probe: Option<Probe>,
     pub show_export: bool,
-    pub show_settings: bool,
-    /// The path typed into the File menu's open field.
-    pub open_path: String,
-    pub recent: Vec<PathBuf>,
     /// Where the session is saved; `None` keeps nothing (tests).
     session_path: Option<PathBuf>,
     session_saved: Option<Session>,
     session_checked: Instant,
-    /// The window's inner size and the editor's width, as last drawn.
-    pub(super) window: Option<[f32; 2]>,
-    pub(super) editor_width: Option<f32>,
+    /// Whether the adapter is a software rasteriser.
+    software: bool,
 }
 
 impl std::fmt::Debug for IdeApp {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("IdeApp")
-            .field("name", &self.name)
+            .field("name", &self.work.name)
             .finish_non_exhaustive()
     }
 }
@@ -416,30 +328,25 @@ impl IdeApp {
         let bounds = Bounds::spawn(wake.clone()).expect("the bounds thread starts");
         let (example_name, example_text) = examples::default_example();
         let mut app = IdeApp {
-            doc: Document::scratch(example_text),
-            name: format!("{example_name} (example)"),
-            watcher: None,
+            work: Workspace {
+                doc: Document::scratch(example_text),
+                name: format!("{example_name} (example)"),
+                watcher: None,
+                pending: None,
+                open_path: String::new(),
+            },
             compiler,
             wake,
             shown: LastGood::default(),
             gpu,
             gpu_error,
-            panes: session.panes.iter().cloned().map(Pane::new).collect(),
-            focused: 0,
-            view: session.view,
-            look: session.look.clone(),
-            // A software rasteriser shares the CPU with the UI: small previews keep it responsive.
-            preview: session.preview.unwrap_or(if software { 256 } else { 512 }),
+            panes: Panes::new(&session.panes, renderer),
+            prefs: session.prefs.clone(),
             typed: None,
-            queue: VecDeque::new(),
-            renderer,
-            stale_up_to: 0,
-            swap: None,
-            swap_latency_ms: None,
+            latency: Latency::default(),
             interacting_until: None,
             status: session_message.unwrap_or_default(),
             show_diff: false,
-            on_save_only: session.on_save_only,
             params: Vec::new(),
             bounds,
             framed: None,
@@ -450,17 +357,12 @@ impl IdeApp {
             help: None,
             library_filter: String::new(),
             editor: None,
-            pending: None,
-            export: session.export,
+            probe: None,
             show_export: false,
-            show_settings: session.settings_open,
-            open_path: String::new(),
-            recent: session.recent.clone(),
             session_path,
             session_saved: Some(session.clone()),
             session_checked: Instant::now(),
-            window: session.window,
-            editor_width: session.editor_width,
+            software,
         };
         let reopen = path.is_none();
         match path.or_else(|| session.last_file.clone().filter(|p| p.is_file())) {
@@ -468,23 +370,27 @@ impl IdeApp {
                 let keep_view = reopen || session.last_file.as_deref() == Some(p.as_path());
                 app.load_file(&p, keep_view);
             }
-            None => app.load_text(app.doc.clone(), app.name.clone(), false),
+            None => app.load_text(app.work.doc.clone(), app.work.name.clone(), false),
         }
         app
     }
 
     /// Nothing waits to be compiled or drawn.
     pub fn idle(&self) -> bool {
-        self.queue.is_empty()
-            && self.typed.is_none()
-            && self.panes.iter().all(|p| p.drawn == p.asked)
+        self.panes.settled() && self.typed.is_none()
     }
 
     /// Whether the adapter is a software rasteriser (llvmpipe, lavapipe).
     pub fn software(&self) -> bool {
-        self.gpu
-            .as_ref()
-            .is_some_and(|g| g.info.device_type == wgpu::DeviceType::Cpu)
+        self.software
+    }
+
+    /// The side of the preview's pixel count: the session's, else one for the adapter (a software
+    /// rasteriser shares the CPU with the UI: small previews keep it responsive).
+    pub fn preview(&self) -> u32 {
+        self.prefs
+            .preview
+            .unwrap_or(if self.software { 256 } else { 512 })
     }
 
     /// Opens a file in place of the current document (the caller has dealt with unsaved edits).
@@ -510,7 +416,7 @@ impl IdeApp {
     }
 
     fn load_text(&mut self, doc: Document, name: String, keep_view: bool) {
-        self.watcher = doc.path.as_ref().and_then(|p| {
+        self.work.watcher = doc.path.as_ref().and_then(|p| {
             match Watcher::with_waker(p, Some(doc.text().to_string()), self.wake.clone()) {
                 Ok(w) => Some(w),
                 Err(e) => {
@@ -519,23 +425,23 @@ impl IdeApp {
                 }
             }
         });
-        self.doc = doc;
-        self.name = name;
+        self.work.doc = doc;
+        self.work.name = name;
         self.shown = LastGood::default();
         self.params.clear();
         self.typed = None;
-        self.queue.clear();
-        for p in &mut self.panes {
+        self.panes.queue.clear();
+        for p in self.panes.iter_mut() {
             p.frame = None;
             p.texture = None;
             p.unavailable = None;
         }
         if !keep_view {
-            self.view = self.model_view();
-            for p in &mut self.panes {
-                p.state.view = self.view;
+            self.prefs.view = self.model_view();
+            for p in self.panes.iter_mut() {
+                p.state.view = self.prefs.view;
             }
-            self.look.tracing.bbox = None;
+            self.prefs.look.tracing.bbox = None;
             self.framed = None;
             self.frame_pending = true;
         }
@@ -543,7 +449,7 @@ impl IdeApp {
     }
 
     fn remember(&mut self, path: &Path) {
-        super::session::remember(&mut self.recent, path);
+        super::session::remember(&mut self.prefs.recent, path);
     }
 
     /// Queues the buffer for compiling; returns the job's generation.
@@ -557,17 +463,19 @@ impl IdeApp {
                 let [w, h] = scaled(self.full_size(0), self.reduced_side());
                 self.pane_settings(0, w, h)
             });
-        self.compiler.submit(self.doc.text(), None, since, warm)
+        self.compiler
+            .submit(self.work.doc.text(), None, since, warm)
     }
 
     /// The box of the current model (the settings' override, its `-- @bbox`, the bounds it was framed
     /// by, else [-10,10]³) and the distance that frames it.
     pub fn frame(&self) -> (Aabb, f64) {
-        let d = scene::directives(self.doc.text()).unwrap_or_default();
+        let d = scene::directives(self.work.doc.text()).unwrap_or_default();
         let framed = self
             .framed
-            .filter(|_| self.look.tracing.bbox.is_none() && d.bbox.is_none());
+            .filter(|_| self.prefs.look.tracing.bbox.is_none() && d.bbox.is_none());
         let bbox = self
+            .prefs
             .look
             .tracing
             .bbox
@@ -575,7 +483,7 @@ impl IdeApp {
             .or(framed.map(|f| f.bbox))
             .unwrap_or_default();
         let dist = match (d.orbit, framed) {
-            (Some((_, _, dist)), _) if self.look.tracing.bbox.is_none() => dist,
+            (Some((_, _, dist)), _) if self.prefs.look.tracing.bbox.is_none() => dist,
             (_, Some(f)) => f.distance,
             _ => {
                 let base = Camera::framing(&bbox);
@@ -591,8 +499,8 @@ impl IdeApp {
         if !self.frame_pending {
             return;
         }
-        let explicit = self.look.tracing.bbox.is_some()
-            || scene::directives(self.doc.text()).is_ok_and(|d| d.bbox.is_some());
+        let explicit = self.prefs.look.tracing.bbox.is_some()
+            || scene::directives(self.work.doc.text()).is_ok_and(|d| d.bbox.is_some());
         let Some(program) = self.shown.good.as_ref().and_then(|g| g.program.clone()) else {
             return;
         };
@@ -612,7 +520,7 @@ impl IdeApp {
     /// The view the model asks for with its `-- @camera` directive.
     fn model_view(&self) -> View {
         View::of_model(
-            scene::directives(self.doc.text())
+            scene::directives(self.work.doc.text())
                 .ok()
                 .and_then(|d| d.orbit),
         )
@@ -622,7 +530,7 @@ impl IdeApp {
     pub fn pane_view(&self, pane: usize) -> View {
         match self.panes.get(pane) {
             Some(p) if !p.state.linked => p.state.view,
-            _ => self.view,
+            _ => self.prefs.view,
         }
     }
 
@@ -634,7 +542,8 @@ impl IdeApp {
         let tall = (f64::from(height) / f64::from(width.max(1))).max(1.0);
         let camera = self.pane_view(pane).camera(&bbox, dist * tall);
         let material = self.panes.get(pane).and_then(|p| p.state.material.as_ref());
-        self.look
+        self.prefs
+            .look
             .settings(width, height, bbox, camera, material, &self.params)
     }
 
@@ -655,7 +564,7 @@ impl IdeApp {
         } else if self.panes.get(pane).is_some_and(|p| p.full) {
             full
         } else {
-            scaled(full, self.preview)
+            scaled(full, self.preview())
         }
     }
 
@@ -664,16 +573,16 @@ impl IdeApp {
         self.panes
             .get(pane)
             .and_then(|p| p.shown)
-            .unwrap_or([self.preview; 2])
+            .unwrap_or([self.preview(); 2])
             .map(|n| n.clamp(16, MAX_SIDE))
     }
 
     /// The side of the reduced size's pixel count: half on a software adapter, where pixels cost CPU time.
     fn reduced_side(&self) -> u32 {
         if self.software() {
-            (self.preview / 2).max(64)
+            (self.preview() / 2).max(64)
         } else {
-            self.preview
+            self.preview()
         }
     }
 
@@ -717,8 +626,8 @@ impl IdeApp {
         if let Some(p) = self.panes.get_mut(pane) {
             p.full = false;
         }
-        if !self.queue.contains(&pane) {
-            self.queue.push_back(pane);
+        if !self.panes.queue.contains(&pane) {
+            self.panes.queue.push_back(pane);
         }
     }
 
@@ -741,18 +650,15 @@ impl IdeApp {
     pub fn tick(&mut self, ctx: &egui::Context) {
         // The frame that showed the first new pane has been painted by the time the next tick runs, so
         // the latency counts the UI's paint too.
-        if let Some((swap, drawn)) = self.swap.and_then(|s| s.drawn.map(|d| (s, d))) {
-            self.swap = None;
-            let (ms, stages) = swap.report(drawn, Instant::now());
-            self.swap_latency_ms = Some(ms);
+        if let Some((ms, stages)) = self.latency.report(Instant::now()) {
             eprintln!(
                 "hypercast: hot swap of {} took {ms:.1} ms from the change to the first new frame on \
                  screen ({stages})",
-                self.name
+                self.work.name
             );
         }
         let mut events = Vec::new();
-        if let Some(w) = &self.watcher {
+        if let Some(w) = &self.work.watcher {
             while let Ok(e) = w.events.try_recv() {
                 events.push(e);
             }
@@ -761,7 +667,7 @@ impl IdeApp {
         let mut reload = None;
         for Seen { event, at } in events {
             match event {
-                FileEvent::Changed(text) => match self.doc.external(&text) {
+                FileEvent::Changed(text) => match self.work.doc.external(&text) {
                     External::Reloaded => {
                         self.status = "reloaded from disk".into();
                         reload = Some(self.submit(at));
@@ -778,7 +684,7 @@ impl IdeApp {
                 FileEvent::Unreadable(e) => self.status = format!("can't read the file: {e}"),
             }
         }
-        if let Some(t) = self.typed.filter(|_| !self.on_save_only) {
+        if let Some(t) = self.typed.filter(|_| !self.prefs.on_save_only) {
             if t.elapsed() >= TYPING_PAUSE {
                 self.typed = None;
                 self.submit(t);
@@ -808,14 +714,7 @@ impl IdeApp {
                     .is_some_and(|g| g.provisional && g.generation == o.generation);
             if self.shown.accept(o) {
                 if !follow_up {
-                    self.swap = Some(Swap {
-                        change: since,
-                        submitted,
-                        compile_ms,
-                        first: None,
-                        waited: false,
-                        drawn: None,
-                    });
+                    self.latency.start(since, submitted, compile_ms);
                 }
                 let a_dim = self
                     .shown
@@ -862,7 +761,7 @@ impl IdeApp {
         for i in 0..self.panes.len() {
             let (size, full) = (self.render_size(i), self.full_size(i));
             let p = &self.panes[i];
-            if p.asked != p.drawn || self.queue.contains(&i) {
+            if p.asked != p.drawn || self.panes.queue.contains(&i) {
                 continue;
             }
             let Some(d) = p.frame.as_ref().map(|f| [f.width, f.height]) else {
@@ -889,7 +788,7 @@ impl IdeApp {
             return;
         };
         let (pipeline, program) = (pipeline.clone(), program.clone());
-        while let Some(i) = self.queue.pop_front() {
+        while let Some(i) = self.panes.queue.pop_front() {
             if i >= self.panes.len() {
                 continue;
             }
@@ -924,58 +823,43 @@ impl IdeApp {
                         && pane.unavailable.is_none()
                 })
                 .cloned();
-            let Some(renderer) = &mut self.renderer else {
+            let Some(renderer) = &mut self.panes.renderer else {
                 return;
             };
             let id = renderer.request(i, mode, s, program.clone(), pipeline.clone(), reshade);
             self.panes[i].asked = id;
-            if let Some(swap) = &mut self.swap {
-                swap.first.get_or_insert(id);
-            }
+            self.latency.asked(id);
             break;
         }
     }
 
     /// Shows the frames the render thread finished.
     fn take_frames(&mut self, ctx: &egui::Context) {
-        let Some(renderer) = &self.renderer else {
+        let Some(renderer) = &self.panes.renderer else {
             return;
         };
         // The first frame of a hot swap is waited for, up to a bound: painting the old frame meanwhile
         // would only compete with the render for the CPU (on a software adapter) and delay the new one.
-        let first = match &self.swap {
-            Some(s) if !s.waited => s.first,
-            _ => None,
-        };
-        let done: Vec<Done> = match first {
-            Some(first) => {
-                // Once per swap: a render slower than the bound is shown when it is done, and the UI
-                // keeps painting meanwhile.
-                if let Some(s) = &mut self.swap {
-                    s.waited = true;
-                }
-                take_until(&renderer.done, HOT_SWAP_WAIT, |d| d.id >= first)
-            }
+        let done: Vec<Done> = match self.latency.wait_for() {
+            Some(first) => take_until(&renderer.done, HOT_SWAP_WAIT, |d| d.id >= first),
             None => renderer.done.try_iter().collect(),
         };
         let mut small = Vec::new();
+        let stale_up_to = self.panes.stale_up_to;
         for d in done {
             let size = self.render_size(d.pane);
             let Some(pane) = self.panes.get_mut(d.pane) else {
                 continue;
             };
             // A frame older than the one on screen (the pane was asked again meanwhile) is dropped.
-            if d.id <= pane.drawn || d.id > pane.asked || d.id <= self.stale_up_to {
+            if d.id <= pane.drawn || d.id > pane.asked || d.id <= stale_up_to {
                 continue;
             }
             pane.drawn = d.id;
             // The next waiting pane goes out on the next tick, after this frame is painted.
             ctx.request_repaint();
-            if let Some(swap) = &mut self.swap {
-                if swap.drawn.is_none() && swap.first.is_some_and(|first| d.id >= first) {
-                    swap.drawn = Some((Instant::now(), d.ms, d.pane));
-                    ctx.request_repaint();
-                }
+            if self.latency.drawn(d.id, d.ms, d.pane) {
+                ctx.request_repaint();
             }
             match d.result {
                 Ok(shot) => {
@@ -1012,7 +896,7 @@ impl IdeApp {
                     pane.frame = Some(f);
                 }
                 Err(ShotError::Unavailable { span, reason, .. }) => {
-                    let text = self.doc.text();
+                    let text = self.work.doc.text();
                     let lc = LineIndex::new(text).line_col(text, span.start);
                     pane.unavailable = Some(format!("{reason} (at {lc})"));
                 }
@@ -1030,8 +914,8 @@ impl IdeApp {
 
     /// Replaces the buffer as if the user typed it.
     pub fn type_text(&mut self, text: &str) {
-        if text != self.doc.text() {
-            self.doc.edit(text);
+        if text != self.work.doc.text() {
+            self.work.doc.edit(text);
             self.typed = Some(Instant::now());
         }
     }
@@ -1041,20 +925,13 @@ impl IdeApp {
         Session {
             // Absolute, so that the next run finds it from any folder.
             last_file: self
+                .work
                 .doc
                 .path
                 .as_ref()
                 .map(|p| std::path::absolute(p).unwrap_or_else(|_| p.clone())),
-            recent: self.recent.clone(),
-            window: self.window,
-            editor_width: self.editor_width,
-            settings_open: self.show_settings,
-            view: self.view,
-            look: self.look.clone(),
             panes: self.panes.iter().map(|p| p.state.clone()).collect(),
-            on_save_only: self.on_save_only,
-            preview: Some(self.preview),
-            export: self.export,
+            prefs: self.prefs.clone(),
         }
     }
 
@@ -1078,11 +955,11 @@ impl IdeApp {
     }
 
     fn open(&mut self, target: Pending) {
-        if self.doc.dirty() {
-            self.pending = Some(target);
+        if self.work.doc.dirty() {
+            self.work.pending = Some(target);
             return;
         }
-        self.pending = None;
+        self.work.pending = None;
         match target {
             Pending::File(p) => self.load_file(&p, false),
             Pending::Example(i) => {
@@ -1094,20 +971,20 @@ impl IdeApp {
     }
 
     fn save(&mut self) -> bool {
-        if self.doc.path.is_none() {
+        if self.work.doc.path.is_none() {
             self.apply(Command::SaveAsDialog);
             return false;
         }
-        if let Some(w) = &self.watcher {
-            w.expect(self.doc.text());
+        if let Some(w) = &self.work.watcher {
+            w.expect(self.work.doc.text());
         }
-        let ok = match self.doc.save() {
+        let ok = match self.work.doc.save() {
             Ok(()) => {
-                self.status = format!("saved {}", self.name);
+                self.status = format!("saved {}", self.work.name);
                 true
             }
             Err(e) => {
-                self.status = format!("can't save `{}`: {e}", self.name);
+                self.status = format!("can't save `{}`: {e}", self.work.name);
                 false
             }
         };
@@ -1123,27 +1000,27 @@ impl IdeApp {
                 self.save();
             }
             Command::SaveAsDialog => {
-                let d = file_dialog("HyperFun", "hf", self.doc.path.as_deref(), true);
+                let d = file_dialog("HyperFun", "hf", self.work.doc.path.as_deref(), true);
                 if let Some(p) = d.save_file() {
                     self.apply(Command::SaveAs(p));
                 }
             }
-            Command::SaveAs(p) => match self.doc.save_as(&p) {
+            Command::SaveAs(p) => match self.work.doc.save_as(&p) {
                 Ok(()) => {
-                    self.name = p.display().to_string();
-                    self.watcher = Watcher::with_waker(
+                    self.work.name = p.display().to_string();
+                    self.work.watcher = Watcher::with_waker(
                         &p,
-                        Some(self.doc.text().to_string()),
+                        Some(self.work.doc.text().to_string()),
                         self.wake.clone(),
                     )
                     .ok();
                     self.remember(&p);
-                    self.status = format!("saved {}", self.name);
+                    self.status = format!("saved {}", self.work.name);
                 }
                 Err(e) => self.status = format!("can't save `{}`: {e}", p.display()),
             },
             Command::OpenDialog => {
-                let d = file_dialog("HyperFun", "hf", self.doc.path.as_deref(), false);
+                let d = file_dialog("HyperFun", "hf", self.work.doc.path.as_deref(), false);
                 match d.pick_file() {
                     Some(p) => self.apply(Command::Open(p)),
                     None => {
@@ -1156,26 +1033,26 @@ impl IdeApp {
             Command::Open(p) => self.open(Pending::File(p)),
             Command::OpenExample(i) => self.open(Pending::Example(i)),
             Command::Discard => {
-                if let Some(p) = self.pending.take() {
-                    let text = self.doc.text().to_string();
-                    self.doc.saved(&text);
+                if let Some(p) = self.work.pending.take() {
+                    let text = self.work.doc.text().to_string();
+                    self.work.doc.saved(&text);
                     self.open(p);
                 }
             }
             Command::SaveThenOpen => {
-                if let Some(p) = self.pending.take() {
-                    if self.doc.path.is_some() && self.save() {
+                if let Some(p) = self.work.pending.take() {
+                    if self.work.doc.path.is_some() && self.save() {
                         self.open(p);
                     }
                 }
             }
-            Command::CancelOpen => self.pending = None,
+            Command::CancelOpen => self.work.pending = None,
             Command::Reload => {
-                if let Some(p) = self.doc.path.clone() {
+                if let Some(p) = self.work.doc.path.clone() {
                     match std::fs::read_to_string(&p) {
                         Ok(t) => {
-                            self.doc.edit(&t);
-                            self.doc.saved(&t);
+                            self.work.doc.edit(&t);
+                            self.work.doc.saved(&t);
                             self.typed = None;
                             self.submit(Instant::now());
                         }
@@ -1188,7 +1065,7 @@ impl IdeApp {
                 self.status = self.export_to(&path).unwrap_or_else(|e| e);
             }
             Command::ExportDialog(open) => self.show_export = open,
-            Command::SetExport(e) => self.export = e,
+            Command::SetExport(e) => self.prefs.export = e,
             Command::ExportPick => {
                 let path = self.default_export_path();
                 let d = file_dialog("PNG", "png", Some(&path), true);
@@ -1201,7 +1078,7 @@ impl IdeApp {
                 self.show_export = false;
             }
             Command::Resolve(r) => {
-                self.doc.resolve(r);
+                self.work.doc.resolve(r);
                 self.show_diff = false;
                 self.submit(Instant::now());
             }
@@ -1218,20 +1095,20 @@ impl IdeApp {
                 self.view_changed(i);
             }
             Command::Fit => {
-                let i = self.focused;
+                let i = self.panes.focused;
                 self.view_mut(i).fit();
                 self.frame_pending = true;
                 self.frame_by_bounds();
                 self.view_changed(i);
             }
             Command::ResetView => {
-                let i = self.focused;
+                let i = self.panes.focused;
                 *self.view_mut(i) = self.model_view();
                 self.view_changed(i);
             }
             Command::SetLook(l) => {
-                if *l != self.look {
-                    self.look = *l;
+                if *l != self.prefs.look {
+                    self.prefs.look = *l;
                     self.redraw_all();
                 }
             }
@@ -1243,7 +1120,7 @@ impl IdeApp {
                 }
             }
             Command::SetLinked(i, linked) => {
-                let shared = self.view;
+                let shared = self.prefs.view;
                 if let Some(p) = self.panes.get_mut(i) {
                     if !linked && p.state.linked {
                         // Unlinking starts from where the shared camera is.
@@ -1268,7 +1145,7 @@ impl IdeApp {
                         .unwrap_or(Mode::General);
                     self.panes.push(Pane::new(PaneState {
                         mode,
-                        view: self.view,
+                        view: self.prefs.view,
                         ..PaneState::default()
                     }));
                     self.redraw(self.panes.len() - 1);
@@ -1277,19 +1154,10 @@ impl IdeApp {
             Command::RemovePane(i) => {
                 if self.panes.len() > 1 && i < self.panes.len() {
                     self.panes.remove(i);
-                    self.focused = self.focused.min(self.panes.len() - 1);
-                    // Renders in flight were asked for by pane index, which has just shifted.
-                    if let Some(r) = &self.renderer {
-                        self.stale_up_to = r.last_id();
-                    }
-                    for p in &mut self.panes {
-                        p.drawn = self.stale_up_to;
-                    }
-                    self.queue.clear();
                     self.redraw_all();
                 }
             }
-            Command::Focus(i) => self.focused = i.min(self.panes.len().saturating_sub(1)),
+            Command::Focus(i) => self.panes.focused = i.min(self.panes.len().saturating_sub(1)),
             Command::SetParam(i, v) => {
                 if let Some(p) = self.params.get_mut(i) {
                     if *p != v {
@@ -1300,11 +1168,11 @@ impl IdeApp {
                 }
             }
             Command::SetPreview(n) => {
-                self.preview = n.clamp(64, 2048);
+                self.prefs.preview = Some(n.clamp(64, 2048));
                 self.redraw_all();
             }
-            Command::SetOnSaveOnly(b) => self.on_save_only = b,
-            Command::ShowSettings(b) => self.show_settings = b,
+            Command::SetOnSaveOnly(b) => self.prefs.on_save_only = b,
+            Command::ShowSettings(b) => self.prefs.settings_open = b,
             Command::Jump(offset) => self.jump = Some((offset, offset)),
             Command::Select(a, b) => self.jump = Some((a, b)),
             Command::OpenFind(replace) => {
@@ -1313,7 +1181,7 @@ impl IdeApp {
                 f.focus = true;
                 // The selection, if it is on one line, is what is looked for.
                 if let Some((a, b)) = self.editor.as_ref().and_then(|e| e.cursor) {
-                    let picked = &self.doc.text()[a.min(b)..a.max(b)];
+                    let picked = &self.work.doc.text()[a.min(b)..a.max(b)];
                     if !picked.is_empty() && !picked.contains('\n') {
                         f.query = picked.to_string();
                     }
@@ -1327,7 +1195,7 @@ impl IdeApp {
                 };
                 if let Some((a, b)) = self.editor.as_ref().and_then(|e| e.cursor) {
                     let (a, b) = (a.min(b), a.max(b));
-                    let text = self.doc.text();
+                    let text = self.work.doc.text();
                     if text[a..b].eq_ignore_ascii_case(&f.query) {
                         let new = format!("{}{}{}", &text[..a], f.with, &text[b..]);
                         self.type_text(&new);
@@ -1344,7 +1212,7 @@ impl IdeApp {
                 let Some(f) = self.find.clone().filter(|f| !f.query.is_empty()) else {
                     return;
                 };
-                let (new, n) = replace_all(self.doc.text(), &f.query, &f.with);
+                let (new, n) = replace_all(self.work.doc.text(), &f.query, &f.with);
                 if n > 0 {
                     self.type_text(&new);
                 }
@@ -1354,7 +1222,7 @@ impl IdeApp {
             Command::CloseGoTo => self.goto = None,
             Command::GoToLine(n) => {
                 self.goto = None;
-                let text = self.doc.text();
+                let text = self.work.doc.text();
                 let lines = text.split('\n').count() as u32;
                 let line = n.clamp(1, lines);
                 let offset: usize = text
@@ -1368,6 +1236,23 @@ impl IdeApp {
                 }
             }
             Command::ShowHelp(h) => self.help = h,
+            Command::Probe(i, u, v) => {
+                let hit = self
+                    .panes
+                    .get(i)
+                    .and_then(|p| p.frame.as_ref())
+                    .and_then(|f| probe::hit_point(f, u, v));
+                let program = self.shown.good.as_ref().and_then(|g| g.program.clone());
+                // A click off the model keeps the last point.
+                if let (Some(point), Some(program)) = (hit, program) {
+                    let p = Probe::at(&program, &self.params, point);
+                    self.status = format!(
+                        "clicked ({:.3}, {:.3}, {:.3}), where F = {:.3e}: hover a variable for its value",
+                        point.x, point.y, point.z, p.f
+                    );
+                    self.probe = Some(p);
+                }
+            }
         }
     }
 
@@ -1377,7 +1262,7 @@ impl IdeApp {
             return;
         };
         let cursor = self.editor.as_ref().and_then(|e| e.cursor);
-        let text = self.doc.text();
+        let text = self.work.doc.text();
         let matches = find_all(text, &f.query);
         let Some(&first) = matches.first() else {
             self.status = format!("no match for `{}`", f.query);
@@ -1406,77 +1291,8 @@ impl IdeApp {
     fn view_mut(&mut self, pane: usize) -> &mut View {
         match self.panes.get_mut(pane) {
             Some(p) if !p.state.linked => &mut p.state.view,
-            _ => &mut self.view,
+            _ => &mut self.prefs.view,
         }
-    }
-
-    /// `model.png` beside the model, or in the current folder for an example.
-    pub fn default_export_path(&self) -> PathBuf {
-        match &self.doc.path {
-            Some(p) => p.with_extension("png"),
-            None => PathBuf::from(
-                self.name
-                    .split_whitespace()
-                    .next()
-                    .unwrap_or("hypercast")
-                    .replace(".hf", ".png"),
-            ),
-        }
-    }
-
-    /// Renders the focused pane, or every available pane side by side, at the export choice's size, and
-    /// writes a PNG with the model, modes and settings in tEXt chunks. Returns a message for the status
-    /// bar.
-    pub fn export_to(&self, path: &Path) -> Result<String, String> {
-        let (Some(gpu), Some(good)) = (&self.gpu, &self.shown.good) else {
-            return Err("nothing to export yet".into());
-        };
-        let (Some(Ok(pipeline)), Some(program)) = (&good.pipeline, &good.program) else {
-            return Err("nothing to export yet".into());
-        };
-        let (w, h) = (self.export.width, self.export.height);
-        let which: Vec<usize> = if self.export.all_panes {
-            (0..self.panes.len()).collect()
-        } else {
-            vec![self.focused.min(self.panes.len() - 1)]
-        };
-        let mut frames = Vec::new();
-        let mut info = Vec::new();
-        let mut skipped = Vec::new();
-        for i in which {
-            let s = self.pane_settings(i, w, h);
-            let mode = self.panes[i].state.mode;
-            match shot::render_mode(gpu, pipeline, program, &s, mode, 1) {
-                Ok(p) => {
-                    frames.push(p.frame);
-                    info.push((mode, s));
-                }
-                Err(ShotError::Unavailable { .. }) if self.export.all_panes => {
-                    skipped.push(mode.name())
-                }
-                Err(e) => return Err(format!("export failed: {e}")),
-            }
-        }
-        if frames.is_empty() {
-            return Err("no pane can be exported for this model".into());
-        }
-        let refs: Vec<&Frame> = frames.iter().collect();
-        let (iw, ih, rgba) = shot::side_by_side(&refs);
-        let source = self
-            .doc
-            .path
-            .as_ref()
-            .map_or(self.name.clone(), |p| p.display().to_string());
-        let panes: Vec<(Mode, &Settings)> = info.iter().map(|(m, s)| (*m, s)).collect();
-        let png = shot::encode_png(iw, ih, &rgba, &shot::metadata(&source, &panes))
-            .map_err(|e| format!("can't encode the PNG: {e}"))?;
-        std::fs::write(path, png).map_err(|e| format!("can't write `{}`: {e}", path.display()))?;
-        let skipped = if skipped.is_empty() {
-            String::new()
-        } else {
-            format!(" (left out, unavailable: {})", skipped.join(", "))
-        };
-        Ok(format!("exported {iw}x{ih} to {}{skipped}", path.display()))
     }
 }
 

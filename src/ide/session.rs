@@ -55,35 +55,59 @@ impl Default for ExportChoice {
     }
 }
 
+/// The IDE's settings that outlive a run: the app holds them as they are saved, so nothing is copied
+/// between the two.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
-pub struct Session {
-    pub last_file: Option<PathBuf>,
+pub struct Prefs {
     /// Most recent first.
     pub recent: Vec<PathBuf>,
     /// The window's inner size in points.
     pub window: Option<[f32; 2]>,
     pub editor_width: Option<f32>,
     pub settings_open: bool,
+    /// The camera of the linked panes.
     pub view: View,
     pub look: Look,
-    pub panes: Vec<PaneState>,
+    /// Recompile only on save, not after a pause in typing.
     pub on_save_only: bool,
-    /// The side of the preview renders in pixels; `None` picks one for the adapter.
+    /// The side of the preview's pixel count (a pane's preview has at most its square); `None` picks one
+    /// for the adapter.
     pub preview: Option<u32>,
     pub export: ExportChoice,
 }
 
-impl Default for Session {
+impl Default for Prefs {
     fn default() -> Self {
-        Session {
-            last_file: None,
+        Prefs {
             recent: Vec::new(),
             window: None,
             editor_width: None,
             settings_open: true,
             view: View::default(),
             look: Look::default(),
+            on_save_only: false,
+            preview: None,
+            export: ExportChoice::default(),
+        }
+    }
+}
+
+/// What is saved: the preferences, the last file and the panes. Saved as one flat object, as before the
+/// preferences were a part of their own, so older sessions load.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Session {
+    pub last_file: Option<PathBuf>,
+    pub panes: Vec<PaneState>,
+    #[serde(flatten)]
+    pub prefs: Prefs,
+}
+
+impl Default for Session {
+    fn default() -> Self {
+        Session {
+            last_file: None,
             panes: vec![
                 PaneState::default(),
                 PaneState {
@@ -91,9 +115,7 @@ impl Default for Session {
                     ..PaneState::default()
                 },
             ],
-            on_save_only: false,
-            preview: None,
-            export: ExportChoice::default(),
+            prefs: Prefs::default(),
         }
     }
 }
@@ -174,20 +196,22 @@ impl Session {
         if self.panes.is_empty() {
             self.panes.push(PaneState::default());
         }
-        self.recent.truncate(RECENT);
         let ok = |v: &View| v.zoom.is_finite() && v.zoom > 0.0 && v.azimuth.is_finite();
-        if !ok(&self.view) {
-            self.view = View::default();
+        let p = &mut self.prefs;
+        p.recent.truncate(RECENT);
+        if !ok(&p.view) {
+            p.view = View::default();
         }
         for p in &mut self.panes {
             if !ok(&p.view) {
                 p.view = View::default();
             }
         }
-        self.preview = self.preview.map(|p| p.clamp(64, 2048));
-        self.export.width = self.export.width.clamp(1, crate::render::MAX_SIZE);
-        self.export.height = self.export.height.clamp(1, crate::render::MAX_SIZE);
-        self.window = self
+        let p = &mut self.prefs;
+        p.preview = p.preview.map(|n| n.clamp(64, 2048));
+        p.export.width = p.export.width.clamp(1, crate::render::MAX_SIZE);
+        p.export.height = p.export.height.clamp(1, crate::render::MAX_SIZE);
+        p.window = p
             .window
             .filter(|[w, h]| w.is_finite() && h.is_finite() && *w >= 200.0 && *h >= 150.0);
     }
@@ -207,22 +231,27 @@ mod tests {
     fn a_session_comes_back_as_it_was_saved() {
         let path = tmp("a/session.json");
         let mut s = Session::default();
-        s.view.azimuth = 123.5;
-        s.view.pan = [0.25, -0.5];
-        s.look.tracing.newton_iterations = 3;
-        s.look.tracing.bbox = Some(crate::scene::Aabb::default());
+        s.prefs.view.azimuth = 123.5;
+        s.prefs.view.pan = [0.25, -0.5];
+        s.prefs.look.tracing.newton_iterations = 3;
+        s.prefs.look.tracing.bbox = Some(crate::scene::Aabb::default());
         s.panes[1].linked = false;
         s.panes[1].material = Some(Material::default());
-        s.window = Some([900.0, 600.0]);
+        s.prefs.window = Some([900.0, 600.0]);
         for f in ["one.hf", "two.hf", "one.hf"] {
-            remember(&mut s.recent, Path::new(f));
+            remember(&mut s.prefs.recent, Path::new(f));
         }
         s.save(&path).unwrap();
         let (back, message) = Session::load(&path);
         assert_eq!(message, None);
         assert_eq!(back, s);
-        assert_eq!(back.recent.len(), 2, "one.hf is listed once");
-        assert!(back.recent[0].ends_with("one.hf"));
+        assert_eq!(back.prefs.recent.len(), 2, "one.hf is listed once");
+        assert!(back.prefs.recent[0].ends_with("one.hf"));
+        // The file is one flat object, as sessions were written before `Prefs` was a part.
+        let json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        assert!(json.get("view").is_some() && json.get("recent").is_some());
+        assert_eq!(json["look"]["newton_iterations"], 3, "the look is flat too");
     }
 
     #[test]
@@ -244,6 +273,6 @@ mod tests {
         .unwrap();
         let (s, m) = Session::load(&path);
         assert_eq!(m, None);
-        assert_eq!((s.view, s.panes.len()), (View::default(), 1));
+        assert_eq!((s.prefs.view, s.panes.len()), (View::default(), 1));
     }
 }

@@ -37,7 +37,7 @@ pub fn run(path: Option<PathBuf>) -> eframe::Result {
         .as_ref()
         .and_then(|p| std::fs::read_to_string(p).ok())
         .and_then(|t| serde_json::from_str::<Session>(&t).ok())
-        .and_then(|s| s.window)
+        .and_then(|s| s.prefs.window)
         .filter(|[w, h]| *w >= 200.0 && *h >= 150.0)
         .unwrap_or([1280.0, 760.0]);
     let options = eframe::NativeOptions {

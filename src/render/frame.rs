@@ -42,6 +42,11 @@ pub struct Traced {
 
 impl Frame {
     /// Whether [`Gpu::reshade`] can give this frame the look of `s`.
+    /// The settings the frame was traced with (a frame read back from a trace keeps them).
+    pub fn traced_with(&self) -> Option<&Settings> {
+        self.traced.as_ref().map(|t| &t.settings)
+    }
+
     pub fn can_reshade(&self, s: &Settings) -> bool {
         self.traced
             .as_ref()

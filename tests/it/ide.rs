@@ -94,7 +94,7 @@ fn edit_break_and_fix_a_model() {
         "the ball is in the middle of the view"
     );
     assert!(pane_matches(&mut h) > 0.95);
-    assert!(h.state().swap_latency_ms.is_some());
+    assert!(h.state().latency.last_ms.is_some());
 
     // Type an error with the keyboard: put the cursor after `1.5` and delete it. The diagnostic appears
     // at its line and column.
@@ -107,7 +107,7 @@ fn edit_break_and_fix_a_model() {
         h.step();
     }
     assert_eq!(
-        h.state().doc.text(),
+        h.state().work.doc.text(),
         MODEL.replace("1.5", ""),
         "the keys reached the editor"
     );
@@ -123,7 +123,7 @@ fn edit_break_and_fix_a_model() {
     // Fix it by typing: the image comes back from the new program.
     h.event(egui::Event::Text("1.2".into()));
     h.step();
-    assert_eq!(h.state().doc.text(), MODEL.replace("1.5", "1.2"));
+    assert_eq!(h.state().work.doc.text(), MODEL.replace("1.5", "1.2"));
     step_until(&mut h, "the fixed frame", |a| {
         a.shown.diagnostics.is_empty()
             && a.shown
@@ -187,7 +187,7 @@ fn tick_until(app: &mut IdeApp, what: &str, done: impl Fn(&IdeApp) -> bool) {
 fn all_drawn(app: &IdeApp) -> bool {
     app.panes
         .iter()
-        .all(|p| p.frame.as_ref().is_some_and(|f| f.width == app.preview))
+        .all(|p| p.frame.as_ref().is_some_and(|f| f.width == app.preview()))
 }
 
 /// Renders the command a screenshot records and compares the pixels.
@@ -228,20 +228,20 @@ fn exported_screenshots_match_hypercast_render() {
     let path = dir.join("ball.hf");
     std::fs::write(&path, MODEL).unwrap();
     let mut app = IdeApp::new(Some(path.clone()), None);
-    app.preview = 64;
+    app.prefs.preview = Some(64);
     app.apply(Command::Orbit(0, 25.0, -10.0));
     app.apply(Command::Zoom(0, 1.3));
     app.apply(Command::Pan(0, 10.0, 5.0, 200.0));
-    let mut look = app.look.clone();
+    let mut look = app.prefs.look.clone();
     look.shading.material.color = glam::DVec3::new(0.2, 0.6, 0.9);
     look.tracing.newton_iterations = 5;
     app.apply(Command::SetLook(Box::new(look)));
     tick_until(&mut app, "the panes", all_drawn);
 
     // Both panes side by side, at a size unlike the preview's.
-    app.export.width = 96;
-    app.export.height = 64;
-    app.export.all_panes = true;
+    app.prefs.export.width = 96;
+    app.prefs.export.height = 64;
+    app.prefs.export.all_panes = true;
     let exported = dir.join("both.png");
     let message = app.export_to(&exported).unwrap();
     assert!(message.contains("192x64"), "{message}");
@@ -267,7 +267,7 @@ fn exported_screenshots_match_hypercast_render() {
     }
 
     // The focused pane alone, to the default file beside the model (the Ctrl+E path).
-    app.export.all_panes = false;
+    app.prefs.export.all_panes = false;
     app.apply(Command::Focus(1));
     app.apply(Command::Export);
     let single = image::open(path.with_extension("png")).unwrap().to_rgba8();
@@ -284,7 +284,7 @@ fn unlinked_panes_move_alone_and_dragging_draws_small_on_software() {
     let path = dir.join("ball.hf");
     std::fs::write(&path, MODEL).unwrap();
     let mut app = IdeApp::new(Some(path), None);
-    app.preview = 160;
+    app.prefs.preview = Some(160);
     app.apply(Command::AddPane);
     assert_eq!(app.panes.len(), 3);
     assert_eq!(app.panes[2].state.mode, hypercast::scene::Mode::Procedural);
@@ -329,14 +329,14 @@ fn a_new_file_opens_empty_and_the_first_save_creates_it() {
     let dir = temp_dir("new");
     let path = dir.join("new.hf");
     let mut app = IdeApp::new(Some(path.clone()), None);
-    assert_eq!(app.doc.text(), "");
-    assert_eq!(app.doc.path.as_deref(), Some(path.as_path()));
+    assert_eq!(app.work.doc.text(), "");
+    assert_eq!(app.work.doc.path.as_deref(), Some(path.as_path()));
     assert!(app.status.contains("is a new file"), "{}", app.status);
     assert!(!path.exists(), "nothing is written before a save");
     app.type_text(MODEL);
     app.apply(Command::Save);
     assert_eq!(std::fs::read_to_string(&path).unwrap(), MODEL);
-    assert!(!app.doc.dirty());
+    assert!(!app.work.doc.dirty());
 }
 
 #[test]
@@ -348,14 +348,14 @@ fn opening_another_model_never_loses_an_edit() {
     let mut app = IdeApp::new(Some(a.clone()), None);
     let edited = MODEL.replace("1.5", "1.25");
     app.type_text(&edited);
-    assert!(app.doc.dirty());
+    assert!(app.work.doc.dirty());
 
     app.apply(Command::Open(b.clone()));
-    assert!(app.pending.is_some(), "the open waits for an answer");
-    assert_eq!(app.doc.text(), edited);
+    assert!(app.work.pending.is_some(), "the open waits for an answer");
+    assert_eq!(app.work.doc.text(), edited);
     app.apply(Command::CancelOpen);
     assert_eq!(
-        (app.pending.clone(), app.doc.text()),
+        (app.work.pending.clone(), app.work.doc.text()),
         (None, edited.as_str())
     );
 
@@ -363,15 +363,15 @@ fn opening_another_model_never_loses_an_edit() {
     app.apply(Command::Open(b.clone()));
     app.apply(Command::SaveThenOpen);
     assert_eq!(std::fs::read_to_string(&a).unwrap(), edited);
-    assert_eq!(app.doc.path.as_deref(), Some(b.as_path()));
-    assert_eq!(app.doc.text(), MODEL.replace("1.5", "0.5"));
+    assert_eq!(app.work.doc.path.as_deref(), Some(b.as_path()));
+    assert_eq!(app.work.doc.text(), MODEL.replace("1.5", "0.5"));
 
     // Discarding is explicit.
     app.type_text("broken(");
     app.apply(Command::OpenExample(0));
-    assert!(app.pending.is_some());
+    assert!(app.work.pending.is_some());
     app.apply(Command::Discard);
-    assert!(app.name.ends_with("(example)"), "{}", app.name);
+    assert!(app.work.name.ends_with("(example)"), "{}", app.work.name);
     assert_eq!(
         std::fs::read_to_string(&b).unwrap(),
         MODEL.replace("1.5", "0.5")
@@ -379,15 +379,19 @@ fn opening_another_model_never_loses_an_edit() {
 
     // Save As gives the example a file, which is then watched, saved and listed as recent.
     app.apply(Command::SaveAs(c.clone()));
-    assert_eq!(std::fs::read_to_string(&c).unwrap(), app.doc.text());
-    assert!(!app.doc.dirty());
-    assert!(app.recent[0].ends_with("c.hf"), "{:?}", app.recent);
-    assert!(app.recent.iter().any(|f| f.ends_with("b.hf")));
+    assert_eq!(std::fs::read_to_string(&c).unwrap(), app.work.doc.text());
+    assert!(!app.work.doc.dirty());
+    assert!(
+        app.prefs.recent[0].ends_with("c.hf"),
+        "{:?}",
+        app.prefs.recent
+    );
+    assert!(app.prefs.recent.iter().any(|f| f.ends_with("b.hf")));
 
     // A file that can't be read changes nothing.
     app.apply(Command::Open(dir.clone()));
     assert!(app.status.contains("can't open"), "{}", app.status);
-    assert_eq!(app.doc.path.as_deref(), Some(c.as_path()));
+    assert_eq!(app.work.doc.path.as_deref(), Some(c.as_path()));
 }
 
 #[test]
@@ -399,7 +403,7 @@ fn the_session_is_kept_across_runs() {
     app.apply(Command::Orbit(0, 30.0, 12.0));
     app.apply(Command::SetLinked(1, false));
     app.apply(Command::Zoom(1, 2.0));
-    let mut look = app.look.clone();
+    let mut look = app.prefs.look.clone();
     look.shading.background = glam::DVec3::new(1.0, 1.0, 1.0);
     look.tracing.sampling = hypercast::scene::Sampling::Steps(77);
     app.apply(Command::SetLook(Box::new(look)));
@@ -411,12 +415,17 @@ fn the_session_is_kept_across_runs() {
     // No file on the command line: the last one comes back, as it was left.
     let again = IdeApp::with_session(None, None, Some(session.clone()));
     assert_eq!(
-        again.doc.path.as_deref().map(|p| p.canonicalize().unwrap()),
+        again
+            .work
+            .doc
+            .path
+            .as_deref()
+            .map(|p| p.canonicalize().unwrap()),
         Some(model.canonicalize().unwrap())
     );
     assert_eq!(again.session(), saved);
     assert_eq!(again.pane_view(1).zoom, 2.0);
-    assert!(again.on_save_only);
+    assert!(again.prefs.on_save_only);
     assert!(!again.panes[1].state.linked);
 }
 
@@ -467,14 +476,14 @@ fn a_new_material_lights_the_panes_again_without_tracing_them() {
     let path = dir.join("ball.hf");
     std::fs::write(&path, MODEL).unwrap();
     let mut app = IdeApp::new(Some(path), None);
-    app.preview = 64;
+    app.prefs.preview = Some(64);
     tick_until(&mut app, "the panes", all_drawn);
     let before: Vec<Vec<u8>> = app
         .panes
         .iter()
         .map(|p| p.frame.as_ref().unwrap().rgba.clone())
         .collect();
-    let mut look = app.look.clone();
+    let mut look = app.prefs.look.clone();
     look.shading.material.color = glam::DVec3::new(0.9, 0.2, 0.1);
     look.shading.background = glam::DVec3::new(0.1, 0.1, 0.3);
     app.apply(Command::SetLook(Box::new(look)));
@@ -513,7 +522,7 @@ fn a_new_material_lights_the_panes_again_without_tracing_them() {
         a.panes.iter().all(|p| {
             p.frame
                 .as_ref()
-                .is_some_and(|f| f.width == a.preview && f.reshaded_ms.is_none())
+                .is_some_and(|f| f.width == a.preview() && f.reshaded_ms.is_none())
         })
     });
 }
@@ -556,4 +565,34 @@ fn a_model_without_a_box_is_framed_by_its_bounds_on_open_and_on_fit_only() {
         a.framed.is_some_and(|f| (f.bbox.max.x - 4.5).abs() < 0.05)
     });
     assert_eq!(app.frame().0, app.framed.unwrap().bbox);
+}
+
+/// A click on a pane takes the surface point under it, and the model's variables get their values there
+/// (the editor shows them on hover); a click off the model keeps the last point.
+#[test]
+fn a_click_on_a_pane_gives_the_models_values_at_that_point() {
+    if !gpu_or_skip() {
+        return;
+    }
+    let dir = temp_dir("probe");
+    let path = dir.join("ball.hf");
+    let model = "-- @bbox -2,-2,-2,2,2,2\nball(x[3], a[1])\n{\n  r = 1.5;\n  d = x[1]*x[1] + x[2]*x[2] + x[3]*x[3];\n  ball = r*r - d;\n}\n";
+    std::fs::write(&path, model).unwrap();
+    let mut app = IdeApp::new(Some(path), None);
+    app.prefs.preview = Some(64);
+    tick_until(&mut app, "the panes", all_drawn);
+    app.apply(Command::Probe(0, 0.5, 0.5));
+    let p = app
+        .probe
+        .clone()
+        .expect("the middle of the pane is on the ball");
+    assert!((p.point.length() - 1.5).abs() < 1e-3, "{:?}", p.point);
+    assert!(p.f.abs() < 1e-3, "on the surface F is 0: {}", p.f);
+    assert!(p.describe("R").unwrap().starts_with("r = 1.500000\n"));
+    let d = p.describe("d").unwrap();
+    assert!(d.starts_with("d = 2.25"), "{d}");
+    assert!(app.status.contains("hover a variable"), "{}", app.status);
+    // A corner of the view misses the ball: the last point stays.
+    app.apply(Command::Probe(0, 0.01, 0.01));
+    assert_eq!(app.probe, Some(p));
 }

@@ -73,7 +73,7 @@ fn a_new_file_gets_completion_hover_help_and_find() {
     let mut h = window(path.clone(), [1000.0, 640.0]);
     h.step();
     // `hypercast edit new.hf` on a missing file: an empty editor, and nothing written yet.
-    assert_eq!(h.state().doc.text(), "");
+    assert_eq!(h.state().work.doc.text(), "");
     assert!(!path.exists());
     h.get_by_label_contains("is a new file");
 
@@ -96,7 +96,7 @@ fn a_new_file_gets_completion_hover_help_and_find() {
     h.key_press(egui::Key::Enter);
     h.step();
     h.step();
-    let text = h.state().doc.text().to_string();
+    let text = h.state().work.doc.text().to_string();
     assert!(text.ends_with("  ball = hfBlendUni"), "{text:?}");
     assert!(
         h.query_by_label_contains("hfBlendInt(f1, f2, a0, a1, a2)")
@@ -150,7 +150,7 @@ fn a_new_file_gets_completion_hover_help_and_find() {
         f.with = "1.25".into();
     }
     h.state_mut().apply(Command::ReplaceAll);
-    assert!(h.state().doc.text().contains("hfSphere(x, c, 1.25)"));
+    assert!(h.state().work.doc.text().contains("hfSphere(x, c, 1.25)"));
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::G);
     h.step();
     assert!(h.state().goto.is_some(), "Ctrl+G opens the line field");
@@ -265,7 +265,7 @@ fn a_broken_edit_keeps_the_last_frames_in_a_full_window() {
     let screenshot = std::env::var_os("HYPERCAST_SCREENSHOT");
     if screenshot.is_some() {
         // The picture is worth the wait: previews of the window's full size.
-        h.state_mut().preview = 640;
+        h.state_mut().prefs.preview = Some(640);
     }
     // On a software adapter the cup's full-size frames would take over FULL_SIZE_WAIT, so the panes
     // may stay at the preview's size: every pane drawn at the size asked for now.

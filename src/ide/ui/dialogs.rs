@@ -11,7 +11,7 @@ use eframe::egui;
 
 pub(super) fn dialogs(app: &mut IdeApp, ctx: &egui::Context, out: &mut Vec<Command>) {
     help(app, ctx, out);
-    if let Some(c) = app.doc.conflict.clone() {
+    if let Some(c) = app.work.doc.conflict.clone() {
         egui::Window::new("The file changed on disk").show(ctx, |ui| {
             ui.label("You have unsaved edits, and the file changed on disk.");
             ui.horizontal(|ui| {
@@ -27,12 +27,12 @@ pub(super) fn dialogs(app: &mut IdeApp, ctx: &egui::Context, out: &mut Vec<Comma
                 egui::ScrollArea::vertical()
                     .max_height(300.0)
                     .show(ui, |ui| {
-                        ui.monospace(diff(app.doc.text(), &c.theirs));
+                        ui.monospace(diff(app.work.doc.text(), &c.theirs));
                     });
             }
         });
     }
-    if let Some(p) = &app.pending {
+    if let Some(p) = &app.work.pending {
         let what = match p {
             Pending::File(f) => f.display().to_string(),
             Pending::Example(k) => EXAMPLES.get(*k).map_or("?", |e| e.0).to_string(),
@@ -42,11 +42,14 @@ pub(super) fn dialogs(app: &mut IdeApp, ctx: &egui::Context, out: &mut Vec<Comma
             .show(ctx, |ui| {
                 ui.label(format!(
                     "{} has unsaved edits. Open {what} anyway?",
-                    app.name
+                    app.work.name
                 ));
                 ui.horizontal(|ui| {
                     if ui
-                        .add_enabled(app.doc.path.is_some(), egui::Button::new("Save, then open"))
+                        .add_enabled(
+                            app.work.doc.path.is_some(),
+                            egui::Button::new("Save, then open"),
+                        )
                         .clicked()
                     {
                         out.push(Command::SaveThenOpen);
@@ -62,7 +65,7 @@ pub(super) fn dialogs(app: &mut IdeApp, ctx: &egui::Context, out: &mut Vec<Comma
     }
     if app.show_export {
         let mut open = true;
-        let mut e: ExportChoice = app.export;
+        let mut e: ExportChoice = app.prefs.export;
         egui::Window::new("Export screenshot")
             .open(&mut open)
             .collapsible(false)
@@ -89,7 +92,7 @@ pub(super) fn dialogs(app: &mut IdeApp, ctx: &egui::Context, out: &mut Vec<Comma
                         ui.radio_value(
                             &mut e.all_panes,
                             false,
-                            format!("pane {}", app.focused + 1),
+                            format!("pane {}", app.panes.focused + 1),
                         );
                         ui.radio_value(&mut e.all_panes, true, "all, side by side");
                     });
@@ -106,7 +109,7 @@ pub(super) fn dialogs(app: &mut IdeApp, ctx: &egui::Context, out: &mut Vec<Comma
                     }
                 });
             });
-        if e != app.export {
+        if e != app.prefs.export {
             out.push(Command::SetExport(e));
         }
         if !open {

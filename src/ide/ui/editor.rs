@@ -2,6 +2,7 @@
 
 use super::super::app::{Command, EditorLayout, IdeApp};
 use super::super::complete::{self, Candidate};
+use super::super::probe::Probe;
 use super::{char_index, severity_color};
 use eframe::egui;
 
@@ -31,7 +32,7 @@ fn edit_id_key() -> egui::Id {
 pub(super) fn editor(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>) {
     find_bar(app, ui, out);
     let ctx = ui.ctx().clone();
-    let mut text = app.doc.text().to_string();
+    let mut text = app.work.doc.text().to_string();
     let edit_id: Option<egui::Id> = ctx.data(|d| d.get_temp(edit_id_key()));
     // The completion list's keys, before the text edit turns Enter into a new line and the arrows into
     // cursor moves.
@@ -103,13 +104,19 @@ pub(super) fn editor(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>
         cursor,
     );
     squiggles(app, ui, &output, &text);
-    let typed = text != app.doc.text();
+    let typed = text != app.work.doc.text();
     if let Some(byte) = completion_list(&ctx, &layout, &mut text, typed || forced) {
         let ci = char_index(&text, byte as u32);
         set_cursor(&mut state, ci, ci);
         ctx.memory_mut(|m| m.request_focus(id));
     }
-    hover_help(ui, &output.response.response, &layout, &text);
+    hover_help(
+        ui,
+        &output.response.response,
+        &layout,
+        &text,
+        app.probe.as_ref(),
+    );
     app.editor = Some(layout);
     app.type_text(&text);
 }
@@ -231,8 +238,15 @@ fn completion_list(
     Some(put(text, range, &list[k].name))
 }
 
-/// The signature and a line of help for the library or built-in function under the pointer.
-fn hover_help(ui: &egui::Ui, edit: &egui::Response, layout: &EditorLayout, text: &str) {
+/// The signature and a line of help for the library or built-in function under the pointer, or a
+/// variable's value at the point last clicked in a pane.
+fn hover_help(
+    ui: &egui::Ui,
+    edit: &egui::Response,
+    layout: &EditorLayout,
+    text: &str,
+    probe: Option<&Probe>,
+) {
     let Some(pos) = edit.hover_pos() else {
         return;
     };
@@ -240,7 +254,8 @@ fn hover_help(ui: &egui::Ui, edit: &egui::Response, layout: &EditorLayout, text:
     let Some(word) = complete::word_at(text, at) else {
         return;
     };
-    let Some(help) = complete::hover(text, word.start) else {
+    let help = complete::hover(text, word.start).or_else(|| probe?.describe(&text[word.clone()]));
+    let Some(help) = help else {
         return;
     };
     let (a, b) = (

@@ -15,13 +15,13 @@ pub(super) fn menu_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Comman
             }
             ui.horizontal(|ui| {
                 let r = ui.add(
-                    egui::TextEdit::singleline(&mut app.open_path)
+                    egui::TextEdit::singleline(&mut app.work.open_path)
                         .hint_text("or type a path")
                         .desired_width(180.0),
                 );
                 let enter = r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-                if (ui.button("Open").clicked() || enter) && !app.open_path.trim().is_empty() {
-                    out.push(Command::Open(app.open_path.trim().into()));
+                if (ui.button("Open").clicked() || enter) && !app.work.open_path.trim().is_empty() {
+                    out.push(Command::Open(app.work.open_path.trim().into()));
                 }
             });
             ui.menu_button("Open example", |ui| {
@@ -31,9 +31,9 @@ pub(super) fn menu_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Comman
                     }
                 }
             });
-            ui.add_enabled_ui(!app.recent.is_empty(), |ui| {
+            ui.add_enabled_ui(!app.prefs.recent.is_empty(), |ui| {
                 ui.menu_button("Recent files", |ui| {
-                    for f in &app.recent {
+                    for f in &app.prefs.recent {
                         if ui.button(f.display().to_string()).clicked() {
                             out.push(Command::Open(f.clone()));
                         }
@@ -87,7 +87,7 @@ pub(super) fn menu_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Comman
             if ui.button("Reset the camera").clicked() {
                 out.push(Command::ResetView);
             }
-            let mut s = app.show_settings;
+            let mut s = app.prefs.settings_open;
             if ui.checkbox(&mut s, "Settings panel").changed() {
                 out.push(Command::ShowSettings(s));
             }
@@ -115,7 +115,7 @@ pub(super) fn menu_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Comman
             }
         });
         ui.separator();
-        let mut on_save = app.on_save_only;
+        let mut on_save = app.prefs.on_save_only;
         if ui
             .checkbox(&mut on_save, "on save only")
             .on_hover_text("recompile when the file is saved, not after a pause in typing")

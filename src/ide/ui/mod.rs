@@ -1,6 +1,8 @@
 //! The panels: they draw the IDE's state and return [`Command`]s, which [`IdeApp::apply`] carries out once
-//! per frame, so no widget mutates deep state. The only state written here directly is the editor's buffer
-//! (through [`IdeApp::type_text`]) and the layout measurements the session keeps.
+//! per frame, so no widget mutates deep state. The only state written here directly is what a text field
+//! holds while it is typed in (the editor's buffer through [`IdeApp::type_text`], the open path, the find
+//! bar, the library search) and layout measurements (the window, the editor's width and text layout, each
+//! pane's area).
 
 mod dialogs;
 mod editor;
@@ -40,7 +42,7 @@ pub fn panels(app: &mut IdeApp, ui: &mut egui::Ui) -> Vec<Command> {
     let mut out = Vec::new();
     let ctx = ui.ctx().clone();
     shortcuts(&ctx, &mut out);
-    app.window = ctx
+    app.prefs.window = ctx
         .input(|i| i.viewport().inner_rect)
         .map(|r| [r.width(), r.height()]);
     // Panels paint no background of their own: the window is cleared to the panel colour already
@@ -60,7 +62,7 @@ pub fn panels(app: &mut IdeApp, ui: &mut egui::Ui) -> Vec<Command> {
         .default_size(110.0)
         .show(ui, |ui| status::diagnostics(app, ui, &mut out));
     dialogs::dialogs(app, &ctx, &mut out);
-    if app.show_settings {
+    if app.prefs.settings_open {
         egui::Panel::right("settings")
             .frame(side)
             .resizable(true)
@@ -72,9 +74,9 @@ pub fn panels(app: &mut IdeApp, ui: &mut egui::Ui) -> Vec<Command> {
     let editor = egui::Panel::left("editor")
         .frame(side)
         .resizable(true)
-        .default_size(app.editor_width.unwrap_or(430.0))
+        .default_size(app.prefs.editor_width.unwrap_or(430.0))
         .show(ui, |ui| editor::editor(app, ui, &mut out));
-    app.editor_width = Some(editor.response.rect.width());
+    app.prefs.editor_width = Some(editor.response.rect.width());
     egui::CentralPanel::default()
         .frame(central)
         .show(ui, |ui| panes::viewports(app, ui, &mut out));
@@ -146,6 +148,8 @@ mod tests {
             ("ui/editor.rs", include_str!("editor.rs")),
             ("ui/panes.rs", include_str!("panes.rs")),
             ("app.rs", include_str!("../app.rs")),
+            ("export.rs", include_str!("../export.rs")),
+            ("probe.rs", include_str!("../probe.rs")),
         ] {
             for (n, line) in text.lines().enumerate() {
                 let code = line.split("//").next().unwrap_or("");

@@ -59,7 +59,7 @@ fn pane(
             if ui.checkbox(&mut own, "own material").changed() {
                 out.push(Command::SetPaneMaterial(
                     i,
-                    own.then_some(app.look.shading.material),
+                    own.then_some(app.prefs.look.shading.material),
                 ));
             }
             if ui
@@ -116,7 +116,7 @@ fn pane(
             .fit_to_exact_size(size)
             .sense(egui::Sense::click_and_drag()),
     );
-    if app.focused == i && app.panes.len() > 1 {
+    if app.panes.focused == i && app.panes.len() > 1 {
         ui.painter().rect_stroke(
             r.rect,
             0.0,
@@ -127,6 +127,10 @@ fn pane(
     let rect = r.rect;
     if r.clicked() || r.drag_started() {
         out.push(Command::Focus(i));
+    }
+    if let Some(at) = r.interact_pointer_pos().filter(|_| r.clicked()) {
+        let (u, v) = ((at - rect.min) / rect.size()).into();
+        out.push(Command::Probe(i, u, v));
     }
     let d = r.drag_delta();
     if d != egui::Vec2::ZERO {

@@ -39,7 +39,7 @@ pub(super) fn material_edit(ui: &mut egui::Ui, m: &mut Material, id: &str) {
 }
 
 pub(super) fn settings(app: &IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>) {
-    let mut look = app.look.clone();
+    let mut look = app.prefs.look.clone();
     ui.heading("Ray casting");
     egui::Grid::new("raycast").num_columns(2).show(ui, |ui| {
         ui.label("intervals");
@@ -124,7 +124,7 @@ pub(super) fn settings(app: &IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>) 
     ui.separator();
     ui.heading("Bounding box");
     if look.tracing.bbox.is_none() {
-        let declared = crate::scene::directives(app.doc.text())
+        let declared = crate::scene::directives(app.work.doc.text())
             .ok()
             .and_then(|d| d.bbox);
         let (b, _) = app.frame();
@@ -140,7 +140,7 @@ pub(super) fn settings(app: &IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>) 
     if ui.checkbox(&mut custom, "lock a box of my own").changed() {
         look.tracing.bbox = if custom {
             Some(
-                crate::scene::directives(app.doc.text())
+                crate::scene::directives(app.work.doc.text())
                     .ok()
                     .and_then(|d| d.bbox)
                     .or(app.framed.map(|f| f.bbox))
@@ -180,14 +180,14 @@ pub(super) fn settings(app: &IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>) 
         }
     }
     ui.separator();
-    let mut preview = app.preview;
+    let mut preview = app.preview();
     if ui
         .add(egui::Slider::new(&mut preview, 64..=1024).text("preview px"))
         .changed()
     {
         out.push(Command::SetPreview(preview));
     }
-    if look != app.look {
+    if look != app.prefs.look {
         out.push(Command::SetLook(Box::new(look)));
     }
 }

@@ -7,10 +7,10 @@ use eframe::egui;
 
 pub(super) fn status_bar(app: &IdeApp, ui: &mut egui::Ui) {
     ui.horizontal(|ui| {
-        let dirty = if app.doc.dirty() { " (modified)" } else { "" };
-        ui.label(format!("{}{dirty}", app.name));
+        let dirty = if app.work.doc.dirty() { " (modified)" } else { "" };
+        ui.label(format!("{}{dirty}", app.work.name));
         ui.separator();
-        if let Some(ms) = app.swap_latency_ms {
+        if let Some(ms) = app.latency.last_ms {
             ui.label(format!("hot swap {ms:.0} ms"))
                 .on_hover_text("from the change (file write or typing pause) to the first new frame");
         }
@@ -26,7 +26,7 @@ pub(super) fn status_bar(app: &IdeApp, ui: &mut egui::Ui) {
 }
 
 pub(super) fn diagnostics(app: &IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>) {
-    let text = app.doc.text();
+    let text = app.work.doc.text();
     let index = LineIndex::new(text);
     egui::ScrollArea::vertical().show(ui, |ui| {
         if app.shown.diagnostics.is_empty() {

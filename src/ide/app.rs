@@ -37,6 +37,8 @@ pub const MAX_PANES: usize = 3;
 /// on a software adapter a window-sized frame of a slow model takes seconds, and nothing else is drawn
 /// meanwhile.
 const FULL_SIZE_WAIT: Duration = Duration::from_millis(400);
+/// How long the panes stay at the preview's size after the last frame came back, before full size.
+const UPGRADE_PAUSE: Duration = Duration::from_millis(300);
 /// The largest side a pane is drawn at.
 const MAX_SIDE: u32 = 4096;
 
@@ -253,6 +255,8 @@ pub struct IdeApp {
     session_checked: Instant,
     /// Whether the adapter is a software rasteriser.
     software: bool,
+    /// When the last frame came back from the render thread.
+    last_frame_at: Option<Instant>,
 }
 
 impl std::fmt::Debug for IdeApp {
@@ -363,6 +367,7 @@ impl IdeApp {
             session_saved: Some(session.clone()),
             session_checked: Instant::now(),
             software,
+            last_frame_at: None,
         };
         let reopen = path.is_none();
         match path.or_else(|| session.last_file.clone().filter(|p| p.is_file())) {
@@ -568,6 +573,18 @@ impl IdeApp {
         }
     }
 
+    /// Whether a pane shows a frame of the size asked for now, or of its full size (a frame of the full
+    /// size stays, lit again, when only the look changed).
+    pub fn pane_fits(&self, pane: usize) -> bool {
+        self.panes
+            .get(pane)
+            .and_then(|p| p.frame.as_ref())
+            .is_some_and(|f| {
+                let d = [f.width, f.height];
+                d == self.render_size(pane) || d == self.full_size(pane)
+            })
+    }
+
     /// The pane's size on screen in pixels; before it was laid out (no window), a preview square.
     fn full_size(&self, pane: usize) -> [u32; 2] {
         self.panes
@@ -589,8 +606,18 @@ impl IdeApp {
     /// Asks for a pane at full size where its preview is on screen, nothing is waiting or being typed,
     /// and the full frame should take at most [`FULL_SIZE_WAIT`] (judged by the preview's time per
     /// pixel): the render thread draws one frame at a time, and a long one would hold up the next edit.
-    fn upgrade_idle_panes(&mut self) {
+    fn upgrade_idle_panes(&mut self, ctx: &egui::Context) {
         if !self.idle() || self.interacting() {
+            return;
+        }
+        // Not while the last frame is being painted: on a software adapter the full-size render would
+        // take the CPU from the paint of the hot swap's first frame.
+        if let Some(wait) = self
+            .last_frame_at
+            .map(|t| UPGRADE_PAUSE.saturating_sub(t.elapsed()))
+            .filter(|w| !w.is_zero())
+        {
+            ctx.request_repaint_after(wait);
             return;
         }
         for i in 0..self.panes.len() {
@@ -747,7 +774,7 @@ impl IdeApp {
             None => {}
         }
         self.resized();
-        self.upgrade_idle_panes();
+        self.upgrade_idle_panes(ctx);
         self.send_requests();
         self.take_frames(ctx);
         if let Some(later) = self.keep_session(false) {
@@ -856,6 +883,7 @@ impl IdeApp {
                 continue;
             }
             pane.drawn = d.id;
+            self.last_frame_at = Some(Instant::now());
             // The next waiting pane goes out on the next tick, after this frame is painted.
             ctx.request_repaint();
             if self.latency.drawn(d.id, d.ms, d.pane) {

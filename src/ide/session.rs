@@ -1,8 +1,9 @@
 //! What the IDE keeps across runs: the last file and the recent ones, the window's layout, the panes, the
 //! camera and the settings. A JSON file in the user's state directory, written atomically.
 //!
-//! eframe's own persistence is not used: egui_code_editor 0.4.3 does not build with egui's `persistence`
-//! feature. A session that can't be read is set aside (renamed `.bad`) rather than lost or fatal.
+//! eframe's own persistence is not used: a file of our own can be read back with a message naming the
+//! line and column of what is wrong, and a session that can't be read is set aside (renamed `.bad`)
+//! rather than lost or fatal.
 
 use super::view::{Look, View};
 use crate::scene::{Material, Mode};

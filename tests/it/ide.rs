@@ -79,7 +79,7 @@ fn edit_break_and_fix_a_model() {
     let p = path.clone();
     let mut h = Harness::builder()
         .with_size([1100.0, 700.0])
-        // egui_code_editor's text input has no accessible name, and we can't give it one from outside.
+        // The editor's text input has no accessible label (the line numbers beside it name nothing).
         .with_accessibility_check(false)
         .wgpu()
         .build_eframe(move |cc| IdeApp::for_window(Some(p), cc, None));
@@ -133,14 +133,19 @@ fn edit_break_and_fix_a_model() {
     });
     // The new, smaller ball is drawn in every pane, at full size on its own pipeline (a number edit may
     // first be drawn smaller, on the lifted pipeline of the model's shape).
-    let hits = frame.count(hypercast::render::HIT);
+    // Frames come at the preview's size and then, when idle, at the pane's: compare shares of pixels.
+    let share = |f: &hypercast::render::Frame| {
+        f.count(hypercast::render::HIT) as f64 / f64::from(f.width * f.height)
+    };
+    let hits = share(&frame);
     step_until(&mut h, "the new render", |a| {
         a.idle()
             && a.shown.good.as_ref().is_some_and(|g| !g.provisional)
-            && a.panes.iter().all(|p| {
-                p.frame.as_ref().is_some_and(|f| {
-                    f.width == frame.width && f.count(hypercast::render::HIT) < hits
-                })
+            && (0..a.panes.len()).all(|i| {
+                a.panes[i]
+                    .frame
+                    .as_ref()
+                    .is_some_and(|f| a.pane_fits(i) && share(f) < hits)
             })
     });
     assert!(pane_matches(&mut h) > 0.95);
@@ -149,7 +154,8 @@ fn edit_break_and_fix_a_model() {
         .frame
         .as_ref()
         .expect("exact pane rendered");
-    assert!(exact.depth[centre].is_finite());
+    let middle = ((exact.height / 2) * exact.width + exact.width / 2) as usize;
+    assert!(exact.depth[middle].is_finite());
 }
 
 fn gpu_or_skip() -> bool {

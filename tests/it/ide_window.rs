@@ -22,7 +22,7 @@ fn has_gpu() -> bool {
 fn window(path: std::path::PathBuf, size: [f32; 2]) -> Harness<'static, IdeApp> {
     Harness::builder()
         .with_size(size)
-        // egui_code_editor's text input has no accessible name, and we can't give it one from outside.
+        // The editor's text input has no accessible label (the line numbers beside it name nothing).
         .with_accessibility_check(false)
         .wgpu()
         .build_eframe(move |cc| IdeApp::for_window(Some(path), cc, None))
@@ -197,12 +197,7 @@ fn the_editor_and_the_panes_follow_the_window() {
         a.idle()
             && a.framed.is_some()
             && a.panes.iter().all(|p| p.shown.is_some())
-            && (0..a.panes.len()).all(|i| {
-                a.panes[i]
-                    .frame
-                    .as_ref()
-                    .is_some_and(|f| [f.width, f.height] == a.render_size(i))
-            })
+            && (0..a.panes.len()).all(|i| a.pane_fits(i))
     };
     step_until(&mut h, "the first frames", settled);
     let small = h.state().editor.as_ref().unwrap().rect;
@@ -269,15 +264,7 @@ fn a_broken_edit_keeps_the_last_frames_in_a_full_window() {
     }
     // On a software adapter the cup's full-size frames would take over FULL_SIZE_WAIT, so the panes
     // may stay at the preview's size: every pane drawn at the size asked for now.
-    let drawn = |a: &IdeApp| {
-        a.idle()
-            && (0..a.panes.len()).all(|i| {
-                a.panes[i]
-                    .frame
-                    .as_ref()
-                    .is_some_and(|f| [f.width, f.height] == a.render_size(i))
-            })
-    };
+    let drawn = |a: &IdeApp| a.idle() && (0..a.panes.len()).all(|i| a.pane_fits(i));
     step_until(&mut h, "the cup", drawn);
     let before: Vec<_> = h
         .state()

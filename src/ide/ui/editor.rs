@@ -4,9 +4,11 @@ use super::super::app::{Command, EditorLayout, IdeApp};
 use super::super::complete::{self, Candidate};
 use super::super::probe::Probe;
 use super::{char_index, severity_color};
+use crate::builtins;
+use crate::hyperfun::lexer::{lex, TokenKind};
 use eframe::egui;
 
-/// Past this size the editor shows a model without colours or line numbers ([`editor`]).
+/// Past this size the editor shows a model in one colour ([`Highlighter`]).
 const PLAIN_BYTES: usize = 64 * 1024;
 /// The editor's font size, in points.
 const FONT_SIZE: f32 = 13.0;
@@ -45,32 +47,7 @@ pub(super) fn editor(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>
     let row = ui.fonts_mut(|f| f.row_height(&egui::FontId::monospace(FONT_SIZE)));
     // Rows enough to fill the column, so the editor is as tall as the window lets it be.
     let rows = ((ui.available_height() - 2.0 * row) / row).floor().max(4.0) as usize;
-    let output = if text.len() > PLAIN_BYTES {
-        // egui_code_editor colours the whole text again at every keystroke, and numbers every line
-        // at every frame: 90 ms a keystroke in a machine-written model of 9,906 lines. Such a model
-        // is shown plain, which takes 6.
-        egui::ScrollArea::vertical()
-            .id_salt("hyperfun_plain")
-            .show(ui, |ui| {
-                egui::TextEdit::multiline(&mut text)
-                    .id_source("hyperfun")
-                    .code_editor()
-                    .lock_focus(true)
-                    .desired_rows(rows)
-                    .desired_width(f32::INFINITY)
-                    .show(ui)
-            })
-            .inner
-    } else {
-        egui_code_editor::CodeEditor::default()
-            .id_source("hyperfun")
-            .with_fontsize(FONT_SIZE)
-            .with_rows(rows)
-            .with_numlines(true)
-            .vscroll(true)
-            .show(ui, &mut text, &syntax())
-            .0
-    };
+    let output = code_edit(ui, &mut text, rows);
     let id = output.response.response.id;
     ctx.data_mut(|d| d.insert_temp(edit_id_key(), id));
     let mut state = output.state.clone();
@@ -402,22 +379,181 @@ fn squiggles(app: &IdeApp, ui: &egui::Ui, output: &egui::text_edit::TextEditOutp
     }
 }
 
-/// HyperFun highlighting: keywords, built-ins and library names.
-pub fn syntax() -> egui_code_editor::Syntax {
-    let mut s = egui_code_editor::Syntax {
-        language: "HyperFun",
-        case_sensitive: false,
-        comment: "--",
-        comment_multiline: ["--[[", "]]--"],
-        ..Default::default()
-    };
-    s.keywords = [
-        "array", "if", "then", "else", "endif", "while", "loop", "endloop", "and", "or", "not",
-        "xor",
-    ]
-    .into_iter()
-    .collect();
-    s.types = ["x", "a", "s"].into_iter().collect();
-    s.special = crate::builtins::FUNCS.iter().map(|f| f.name).collect();
-    s
+/// The editor's colours, dark whatever the window's theme (a palette after gruvbox's).
+mod palette {
+    use eframe::egui::Color32;
+    pub const BG: Color32 = Color32::from_rgb(0x28, 0x28, 0x28);
+    pub const TEXT: Color32 = Color32::from_rgb(0xeb, 0xdb, 0xb2);
+    pub const GUTTER: Color32 = Color32::from_rgb(0x7c, 0x6f, 0x64);
+    pub const COMMENT: Color32 = Color32::from_rgb(0x92, 0x83, 0x74);
+    pub const KEYWORD: Color32 = Color32::from_rgb(0xfb, 0x49, 0x34);
+    pub const NUMBER: Color32 = Color32::from_rgb(0xd3, 0x86, 0x9b);
+    pub const STRING: Color32 = Color32::from_rgb(0x8e, 0xc0, 0x7c);
+    pub const ARRAY: Color32 = Color32::from_rgb(0xfa, 0xbd, 0x2f);
+    pub const LIBRARY: Color32 = Color32::from_rgb(0x83, 0xa5, 0x98);
+    pub const PUNCT: Color32 = Color32::from_rgb(0xfe, 0x80, 0x19);
+    pub const SELECTION: Color32 = Color32::from_rgb(0x50, 0x49, 0x45);
+}
+
+/// The text edit with HyperFun colours and line numbers, one dark background for the whole column
+/// (on a software renderer every layer of the column's size costs paint time), no wrapping, scrolled
+/// both ways. The colours are laid out once per text (egui's frame cache), not at every frame; past
+/// [`PLAIN_BYTES`] the text is shown in one colour.
+fn code_edit(ui: &mut egui::Ui, text: &mut String, rows: usize) -> egui::text_edit::TextEditOutput {
+    let font = egui::FontId::monospace(FONT_SIZE);
+    let full = ui.available_rect_before_wrap();
+    ui.painter().rect_filled(full, 2.0, palette::BG);
+    let lines = text.matches('\n').count() + 1;
+    let digits = lines.max(rows).to_string().len();
+    let char_w = ui.fonts_mut(|f| f.glyph_width(&font, '0'));
+    let gutter = char_w * digits as f32 + 10.0;
+    let visuals = &mut ui.style_mut().visuals;
+    visuals.extreme_bg_color = palette::BG;
+    visuals.selection.bg_fill = palette::SELECTION;
+    visuals.selection.stroke.color = palette::TEXT;
+    visuals.text_cursor.stroke.color = palette::TEXT;
+    egui::ScrollArea::both()
+        .id_salt("hyperfun_scroll")
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
+            ui.horizontal_top(|ui| {
+                let (numbers, _) = ui.allocate_exact_size(
+                    egui::vec2(gutter, ui.available_height()),
+                    egui::Sense::hover(),
+                );
+                let mut layouter = |ui: &egui::Ui, buf: &dyn egui::TextBuffer, _wrap: f32| {
+                    let job = ui.ctx().memory_mut(|m| {
+                        m.caches
+                            .cache::<egui::cache::FrameCache<egui::text::LayoutJob, Highlighter>>()
+                            .get(buf.as_str())
+                            .clone()
+                    });
+                    ui.fonts_mut(|f| f.layout_job(job))
+                };
+                let output = egui::TextEdit::multiline(text)
+                    .id_source("hyperfun")
+                    .font(font.clone())
+                    .code_editor()
+                    .frame(egui::Frame::NONE)
+                    .lock_focus(true)
+                    .desired_rows(rows)
+                    .desired_width(f32::INFINITY)
+                    .layouter(&mut layouter)
+                    .show(ui);
+                line_numbers(ui, &output, numbers, &font);
+                scroll_to_moved_cursor(ui, &output);
+                output
+            })
+            .inner
+        })
+        .inner
+}
+
+/// The number of each line, right-aligned in the gutter, for the rows in view.
+fn line_numbers(
+    ui: &egui::Ui,
+    output: &egui::text_edit::TextEditOutput,
+    gutter: egui::Rect,
+    font: &egui::FontId,
+) {
+    let clip = ui.clip_rect();
+    let painter = ui.painter();
+    let mut line = 1;
+    let mut starts_line = true;
+    for row in &output.galley.rows {
+        let y = output.galley_pos.y + row.pos.y;
+        if starts_line && y + row.row.size.y >= clip.min.y && y <= clip.max.y {
+            painter.text(
+                egui::pos2(gutter.max.x - 6.0, y),
+                egui::Align2::RIGHT_TOP,
+                line.to_string(),
+                font.clone(),
+                palette::GUTTER,
+            );
+        }
+        if row.ends_with_newline {
+            line += 1;
+        }
+        starts_line = row.ends_with_newline;
+        if y > clip.max.y {
+            break;
+        }
+    }
+}
+
+/// Scrolls the cursor into view when it moved without a keystroke in the editor (a jump from the
+/// diagnostics, find, go to line, a completion).
+fn scroll_to_moved_cursor(ui: &egui::Ui, output: &egui::text_edit::TextEditOutput) {
+    let key = output.response.response.id.with("last_cursor");
+    let now = output.cursor_range.map(|c| c.primary.index.0);
+    let before: Option<usize> = ui.data(|d| d.get_temp(key));
+    if now != before {
+        ui.data_mut(|d| d.insert_temp(key, now));
+        if let (Some(c), true) = (output.cursor_range, output.response.response.has_focus()) {
+            let at = output
+                .galley
+                .pos_from_cursor(c.primary)
+                .translate(output.galley_pos.to_vec2());
+            ui.scroll_to_rect(at.expand(4.0), None);
+        }
+    }
+}
+
+/// Lays out the buffer in HyperFun's colours from the lexer's tokens: keywords, numbers, strings, the
+/// arrays `x`, `a`, `s`, library and built-in names, operators, and comments between tokens.
+#[derive(Default)]
+struct Highlighter;
+
+impl egui::cache::ComputerMut<&str, egui::text::LayoutJob> for Highlighter {
+    fn compute(&mut self, text: &str) -> egui::text::LayoutJob {
+        let font = egui::FontId::monospace(FONT_SIZE);
+        let mut job = egui::text::LayoutJob::default();
+        job.wrap.max_width = f32::INFINITY;
+        let put = |job: &mut egui::text::LayoutJob, part: &str, color: egui::Color32| {
+            if !part.is_empty() {
+                job.append(part, 0.0, egui::TextFormat::simple(font.clone(), color));
+            }
+        };
+        if text.len() > PLAIN_BYTES {
+            put(&mut job, text, palette::TEXT);
+            return job;
+        }
+        let mut at = 0;
+        for t in lex(text).tokens {
+            let (a, b) = (t.span.start as usize, t.span.end as usize);
+            if a < at || b > text.len() {
+                continue;
+            }
+            // Between tokens: white space and comments.
+            put(&mut job, &text[at..a], palette::COMMENT);
+            let word = &text[a..b];
+            use TokenKind as K;
+            let color = match t.kind {
+                K::Number => palette::NUMBER,
+                K::Str => palette::STRING,
+                K::Ident if ["x", "a", "s"].iter().any(|n| n.eq_ignore_ascii_case(word)) => {
+                    palette::ARRAY
+                }
+                K::Ident if builtins::lookup(word).is_some() => palette::LIBRARY,
+                K::Ident | K::Illegal | K::Eof => palette::TEXT,
+                K::KwArray
+                | K::KwIf
+                | K::KwThen
+                | K::KwElse
+                | K::KwEndif
+                | K::KwWhile
+                | K::KwLoop
+                | K::KwEndloop
+                | K::KwAnd
+                | K::KwOr
+                | K::KwNot
+                | K::KwXor => palette::KEYWORD,
+                _ => palette::PUNCT,
+            };
+            put(&mut job, word, color);
+            at = b;
+        }
+        put(&mut job, &text[at..], palette::COMMENT);
+        job
+    }
 }

@@ -11,8 +11,6 @@ mod panes;
 mod settings;
 mod status;
 
-pub use editor::syntax;
-
 /// The keyboard shortcuts, as Help lists them.
 const SHORTCUTS: &[(&str, &str)] = &[
     ("Ctrl+S", "save (the model recompiles and the panes redraw)"),

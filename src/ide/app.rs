@@ -821,35 +821,28 @@ impl IdeApp {
             }
             let [w, h] = self.render_size(i);
             let pane = &self.panes[i];
-            // A new look is shaded on the frame on screen, at that frame's size, where that size still
-            // fits the pane (a frame of the old layout is traced again).
-            let full = self.full_size(i);
-            let s = match &pane.frame {
-                Some(f) if [f.width, f.height] == full || [f.width, f.height] == [w, h] => {
-                    let same = self.pane_settings(i, f.width, f.height);
-                    if f.can_reshade(&same) {
-                        same
-                    } else {
-                        self.pane_settings(i, w, h)
-                    }
-                }
-                _ => self.pane_settings(i, w, h),
-            };
             let mode = pane.state.mode;
             // Only the look changed (lights, material, background): shade the frame on screen again,
-            // which costs a few ms where tracing a slow model takes seconds on a software adapter.
-            let reshade = pane
+            // at its own size where that still fits the pane, which costs a few ms where tracing a
+            // slow model takes seconds on a software adapter. Anything else is traced at the size
+            // asked for now (a new program's first frame is a preview).
+            let full = self.full_size(i);
+            let lit_again = pane
                 .frame
                 .as_ref()
                 .filter(|f| {
-                    f.can_reshade(&s)
-                        && pane
-                            .traced_by
-                            .as_ref()
-                            .is_some_and(|(p, m)| Arc::ptr_eq(p, &pipeline) && *m == mode)
+                    pane.traced_by
+                        .as_ref()
+                        .is_some_and(|(p, m)| Arc::ptr_eq(p, &pipeline) && *m == mode)
                         && pane.unavailable.is_none()
+                        && ([f.width, f.height] == full || [f.width, f.height] == [w, h])
                 })
-                .cloned();
+                .map(|f| (f, self.pane_settings(i, f.width, f.height)))
+                .filter(|(f, same)| f.can_reshade(same));
+            let (s, reshade) = match lit_again {
+                Some((f, same)) => (same, Some(f.clone())),
+                None => (self.pane_settings(i, w, h), None),
+            };
             let Some(renderer) = &mut self.panes.renderer else {
                 return;
             };

@@ -11,12 +11,23 @@ use std::time::{Duration, Instant};
 
 const MODEL: &str = "-- @bbox -2,-2,-2,2,2,2\nball(x[3], a[1])\n{\n  array c[3];\n  c = [0, 0, 0];\n  ball = hfSphere(x, c, 1.5);\n}\n";
 
-fn step_until(h: &mut Harness<'_, IdeApp>, what: &str, done: impl Fn(&IdeApp) -> bool) {
+/// Steps a window until `done`, and once more; on a timeout, says what the panes hold.
+pub(crate) fn step_until(h: &mut Harness<'_, IdeApp>, what: &str, done: impl Fn(&IdeApp) -> bool) {
     let start = Instant::now();
     while !done(h.state()) {
+        let a = h.state();
         assert!(
-            start.elapsed() < Duration::from_secs(60),
-            "timed out waiting for {what}"
+            start.elapsed() < Duration::from_secs(90),
+            "timed out waiting for {what}: idle {}, framed {}, panes {:?}",
+            a.idle(),
+            a.framed.is_some(),
+            (0..a.panes.len())
+                .map(|i| {
+                    let p = &a.panes[i];
+                    let f = p.frame.as_ref().map(|f| [f.width, f.height]);
+                    (p.shown, f, a.render_size(i))
+                })
+                .collect::<Vec<_>>()
         );
         h.step();
         std::thread::sleep(Duration::from_millis(10));
@@ -64,16 +75,10 @@ fn pane_matches(h: &mut Harness<'_, IdeApp>) -> f64 {
 
 #[test]
 fn edit_break_and_fix_a_model() {
-    if hypercast::render::Gpu::new().is_err() {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "no GPU adapter, and CI is set"
-        );
-        eprintln!("skipped: no GPU adapter");
+    if !gpu_or_skip() {
         return;
     }
-    let dir = std::env::temp_dir().join(format!("hypercast-ide-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = temp_dir("edit");
     let path = dir.join("ball.hf");
     std::fs::write(&path, MODEL).unwrap();
     let p = path.clone();
@@ -158,7 +163,7 @@ fn edit_break_and_fix_a_model() {
     assert!(exact.depth[middle].is_finite());
 }
 
-fn gpu_or_skip() -> bool {
+pub(crate) fn gpu_or_skip() -> bool {
     if hypercast::render::Gpu::new().is_err() {
         assert!(
             std::env::var_os("CI").is_none(),
@@ -170,8 +175,10 @@ fn gpu_or_skip() -> bool {
     true
 }
 
-fn temp_dir(name: &str) -> std::path::PathBuf {
+/// A fresh folder for one test (its name is the test's own).
+pub(crate) fn temp_dir(name: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("hypercast-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }

@@ -1,23 +1,11 @@
 //! The IDE's window as a newcomer meets it, in egui_kittest with the wgpu renderer: a new file, help with
 //! the library while typing, and a layout that follows the window's size.
 
+use super::ide::{gpu_or_skip, step_until, temp_dir};
 use eframe::egui;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use hypercast::ide::app::{Command, IdeApp};
-use std::time::{Duration, Instant};
-
-fn has_gpu() -> bool {
-    if hypercast::render::Gpu::new().is_err() {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "no GPU adapter, and CI is set"
-        );
-        eprintln!("skipped: no GPU adapter");
-        return false;
-    }
-    true
-}
 
 fn window(path: std::path::PathBuf, size: [f32; 2]) -> Harness<'static, IdeApp> {
     Harness::builder()
@@ -28,36 +16,6 @@ fn window(path: std::path::PathBuf, size: [f32; 2]) -> Harness<'static, IdeApp> 
         .build_eframe(move |cc| IdeApp::for_window(Some(path), cc, None))
 }
 
-fn step_until(h: &mut Harness<'_, IdeApp>, what: &str, done: impl Fn(&IdeApp) -> bool) {
-    let start = Instant::now();
-    while !done(h.state()) {
-        let a = h.state();
-        assert!(
-            start.elapsed() < Duration::from_secs(90),
-            "timed out waiting for {what}: idle {}, framed {}, panes {:?}",
-            a.idle(),
-            a.framed.is_some(),
-            (0..a.panes.len())
-                .map(|i| {
-                    let p = &a.panes[i];
-                    let f = p.frame.as_ref().map(|f| [f.width, f.height]);
-                    (p.shown, f, a.render_size(i))
-                })
-                .collect::<Vec<_>>()
-        );
-        h.step();
-        std::thread::sleep(Duration::from_millis(10));
-    }
-    h.step();
-}
-
-fn temp_dir(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("hypercast-window-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 /// The character index of a byte offset in the editor's text.
 fn chars(text: &str, byte: usize) -> usize {
     text[..byte].chars().count()
@@ -65,10 +23,10 @@ fn chars(text: &str, byte: usize) -> usize {
 
 #[test]
 fn a_new_file_gets_completion_hover_help_and_find() {
-    if !has_gpu() {
+    if !gpu_or_skip() {
         return;
     }
-    let dir = temp_dir("new");
+    let dir = temp_dir("new-window");
     let path = dir.join("new.hf");
     let mut h = window(path.clone(), [1000.0, 640.0]);
     h.step();
@@ -179,7 +137,7 @@ fn coverage(f: &hypercast::render::Frame) -> (f64, f64) {
 
 #[test]
 fn the_editor_and_the_panes_follow_the_window() {
-    if !has_gpu() {
+    if !gpu_or_skip() {
         return;
     }
     let dir = temp_dir("layout");
@@ -249,7 +207,7 @@ fn the_editor_and_the_panes_follow_the_window() {
 /// as a PNG (the README's picture).
 #[test]
 fn a_broken_edit_keeps_the_last_frames_in_a_full_window() {
-    if !has_gpu() {
+    if !gpu_or_skip() {
         return;
     }
     let dir = temp_dir("cup");

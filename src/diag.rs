@@ -110,6 +110,17 @@ impl LineIndex {
         LineIndex { line_starts }
     }
 
+    /// How many lines the text has (a text ending with a newline has an empty last line).
+    pub fn lines(&self) -> u32 {
+        self.line_starts.len() as u32
+    }
+
+    /// The byte offset where line `line` (from 1) starts; past the last line, where the last starts.
+    pub fn line_start(&self, line: u32) -> u32 {
+        let k = (line.max(1) as usize - 1).min(self.line_starts.len() - 1);
+        self.line_starts[k]
+    }
+
     pub fn line_col(&self, text: &str, offset: u32) -> LineCol {
         let offset = offset.min(text.len() as u32);
         let line = self.line_starts.partition_point(|&s| s <= offset) - 1;

@@ -98,8 +98,6 @@ pub enum Command {
     ShowSettings(bool),
     /// Put the editor's cursor at this byte offset.
     Jump(u32),
-    /// Select this byte range in the editor.
-    Select(u32, u32),
     /// Open the find bar, with the replace field or without.
     OpenFind(bool),
     CloseFind,
@@ -253,8 +251,6 @@ pub struct IdeApp {
     session_path: Option<PathBuf>,
     session_saved: Option<Session>,
     session_checked: Instant,
-    /// Whether the adapter is a software rasteriser.
-    software: bool,
     /// When the last frame came back from the render thread.
     last_frame_at: Option<Instant>,
 }
@@ -321,9 +317,6 @@ impl IdeApp {
             Ok(g) => (Some(Arc::new(g)), None),
             Err(e) => (None, Some(e.to_string())),
         };
-        let software = gpu
-            .as_ref()
-            .is_some_and(|g| g.info.device_type == wgpu::DeviceType::Cpu);
         let compiler =
             Compiler::spawn(gpu.clone(), wake.clone()).expect("the compile thread starts");
         let renderer = gpu
@@ -366,7 +359,6 @@ impl IdeApp {
             session_path,
             session_saved: Some(session.clone()),
             session_checked: Instant::now(),
-            software,
             last_frame_at: None,
         };
         let reopen = path.is_none();
@@ -387,7 +379,9 @@ impl IdeApp {
 
     /// Whether the adapter is a software rasteriser (llvmpipe, lavapipe).
     pub fn software(&self) -> bool {
-        self.software
+        self.gpu
+            .as_ref()
+            .is_some_and(|g| g.info.device_type == wgpu::DeviceType::Cpu)
     }
 
     /// The side of the preview's pixel count: the session's, else one for the adapter (a software
@@ -395,7 +389,7 @@ impl IdeApp {
     pub fn preview(&self) -> u32 {
         self.prefs
             .preview
-            .unwrap_or(if self.software { 256 } else { 512 })
+            .unwrap_or(if self.software() { 256 } else { 512 })
     }
 
     /// Opens a file in place of the current document (the caller has dealt with unsaved edits).
@@ -756,20 +750,9 @@ impl IdeApp {
         }
         self.frame_by_bounds();
         match self.interacting_until {
-            Some(t) if Instant::now() >= t => {
-                self.interacting_until = None;
-                // Back to the preview's resolution once the user lets go.
-                for i in 0..self.panes.len() {
-                    let size = self.render_size(i);
-                    if self.panes[i]
-                        .frame
-                        .as_ref()
-                        .is_some_and(|f| [f.width, f.height] != size)
-                    {
-                        self.redraw(i);
-                    }
-                }
-            }
+            // Back to the preview's resolution once the user lets go: `resized` draws the reduced
+            // frames again.
+            Some(t) if Instant::now() >= t => self.interacting_until = None,
             Some(t) => ctx.request_repaint_after(t - Instant::now()),
             None => {}
         }
@@ -782,9 +765,14 @@ impl IdeApp {
         }
     }
 
-    /// Draws again a pane whose frame no longer fits where it is shown (the window or the layout changed):
-    /// one of another shape, or of neither the size asked for now nor the full size.
+    /// Draws again a pane whose frame no longer fits where it is shown: one of another shape, or of
+    /// neither the size asked for now nor the full size (the window or the layout changed, or a frame
+    /// reduced while the user dragged, which may come back after the user let go). Not while the user
+    /// drags: then only the panes that move are drawn, reduced.
     fn resized(&mut self) {
+        if self.interacting() {
+            return;
+        }
         for i in 0..self.panes.len() {
             let (size, full) = (self.render_size(i), self.full_size(i));
             let p = &self.panes[i];
@@ -864,10 +852,8 @@ impl IdeApp {
             Some(first) => take_until(&renderer.done, HOT_SWAP_WAIT, |d| d.id >= first),
             None => renderer.done.try_iter().collect(),
         };
-        let mut small = Vec::new();
         let stale_up_to = self.panes.stale_up_to;
         for d in done {
-            let size = self.render_size(d.pane);
             let Some(pane) = self.panes.get_mut(d.pane) else {
                 continue;
             };
@@ -911,9 +897,6 @@ impl IdeApp {
                             ))
                         }
                     }
-                    if f.width < size[0] {
-                        small.push(d.pane);
-                    }
                     pane.frame = Some(f);
                 }
                 Err(ShotError::Unavailable { span, reason, .. }) => {
@@ -922,13 +905,6 @@ impl IdeApp {
                     pane.unavailable = Some(format!("{reason} (at {lc})"));
                 }
                 Err(e) => self.status = format!("pane {}: render failed: {e}", d.pane + 1),
-            }
-        }
-        // A reduced frame that comes back after the user let go (a slow render) is drawn again at full
-        // size; the end of the interaction only redraws the panes already drawn small by then.
-        if !self.interacting() {
-            for i in small {
-                self.redraw(i);
             }
         }
     }
@@ -1194,8 +1170,7 @@ impl IdeApp {
             }
             Command::SetOnSaveOnly(b) => self.prefs.on_save_only = b,
             Command::ShowSettings(b) => self.prefs.settings_open = b,
-            Command::Jump(offset) => self.jump = Some((offset, offset)),
-            Command::Select(a, b) => self.jump = Some((a, b)),
+            Command::Jump(offset) => self.select(offset as usize, offset as usize),
             Command::OpenFind(replace) => {
                 let f = self.find.get_or_insert_with(Find::default);
                 f.replace |= replace;
@@ -1220,11 +1195,8 @@ impl IdeApp {
                     if text[a..b].eq_ignore_ascii_case(&f.query) {
                         let new = format!("{}{}{}", &text[..a], f.with, &text[b..]);
                         self.type_text(&new);
-                        let end = (a + f.with.len()) as u32;
-                        self.jump = Some((end, end));
-                        if let Some(e) = &mut self.editor {
-                            e.cursor = Some((end as usize, end as usize));
-                        }
+                        let end = a + f.with.len();
+                        self.select(end, end);
                     }
                 }
                 self.find_next(false);
@@ -1243,15 +1215,11 @@ impl IdeApp {
             Command::CloseGoTo => self.goto = None,
             Command::GoToLine(n) => {
                 self.goto = None;
-                let text = self.work.doc.text();
-                let lines = text.split('\n').count() as u32;
+                let index = LineIndex::new(self.work.doc.text());
+                let lines = index.lines();
                 let line = n.clamp(1, lines);
-                let offset: usize = text
-                    .split_inclusive('\n')
-                    .take(line as usize - 1)
-                    .map(str::len)
-                    .sum();
-                self.jump = Some((offset as u32, offset as u32));
+                let offset = index.line_start(line) as usize;
+                self.select(offset, offset);
                 if n != line {
                     self.status = format!("the model has {lines} lines");
                 }
@@ -1274,6 +1242,15 @@ impl IdeApp {
                     self.probe = Some(p);
                 }
             }
+        }
+    }
+
+    /// Selects a byte range in the editor on its next frame; commands that follow in this frame (find
+    /// next after a replace) see it as the selection already.
+    fn select(&mut self, a: usize, b: usize) {
+        self.jump = Some((a as u32, b as u32));
+        if let Some(e) = &mut self.editor {
+            e.cursor = Some((a, b));
         }
     }
 
@@ -1302,10 +1279,7 @@ impl IdeApp {
         if let Some(&(a, b)) = pick {
             let k = matches.iter().position(|m| *m == (a, b)).unwrap_or(0);
             self.status = format!("match {} of {}", k + 1, matches.len());
-            self.jump = Some((a as u32, b as u32));
-            if let Some(e) = &mut self.editor {
-                e.cursor = Some((a, b));
-            }
+            self.select(a, b);
         }
     }
 

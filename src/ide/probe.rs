@@ -36,10 +36,6 @@ impl Probe {
     /// names. Names are matched ignoring case, as HyperFun does.
     pub fn describe(&self, word: &str) -> Option<String> {
         let p = self.point;
-        let at = format!(
-            "at ({:.4}, {:.4}, {:.4}), the point last clicked in a pane",
-            p.x, p.y, p.z
-        );
         if word.eq_ignore_ascii_case("x") {
             return Some(format!(
                 "x = [{:.6}, {:.6}, {:.6}] (F = {:.6})",
@@ -50,7 +46,10 @@ impl Probe {
             .values
             .iter()
             .find(|(n, _)| n.eq_ignore_ascii_case(word))?;
-        Some(format!("{name} = {v:.6}\n{at}"))
+        Some(format!(
+            "{name} = {v:.6}\nat ({:.4}, {:.4}, {:.4}), the point last clicked in a pane",
+            p.x, p.y, p.z
+        ))
     }
 }
 

@@ -128,8 +128,9 @@ fn help(app: &mut IdeApp, ctx: &egui::Context, out: &mut Vec<Command>) {
                 .resizable(false)
                 .show(ctx, |ui| {
                     egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
-                        for (key, what) in super::SHORTCUTS {
-                            ui.strong(*key);
+                        let bound = super::bindings().map(|b| (b.keys, b.what));
+                        for (keys, what) in bound.iter().chain(super::OTHER_KEYS) {
+                            ui.strong(*keys);
                             ui.label(*what);
                             ui.end_row();
                         }

@@ -98,7 +98,7 @@ pub(super) fn editor(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>
     app.type_text(&text);
 }
 
-/// The character index of a byte offset's character cursor, back to a byte offset.
+/// The byte offset of a character index (the inverse of [`char_index`]).
 fn byte_index(text: &str, chars: usize) -> usize {
     text.char_indices()
         .nth(chars)
@@ -168,6 +168,10 @@ fn completion_list(
 ) -> Option<usize> {
     let (_, cursor) = layout.cursor?;
     let open: Option<Completing> = ctx.data(|d| d.get_temp(completing_id()));
+    // Nothing to offer while no list is open and none opens: `offered` lexes the whole text.
+    if open.is_none() && !opening {
+        return None;
+    }
     let (range, list) = offered(text, cursor)?;
     let mut c = match open {
         Some(c) if c.start == range.start => c,

@@ -2,13 +2,14 @@
 
 use super::super::app::{Command, Help, IdeApp, MAX_PANES};
 use super::super::examples::EXAMPLES;
+use super::keys_of;
 use eframe::egui;
 
 pub(super) fn menu_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Command>) {
     egui::MenuBar::new().ui(ui, |ui| {
         ui.menu_button("File", |ui| {
             if ui
-                .add(egui::Button::new("Open…").shortcut_text("Ctrl+O"))
+                .add(egui::Button::new("Open…").shortcut_text(keys_of(&Command::OpenDialog)))
                 .clicked()
             {
                 out.push(Command::OpenDialog);
@@ -42,19 +43,19 @@ pub(super) fn menu_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Comman
             });
             ui.separator();
             if ui
-                .add(egui::Button::new("Save").shortcut_text("Ctrl+S"))
+                .add(egui::Button::new("Save").shortcut_text(keys_of(&Command::Save)))
                 .clicked()
             {
                 out.push(Command::Save);
             }
             if ui
-                .add(egui::Button::new("Save As…").shortcut_text("Ctrl+Shift+S"))
+                .add(egui::Button::new("Save As…").shortcut_text(keys_of(&Command::SaveAsDialog)))
                 .clicked()
             {
                 out.push(Command::SaveAsDialog);
             }
             if ui
-                .add(egui::Button::new("Reload").shortcut_text("Ctrl+R"))
+                .add(egui::Button::new("Reload").shortcut_text(keys_of(&Command::Reload)))
                 .clicked()
             {
                 out.push(Command::Reload);
@@ -64,7 +65,7 @@ pub(super) fn menu_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Comman
                 out.push(Command::ExportDialog(true));
             }
             if ui
-                .add(egui::Button::new("Export again").shortcut_text("Ctrl+E"))
+                .add(egui::Button::new("Export again").shortcut_text(keys_of(&Command::Export)))
                 .on_hover_text("with the last choices, to the file beside the model")
                 .clicked()
             {
@@ -93,13 +94,13 @@ pub(super) fn menu_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Comman
             }
         });
         ui.menu_button("Edit", |ui| {
-            for (label, key, c) in [
-                ("Find…", "Ctrl+F", Command::OpenFind(false)),
-                ("Find and replace…", "Ctrl+H", Command::OpenFind(true)),
-                ("Go to line…", "Ctrl+G", Command::OpenGoTo),
+            for (label, c) in [
+                ("Find…", Command::OpenFind(false)),
+                ("Find and replace…", Command::OpenFind(true)),
+                ("Go to line…", Command::OpenGoTo),
             ] {
                 if ui
-                    .add(egui::Button::new(label).shortcut_text(key))
+                    .add(egui::Button::new(label).shortcut_text(keys_of(&c)))
                     .clicked()
                 {
                     out.push(c);

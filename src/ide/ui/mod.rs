@@ -11,16 +11,98 @@ mod panes;
 mod settings;
 mod status;
 
-/// The keyboard shortcuts, as Help lists them.
-const SHORTCUTS: &[(&str, &str)] = &[
-    ("Ctrl+S", "save (the model recompiles and the panes redraw)"),
-    ("Ctrl+Shift+S", "save as"),
-    ("Ctrl+O", "open a model"),
-    ("Ctrl+R", "reload the file from disk"),
-    ("Ctrl+E", "export a screenshot again, with the last choices"),
-    ("Ctrl+F", "find in the model"),
-    ("Ctrl+H", "find and replace"),
-    ("Ctrl+G", "go to a line"),
+/// One keyboard shortcut: what `shortcuts` binds, what a menu shows beside its entry, and what Help lists.
+struct Binding {
+    modifiers: egui::Modifiers,
+    key: egui::Key,
+    /// The keys as the menus and Help write them.
+    keys: &'static str,
+    command: Command,
+    what: &'static str,
+}
+
+/// The shortcuts that give a command, in the order they are tried (Ctrl+Shift+S before Ctrl+S, which
+/// would also take it).
+fn bindings() -> [Binding; 8] {
+    let cmd = egui::Modifiers::COMMAND;
+    let b = |modifiers, key, keys, command, what| Binding {
+        modifiers,
+        key,
+        keys,
+        command,
+        what,
+    };
+    [
+        b(
+            cmd | egui::Modifiers::SHIFT,
+            egui::Key::S,
+            "Ctrl+Shift+S",
+            Command::SaveAsDialog,
+            "save as",
+        ),
+        b(
+            cmd,
+            egui::Key::S,
+            "Ctrl+S",
+            Command::Save,
+            "save (the model recompiles and the panes redraw)",
+        ),
+        b(
+            cmd,
+            egui::Key::O,
+            "Ctrl+O",
+            Command::OpenDialog,
+            "open a model",
+        ),
+        b(
+            cmd,
+            egui::Key::R,
+            "Ctrl+R",
+            Command::Reload,
+            "reload the file from disk",
+        ),
+        b(
+            cmd,
+            egui::Key::E,
+            "Ctrl+E",
+            Command::Export,
+            "export a screenshot again, with the last choices",
+        ),
+        b(
+            cmd,
+            egui::Key::F,
+            "Ctrl+F",
+            Command::OpenFind(false),
+            "find in the model",
+        ),
+        b(
+            cmd,
+            egui::Key::H,
+            "Ctrl+H",
+            Command::OpenFind(true),
+            "find and replace",
+        ),
+        b(
+            cmd,
+            egui::Key::G,
+            "Ctrl+G",
+            Command::OpenGoTo,
+            "go to a line",
+        ),
+    ]
+}
+
+/// The keys that give `c`, for its menu entry; empty where none do.
+fn keys_of(c: &Command) -> &'static str {
+    bindings()
+        .into_iter()
+        .find(|b| b.command == *c)
+        .map_or("", |b| b.keys)
+}
+
+/// The keys Help lists besides the [`bindings`]: those the editor, the completion list and the panes
+/// take themselves.
+const OTHER_KEYS: &[(&str, &str)] = &[
     ("Ctrl+Space", "complete the name at the cursor"),
     ("Enter or Tab", "take the completion chosen"),
     ("Esc", "close the completion list or the find bar"),
@@ -82,23 +164,10 @@ pub fn panels(app: &mut IdeApp, ui: &mut egui::Ui) -> Vec<Command> {
 }
 
 fn shortcuts(ctx: &egui::Context, out: &mut Vec<Command>) {
-    let cmd = egui::Modifiers::COMMAND;
-    let shift = egui::Modifiers::COMMAND | egui::Modifiers::SHIFT;
     ctx.input_mut(|i| {
-        if i.consume_key(shift, egui::Key::S) {
-            out.push(Command::SaveAsDialog);
-        }
-        for (key, c) in [
-            (egui::Key::F, Command::OpenFind(false)),
-            (egui::Key::H, Command::OpenFind(true)),
-            (egui::Key::G, Command::OpenGoTo),
-            (egui::Key::S, Command::Save),
-            (egui::Key::O, Command::OpenDialog),
-            (egui::Key::R, Command::Reload),
-            (egui::Key::E, Command::Export),
-        ] {
-            if i.consume_key(cmd, key) {
-                out.push(c);
+        for b in bindings() {
+            if i.consume_key(b.modifiers, b.key) {
+                out.push(b.command);
             }
         }
     });

@@ -294,6 +294,43 @@ impl Func {
     pub fn name(self) -> &'static str {
         self.info().name
     }
+
+    /// For a sum of terms that each vanish outside a ball, which arguments give the balls.
+    pub fn terms(self) -> Option<Terms> {
+        match self {
+            Func::Soft => Some(Terms {
+                centre: [1, 2, 3],
+                radius: 4,
+            }),
+            Func::Metaball => Some(Terms {
+                centre: [1, 2, 3],
+                radius: 5,
+            }),
+            _ => None,
+        }
+    }
+
+    /// The parameters whose elements a term list copies, in its rows' order: every array but x (the
+    /// first parameter).
+    pub fn term_columns(self) -> Vec<usize> {
+        let params = self.info().params;
+        (1..params.len())
+            .filter(|&k| params[k] == Param::Array)
+            .collect()
+    }
+}
+
+/// A library function that sums one term per entry of its centre arrays, where term `i` leaves the sum
+/// exactly as it is (it takes the branch that adds nothing) at every point farther than `radius[i]` from
+/// `(centre[0][i], centre[1][i], centre[2][i])`, and everywhere when `radius[i] < 0`. The terms are
+/// the function's first loop, in index order. A ray may then skip the terms whose balls it misses, and F
+/// stays the same bit for bit (`codegen::wgsl`'s term lists; a test checks the claim on the CPU).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Terms {
+    /// The argument indices of the centres' x, y and z arrays.
+    pub centre: [usize; 3],
+    /// The argument index of the radii's array.
+    pub radius: usize,
 }
 
 /// Finds a function by name, ignoring case as the original does.

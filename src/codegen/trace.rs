@@ -109,6 +109,22 @@ struct Recorder {
     epoch: u32,
     /// Printing the interval form.
     interval: bool,
+    /// Printing a term list's variant ([`print_listed`]): the next loop is the term loop of list `.0`.
+    list: Option<TermData>,
+    /// Inside the listed form of the term loop: its index, and where its numbers are.
+    listed: Option<(u32, TermData)>,
+    /// The array parameters the term data holds ([`Func::term_columns`]).
+    columns: Vec<usize>,
+}
+
+/// Where a term list's call finds its terms' numbers: `hf_tables[base + column * n + i]`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TermData {
+    /// The list.
+    pub k: usize,
+    pub base: u32,
+    /// The number of terms.
+    pub n: u32,
 }
 
 thread_local! {
@@ -486,6 +502,26 @@ impl Args {
     }
 }
 
+/// A read of an array parameter at the index of a listed term loop: the term data's copy.
+fn listed_at(a: usize, i: Idx) -> Option<Val> {
+    let (j, t, col) = REC.with(|r| {
+        let r = r.borrow();
+        let (j, t) = r.listed?;
+        Some((j, t, r.columns.iter().position(|&c| c == a)))
+    })?;
+    if i.0 != Term::Counter(j) {
+        return None;
+    }
+    let col = col.expect("a term loop reads x at its index") as u32;
+    let v = format!("hf_tables[{}u + i{j}]", t.base + col * t.n);
+    // The copy is the f32 of a number the interval form holds as an interval: one ulp each way.
+    Some(Val(emit(if interval() {
+        format!("hfi_k({v})")
+    } else {
+        v
+    })))
+}
+
 impl Mem<Val> for Args {
     type Arr = usize;
     type Idx = Idx;
@@ -503,6 +539,11 @@ impl Mem<Val> for Args {
     }
 
     fn idx_affine(&self, i: Idx, mul: usize, add: usize) -> Idx {
+        let counter = REC.with(|r| r.borrow().listed.map(|(j, _)| Term::Counter(j)));
+        assert!(
+            counter != Some(i.0),
+            "a term loop reads its arrays at its counter only"
+        );
         match i.0 {
             Term::U(v) => {
                 let k = u64::from(v) * mul as u64 + add as u64;
@@ -531,6 +572,9 @@ impl Mem<Val> for Args {
     }
 
     fn at(&mut self, a: usize, i: Idx) -> Val {
+        if let Some(v) = listed_at(a, i) {
+            return v;
+        }
         let f = if interval() { "hfi_at" } else { "hf_at" };
         Val(emit(format!("{f}(p{a}, p{a}_len, {})", i.0)))
     }
@@ -568,12 +612,48 @@ impl Mem<Val> for Args {
     ) -> [Val; K] {
         let vars = Self::vars(s);
         let i = fresh();
+        let list = REC.with(|r| r.borrow_mut().list.take());
+        if let Some(t) = list {
+            line(&format!("if hf_tall{} {{", t.k));
+            indent(1);
+        }
         line(&format!("for (var i{i} = 0u; i{i} < {}; i{i}++) {{", n.0));
         indent(1);
+        // Every term, its numbers from the term data too: then nothing reads the model's memory at
+        // a varying index, which a driver can then keep in registers.
+        REC.with(|r| r.borrow_mut().listed = list.map(|t| (i, t)));
         let next = body(self, Idx(Term::Counter(i)), vars.map(|v| Val(Term::Var(v))));
+        REC.with(|r| r.borrow_mut().listed = None);
         Self::assign(vars, next);
         indent(-1);
         line("}");
+        if let Some(t) = list {
+            // The terms `hf_cull` marked for this stretch of the ray, in order: the set bits of its
+            // masks, which live in registers, and each term's numbers from the storage buffer. No
+            // array of the invocation is indexed by a value: on a SIMD driver that puts the array
+            // in memory, per pixel (through such a list the rabbit's frame took twice as long on
+            // lavapipe as with no culling at all, and five times with the numbers copied into one).
+            indent(-1);
+            line("} else {");
+            indent(1);
+            for w in 0..t.n.div_ceil(32) {
+                let m = fresh();
+                line(&format!("var m{m} = hf_tmask{}_{w};", t.k));
+                line(&format!("while m{m} != 0u {{"));
+                indent(1);
+                let j = fresh();
+                line(&format!("let i{j} = {}u + firstTrailingBit(m{m});", 32 * w));
+                line(&format!("m{m} = m{m} & (m{m} - 1u);"));
+                REC.with(|r| r.borrow_mut().listed = Some((j, t)));
+                let next = body(self, Idx(Term::Counter(j)), vars.map(|v| Val(Term::Var(v))));
+                REC.with(|r| r.borrow_mut().listed = None);
+                Self::assign(vars, next);
+                indent(-1);
+                line("}");
+            }
+            indent(-1);
+            line("}");
+        }
         vars.map(|v| Val(Term::Var(v)))
     }
 
@@ -620,10 +700,33 @@ pub fn print_interval(f: Func) -> Option<Printed> {
     print_as(f, true)
 }
 
+/// The variant `hf_{snake}_l{k}` (or `hfi_`) of a sum of terms ([`Func::terms`]) whose term loop runs
+/// over the terms whose bits `hf_cull` set in `hf_tmask{k}_{w}`, reading their numbers from `t`, or
+/// over all of them until a host calls it.
+pub fn print_listed(f: Func, interval: bool, t: TermData) -> Option<Printed> {
+    f.terms()?;
+    let k = t.k;
+    let mut p = print_with(f, interval, Some(t))?;
+    let prefix = if interval { "hfi" } else { "hf" };
+    let snake = f.info().snake;
+    p.text = p.text.replacen(
+        &format!("fn {prefix}_{snake}("),
+        &format!("fn {prefix}_{snake}_l{k}("),
+        1,
+    );
+    Some(p)
+}
+
 fn print_as(f: Func, interval: bool) -> Option<Printed> {
+    print_with(f, interval, None)
+}
+
+fn print_with(f: Func, interval: bool, list: Option<TermData>) -> Option<Printed> {
     REC.with(|r| {
         *r.borrow_mut() = Recorder {
             interval,
+            list,
+            columns: f.term_columns(),
             ..Recorder::default()
         }
     });

@@ -247,7 +247,18 @@ struct Emitter<'p> {
     result_depth: Vec<u32>,
     /// The root's tables whose folds a ray culls ([`ir::fold::cullable`]), in `hf_cull`'s order.
     culled: Vec<u32>,
+    /// The root's calls whose terms a ray culls ([`ir::fold::term_culls`]): list `k` is the `k`-th,
+    /// with its terms' numbers in `hf_tables`.
+    terms: Vec<(ir::fold::TermCull, trace::TermData)>,
 }
+
+/// The fewest terms a culled call has. A driver unrolls a short term loop, and its numbers are then
+/// constants: on lavapipe (256², general / robust mode, ms) a rabbit of 8 soft objects took 39 / 201
+/// plain and 87 / 110 culled; of 16, 267 / 329 plain and 152 / 138 culled; of 30, 579 / 934 plain
+/// and 138 / 196 culled.
+const MIN_TERMS: u32 = 12;
+/// The most terms a culled call may have: the listed form runs one loop per 32.
+const MAX_TERMS: u32 = 256;
 
 /// The most rows a ray's list of a culled fold holds; a ray that meets more runs every row.
 const CULL_LIST: u32 = 128;
@@ -336,14 +347,36 @@ impl Emitter<'_> {
         self.line(&format!("// object {}", o.name));
         self.line(&format!("fn {prefix}_obj{}() -> {ty} {{", id.0));
         self.indent += 1;
-        // Locals start unassigned: NaN, as on the CPU.
-        let locals_len: u32 = o.arrays.iter().map(|a| a.len).sum();
-        if locals_len > 0 {
-            let start = frame.arrays[0];
-            self.line(&format!(
-                "for (var i = {start}u; i < {}u; i++) {{ {mem}[i] = {nan}; }}",
-                start + locals_len
-            ));
+        // Locals start unassigned: NaN, as on the CPU; but not those that the statements at the top
+        // set whole to numbers before anything can read them (a loop that writes memory at a varying
+        // index keeps a SIMD driver from holding the memory in registers).
+        let mut set = vec![false; o.arrays.len()];
+        for s in &o.body {
+            match &s.kind {
+                StmtKind::SetArray(ArrayRef::Local(a), vals) => {
+                    set[*a as usize] |= vals.len() >= o.arrays[*a as usize].len as usize
+                }
+                StmtKind::SetArray(..) => {}
+                _ => break,
+            }
+        }
+        let mut k = 0;
+        while k < o.arrays.len() {
+            if set[k] {
+                k += 1;
+                continue;
+            }
+            let first = k;
+            while k < o.arrays.len() && !set[k] {
+                k += 1;
+            }
+            let start = frame.arrays[first];
+            let end = frame.arrays[k - 1] + o.arrays[k - 1].len;
+            if end > start {
+                self.line(&format!(
+                    "for (var i = {start}u; i < {end}u; i++) {{ {mem}[i] = {nan}; }}"
+                ));
+            }
         }
         let lets = single_assigned(o);
         for (i, s) in o.scalars.iter().enumerate() {
@@ -351,15 +384,17 @@ impl Emitter<'_> {
                 self.line(&format!("var v{i}_{}: {ty} = {nan};", s.name));
             }
         }
-        let culled = if id == self.program.root {
-            self.culled.clone()
+        let (culled, terms) = if id == self.program.root {
+            let terms = self.terms.iter().map(|(t, _)| t.call).collect();
+            (self.culled.clone(), terms)
         } else {
-            Vec::new()
+            (Vec::new(), Vec::new())
         };
         let mut f = FnEmitter {
             e: self,
             o,
             culled,
+            terms,
             frame: &frame,
             lets,
             next_temp: 0,
@@ -454,6 +489,8 @@ struct FnEmitter<'e, 'p> {
     o: &'p ir::Object,
     /// The tables of this object's culled folds (the root's only), in `hf_cull`'s order.
     culled: Vec<u32>,
+    /// The calls whose terms a ray culls (the root's only): call `k` runs over list `k`.
+    terms: Vec<ExprId>,
     frame: &'e Frame,
     /// The scalars emitted as `let`s ([`single_assigned`]).
     lets: Vec<bool>,
@@ -904,15 +941,22 @@ impl FnEmitter<'_, '_> {
                         Arg::Str(_) => self.e.nan().to_string(),
                     })
                     .collect();
+                // A call whose terms the ray culls runs its list's variant.
+                let listed = match self.terms.iter().position(|&c| c == id) {
+                    Some(k) => format!("_l{k}"),
+                    None => String::new(),
+                };
                 let v = match (f.info().group == Group::Math, iv) {
                     (true, false) => math_call(*f, &vals),
                     (true, true) => interval_math_call(*f, &vals),
-                    (false, false) => format!("{}({})", wgsl_name(*f), vals.join(", ")),
+                    (false, false) => format!("{}{listed}({})", wgsl_name(*f), vals.join(", ")),
                     // A twin has no interval form: the model is the whole line.
                     (false, true) if printed_interval()[*f as usize].is_none() => {
                         "hfi_give_up()".to_string()
                     }
-                    (false, true) => format!("hfi_{}({})", f.info().snake, vals.join(", ")),
+                    (false, true) => {
+                        format!("hfi_{}{listed}({})", f.info().snake, vals.join(", "))
+                    }
                 };
                 self.temp(id, v)
             }
@@ -1135,7 +1179,8 @@ pub fn generate_lifted(program: &Program) -> Option<ModelWgsl> {
 }
 
 fn emit(program: &Program, lift: bool) -> ModelWgsl {
-    let layout = layout(program);
+    let mut layout = layout(program);
+    let terms = term_data(program, &mut layout.tables);
     let used = program.used_funcs();
     let mut e = Emitter {
         program,
@@ -1151,6 +1196,7 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
             .iter()
             .map(|c| c.table)
             .collect(),
+        terms,
     };
     e.line(&format!("const HF_MEM_SIZE: u32 = {}u;", layout.size));
     for l in PRELUDE.lines() {
@@ -1177,7 +1223,13 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
     for l in library_text(&used).lines() {
         e.line(l);
     }
-    cull_function(&mut e);
+    for k in 0..e.terms.len() {
+        let (t, data) = &e.terms[k];
+        let p = trace::print_listed(t.func, false, *data).expect("a sum of terms");
+        for l in p.text.lines() {
+            e.line(l);
+        }
+    }
     for id in program.reachable() {
         e.object(id);
     }
@@ -1207,6 +1259,8 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
     e.line(&format!("return hf_obj{}();", program.root.0));
     e.indent -= 1;
     e.line("}");
+    // After the objects: the term lists read the arrays as the root's point form sets them.
+    cull_function(&mut e);
     interval_form(&mut e, &used);
     let mut source = e.out;
     let _ = writeln!(source);
@@ -1224,9 +1278,11 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
 /// `o + t d`, t in [t0, t1]: for each culled fold it lists the rows whose box (`hf_boxes`, two vec4
 /// per row: min with w = 1 for a row that matters nowhere, max; [`ModelWgsl::cull`]), grown by
 /// `margin`, the ray meets. Points off the ray by less than `margin` (Newton's and the normal's
-/// samples) see the same rows. It returns whether every list held its rows (a fold whose list
-/// overflowed runs every row), so that a host can cull a shorter stretch of the ray instead. Returns
-/// true and lists nothing when nothing is culled; a host that doesn't call it evaluates every row.
+/// samples) see the same rows. For each term list it marks the terms whose balls the ray meets
+/// ([`term_list`]). It returns whether every fold's list held its rows (a fold whose list overflowed
+/// runs every row; a term list always holds its terms), so that a host can cull a shorter stretch of
+/// the ray instead. Returns true and lists nothing when nothing is culled; a host that doesn't call
+/// it evaluates every row and every term.
 fn cull_function(e: &mut Emitter) {
     let root = e.program.root();
     let culled = e.culled.clone();
@@ -1240,11 +1296,22 @@ fn cull_function(e: &mut Emitter) {
         ));
         e.line(&format!("var<private> hf_nlist{k}: u32 = 4294967295u;"));
     }
+    let terms = e.terms.clone();
+    for (_, data) in &terms {
+        let k = data.k;
+        for w in 0..data.n.div_ceil(32) {
+            e.line(&format!("var<private> hf_tmask{k}_{w}: u32;"));
+        }
+        e.line(&format!("var<private> hf_tall{k}: bool = true;"));
+    }
     e.line("fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {");
     e.indent += 1;
     if !culled.is_empty() {
         e.line("let inv = 1.0 / d;");
         e.line("let m = vec3<f32>(margin);");
+    }
+    for (t, data) in &terms {
+        term_list(e, t, data);
     }
     let mut base = 0u32;
     for (k, t) in culled.iter().enumerate() {
@@ -1281,6 +1348,87 @@ fn cull_function(e: &mut Emitter) {
     }
     e.indent -= 1;
     e.line("}");
+}
+
+/// The root's term lists ([`ir::fold::term_culls`], at most [`MAX_TERMS`] terms each), with their
+/// terms' numbers appended to `tables`: for each, every array of [`Func::term_columns`] in turn, as
+/// the root sets it (an element it leaves unset is NaN).
+fn term_data(
+    program: &Program,
+    tables: &mut Vec<f32>,
+) -> Vec<(ir::fold::TermCull, trace::TermData)> {
+    let root = program.root();
+    let set = |a: u32| {
+        root.body.iter().find_map(|s| match &s.kind {
+            StmtKind::SetArray(ArrayRef::Local(b), vals) if *b == a => Some(vals.as_slice()),
+            _ => None,
+        })
+    };
+    let mut out = Vec::new();
+    for t in ir::fold::term_culls(root) {
+        let n = root.arrays[t.balls().0[0] as usize].len;
+        if !(MIN_TERMS..=MAX_TERMS).contains(&n) {
+            continue;
+        }
+        let data = trace::TermData {
+            k: out.len(),
+            base: tables.len() as u32,
+            n,
+        };
+        for &a in &t.arrays {
+            let vals = set(a).unwrap_or_default();
+            let len = root.arrays[a as usize].len;
+            tables.extend((0..n).map(|i| match vals.get(i as usize) {
+                Some(&v) if i < len => v as f32,
+                _ => f32::NAN,
+            }));
+        }
+        out.push((t, data));
+    }
+    out
+}
+
+/// `hf_cull`'s mask of the terms of a call ([`ir::fold::TermCull`]) whose balls, grown by the
+/// margin, the stretch of the ray meets: bit `i % 32` of `hf_tmask{k}_{i / 32}`. A term left out is
+/// one that every point the host samples sees outside its ball, where it adds nothing: F is the same
+/// bit for bit. A NaN centre or radius (an element the model leaves unset) is always in.
+fn term_list(e: &mut Emitter, t: &ir::fold::TermCull, data: &trace::TermData) {
+    let k = data.k;
+    let ([cx, cy, cz], r) = t.balls();
+    let at = |a: u32| {
+        let col = t.arrays.iter().position(|&b| b == a).expect("a column") as u32;
+        format!("hf_tables[{}u + i]", data.base + col * data.n)
+    };
+    e.line(&format!("hf_tall{k} = false;"));
+    for w in 0..data.n.div_ceil(32) {
+        let end = (32 * w + 32).min(data.n);
+        for l in [
+            format!("hf_tmask{k}_{w} = 0u;"),
+            format!("for (var i = {}u; i < {end}u; i++) {{", 32 * w),
+            format!(
+                "    let oc = vec3<f32>({}, {}, {}) - o;",
+                at(cx),
+                at(cy),
+                at(cz)
+            ),
+            // The ray's nearest point to the centre within the stretch, which the samples leave by
+            // at most the margin (d is a unit vector); f32 rounding gets a little more.
+            "    let q = oc - d * clamp(dot(oc, d), t0 - margin, t1 + margin);".into(),
+            format!(
+                "    let reach = (max({}, 0.0) + margin) * 1.0001 + 1e-6 * length(oc);",
+                at(r)
+            ),
+            "    if !(dot(q, q) > reach * reach) {".into(),
+            format!(
+                "        hf_tmask{k}_{w} = hf_tmask{k}_{w} | (1u << (i - {}u));",
+                32 * w
+            ),
+            "    }".into(),
+            "}".into(),
+        ] {
+            e.line(&l);
+        }
+    }
 }
 
 /// One row's box test of `hf_cull`: the row `r` joins the list of fold `k` when the ray meets its box.
@@ -1322,6 +1470,13 @@ fn interval_form(e: &mut Emitter, used: &[Func]) {
             for l in p.text.lines() {
                 e.line(l);
             }
+        }
+    }
+    for k in 0..e.terms.len() {
+        let (t, data) = &e.terms[k];
+        let p = trace::print_listed(t.func, true, *data).expect("a sum of terms");
+        for l in p.text.lines() {
+            e.line(l);
         }
     }
     for id in program.reachable() {

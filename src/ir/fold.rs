@@ -378,6 +378,109 @@ pub fn cullable(o: &Object) -> Vec<Cull> {
     out
 }
 
+/// The most term lists a model's root gets ([`term_culls`]); each costs a list per ray.
+pub const MAX_TERM_CULLS: usize = 8;
+
+/// A call of a sum of terms ([`Func::terms`]) in the root whose terms a ray may skip where it misses
+/// their balls. It is sound because the call's point is the root's x, which nothing in the root
+/// writes, and its centres and radii are local arrays that a statement at the top of the root sets to
+/// numbers before the call's statement, and nothing else writes: the balls are known before F is.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TermCull {
+    pub call: ExprId,
+    pub func: Func,
+    /// The local array of each of [`Func::term_columns`], in order.
+    pub arrays: Vec<u32>,
+}
+
+impl TermCull {
+    /// The local arrays of the balls: the centres' x, y and z, and the radii.
+    pub fn balls(&self) -> ([u32; 3], u32) {
+        let t = self.func.terms().expect("a sum of terms");
+        let cols = self.func.term_columns();
+        let at = |k: usize| self.arrays[cols.iter().position(|&c| c == k).expect("a column")];
+        (t.centre.map(at), at(t.radius))
+    }
+}
+
+/// The root's calls whose terms rays may cull, in body order, at most [`MAX_TERM_CULLS`].
+pub fn term_culls(o: &Object) -> Vec<TermCull> {
+    use super::ArrayRef;
+    let all = writes(o, &o.body);
+    if o.x_dim < 3 || all.x {
+        return Vec::new();
+    }
+    // Where each local array is set at the top, when that is the only write to it.
+    let mut set_at = std::collections::HashMap::new();
+    for (i, s) in o.body.iter().enumerate() {
+        if let StmtKind::SetArray(ArrayRef::Local(a), _) = s.kind {
+            if all.arrays.iter().filter(|&&w| w == a).count() == 1 {
+                set_at.insert(a, i);
+            }
+        }
+    }
+    let mut out = Vec::new();
+    // The statements, and the object's result after them.
+    for i in 0..=o.body.len() {
+        let mut roots = Vec::new();
+        match o.body.get(i) {
+            Some(s) => stmt_exprs(s, &mut roots),
+            None => roots.push(o.result),
+        }
+        for id in roots.into_iter().flat_map(|e| o.eval_order(e, |_| false)) {
+            let Expr::Call(f, args) = o.expr(id) else {
+                continue;
+            };
+            if f.terms().is_none() || !matches!(args.first(), Some(Arg::Array(ArrayRef::X))) {
+                continue;
+            }
+            let set_before = |k: usize| match args.get(k) {
+                Some(Arg::Array(ArrayRef::Local(a))) if set_at.get(a).is_some_and(|&j| j < i) => {
+                    Some(*a)
+                }
+                _ => None,
+            };
+            let arrays: Option<Vec<u32>> = f.term_columns().into_iter().map(set_before).collect();
+            if let Some(arrays) = arrays {
+                if out.len() < MAX_TERM_CULLS {
+                    out.push(TermCull {
+                        call: id,
+                        func: *f,
+                        arrays,
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The expressions of a statement and of the blocks inside it (statements nest at most 64 deep).
+fn stmt_exprs(s: &Stmt, out: &mut Vec<ExprId>) {
+    match &s.kind {
+        StmtKind::Assign(_, e) => out.push(*e),
+        StmtKind::SetElem(_, i, e) => out.extend([*i, *e]),
+        StmtKind::SetArray(..) => {}
+        StmtKind::If(c, t, f) => {
+            out.push(*c);
+            for s in t.iter().chain(f) {
+                stmt_exprs(s, out);
+            }
+        }
+        StmtKind::While(c, b) => {
+            out.push(*c);
+            for s in b {
+                stmt_exprs(s, out);
+            }
+        }
+        StmtKind::Fold(_, b) => {
+            for s in b {
+                stmt_exprs(s, out);
+            }
+        }
+    }
+}
+
 /// The scalars and local arrays that the statements before a fold set exactly once, at their top, to
 /// numbers (`r = 0.3;`, `d = [0.9];`), and nothing else writes: a row's entry may read them. With the
 /// indices of those statements, which a row's bound replays.

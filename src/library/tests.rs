@@ -865,3 +865,69 @@ fn short_slices_never_panic() {
     );
     assert_eq!(bezier_volume(&e, 1.0, 1.0, 1.0, &e, &e), S13);
 }
+
+/// `Func::terms`' claim, which lets a ray skip terms: leaving out a term whose ball is farther from
+/// the point than its radius (or whose radius is below 0) gives the same F, bit for bit.
+#[test]
+fn a_term_outside_its_ball_changes_nothing() {
+    let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for f in [Func::Soft, Func::Metaball] {
+        let terms = f.terms().expect("a sum of terms");
+        let params = f.info().params;
+        let n = 7;
+        // One column per array argument but x; radii from -0.5 to 1.5, and one exactly 0.
+        let mut cols: Vec<Vec<f64>> = (0..params.len())
+            .map(|_| (0..n).map(|_| 4.0 * next() - 2.0).collect())
+            .collect();
+        cols[terms.radius] = (0..n).map(|_| 2.0 * next() - 0.5).collect();
+        cols[terms.radius][3] = 0.0;
+        let value = |cols: &[Vec<f64>], p: &[f64; 3]| {
+            let mut args: Vec<_> = params
+                .iter()
+                .enumerate()
+                .map(|(k, p)| match p {
+                    _ if k == 0 => A(&[]),
+                    crate::builtins::Param::Array => A(&cols[k]),
+                    _ => R(0.3),
+                })
+                .collect();
+            args[0] = A(p);
+            lib(f, &mut args)
+        };
+        let (mut outside, mut inside_changed) = (0, 0);
+        for _ in 0..400 {
+            let p = [4.0 * next() - 2.0, 4.0 * next() - 2.0, 4.0 * next() - 2.0];
+            let all = value(&cols, &p);
+            for i in 0..n {
+                let c = terms.centre.map(|k| cols[k][i]);
+                let dist =
+                    ((p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2) + (p[2] - c[2]).powi(2)).sqrt();
+                let without: Vec<Vec<f64>> = cols
+                    .iter()
+                    .map(|col| {
+                        let mut col = col.clone();
+                        col.remove(i);
+                        col
+                    })
+                    .collect();
+                let rest = value(&without, &p);
+                if dist > cols[terms.radius][i] || cols[terms.radius][i] < 0.0 {
+                    outside += 1;
+                    assert_eq!(all.to_bits(), rest.to_bits(), "{f:?}, term {i} at {p:?}");
+                } else if all != rest {
+                    inside_changed += 1;
+                }
+            }
+        }
+        assert!(
+            outside > 1000 && inside_changed > 50,
+            "{f:?}: {outside}, {inside_changed}"
+        );
+    }
+}

@@ -11,7 +11,8 @@ use hypercast::generate::{sphere_union, Join, Spelling};
 use hypercast::hyperfun::{compile, Options};
 use hypercast::ir::fold::{cullable, CullOp, MIN_ROWS};
 use hypercast::ir::{Program, StmtKind};
-use hypercast::scene::{Aabb, Camera, Settings};
+use hypercast::scene::{self, Aabb, Camera, Mode, Settings};
+use hypercast::shot;
 
 fn program(text: &str) -> Program {
     let c = compile(text, &Options::default());
@@ -467,4 +468,137 @@ fn exact_modes_grid_and_early_exit_find_what_solving_every_leaf_finds() {
         hits += usize::from(plain.is_some());
     }
     assert!(hits * 3 > culled.len(), "{hits}");
+}
+
+/// A model of `n` metaballs in one call, with centres spread over [-3, 3]³.
+fn metaballs(n: usize) -> String {
+    let col = |f: &dyn Fn(f64) -> f64| {
+        (0..n)
+            .map(|i| format!("{:.3}", f(i as f64)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    format!(
+        "-- @bbox -4.5,4.5\nm(x[3], a[1]) {{\narray cx[{n}], cy[{n}], cz[{n}], b[{n}], d[{n}];\n\
+         cx = [{}];\ncy = [{}];\ncz = [{}];\nb = [{}];\nd = [{}];\n\
+         m = hfMetaball(x, cx, cy, cz, b, d, 0.4);\n}}\n",
+        col(&|k| (k * 0.37).sin() * 3.0),
+        col(&|k| (k * 0.71).cos() * 3.0),
+        col(&|k| (k * 1.13).sin() * 3.0),
+        col(&|k| 1.0 + 0.5 * (k * 0.5).cos()),
+        col(&|k| 1.2 + 0.4 * (k * 0.9).sin()),
+    )
+}
+
+/// The same model with one element of the centres' x array written again to the value it has, after
+/// the call's statement set: the balls are no longer known before F is, and no ray culls the terms.
+fn unculled(text: &str, array: &str) -> String {
+    let end = text.rfind('}').unwrap();
+    let (head, tail) = text.split_at(end);
+    let last = head.trim_end().rfind('\n').unwrap();
+    format!(
+        "{}\n{array}[1] = {array}[1];{}{tail}",
+        &head[..last],
+        &head[last..]
+    )
+}
+
+fn term_culls(p: &Program) -> Vec<hypercast::builtins::Func> {
+    hypercast::ir::fold::term_culls(p.root())
+        .iter()
+        .map(|t| t.func)
+        .collect()
+}
+
+#[test]
+fn sums_of_terms_with_balls_known_before_f_are_culled_and_others_not() {
+    use hypercast::builtins::Func;
+    let rabbit = std::fs::read_to_string(common::examples_dir().join("rabbit.hf")).unwrap();
+    assert_eq!(term_culls(&program(&rabbit)), vec![Func::Soft]);
+    assert_eq!(term_culls(&program(&metaballs(16))), vec![Func::Metaball]);
+    let model = wgsl::generate(&program(&rabbit));
+    assert!(model.source.contains("hf_soft_l0(") && model.source.contains("hfi_soft_l0("));
+    // The terms' numbers follow the model's own tables in `hf_tables`: 4 columns of 30.
+    assert_eq!(model.tables.len(), 4 * 30);
+    for (what, text) in [
+        ("an array written again", unculled(&rabbit, "px")),
+        (
+            "x written",
+            rabbit.replace(
+                "body = hfSoft",
+                "moved = hfShift3D(x, 0, 0, 0);\n  body = hfSoft",
+            ),
+        ),
+        (
+            "the centres from a",
+            rabbit.replace("hfSoft(x, px,", "hfSoft(x, a,"),
+        ),
+        (
+            "the call in an object",
+            format!("{rabbit}\nmy_model(x[3], a[1]) {{ my_model = rabbit(x, a); }}\n"),
+        ),
+    ] {
+        let p = program(&text);
+        assert!(term_culls(&p).is_empty(), "{what}");
+        assert!(!wgsl::generate(&p).source.contains("_l0("), "{what}");
+    }
+    // A short sum is left as it is: the driver unrolls its loop (see `codegen::wgsl::MIN_TERMS`).
+    let few = program(&metaballs(4));
+    assert_eq!(term_culls(&few).len(), 1);
+    assert!(!wgsl::generate(&few).source.contains("hf_metaball_l0("));
+}
+
+/// Leaving out a term whose ball the ray misses changes nothing: general mode's image (depths and
+/// shading) is the unculled one bit for bit, on both backends; robust mode finds the same surface.
+#[test]
+fn culled_terms_leave_the_image_as_it_was() {
+    let rabbit = std::fs::read_to_string(common::examples_dir().join("rabbit.hf")).unwrap();
+    let gpus = common::gpus();
+    for (name, text, array) in [("rabbit", rabbit, "px"), ("metaballs", metaballs(24), "cx")] {
+        let (culled, plain) = (program(&text), program(&unculled(&text, array)));
+        assert_eq!(
+            (term_culls(&culled).len(), term_culls(&plain).len()),
+            (1, 0)
+        );
+        let d = scene::directives(&text).unwrap();
+        let bbox = d.bbox.unwrap();
+        let mut camera = Camera::framing(&bbox);
+        if let Some((az, el, dist)) = d.orbit {
+            camera = Camera::orbit(bbox.center(), az, el, dist, camera.projection);
+        }
+        let s = Settings::new(64, 64, bbox, camera);
+        let diag = (bbox.max - bbox.min).length() as f32;
+        for (backend, gpu) in &gpus {
+            let frame = |p: &Program, mode| {
+                let pipeline = gpu.pipeline(&wgsl::generate(p)).unwrap();
+                shot::render_mode(gpu, &pipeline, p, &s, mode, 1)
+                    .unwrap_or_else(|e| panic!("{name} {mode:?} on {backend}: {e}"))
+                    .frame
+            };
+            let (a, b) = (frame(&culled, Mode::General), frame(&plain, Mode::General));
+            let hits = b.depth.iter().filter(|d| d.is_finite()).count();
+            assert!(hits > 64 * 64 / 10, "{name}: {hits} hits");
+            assert!(a.depth == b.depth, "{name} on {backend}: depths");
+            assert!(a.rgba == b.rgba, "{name} on {backend}: shading");
+            let (a, b) = (frame(&culled, Mode::Robust), frame(&plain, Mode::Robust));
+            let class = a
+                .depth
+                .iter()
+                .zip(&b.depth)
+                .filter(|(x, y)| x.is_finite() != y.is_finite())
+                .count();
+            assert!(
+                class <= 8,
+                "{name} robust on {backend}: {class} pixels hit in one only"
+            );
+            let worst = a
+                .depth
+                .iter()
+                .zip(&b.depth)
+                .filter(|(x, y)| x.is_finite() && y.is_finite())
+                .map(|(x, y)| (x - y).abs())
+                .fold(0.0f32, f32::max);
+            assert!(worst < 1e-3 * diag, "{name} robust on {backend}: {worst}");
+        }
+    }
 }

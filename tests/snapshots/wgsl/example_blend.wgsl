@@ -116,12 +116,8 @@ fn hf_blend_uni(p0: f32, p1: f32, p2: f32, p3: f32, p4: f32) -> f32 {
     let v12 = v11 + v7;
     return v12;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
-    return true;
-}
 // object blend
 fn hf_obj0() -> f32 {
-    for (var i = 5u; i < 8u; i++) { hf_mem[i] = hf_nan(); }
     var v3_cross: f32 = hf_nan();
     hf_mem[5u] = 0.0;
     hf_mem[6u] = 0.0;
@@ -165,6 +161,9 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[3u] = hf_param(0u);
     hf_mem[4u] = 0.0;
     return hf_obj0();
+}
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    return true;
 }
 // (shaders/interval.wgsl)
 // hfSphere (printed from src/library)
@@ -267,7 +266,6 @@ fn hfi_blend_uni(p0: vec2<f32>, p1: vec2<f32>, p2: vec2<f32>, p3: vec2<f32>, p4:
 }
 // object blend
 fn hfi_obj0() -> vec2<f32> {
-    for (var i = 5u; i < 8u; i++) { hfi_mem[i] = hfi_nan(); }
     var v3_cross: vec2<f32> = hfi_nan();
     hfi_mem[5u] = vec2<f32>(0.0, 0.0);
     hfi_mem[6u] = vec2<f32>(0.0, 0.0);

@@ -393,12 +393,9 @@ fn hf_conv_arc(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: u32, p2_len: u32,
     let v292 = select((-1111111100000.0), v291, v1);
     return v292;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
-    return true;
-}
 // object convolution
 fn hf_obj0() -> f32 {
-    for (var i = 5u; i < 43u; i++) { hf_mem[i] = hf_nan(); }
+    for (var i = 15u; i < 43u; i++) { hf_mem[i] = hf_nan(); }
     hf_mem[5u] = (-2.5);
     hf_mem[6u] = 0.0;
     hf_mem[7u] = 0.0;
@@ -454,6 +451,9 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[3u] = hf_param(0u);
     hf_mem[4u] = 0.0;
     return hf_obj0();
+}
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    return true;
 }
 // (shaders/interval.wgsl)
 // hfConvLine (printed from src/library)
@@ -973,7 +973,7 @@ fn hfi_conv_arc(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: u32, p2_len: u32
 }
 // object convolution
 fn hfi_obj0() -> vec2<f32> {
-    for (var i = 5u; i < 43u; i++) { hfi_mem[i] = hfi_nan(); }
+    for (var i = 15u; i < 43u; i++) { hfi_mem[i] = hfi_nan(); }
     hfi_mem[5u] = vec2<f32>((-2.5), (-2.5));
     hfi_mem[6u] = vec2<f32>(0.0, 0.0);
     hfi_mem[7u] = vec2<f32>(0.0, 0.0);

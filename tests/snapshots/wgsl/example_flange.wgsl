@@ -71,12 +71,9 @@ fn hf_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32, p3: f32, p4: f3
     let v29 = select((-1111111100000.0), v28, v11);
     return v29;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
-    return true;
-}
 // object flange
 fn hf_obj0() -> f32 {
-    for (var i = 5u; i < 14u; i++) { hf_mem[i] = hf_nan(); }
+    for (var i = 8u; i < 14u; i++) { hf_mem[i] = hf_nan(); }
     var v5_holes: f32 = hf_nan();
     var v6_i: f32 = hf_nan();
     var v7_t: f32 = hf_nan();
@@ -149,6 +146,9 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[4u] = 0.0;
     return hf_obj0();
 }
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    return true;
+}
 // (shaders/interval.wgsl)
 // hfCylinderZ (printed from src/library)
 fn hfi_cylinder_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
@@ -205,7 +205,7 @@ fn hfi_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>, p3: vec2
 }
 // object flange
 fn hfi_obj0() -> vec2<f32> {
-    for (var i = 5u; i < 14u; i++) { hfi_mem[i] = hfi_nan(); }
+    for (var i = 8u; i < 14u; i++) { hfi_mem[i] = hfi_nan(); }
     var v5_holes: vec2<f32> = hfi_nan();
     var v6_i: vec2<f32> = hfi_nan();
     var v7_t: vec2<f32> = hfi_nan();

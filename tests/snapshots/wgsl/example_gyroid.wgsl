@@ -22,12 +22,8 @@ fn hf_sphere(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
     let v18 = select((-1111111100000.0), v17, v1);
     return v18;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
-    return true;
-}
 // object gyroid
 fn hf_obj0() -> f32 {
-    for (var i = 5u; i < 8u; i++) { hf_mem[i] = hf_nan(); }
     hf_mem[5u] = 0.0;
     hf_mem[6u] = 0.0;
     hf_mem[7u] = 0.0;
@@ -73,6 +69,9 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[4u] = 0.0;
     return hf_obj0();
 }
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    return true;
+}
 // (shaders/interval.wgsl)
 // hfSphere (printed from src/library)
 fn hfi_sphere(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
@@ -98,7 +97,6 @@ fn hfi_sphere(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2
 }
 // object gyroid
 fn hfi_obj0() -> vec2<f32> {
-    for (var i = 5u; i < 8u; i++) { hfi_mem[i] = hfi_nan(); }
     hfi_mem[5u] = vec2<f32>(0.0, 0.0);
     hfi_mem[6u] = vec2<f32>(0.0, 0.0);
     hfi_mem[7u] = vec2<f32>(0.0, 0.0);

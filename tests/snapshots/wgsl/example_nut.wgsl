@@ -22,9 +22,6 @@ fn hf_cone_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32) -> f32 {
     let v18 = select((-1111111100000.0), v17, v1);
     return v18;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
-    return true;
-}
 // object nut
 fn hf_obj0() -> f32 {
     for (var i = 5u; i < 14u; i++) { hf_mem[i] = hf_nan(); }
@@ -158,6 +155,9 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[3u] = hf_param(0u);
     hf_mem[4u] = 0.0;
     return hf_obj0();
+}
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    return true;
 }
 // (shaders/interval.wgsl)
 // hfConeZ (printed from src/library)

@@ -1,5 +1,6 @@
 const HF_MEM_SIZE: u32 = 125u;
 // (shaders/prelude.wgsl)
+@group(0) @binding(5) var<storage, read> hf_tables: array<f32>;
 // hfSoft (printed from src/library)
 fn hf_soft(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: u32, p2_len: u32, p3: u32, p3_len: u32, p4: u32, p4_len: u32, p5: f32) -> f32 {
     let v1 = hf_at(p0, p0_len, 0u);
@@ -44,12 +45,93 @@ fn hf_soft(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: u32, p2_len: u32, p3:
     let v38 = v4 - p5;
     return v38;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
-    return true;
+// hfSoft (printed from src/library)
+fn hf_soft_l0(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: u32, p2_len: u32, p3: u32, p3_len: u32, p4: u32, p4_len: u32, p5: f32) -> f32 {
+    let v1 = hf_at(p0, p0_len, 0u);
+    let v2 = hf_at(p0, p0_len, 1u);
+    let v3 = hf_at(p0, p0_len, 2u);
+    var v4 = 0.0;
+    if hf_tall0 {
+        for (var i5 = 0u; i5 < p1_len; i5++) {
+            let v6 = hf_tables[0u + i5];
+            let v7 = hf_tables[30u + i5];
+            let v8 = hf_tables[60u + i5];
+            let v9 = v1 - v6;
+            let v10 = v2 - v7;
+            let v11 = v3 - v8;
+            let v12 = v9 * v9;
+            let v13 = v10 * v10;
+            let v14 = v12 + v13;
+            let v15 = v11 * v11;
+            let v16 = v14 + v15;
+            let v17 = v16 * v16;
+            let v18 = hf_tables[90u + i5];
+            let v19 = v18 * v18;
+            let v20 = v19 * v19;
+            let v21 = hf_sqrt(v16);
+            let v22 = v21 <= v18;
+            let v23 = v4 + 1.0;
+            let v24 = 22.0 * v16;
+            let v25 = 9.0 * v19;
+            let v26 = v24 / v25;
+            let v27 = v23 - v26;
+            let v28 = 17.0 * v17;
+            let v29 = 9.0 * v20;
+            let v30 = v28 / v29;
+            let v31 = v27 + v30;
+            let v32 = 4.0 * v17;
+            let v33 = v32 * v16;
+            let v34 = v29 * v19;
+            let v35 = v33 / v34;
+            let v36 = v31 - v35;
+            let v37 = select(v4, v36, v22);
+            v4 = v37;
+        }
+    } else {
+        var m38 = hf_tmask0_0;
+        while m38 != 0u {
+            let i39 = 0u + firstTrailingBit(m38);
+            m38 = m38 & (m38 - 1u);
+            let v40 = hf_tables[0u + i39];
+            let v41 = hf_tables[30u + i39];
+            let v42 = hf_tables[60u + i39];
+            let v43 = v1 - v40;
+            let v44 = v2 - v41;
+            let v45 = v3 - v42;
+            let v46 = v43 * v43;
+            let v47 = v44 * v44;
+            let v48 = v46 + v47;
+            let v49 = v45 * v45;
+            let v50 = v48 + v49;
+            let v51 = v50 * v50;
+            let v52 = hf_tables[90u + i39];
+            let v53 = v52 * v52;
+            let v54 = v53 * v53;
+            let v55 = hf_sqrt(v50);
+            let v56 = v55 <= v52;
+            let v57 = v4 + 1.0;
+            let v58 = 22.0 * v50;
+            let v59 = 9.0 * v53;
+            let v60 = v58 / v59;
+            let v61 = v57 - v60;
+            let v62 = 17.0 * v51;
+            let v63 = 9.0 * v54;
+            let v64 = v62 / v63;
+            let v65 = v61 + v64;
+            let v66 = 4.0 * v51;
+            let v67 = v66 * v50;
+            let v68 = v63 * v53;
+            let v69 = v67 / v68;
+            let v70 = v65 - v69;
+            let v71 = select(v4, v70, v56);
+            v4 = v71;
+        }
+    }
+    let v72 = v4 - p5;
+    return v72;
 }
 // object rabbit
 fn hf_obj0() -> f32 {
-    for (var i = 5u; i < 125u; i++) { hf_mem[i] = hf_nan(); }
     hf_mem[5u] = 0.0;
     hf_mem[6u] = (-0.8);
     hf_mem[7u] = 0.8;
@@ -170,7 +252,7 @@ fn hf_obj0() -> f32 {
     hf_mem[122u] = 0.55;
     hf_mem[123u] = 0.55;
     hf_mem[124u] = 0.5;
-    let t0: f32 = hf_soft(0u, 3u, 5u, 30u, 35u, 30u, 65u, 30u, 95u, 30u, 0.3);
+    let t0: f32 = hf_soft_l0(0u, 3u, 5u, 30u, 35u, 30u, 65u, 30u, 95u, 30u, 0.3);
     let v0_body: f32 = t0;
     let t1: f32 = hf_mem[2u];
     let t2: f32 = hf_inter(v0_body, t1);
@@ -185,6 +267,21 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[3u] = hf_param(0u);
     hf_mem[4u] = 0.0;
     return hf_obj0();
+}
+var<private> hf_tmask0_0: u32;
+var<private> hf_tall0: bool = true;
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    hf_tall0 = false;
+    hf_tmask0_0 = 0u;
+    for (var i = 0u; i < 30u; i++) {
+        let oc = vec3<f32>(hf_tables[0u + i], hf_tables[30u + i], hf_tables[60u + i]) - o;
+        let q = oc - d * clamp(dot(oc, d), t0 - margin, t1 + margin);
+        let reach = (max(hf_tables[90u + i], 0.0) + margin) * 1.0001 + 1e-6 * length(oc);
+        if !(dot(q, q) > reach * reach) {
+            hf_tmask0_0 = hf_tmask0_0 | (1u << (i - 0u));
+        }
+    }
+    return true;
 }
 // (shaders/interval.wgsl)
 // hfSoft (printed from src/library)
@@ -251,9 +348,133 @@ fn hfi_soft(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: u32, p2_len: u32, p3
     let v58 = hfi_sub(v4, p5);
     return v58;
 }
+// hfSoft (printed from src/library)
+fn hfi_soft_l0(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: u32, p2_len: u32, p3: u32, p3_len: u32, p4: u32, p4_len: u32, p5: vec2<f32>) -> vec2<f32> {
+    let v1 = hfi_at(p0, p0_len, 0u);
+    let v2 = hfi_at(p0, p0_len, 1u);
+    let v3 = hfi_at(p0, p0_len, 2u);
+    var v4 = vec2<f32>(0.0, 0.0);
+    if hf_tall0 {
+        for (var i5 = 0u; i5 < p1_len; i5++) {
+            let v6 = hfi_k(hf_tables[0u + i5]);
+            let v7 = hfi_k(hf_tables[30u + i5]);
+            let v8 = hfi_k(hf_tables[60u + i5]);
+            let v9 = hfi_sub(v1, v6);
+            let v10 = hfi_sub(v2, v7);
+            let v11 = hfi_sub(v3, v8);
+            let v12 = hfi_sqr(v9);
+            let v13 = hfi_sqr(v10);
+            let v14 = hfi_add(v12, v13);
+            let v15 = hfi_sqr(v11);
+            let v16 = hfi_add(v14, v15);
+            let v17 = hfi_sqr(v16);
+            let v18 = hfi_k(hf_tables[90u + i5]);
+            let v19 = hfi_sqr(v18);
+            let v20 = hfi_sqr(v19);
+            let v21 = hfi_sqrt(v16);
+            let v22 = hfi_le(v21, v18);
+            let v23 = hfi_add(v4, vec2<f32>(1.0, 1.0));
+            let v24 = hfi_mul(vec2<f32>(22.0, 22.0), v16);
+            let v25 = hfi_mul(vec2<f32>(9.0, 9.0), v19);
+            let v26 = hfi_div(v24, v25);
+            let v27 = hfi_sub(v23, v26);
+            let v28 = hfi_mul(vec2<f32>(17.0, 17.0), v17);
+            let v29 = hfi_mul(vec2<f32>(9.0, 9.0), v20);
+            let v30 = hfi_div(v28, v29);
+            let v31 = hfi_add(v27, v30);
+            let v32 = hfi_mul(vec2<f32>(4.0, 4.0), v17);
+            let v33 = hfi_mul(v32, v16);
+            let v34 = hfi_mul(v29, v19);
+            let v35 = hfi_div(v33, v34);
+            let v36 = hfi_sub(v31, v35);
+            let v37 = hfi_select(v22, v36, v4);
+            let v38 = hfi_div(v16, v19);
+            let v39 = hfi_lt(v38, vec2<f32>(1.0, 1.0));
+            let v40 = hfi_lt(vec2<f32>(0.0, 0.0), v18);
+            let v41 = hfi_and(v39, v40);
+            let v42 = hfi_sub(vec2<f32>(1.0, 1.0), v38);
+            let v43 = hfi_select(v41, v42, vec2<f32>(0.0, 0.0));
+            let v44 = hfi_nonneg(v43);
+            let v45 = hfi_sqr(v44);
+            let v46 = hfi_mul(vec2<f32>(4.0, 4.0), v44);
+            let v47 = hfi_add(vec2<f32>(5.0, 5.0), v46);
+            let v48 = hfi_mul(v45, v47);
+            let v49 = hfi_div(v48, vec2<f32>(9.0, 9.0));
+            let v50 = hfi_mul(vec2<f32>(16.0, 16.0), vec2<f32>(1.1920929e-7, 1.1920929e-7));
+            let v51 = hfi_abs(v4);
+            let v52 = hfi_add(v51, vec2<f32>(5.0, 5.0));
+            let v53 = hfi_mul(v50, v52);
+            let v54 = hfi_add(v4, v49);
+            let v55 = hfi_sub(v54, v53);
+            let v56 = hfi_add(v54, v53);
+            let v57 = hfi_within(v37, v55, v56);
+            v4 = v57;
+        }
+    } else {
+        var m58 = hf_tmask0_0;
+        while m58 != 0u {
+            let i59 = 0u + firstTrailingBit(m58);
+            m58 = m58 & (m58 - 1u);
+            let v60 = hfi_k(hf_tables[0u + i59]);
+            let v61 = hfi_k(hf_tables[30u + i59]);
+            let v62 = hfi_k(hf_tables[60u + i59]);
+            let v63 = hfi_sub(v1, v60);
+            let v64 = hfi_sub(v2, v61);
+            let v65 = hfi_sub(v3, v62);
+            let v66 = hfi_sqr(v63);
+            let v67 = hfi_sqr(v64);
+            let v68 = hfi_add(v66, v67);
+            let v69 = hfi_sqr(v65);
+            let v70 = hfi_add(v68, v69);
+            let v71 = hfi_sqr(v70);
+            let v72 = hfi_k(hf_tables[90u + i59]);
+            let v73 = hfi_sqr(v72);
+            let v74 = hfi_sqr(v73);
+            let v75 = hfi_sqrt(v70);
+            let v76 = hfi_le(v75, v72);
+            let v77 = hfi_add(v4, vec2<f32>(1.0, 1.0));
+            let v78 = hfi_mul(vec2<f32>(22.0, 22.0), v70);
+            let v79 = hfi_mul(vec2<f32>(9.0, 9.0), v73);
+            let v80 = hfi_div(v78, v79);
+            let v81 = hfi_sub(v77, v80);
+            let v82 = hfi_mul(vec2<f32>(17.0, 17.0), v71);
+            let v83 = hfi_mul(vec2<f32>(9.0, 9.0), v74);
+            let v84 = hfi_div(v82, v83);
+            let v85 = hfi_add(v81, v84);
+            let v86 = hfi_mul(vec2<f32>(4.0, 4.0), v71);
+            let v87 = hfi_mul(v86, v70);
+            let v88 = hfi_mul(v83, v73);
+            let v89 = hfi_div(v87, v88);
+            let v90 = hfi_sub(v85, v89);
+            let v91 = hfi_select(v76, v90, v4);
+            let v92 = hfi_div(v70, v73);
+            let v93 = hfi_lt(v92, vec2<f32>(1.0, 1.0));
+            let v94 = hfi_lt(vec2<f32>(0.0, 0.0), v72);
+            let v95 = hfi_and(v93, v94);
+            let v96 = hfi_sub(vec2<f32>(1.0, 1.0), v92);
+            let v97 = hfi_select(v95, v96, vec2<f32>(0.0, 0.0));
+            let v98 = hfi_nonneg(v97);
+            let v99 = hfi_sqr(v98);
+            let v100 = hfi_mul(vec2<f32>(4.0, 4.0), v98);
+            let v101 = hfi_add(vec2<f32>(5.0, 5.0), v100);
+            let v102 = hfi_mul(v99, v101);
+            let v103 = hfi_div(v102, vec2<f32>(9.0, 9.0));
+            let v104 = hfi_mul(vec2<f32>(16.0, 16.0), vec2<f32>(1.1920929e-7, 1.1920929e-7));
+            let v105 = hfi_abs(v4);
+            let v106 = hfi_add(v105, vec2<f32>(5.0, 5.0));
+            let v107 = hfi_mul(v104, v106);
+            let v108 = hfi_add(v4, v103);
+            let v109 = hfi_sub(v108, v107);
+            let v110 = hfi_add(v108, v107);
+            let v111 = hfi_within(v91, v109, v110);
+            v4 = v111;
+        }
+    }
+    let v112 = hfi_sub(v4, p5);
+    return v112;
+}
 // object rabbit
 fn hfi_obj0() -> vec2<f32> {
-    for (var i = 5u; i < 125u; i++) { hfi_mem[i] = hfi_nan(); }
     hfi_mem[5u] = vec2<f32>(0.0, 0.0);
     hfi_mem[6u] = vec2<f32>((-0.8), (-0.79999995));
     hfi_mem[7u] = vec2<f32>(0.79999995, 0.8);
@@ -374,7 +595,7 @@ fn hfi_obj0() -> vec2<f32> {
     hfi_mem[122u] = vec2<f32>(0.54999995, 0.55);
     hfi_mem[123u] = vec2<f32>(0.54999995, 0.55);
     hfi_mem[124u] = vec2<f32>(0.5, 0.5);
-    let t0: vec2<f32> = hfi_soft(0u, 3u, 5u, 30u, 35u, 30u, 65u, 30u, 95u, 30u, vec2<f32>(0.29999998, 0.3));
+    let t0: vec2<f32> = hfi_soft_l0(0u, 3u, 5u, 30u, 35u, 30u, 65u, 30u, 95u, 30u, vec2<f32>(0.29999998, 0.3));
     let v0_body: vec2<f32> = t0;
     let t1: vec2<f32> = hfi_mem[2u];
     let t2: vec2<f32> = hfi_inter(v0_body, t1);

@@ -246,12 +246,9 @@ fn hf_rotate3d_y(p0: u32, p0_len: u32, p1: f32) -> f32 {
     hf_set(p0, p0_len, 2u, v8);
     return 1.0;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
-    return true;
-}
 // object sandbox
 fn hf_obj0() -> f32 {
-    for (var i = 5u; i < 41u; i++) { hf_mem[i] = hf_nan(); }
+    for (var i = 11u; i < 41u; i++) { hf_mem[i] = hf_nan(); }
     var v5_sand: f32 = hf_nan();
     var v7_bucket: f32 = hf_nan();
     var v9_q: f32 = hf_nan();
@@ -381,6 +378,9 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[3u] = hf_param(0u);
     hf_mem[4u] = 0.0;
     return hf_obj0();
+}
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    return true;
 }
 // (shaders/interval.wgsl)
 // hfSphere (printed from src/library)
@@ -617,7 +617,7 @@ fn hfi_rotate3d_y(p0: u32, p0_len: u32, p1: vec2<f32>) -> vec2<f32> {
 }
 // object sandbox
 fn hfi_obj0() -> vec2<f32> {
-    for (var i = 5u; i < 41u; i++) { hfi_mem[i] = hfi_nan(); }
+    for (var i = 11u; i < 41u; i++) { hfi_mem[i] = hfi_nan(); }
     var v5_sand: vec2<f32> = hfi_nan();
     var v7_bucket: vec2<f32> = hfi_nan();
     var v9_q: vec2<f32> = hfi_nan();

@@ -71,12 +71,9 @@ fn hf_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: f32, p3: f32, p4: f3
     let v29 = select((-1111111100000.0), v28, v11);
     return v29;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
-    return true;
-}
 // object stand
 fn hf_obj0() -> f32 {
-    for (var i = 5u; i < 14u; i++) { hf_mem[i] = hf_nan(); }
+    for (var i = 11u; i < 14u; i++) { hf_mem[i] = hf_nan(); }
     var v3_shell: f32 = hf_nan();
     var v4_legs: f32 = hf_nan();
     hf_mem[5u] = (-3.0);
@@ -169,6 +166,9 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[4u] = 0.0;
     return hf_obj0();
 }
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    return true;
+}
 // (shaders/interval.wgsl)
 // hfCylinderY (printed from src/library)
 fn hfi_cylinder_y(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>) -> vec2<f32> {
@@ -225,7 +225,7 @@ fn hfi_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec2<f32>, p3: vec2
 }
 // object stand
 fn hfi_obj0() -> vec2<f32> {
-    for (var i = 5u; i < 14u; i++) { hfi_mem[i] = hfi_nan(); }
+    for (var i = 11u; i < 14u; i++) { hfi_mem[i] = hfi_nan(); }
     var v3_shell: vec2<f32> = hfi_nan();
     var v4_legs: vec2<f32> = hfi_nan();
     hfi_mem[5u] = vec2<f32>((-3.0), (-3.0));

@@ -96,9 +96,6 @@ fn hf_twist_z(p0: u32, p0_len: u32, p1: f32, p2: f32, p3: f32, p4: f32) -> f32 {
     hf_set(p0, p0_len, 2u, v3);
     return 1.0;
 }
-fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
-    return true;
-}
 // object twisted
 fn hf_obj0() -> f32 {
     for (var i = 5u; i < 14u; i++) { hf_mem[i] = hf_nan(); }
@@ -149,6 +146,9 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[3u] = hf_param(0u);
     hf_mem[4u] = 0.0;
     return hf_obj0();
+}
+fn hf_cull(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32, margin: f32) -> bool {
+    return true;
 }
 // (shaders/interval.wgsl)
 // hfBlock (printed from src/library)

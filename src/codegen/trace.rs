@@ -109,7 +109,7 @@ struct Recorder {
     epoch: u32,
     /// Printing the interval form.
     interval: bool,
-    /// Printing a term list's variant ([`print_listed`]): the next loop is the term loop of list `.0`.
+    /// Printing a term list's variant ([`print_listed`]): the next loop is the term loop of that list.
     list: Option<TermData>,
     /// Inside the listed form of the term loop: its index, and where its numbers are.
     listed: Option<(u32, TermData)>,

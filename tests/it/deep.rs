@@ -281,24 +281,25 @@ fn a_sum_of_20000_terms_renders_and_agrees_with_the_cpu() {
         let hits = reference.depth.iter().filter(|d| d.is_finite()).count();
         assert!(hits > 500, "{hits}");
         let model = wgsl::generate(&p);
-        // Vulkan only: through GL, naga's WGSL front end, quadratic in a function's length, takes over a
-        // minute on this model in a debug build (docs/performance.md).
-        let gpu = common::gpus()
-            .into_iter()
-            .find(|(name, _)| *name == "vulkan")
-            .map(|(_, g)| g);
-        let Some(gpu) = gpu else { return };
-        let pipeline = gpu.pipeline(&model).unwrap();
-        let frame = gpu.render(&pipeline, &s, 1).unwrap();
-        let mut wrong = 0;
-        for (g, c) in frame.depth.iter().zip(&reference.depth) {
-            let (g, c) = (f64::from(*g), *c);
-            if g.is_finite() != c.is_finite() || (c.is_finite() && (g - c).abs() > 2e-3) {
-                wrong += 1;
+        // GL only in the long run (`HYPERCAST_LONG=1`): llvmpipe's GLSL compiler (Mesa 22.3) takes
+        // minutes over this shader, 216 s of a release build's 11 s on Vulkan (docs/performance.md).
+        let long = std::env::var_os("HYPERCAST_LONG").is_some();
+        for (backend, gpu) in common::gpus() {
+            if backend == "gl" && !long {
+                continue;
             }
+            let pipeline = gpu.pipeline(&model).unwrap();
+            let frame = gpu.render(&pipeline, &s, 1).unwrap();
+            let mut wrong = 0;
+            for (g, c) in frame.depth.iter().zip(&reference.depth) {
+                let (g, c) = (f64::from(*g), *c);
+                if g.is_finite() != c.is_finite() || (c.is_finite() && (g - c).abs() > 2e-3) {
+                    wrong += 1;
+                }
+            }
+            // A silhouette pixel may differ by f32 rounding; nothing else.
+            assert!(wrong <= 8, "{backend}: {wrong} pixels differ from the CPU");
         }
-        // A silhouette pixel may differ by f32 rounding; nothing else.
-        assert!(wrong <= 8, "{wrong} pixels differ from the CPU");
     });
 }
 

@@ -24,6 +24,10 @@ use std::time::{Duration, Instant};
 
 /// How long typing must pause before the buffer is recompiled.
 const TYPING_PAUSE: Duration = Duration::from_millis(300);
+
+/// How long one submission of a pane's ray cast may take ([`Gpu::in_pieces`]): a keystroke's frame
+/// waits for at most about this much GPU work before its own.
+const PIECE: Duration = Duration::from_millis(40);
 /// How long after the last drag or wheel step the panes are drawn at full resolution again.
 const INTERACTION_PAUSE: Duration = Duration::from_millis(250);
 /// How often a changed session is written while the IDE runs (it is also written on exit).
@@ -314,7 +318,9 @@ impl IdeApp {
             None => (Session::default(), None),
         };
         let (gpu, gpu_error) = match gpu {
-            Ok(g) => (Some(Arc::new(g)), None),
+            // The panes' ray casts share the device's queue with the UI's paint: in bands of about
+            // PIECE, a keystroke's frame waits for one band, not for a frame of seconds.
+            Ok(g) => (Some(Arc::new(g.in_pieces(PIECE))), None),
             Err(e) => (None, Some(e.to_string())),
         };
         let compiler =

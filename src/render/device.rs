@@ -26,6 +26,9 @@ pub struct Gpu {
     /// The shading pass, built on the first frame.
     pub(super) shade: OnceLock<super::pipelines::Shade>,
     pub(super) building_shade: Mutex<()>,
+    /// How long one submission of a frame's model pass may take ([`Gpu::in_pieces`]); `None`: the
+    /// whole frame at once.
+    pub(super) piece: Option<std::time::Duration>,
 }
 
 /// The value in `cell`, built at most once however many threads ask for it at the same time: `build` runs
@@ -48,9 +51,17 @@ pub(super) fn build_once<'a, T>(
 
 /// Waits for the GPU. On the GL backend a long frame makes a blocking poll time out: keep waiting.
 pub(super) fn wait(device: &wgpu::Device) -> Result<(), RenderError> {
+    wait_for(device, None)
+}
+
+/// Waits for the submission `index` (and those before it), or for every submission.
+pub(super) fn wait_for(
+    device: &wgpu::Device,
+    index: Option<wgpu::SubmissionIndex>,
+) -> Result<(), RenderError> {
     for _ in 0..1000 {
         match device.poll(wgpu::PollType::Wait {
-            submission_index: None,
+            submission_index: index.clone(),
             timeout: None,
         }) {
             Ok(_) => return Ok(()),
@@ -116,7 +127,16 @@ impl Gpu {
             info,
             shade: OnceLock::new(),
             building_shade: Mutex::new(()),
+            piece: None,
         }
+    }
+
+    /// Draws each frame's model pass in bands of rows, one submission each, sized to take about
+    /// `piece`. A device that also paints a UI (the IDE shares eframe's queue) then runs the UI's
+    /// frames between the bands, instead of behind a ray cast of seconds. The image is the same.
+    pub fn in_pieces(mut self, piece: std::time::Duration) -> Gpu {
+        self.piece = Some(piece);
+        self
     }
 
     /// `vulkan` or `gl`, as wgpu names its backends.

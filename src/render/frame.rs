@@ -134,12 +134,19 @@ enum Owned {
 
 /// A colour attachment cleared at the start of its pass.
 fn attach(view: &wgpu::TextureView) -> Option<wgpu::RenderPassColorAttachment<'_>> {
+    attach_with(view, wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT))
+}
+
+fn attach_with(
+    view: &wgpu::TextureView,
+    load: wgpu::LoadOp<wgpu::Color>,
+) -> Option<wgpu::RenderPassColorAttachment<'_>> {
     Some(wgpu::RenderPassColorAttachment {
         view,
         depth_slice: None,
         resolve_target: None,
         ops: wgpu::Operations {
-            load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+            load,
             store: wgpu::StoreOp::Store,
         },
     })
@@ -153,6 +160,19 @@ fn full_screen_pass(
     pipeline: &wgpu::RenderPipeline,
     bind: &wgpu::BindGroup,
 ) {
+    band_pass(enc, label, attachments, pipeline, bind, None);
+}
+
+/// Records one pass of the full-screen triangle, drawing only the rows `rows` (width, first row,
+/// count) when given.
+fn band_pass(
+    enc: &mut wgpu::CommandEncoder,
+    label: &str,
+    attachments: &[Option<wgpu::RenderPassColorAttachment>],
+    pipeline: &wgpu::RenderPipeline,
+    bind: &wgpu::BindGroup,
+    rows: Option<(u32, u32, u32)>,
+) {
     let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
         label: Some(label),
         color_attachments: attachments,
@@ -163,6 +183,9 @@ fn full_screen_pass(
     });
     pass.set_pipeline(pipeline);
     pass.set_bind_group(0, bind, &[]);
+    if let Some((width, y, h)) = rows {
+        pass.set_scissor_rect(0, y, width, h);
+    }
     pass.draw(0..3, 0..1);
 }
 
@@ -255,13 +278,19 @@ impl Gpu {
         for _ in 0..frames.max(1) {
             let start = Instant::now();
             let mut enc = self.device.create_command_encoder(&Default::default());
-            full_screen_pass(
-                &mut enc,
-                "hypercast raycast",
-                &[attach(&surface_view), attach(&stats_view)],
-                pipeline,
-                &bind,
-            );
+            match self.piece {
+                None => full_screen_pass(
+                    &mut enc,
+                    "hypercast raycast",
+                    &[attach(&surface_view), attach(&stats_view)],
+                    pipeline,
+                    &bind,
+                ),
+                Some(piece) => {
+                    enc =
+                        self.bands(enc, piece, s, pipeline, &bind, [&surface_view, &stats_view])?
+                }
+            }
             self.shade_pass(
                 &mut enc,
                 shade,
@@ -313,6 +342,48 @@ impl Gpu {
                 settings: s.clone(),
             })),
         })
+    }
+
+    /// The model pass in bands of rows, each submitted alone and waited for, sized from the last
+    /// band's time to take about `piece` ([`Gpu::in_pieces`]); returns an encoder for what follows.
+    /// The first band clears the targets, the others keep what the bands before them drew.
+    fn bands(
+        &self,
+        mut enc: wgpu::CommandEncoder,
+        piece: std::time::Duration,
+        s: &Settings,
+        pipeline: &wgpu::RenderPipeline,
+        bind: &wgpu::BindGroup,
+        targets: [&wgpu::TextureView; 2],
+    ) -> Result<wgpu::CommandEncoder, RenderError> {
+        // A band is never thinner than a software rasterizer's bins are tall.
+        const MIN_ROWS: u32 = 16;
+        let (mut y, mut rows) = (0, MIN_ROWS.min(s.height));
+        while y < s.height {
+            let load = if y == 0 {
+                wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT)
+            } else {
+                wgpu::LoadOp::Load
+            };
+            let band = Instant::now();
+            band_pass(
+                &mut enc,
+                "hypercast raycast band",
+                &[attach_with(targets[0], load), attach_with(targets[1], load)],
+                pipeline,
+                bind,
+                Some((s.width, y, rows)),
+            );
+            let index = self.queue.submit([enc.finish()]);
+            super::device::wait_for(&self.device, Some(index))?;
+            y += rows;
+            let per_row = band.elapsed().as_secs_f64() / f64::from(rows);
+            let want = (piece.as_secs_f64() / per_row.max(1e-9)).clamp(1.0, f64::from(s.height));
+            // At most twice as many rows as the last band: its rows may have been the cheap ones.
+            rows = (want as u32).clamp(MIN_ROWS, 2 * rows).min(s.height - y);
+            enc = self.device.create_command_encoder(&Default::default());
+        }
+        Ok(enc)
     }
 
     /// The mode's own input for one frame, from `data`; an error when `data` is not what the mode reads.

@@ -624,3 +624,43 @@ fn robust_mode_agrees_with_the_reference_at_least_as_well_as_general_mode() {
     assert!(compared > 20, "{compared}");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// The IDE draws a frame's model pass in bands of rows, one submission each (`Gpu::in_pieces`), so
+/// that the UI's paint can run between them: every mode's image is the whole pass's, byte for byte.
+#[test]
+fn a_frame_drawn_in_bands_is_the_frame_drawn_at_once() {
+    use hypercast::render::{Backend, Gpu};
+    let text = std::fs::read_to_string(common::examples_dir().join("cup.hf")).unwrap();
+    let program = compile(&text, &Options::default()).program.unwrap();
+    // 61 rows: bands of 16 and a shorter last one.
+    let mut s = settings_for(&text, &program, 64);
+    s.height = 61;
+    let model = wgsl::generate(&program);
+    for (name, backend) in [("vulkan", Backend::Vulkan), ("gl", Backend::Gl)] {
+        let open = || match Gpu::open(backend) {
+            Ok(g) => Some(g),
+            Err(e) if std::env::var_os("CI").is_some() => panic!("{name}: {e}"),
+            Err(_) => None,
+        };
+        let (Some(whole), Some(banded)) = (open(), open()) else {
+            continue;
+        };
+        // Each band takes longer than this, so every band has the fewest rows.
+        let banded = banded.in_pieces(std::time::Duration::from_nanos(1));
+        for mode in [Mode::General, Mode::Robust, Mode::Exact] {
+            let frame = |gpu: &Gpu| {
+                let pipeline = gpu.pipeline(&model).unwrap();
+                hypercast::shot::render_mode(gpu, &pipeline, &program, &s, mode, 1)
+                    .unwrap_or_else(|e| panic!("{mode:?} on {name}: {e}"))
+                    .frame
+            };
+            let (a, b) = (frame(&whole), frame(&banded));
+            assert!(a.depth.iter().filter(|d| d.is_finite()).count() > 200);
+            assert!(a.rgba == b.rgba, "{mode:?} on {name}: colours");
+            assert!(
+                a.depth == b.depth && a.evals == b.evals,
+                "{mode:?} on {name}: depths"
+            );
+        }
+    }
+}

@@ -1259,7 +1259,7 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
     e.line(&format!("return hf_obj{}();", program.root.0));
     e.indent -= 1;
     e.line("}");
-    // After the objects: the term lists read the arrays as the root's point form sets them.
+    // What the modes' shaders call before they evaluate the model along a stretch of a ray.
     cull_function(&mut e);
     interval_form(&mut e, &used);
     let mut source = e.out;

@@ -490,8 +490,9 @@ fn metaballs(n: usize) -> String {
     )
 }
 
-/// The same model with one element of the centres' x array written again to the value it has, after
-/// the call's statement set: the balls are no longer known before F is, and no ray culls the terms.
+/// The same model with one element of `array` written again to the value it has, before the object's
+/// last statement: written twice, the balls are no longer known before F is, and no ray culls the
+/// terms.
 fn unculled(text: &str, array: &str) -> String {
     let end = text.rfind('}').unwrap();
     let (head, tail) = text.split_at(end);

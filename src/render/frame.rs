@@ -152,20 +152,9 @@ fn attach_with(
     })
 }
 
-/// Records one pass of the full-screen triangle.
-fn full_screen_pass(
-    enc: &mut wgpu::CommandEncoder,
-    label: &str,
-    attachments: &[Option<wgpu::RenderPassColorAttachment>],
-    pipeline: &wgpu::RenderPipeline,
-    bind: &wgpu::BindGroup,
-) {
-    band_pass(enc, label, attachments, pipeline, bind, None);
-}
-
 /// Records one pass of the full-screen triangle, drawing only the rows `rows` (width, first row,
 /// count) when given.
-fn band_pass(
+fn full_screen_pass(
     enc: &mut wgpu::CommandEncoder,
     label: &str,
     attachments: &[Option<wgpu::RenderPassColorAttachment>],
@@ -285,6 +274,7 @@ impl Gpu {
                     &[attach(&surface_view), attach(&stats_view)],
                     pipeline,
                     &bind,
+                    None,
                 ),
                 Some(piece) => {
                     enc =
@@ -366,7 +356,7 @@ impl Gpu {
                 wgpu::LoadOp::Load
             };
             let band = Instant::now();
-            band_pass(
+            full_screen_pass(
                 &mut enc,
                 "hypercast raycast band",
                 &[attach_with(targets[0], load), attach_with(targets[1], load)],
@@ -380,7 +370,9 @@ impl Gpu {
             let per_row = band.elapsed().as_secs_f64() / f64::from(rows);
             let want = (piece.as_secs_f64() / per_row.max(1e-9)).clamp(1.0, f64::from(s.height));
             // At most twice as many rows as the last band: its rows may have been the cheap ones.
-            rows = (want as u32).clamp(MIN_ROWS, 2 * rows).min(s.height - y);
+            rows = (want as u32)
+                .clamp(MIN_ROWS, (2 * rows).max(MIN_ROWS))
+                .min(s.height - y);
             enc = self.device.create_command_encoder(&Default::default());
         }
         Ok(enc)
@@ -525,6 +517,7 @@ impl Gpu {
             &[attach(colour)],
             &shade.pipeline,
             &bind,
+            None,
         );
     }
 

@@ -632,9 +632,9 @@ fn a_frame_drawn_in_bands_is_the_frame_drawn_at_once() {
     use hypercast::render::{Backend, Gpu};
     let text = std::fs::read_to_string(common::examples_dir().join("cup.hf")).unwrap();
     let program = compile(&text, &Options::default()).program.unwrap();
-    // 61 rows: bands of 16 and a shorter last one.
+    // 52 rows: bands of 16, and a last one of 4, shorter than half the fewest.
     let mut s = settings_for(&text, &program, 64);
-    s.height = 61;
+    s.height = 52;
     let model = wgsl::generate(&program);
     for (name, backend) in [("vulkan", Backend::Vulkan), ("gl", Backend::Gl)] {
         let open = || match Gpu::open(backend) {

@@ -487,6 +487,25 @@ impl Args {
         })
     }
 
+    /// One turn of a loop's body at counter `i{counter}`, reading the term data of `listed` where it
+    /// reads an array at the counter, then the state's new values.
+    fn turn<const K: usize>(
+        &mut self,
+        body: &mut impl FnMut(&mut Self, Idx, [Val; K]) -> [Val; K],
+        vars: [u32; K],
+        counter: u32,
+        listed: Option<TermData>,
+    ) {
+        REC.with(|r| r.borrow_mut().listed = listed.map(|t| (counter, t)));
+        let next = body(
+            self,
+            Idx(Term::Counter(counter)),
+            vars.map(|v| Val(Term::Var(v))),
+        );
+        REC.with(|r| r.borrow_mut().listed = None);
+        Self::assign(vars, next);
+    }
+
     fn assign<const K: usize>(vars: [u32; K], next: [Val; K]) {
         // A state element that is another state var is copied first, so no assignment reads a var
         // that an earlier one of the same turn has changed.
@@ -621,10 +640,7 @@ impl Mem<Val> for Args {
         indent(1);
         // Every term, its numbers from the term data too: then nothing reads the model's memory at
         // a varying index, which a driver can then keep in registers.
-        REC.with(|r| r.borrow_mut().listed = list.map(|t| (i, t)));
-        let next = body(self, Idx(Term::Counter(i)), vars.map(|v| Val(Term::Var(v))));
-        REC.with(|r| r.borrow_mut().listed = None);
-        Self::assign(vars, next);
+        self.turn(&mut body, vars, i, list);
         indent(-1);
         line("}");
         if let Some(t) = list {
@@ -644,10 +660,7 @@ impl Mem<Val> for Args {
                 let j = fresh();
                 line(&format!("let i{j} = {}u + firstTrailingBit(m{m});", 32 * w));
                 line(&format!("m{m} = m{m} & (m{m} - 1u);"));
-                REC.with(|r| r.borrow_mut().listed = Some((j, t)));
-                let next = body(self, Idx(Term::Counter(j)), vars.map(|v| Val(Term::Var(v))));
-                REC.with(|r| r.borrow_mut().listed = None);
-                Self::assign(vars, next);
+                self.turn(&mut body, vars, j, Some(t));
                 indent(-1);
                 line("}");
             }

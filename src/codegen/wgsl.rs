@@ -1223,13 +1223,7 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
     for l in library_text(&used).lines() {
         e.line(l);
     }
-    for k in 0..e.terms.len() {
-        let (t, data) = &e.terms[k];
-        let p = trace::print_listed(t.func, false, *data).expect("a sum of terms");
-        for l in p.text.lines() {
-            e.line(l);
-        }
-    }
+    listed_variants(&mut e, false);
     for id in program.reachable() {
         e.object(id);
     }
@@ -1388,6 +1382,18 @@ fn term_data(
     out
 }
 
+/// The term lists' variants of their library functions ([`trace::print_listed`]), in the point or
+/// the interval form.
+fn listed_variants(e: &mut Emitter, interval: bool) {
+    for k in 0..e.terms.len() {
+        let (t, data) = &e.terms[k];
+        let p = trace::print_listed(t.func, interval, *data).expect("a sum of terms");
+        for l in p.text.lines() {
+            e.line(l);
+        }
+    }
+}
+
 /// `hf_cull`'s mask of the terms of a call ([`ir::fold::TermCull`]) whose balls, grown by the
 /// margin, the stretch of the ray meets: bit `i % 32` of `hf_tmask{k}_{i / 32}`. A term left out is
 /// one that every point the host samples sees outside its ball, where it adds nothing: F is the same
@@ -1472,13 +1478,7 @@ fn interval_form(e: &mut Emitter, used: &[Func]) {
             }
         }
     }
-    for k in 0..e.terms.len() {
-        let (t, data) = &e.terms[k];
-        let p = trace::print_listed(t.func, true, *data).expect("a sum of terms");
-        for l in p.text.lines() {
-            e.line(l);
-        }
-    }
+    listed_variants(e, true);
     for id in program.reachable() {
         e.object(id);
     }

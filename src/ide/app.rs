@@ -24,7 +24,6 @@ use std::time::{Duration, Instant};
 
 /// How long typing must pause before the buffer is recompiled.
 const TYPING_PAUSE: Duration = Duration::from_millis(300);
-
 /// How long one submission of a pane's ray cast may take ([`Gpu::in_pieces`]): a keystroke's frame
 /// waits for at most about this much GPU work before its own.
 const PIECE: Duration = Duration::from_millis(40);

@@ -95,3 +95,15 @@ pub fn scattered(n: usize, seed: u64, half: f64) -> Vec<[f64; 3]> {
     };
     (0..n).map(|_| [next(), next(), next()]).collect()
 }
+
+/// A `size`² view of `bbox` as the model's text asks for it: its `-- @camera orbit`, else framing
+/// the box.
+pub fn view(text: &str, bbox: hypercast::scene::Aabb, size: u32) -> hypercast::scene::Settings {
+    use hypercast::scene::{self, Camera, Settings};
+    let d = scene::directives(text).unwrap();
+    let mut camera = Camera::framing(&bbox);
+    if let Some((az, el, dist)) = d.orbit {
+        camera = Camera::orbit(bbox.center(), az, el, dist, camera.projection);
+    }
+    Settings::new(size, size, bbox, camera)
+}

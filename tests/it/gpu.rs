@@ -48,13 +48,7 @@ fn bbox_for(text: &str, program: &Program) -> Aabb {
 }
 
 fn settings_for(text: &str, program: &Program, size: u32) -> Settings {
-    let bbox = bbox_for(text, program);
-    let d = scene::directives(text).unwrap();
-    let mut camera = Camera::framing(&bbox);
-    if let Some((az, el, dist)) = d.orbit {
-        camera = Camera::orbit(bbox.center(), az, el, dist, camera.projection);
-    }
-    Settings::new(size, size, bbox, camera)
+    common::view(text, bbox_for(text, program), size)
 }
 
 /// The settings of a `size`² render, the CPU reference at `oversample` samples per interval, and which

@@ -9,17 +9,12 @@ use hypercast::codegen::wgsl;
 use hypercast::cpu_render;
 use hypercast::eval::{EvalOptions, Tape};
 use hypercast::hyperfun::{compile, Options};
-use hypercast::scene::{self, Camera, Mode, Settings};
+use hypercast::scene::{self, Mode, Settings};
 use hypercast::shot;
 
 fn settings(text: &str, size: u32) -> Settings {
-    let d = scene::directives(text).unwrap();
-    let bbox = d.bbox.expect("stress models carry their box");
-    let mut camera = Camera::framing(&bbox);
-    if let Some((az, el, dist)) = d.orbit {
-        camera = Camera::orbit(bbox.center(), az, el, dist, camera.projection);
-    }
-    Settings::new(size, size, bbox, camera)
+    let bbox = scene::directives(text).unwrap().bbox;
+    common::view(text, bbox.expect("stress models carry their box"), size)
 }
 
 #[test]

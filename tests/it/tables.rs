@@ -561,13 +561,8 @@ fn culled_terms_leave_the_image_as_it_was() {
             (term_culls(&culled).len(), term_culls(&plain).len()),
             (1, 0)
         );
-        let d = scene::directives(&text).unwrap();
-        let bbox = d.bbox.unwrap();
-        let mut camera = Camera::framing(&bbox);
-        if let Some((az, el, dist)) = d.orbit {
-            camera = Camera::orbit(bbox.center(), az, el, dist, camera.projection);
-        }
-        let s = Settings::new(64, 64, bbox, camera);
+        let bbox = scene::directives(&text).unwrap().bbox.unwrap();
+        let s = common::view(&text, bbox, 64);
         let diag = (bbox.max - bbox.min).length() as f32;
         for (backend, gpu) in &gpus {
             let frame = |p: &Program, mode| {

@@ -714,8 +714,6 @@ impl IdeApp {
             if t.elapsed() >= TYPING_PAUSE {
                 self.typed = None;
                 self.submit(t);
-            } else {
-                ctx.request_repaint_after(TYPING_PAUSE - t.elapsed());
             }
         }
         // After a reload from disk nothing here is interactive (another editor saved): the UI waits
@@ -994,6 +992,14 @@ impl IdeApp {
             self.submit(Instant::now());
         }
         ok
+    }
+
+    /// How long until the typing pause ends and the buffer compiles, while it is pending. The window
+    /// wakes for it then, not in every frame before: a frame of the UI costs the software adapter tens of
+    /// milliseconds, and frames painted for nothing delayed the keystrokes' own.
+    pub(super) fn until_compile(&self) -> Option<Duration> {
+        let t = self.typed.filter(|_| !self.prefs.on_save_only)?;
+        Some(TYPING_PAUSE.saturating_sub(t.elapsed()))
     }
 
     pub fn apply(&mut self, c: Command) {

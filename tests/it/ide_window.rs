@@ -252,3 +252,51 @@ fn a_broken_edit_keeps_the_last_frames_in_a_full_window() {
         h.render().unwrap().save(out).unwrap();
     }
 }
+
+/// Typing at the end of a line wider than the editor scrolls the editor once, and then the window is
+/// idle. The editor used to ask egui to scroll to the cursor in every frame (a stored cursor read back
+/// as the wrong type never matched); where the cursor's rect runs past the text, at a long line's end,
+/// that scroll never arrived, and the window repainted without end (on a software adapter, two cores).
+#[test]
+fn typing_at_a_long_lines_end_leaves_the_window_idle() {
+    if !gpu_or_skip() {
+        return;
+    }
+    let dir = temp_dir("long-line");
+    let path = dir.join("long.hf");
+    let comment = format!("-- {}\n", "a comment wider than the editor ".repeat(8));
+    let model =
+        "ball(x[3], a[1])\n{\n  array c[3];\n  c = [0, 0, 0];\n  ball = hfSphere(x, c, 1);\n}\n";
+    std::fs::write(&path, format!("{comment}{model}")).unwrap();
+    let mut h = window(path, [1000.0, 600.0]);
+    step_until(&mut h, "the first frames", |a| {
+        a.idle() && a.panes.iter().all(|p| p.shown.is_some())
+    });
+    // Nothing compiles on a keystroke, so only the editor has a reason to paint again.
+    h.state_mut().prefs.on_save_only = true;
+    let end = comment.len() as u32 - 1;
+    h.state_mut().apply(Command::Jump(end));
+    h.step();
+    h.event(egui::Event::Text("!".into()));
+    h.step();
+    assert!(h
+        .state()
+        .work
+        .doc
+        .text()
+        .starts_with(&format!("{}!", &comment[..end as usize])));
+    // A few frames to scroll and settle; without end, `try_run` says who kept asking.
+    if let Err(e) = h.try_run() {
+        panic!("the window keeps repainting after one keystroke: {e}");
+    }
+    // While a keystroke waits for the typing pause to compile, the window sleeps until then rather
+    // than painting every frame of the pause, and the pause still ends in a compile.
+    h.state_mut().prefs.on_save_only = false;
+    h.event(egui::Event::Text("?".into()));
+    h.step();
+    if let Err(e) = h.try_run() {
+        panic!("the window repaints through the typing pause: {e}");
+    }
+    assert!(!h.state().idle(), "the keystroke waits for the pause");
+    step_until(&mut h, "the compile after the pause", |a| a.idle());
+}

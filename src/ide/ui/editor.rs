@@ -418,6 +418,9 @@ fn code_edit(ui: &mut egui::Ui, text: &mut String, rows: usize) -> egui::text_ed
     visuals.text_cursor.stroke.color = palette::TEXT;
     egui::ScrollArea::both()
         .id_salt("hyperfun_scroll")
+        // Following the cursor jumps, as editors do: an animated scroll repaints the window in every
+        // frame until it arrives, and typing at a long line's end scrolls at every keystroke.
+        .animated(false)
         .auto_shrink([false, false])
         .show(ui, |ui| {
             ui.horizontal_top(|ui| {
@@ -490,8 +493,10 @@ fn line_numbers(
 fn scroll_to_moved_cursor(ui: &egui::Ui, output: &egui::text_edit::TextEditOutput) {
     let key = output.response.response.id.with("last_cursor");
     let now = output.cursor_range.map(|c| c.primary.index.0);
-    let before: Option<usize> = ui.data(|d| d.get_temp(key));
-    if now != before {
+    // Stored as it is, an `Option`: read back as a plain index it never matched, and the window
+    // scrolled (and so repainted) in every frame.
+    let before = ui.data(|d| d.get_temp::<Option<usize>>(key));
+    if before != Some(now) {
         ui.data_mut(|d| d.insert_temp(key, now));
         if let (Some(c), true) = (output.cursor_range, output.response.response.has_focus()) {
             let at = output

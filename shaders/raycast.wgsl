@@ -23,6 +23,24 @@ fn hf_zero() -> u32 {
     return P.flags.w;
 }
 
+// Where general and robust mode start along each ray, per tile of RC_TILE² pixels (tiles.wgsl): one
+// texel of zero where the tile pass is off.
+@group(0) @binding(7) var rc_tiles: texture_2d<u32>;
+
+// The tile texel of a pixel.
+fn rc_tile_of(pos: vec4<f32>) -> vec2<u32> {
+    return min(vec2<u32>(pos.xy) / RC_TILE, textureDimensions(rc_tiles) - 1u);
+}
+
+// The interval evaluations of the pixel's tile in the tile pass, at the tile's first pixel (so that
+// each is counted once), else 0.
+fn rc_tile_evals(pos: vec4<f32>) -> u32 {
+    if all(vec2<u32>(pos.xy) % RC_TILE == vec2<u32>(0u)) {
+        return textureLoad(rc_tiles, rc_tile_of(pos), 0).y;
+    }
+    return 0u;
+}
+
 // Per-pixel counters: F evaluations, and flags (bit 1: a non-finite F was seen, bit 2: a loop hit its cap).
 var<private> rc_evals: u32;
 var<private> rc_flags: u32;
@@ -72,7 +90,7 @@ struct Traced {
 // compile time, which the user waits for after every edit, grows with the copies; a single site for the
 // walk too made cheap models' frames up to 1.7 times slower on lavapipe (a SIMD rasterizer runs every
 // stage's code at every turn, and the walk takes most turns), so the walk keeps its own loop.
-fn rc_trace(o: vec3<f32>, d: vec3<f32>) -> Traced {
+fn rc_trace(o: vec3<f32>, d: vec3<f32>, pos: vec4<f32>) -> Traced {
     var out = Traced(Hit(0.0, vec3<f32>(0.0), false), vec3<f32>(0.0));
     let clip = rc_clip(o, d);
     let t0 = clip.x;
@@ -81,19 +99,32 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>) -> Traced {
         return out;
     }
     let step = P.box_min.w;
-    // The rows of the model's culled folds that the stretch [t0, wb] of the ray can meet, within the
+    // Where the tile pass (tiles.wgsl) proved the ray outside up to: the walk starts at its last sample
+    // before that depth, whose F is known to be negative, so it takes the samples it would have taken
+    // from the box's entry on. s is the depth along the view direction, t = s / (d · fwd).
+    let s_start = bitcast<f32>(textureLoad(rc_tiles, rc_tile_of(pos), 0).x);
+    if s_start == bitcast<f32>(0x7f800000u) {
+        return out;
+    }
+    let t_start = s_start / dot(d, P.fwd.xyz);
+    var k = u32(max(floor((t_start - t0) / step) - 1.0, 0.0));
+    let n = min(u32(ceil((t1 - t0) / step)), P.counts.w);
+    if k > n {
+        return out;
+    }
+    // The rows of the model's culled folds that the stretch [wa, wb] of the ray can meet, within the
     // reach of Newton's and the normal's samples (twice the normal's step); the walk culls the next
     // stretch when it passes wb.
-    var wa = t0;
-    var wb = rc_window(o, d, t0, t1, t1, step);
-    let n = min(u32(ceil((t1 - t0) / step)), P.counts.w);
-    var ta = t0;
-    var fa = 0.0;
+    var wa = t0 + f32(k) * step;
+    var wb = rc_window(o, d, wa, t1, t1, step);
+    // The sample before the first, outside for certain but not taken: should the first be inside,
+    // Newton starts in the middle of the bracket (rc_start, with F(ta) unknown).
+    var ta = select(t0, wa - step, k > 0u);
+    var fa = select(0.0, hf_nan_v, k > 0u);
     var tb = t0;
     var fb = 0.0;
     var found = false;
     // k = 0 is the entry point into the box.
-    var k = 0u;
     for (; k <= n; k++) {
         tb = min(t0 + f32(k) * step, t1);
         if tb > wb {
@@ -309,6 +340,10 @@ fn rc_begin(pos: vec4<f32>) -> Ray {
 @fragment
 fn fs_main(@builtin(position) pos: vec4<f32>) -> FsOut {
     let r = rc_begin(pos);
-    let traced = rc_trace(r.o, r.d);
-    return rc_finish(traced.hit, traced.n);
+    let traced = rc_trace(r.o, r.d, pos);
+    let tile = rc_tile_evals(pos);
+    rc_evals = rc_evals + tile;
+    var out = rc_finish(traced.hit, traced.n);
+    out.stats.w = tile;
+    return out;
 }

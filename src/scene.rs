@@ -363,6 +363,12 @@ pub struct Settings {
     pub loop_cap: u32,
     /// Robust mode's final segment length; `None` is a hundredth of the pixel footprint.
     pub final_length: Option<f64>,
+    /// General and robust mode start each ray where the tile pass proved it outside up to (general
+    /// mode's image stays the same, for fewer evaluations); off, every ray is walked from the box on,
+    /// as in the paper. Off by default: the tile pass costs a driver compile of the model's interval
+    /// form, which a software driver takes seconds over for some models, so it pays where one shader
+    /// draws many frames.
+    pub prune: bool,
 }
 
 /// The most intervals one ray may be cut into: a bound on per-pixel work whatever the settings say.
@@ -410,6 +416,7 @@ impl Settings {
             params: Vec::new(),
             loop_cap: 100_000,
             final_length: None,
+            prune: false,
         }
     }
 

@@ -99,7 +99,8 @@ enum Command {
         #[arg(long, default_value_t = 200)]
         runs: usize,
         /// Render the models in these modes instead (e.g. `general,robust`) and print a Markdown table of
-        /// frame time and evaluations per pixel, each mode beside the first.
+        /// frame time and evaluations per pixel, each mode beside the first. `general:prune=on` is
+        /// general mode after the tile pass (`render --prune`).
         #[arg(long)]
         modes: Option<String>,
         /// The rendered image's side, with `--modes`.
@@ -220,6 +221,11 @@ pub struct RenderArgs {
     /// this long is missed.
     #[arg(long)]
     pub final_length: Option<f64>,
+    /// `on`: general and robust mode start each ray where a pass over 8×8-pixel tiles proved it empty
+    /// up to, with interval arithmetic (in general mode the same image, for fewer evaluations and one
+    /// more shader compile); `off`: every ray walks from the box, as in the paper.
+    #[arg(long, default_value = "off", value_parser = ["on", "off"])]
+    pub prune: String,
     /// Write depth as a float32 PFM (+inf for a miss).
     #[arg(long)]
     pub depth: Option<PathBuf>,

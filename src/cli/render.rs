@@ -142,6 +142,7 @@ pub fn settings(args: &RenderArgs, text: &str, program: Option<&Program>) -> Res
     }
     s.normal_eps = positive(args.eps, "eps")?;
     s.final_length = positive(args.final_length, "final-length")?;
+    s.prune = args.prune == "on";
     if let Some(bg) = &args.background {
         s.background = vec3(bg, "background")?;
     }
@@ -220,20 +221,33 @@ pub fn bench(
         args: RenderArgs,
     }
     use clap::Parser as _;
-    let modes = modes
+    // Each a mode, with `:prune=on` or `:prune=off` after it (the tile pass; off by default).
+    let methods = modes
         .split(',')
-        .map(|m| Mode::parse(m).ok_or_else(|| anyhow!("--modes: `{}` is not a mode", m.trim())))
-        .collect::<Result<Vec<Mode>>>()?;
+        .map(|m| {
+            let (name, option) = m.trim().split_once(':').unwrap_or((m.trim(), ""));
+            let mode =
+                Mode::parse(name).ok_or_else(|| anyhow!("--modes: `{name}` is not a mode"))?;
+            let prune = match option {
+                "prune=on" => true,
+                "" | "prune=off" => false,
+                other => bail!("--modes: `{other}` is not a setting (`prune=off` or `prune=on`)"),
+            };
+            Ok((mode, prune, m.trim().to_string()))
+        })
+        .collect::<Result<Vec<_>>>()?;
     let gpu = Gpu::new()?;
     let mut head = vec!["model".to_string()];
-    for (i, m) in modes.iter().enumerate() {
-        head.push(format!("{} ms", m.name()));
-        head.push(format!("{} evals/px", m.name()));
-        if *m == Mode::Robust {
+    // Interval evaluations are robust mode's, and the tile pass's.
+    let intervals = |m: Mode, prune: bool| m == Mode::Robust || (prune && m == Mode::General);
+    for (i, (m, prune, label)) in methods.iter().enumerate() {
+        head.push(format!("{label} ms"));
+        head.push(format!("{label} evals/px"));
+        if intervals(*m, *prune) {
             head.push("of them interval".into());
         }
         if i > 0 {
-            head.push(format!("{} / {}", m.name(), modes[0].name()));
+            head.push(format!("{label} / {}", methods[0].2));
         }
     }
     println!("| {} |", head.join(" | "));
@@ -259,13 +273,17 @@ pub fn bench(
             .file_name()
             .map_or(name.clone(), |n| n.to_string_lossy().into_owned())];
         let mut first_ms = None;
-        for m in &modes {
+        for (m, prune, _) in &methods {
+            let s = Settings {
+                prune: *prune,
+                ..s.clone()
+            };
             match shot::render_mode(&gpu, &pipeline, &program, &s, *m, frames.max(1)) {
                 Ok(p) => {
                     let ms = p.frame.median_frame_ms() + p.cpu_roots_ms.unwrap_or(0.0);
                     row.push(format!("{ms:.1}"));
                     row.push(format!("{:.1}", p.frame.mean_evals()));
-                    if *m == Mode::Robust {
+                    if intervals(*m, *prune) {
                         row.push(format!("{:.1}", p.frame.mean_interval_evals()));
                     }
                     match first_ms {
@@ -276,7 +294,7 @@ pub fn bench(
                 Err(e) => {
                     eprintln!("{name}: {} mode: {e}", m.name());
                     let cells =
-                        2 + usize::from(*m == Mode::Robust) + usize::from(first_ms.is_some());
+                        2 + usize::from(intervals(*m, *prune)) + usize::from(first_ms.is_some());
                     row.extend(std::iter::repeat_n("–".to_string(), cells));
                     first_ms.get_or_insert(f64::NAN);
                 }

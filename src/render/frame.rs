@@ -2,7 +2,9 @@
 //! and reading them back.
 
 use super::device::{wait, Gpu, RenderError};
-use super::modes::{Binding, Input, ModeData, ModeSpec, BOXES, CONSTANTS, PARAMS, TABLES};
+use super::modes::{
+    Binding, Input, ModeData, ModeSpec, BOXES, CONSTANTS, PARAMS, TABLES, TILES, TILES_ENTRY,
+};
 use super::pipelines::{ModelPipeline, Shade};
 use super::MAX_SIZE;
 use crate::scene::{Mode, Settings};
@@ -108,6 +110,16 @@ pub(super) const COLOUR: Target = Target {
     format: wgpu::TextureFormat::Rgba8Unorm,
     bytes_per_pixel: 4,
 };
+/// The tile pass's output, one texel per tile of `TILE`² pixels: the bits of the depth where its rays
+/// may first meet the surface, and the interval evaluations it took (`shaders/tiles.wgsl`).
+pub(super) const TILE_STARTS: Target = Target {
+    label: "tile starts",
+    format: wgpu::TextureFormat::Rgba32Uint,
+    bytes_per_pixel: 16,
+};
+/// The side of a tile in pixels (`RC_TILE` in tiles.wgsl).
+pub const TILE: u32 = 8;
+
 /// What the shading pass reads, and where (`shaders/shade.wgsl`).
 pub const SHADE_INPUTS: [(Target, Binding); 2] = [
     (
@@ -219,15 +231,6 @@ impl Gpu {
             binding: PARAMS.index,
             resource: uniform.as_entire_binding(),
         }];
-        if let Some((b, owned)) = &input {
-            entries.push(wgpu::BindGroupEntry {
-                binding: b.index,
-                resource: match owned {
-                    Owned::View(v) => wgpu::BindingResource::TextureView(v),
-                    Owned::Buffer(buf) => buf.as_entire_binding(),
-                },
-            });
-        }
         // A lifted model's numbers go with every mode's own bindings.
         if let Some(c) = &p.constants {
             entries.push(wgpu::BindGroupEntry {
@@ -246,6 +249,48 @@ impl Gpu {
             entries.push(wgpu::BindGroupEntry {
                 binding: BOXES.index,
                 resource: b.as_entire_binding(),
+            });
+        }
+        // The tile pass, with what every pass binds; where it is off, one texel that starts every ray
+        // at the box.
+        let tiles = match (spec.tiled, s.prune) {
+            (true, true) => {
+                let (pipeline, layout) = self.tiles_pipeline(p)?;
+                let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some(TILES_ENTRY),
+                    layout,
+                    entries: &entries,
+                });
+                let starts = self.target(
+                    wgpu::Extent3d {
+                        width: s.width.div_ceil(TILE),
+                        height: s.height.div_ceil(TILE),
+                        depth_or_array_layers: 1,
+                    },
+                    TILE_STARTS,
+                    wgpu::TextureUsages::TEXTURE_BINDING,
+                );
+                Some((starts, Some((pipeline, bind))))
+            }
+            (true, false) => Some((self.no_tiles(), None)),
+            (false, _) => None,
+        };
+        let tiles_view = tiles
+            .as_ref()
+            .map(|(t, _)| t.create_view(&Default::default()));
+        if let Some(v) = &tiles_view {
+            entries.push(wgpu::BindGroupEntry {
+                binding: TILES.index,
+                resource: wgpu::BindingResource::TextureView(v),
+            });
+        }
+        if let Some((b, owned)) = &input {
+            entries.push(wgpu::BindGroupEntry {
+                binding: b.index,
+                resource: match owned {
+                    Owned::View(v) => wgpu::BindingResource::TextureView(v),
+                    Owned::Buffer(buf) => buf.as_entire_binding(),
+                },
             });
         }
         let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -267,6 +312,16 @@ impl Gpu {
         for _ in 0..frames.max(1) {
             let start = Instant::now();
             let mut enc = self.device.create_command_encoder(&Default::default());
+            if let (Some((_, Some((pipeline, bind)))), Some(view)) = (&tiles, &tiles_view) {
+                full_screen_pass(
+                    &mut enc,
+                    "hypercast tiles",
+                    &[attach(view)],
+                    pipeline,
+                    bind,
+                    None,
+                );
+            }
             match self.piece {
                 None => full_screen_pass(
                     &mut enc,
@@ -376,6 +431,30 @@ impl Gpu {
             enc = self.device.create_command_encoder(&Default::default());
         }
         Ok(enc)
+    }
+
+    /// The tile starts of a frame without the tile pass: one texel of zero, every ray from the box on.
+    fn no_tiles(&self) -> wgpu::Texture {
+        wgpu::util::DeviceExt::create_texture_with_data(
+            &self.device,
+            &self.queue,
+            &wgpu::TextureDescriptor {
+                label: Some("no tiles"),
+                size: wgpu::Extent3d {
+                    width: 1,
+                    height: 1,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: TILE_STARTS.format,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING,
+                view_formats: &[],
+            },
+            wgpu::util::TextureDataOrder::LayerMajor,
+            &[0; 16],
+        )
     }
 
     /// The mode's own input for one frame, from `data`; an error when `data` is not what the mode reads.

@@ -39,6 +39,7 @@ pub fn raycast() -> &'static str {
         for spec in &modes::SPECS {
             t.push_str(spec.shader);
         }
+        t.push_str(include_str!("../../shaders/tiles.wgsl"));
         t
     })
 }

@@ -34,6 +34,15 @@ pub const TABLES: Binding = Binding {
     index: 5,
 };
 
+/// Per tile, where the rays of general and robust mode start (`shaders/tiles.wgsl`).
+pub const TILES: Binding = Binding {
+    name: "rc_tiles",
+    index: 7,
+};
+
+/// The tile pass's entry point.
+pub const TILES_ENTRY: &str = "fs_tiles";
+
 /// What a mode reads besides the uniform block.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Input {
@@ -65,6 +74,8 @@ pub struct ModeSpec {
     pub eager: bool,
     /// Its name in the IDE.
     pub title: &'static str,
+    /// Its pass reads the tile pass's starts ([`TILES`]).
+    pub tiled: bool,
 }
 
 /// The modes, in the order of [`Mode`]'s variants.
@@ -76,6 +87,7 @@ pub static SPECS: [ModeSpec; 4] = [
         input: None,
         eager: true,
         title: "general",
+        tiled: true,
     },
     ModeSpec {
         mode: Mode::Exact,
@@ -87,6 +99,7 @@ pub static SPECS: [ModeSpec; 4] = [
         })),
         eager: false,
         title: "exact roots",
+        tiled: false,
     },
     ModeSpec {
         mode: Mode::Procedural,
@@ -101,6 +114,7 @@ pub static SPECS: [ModeSpec; 4] = [
         )),
         eager: false,
         title: "procedural roots",
+        tiled: false,
     },
     ModeSpec {
         mode: Mode::Robust,
@@ -109,6 +123,7 @@ pub static SPECS: [ModeSpec; 4] = [
         input: None,
         eager: false,
         title: "robust",
+        tiled: true,
     },
 ];
 
@@ -143,10 +158,10 @@ mod tests {
         let mut bindings: Vec<u32> = SPECS
             .iter()
             .filter_map(|s| s.input.map(|i| i.binding().index))
-            .chain([PARAMS.index, CONSTANTS.index])
+            .chain([PARAMS.index, CONSTANTS.index, TILES.index])
             .collect();
         bindings.sort();
         bindings.dedup();
-        assert_eq!(bindings.len(), 4, "each binding of the model pass once");
+        assert_eq!(bindings.len(), 5, "each binding of the model pass once");
     }
 }

@@ -2,8 +2,8 @@
 //! device.
 
 use super::device::{build_once, Gpu, RenderError};
-use super::frame::{COLOUR, SHADE_INPUTS, STATS, SURFACE};
-use super::modes::{Input, ModeSpec, BOXES, CONSTANTS, PARAMS, SPECS, TABLES};
+use super::frame::{COLOUR, SHADE_INPUTS, STATS, SURFACE, TILE_STARTS};
+use super::modes::{Input, ModeSpec, BOXES, CONSTANTS, PARAMS, SPECS, TABLES, TILES, TILES_ENTRY};
 use super::uniforms::uniform_entry;
 use crate::codegen::{self, trace::interval_ends, wgsl::ModelWgsl};
 use crate::scene::Mode;
@@ -36,6 +36,11 @@ pub struct ModelPipeline {
     pub(super) layouts: Arc<Vec<wgpu::BindGroupLayout>>,
     /// Per mode: its pipeline, once built.
     modes: Arc<Vec<OnceLock<wgpu::RenderPipeline>>>,
+    /// The tile pass's pipeline (`fs_tiles`), once built: for the first frame that prunes, as it costs
+    /// a driver compile of the model's interval form.
+    tiles: Arc<OnceLock<wgpu::RenderPipeline>>,
+    /// Its bind group layout: what every mode binds, and no mode's own input.
+    tiles_layout: Arc<wgpu::BindGroupLayout>,
     /// Held while a lazy pipeline is built, so that a second thread waits for it instead of compiling
     /// the same shader again.
     building: Arc<Mutex<()>>,
@@ -99,8 +104,12 @@ impl Gpu {
         };
         let layouts: Vec<wgpu::BindGroupLayout> = SPECS
             .iter()
-            .map(|spec| self.mode_layout(spec, lifted, tabled, culled))
+            .map(|spec| {
+                let of = (spec.entry, spec.input, spec.tiled);
+                self.mode_layout(of, lifted, tabled, culled)
+            })
             .collect();
+        let tiles_layout = self.mode_layout((TILES_ENTRY, None, false), lifted, tabled, culled);
         let modes: Vec<OnceLock<wgpu::RenderPipeline>> =
             SPECS.iter().map(|_| OnceLock::new()).collect();
         for (spec, cell) in SPECS.iter().zip(&modes).filter(|(s, _)| s.eager) {
@@ -119,6 +128,8 @@ impl Gpu {
             module,
             layouts: Arc::new(layouts),
             modes: Arc::new(modes),
+            tiles: Arc::default(),
+            tiles_layout: Arc::new(tiles_layout),
             building: Arc::new(Mutex::new(())),
             constants: lifted.then(|| self.constants_buffer(&model.constants)),
             tables: self.tables_buffer(&model.tables),
@@ -135,13 +146,13 @@ impl Gpu {
     /// the model's tables.
     fn mode_layout(
         &self,
-        spec: &ModeSpec,
+        (label, input, tiled): (&str, Option<Input>, bool),
         lifted: bool,
         tabled: bool,
         culled: bool,
     ) -> wgpu::BindGroupLayout {
         let mut entries = vec![uniform_entry(PARAMS)];
-        match spec.input {
+        match input {
             Some(Input::PixelDepths(b)) => entries.push(wgpu::BindGroupLayoutEntry {
                 binding: b.index,
                 visibility: wgpu::ShaderStages::FRAGMENT,
@@ -155,6 +166,18 @@ impl Gpu {
             Some(Input::Words(b, _)) => entries.push(uniform_entry(b)),
             None => {}
         }
+        if tiled {
+            entries.push(wgpu::BindGroupLayoutEntry {
+                binding: TILES.index,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Uint,
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            });
+        }
         if lifted {
             entries.push(uniform_entry(CONSTANTS));
         }
@@ -166,7 +189,7 @@ impl Gpu {
         }
         self.device
             .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some(spec.entry),
+                label: Some(label),
                 entries: &entries,
             })
     }
@@ -279,6 +302,24 @@ impl Gpu {
         entry: &str,
     ) -> wgpu::RenderPipeline {
         self.full_screen_pipeline(module, layout, entry, &[SURFACE.format, STATS.format])
+    }
+
+    /// The tile pass's pipeline, built on first use, and its bind group layout.
+    pub(super) fn tiles_pipeline<'p>(
+        &self,
+        p: &'p ModelPipeline,
+    ) -> Result<(&'p wgpu::RenderPipeline, &'p wgpu::BindGroupLayout), RenderError> {
+        let layout: &wgpu::BindGroupLayout = &p.tiles_layout;
+        let pipeline = build_once(&p.tiles, &p.building, || {
+            let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+            let made =
+                self.full_screen_pipeline(&p.module, layout, TILES_ENTRY, &[TILE_STARTS.format]);
+            match pollster::block_on(scope.pop()) {
+                Some(e) => Err(RenderError::Gpu(e.to_string())),
+                None => Ok(made),
+            }
+        })?;
+        Ok((pipeline, layout))
     }
 
     /// The pipeline of `mode`, built on first use (in the IDE, on its render thread).

@@ -304,7 +304,7 @@ fn bench_compares_modes_in_a_table() {
     let out = hypercast(&[
         "bench",
         "--modes",
-        "general,robust",
+        "general,robust,general:prune=on",
         "--size",
         "32",
         "--frames",
@@ -320,7 +320,8 @@ fn bench_compares_modes_in_a_table() {
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
         lines[0],
-        "| model | general ms | general evals/px | robust ms | robust evals/px | of them interval | robust / general |"
+        "| model | general ms | general evals/px | robust ms | robust evals/px | of them interval | robust / general \
+         | general:prune=on ms | general:prune=on evals/px | of them interval | general:prune=on / general |"
     );
     let cells: Vec<&str> = lines[2]
         .trim_matches('|')
@@ -330,10 +331,16 @@ fn bench_compares_modes_in_a_table() {
     assert_eq!(cells[0], "torus.hf");
     let numbers: Vec<f64> = cells[1..].iter().map(|c| c.parse().unwrap()).collect();
     assert!(numbers.iter().all(|v| *v > 0.0), "{text}");
-    // Robust mode's interval evaluations are among its evaluations.
+    // Robust mode's interval evaluations are among its evaluations, and so are the tile pass's.
     assert!(numbers[4] <= numbers[3], "{text}");
+    assert!(numbers[8] <= numbers[7], "{text}");
+    // Pruned, the torus's rays take fewer samples.
+    assert!(numbers[7] < numbers[1], "{text}");
     // A mode that is not one is an error.
     let bad = hypercast(&["bench", "--modes", "fast", torus.to_str().unwrap()]);
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("`fast` is not a mode"));
+    let bad = hypercast(&["bench", "--modes", "general:fast", torus.to_str().unwrap()]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("`fast` is not a setting"));
 }

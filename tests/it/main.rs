@@ -23,5 +23,6 @@ mod robustness;
 mod stress;
 mod tables;
 mod tidy;
+mod tiles;
 mod watch;
 mod wgsl;

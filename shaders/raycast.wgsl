@@ -23,8 +23,8 @@ fn hf_zero() -> u32 {
     return P.flags.w;
 }
 
-// Where general and robust mode start along each ray, per tile of RC_TILE² pixels (tiles.wgsl): one
-// texel of zero where the tile pass is off.
+// Where general mode starts along each ray, per tile of RC_TILE² pixels (tiles.wgsl): one texel of
+// zero where the tile pass is off.
 @group(0) @binding(7) var rc_tiles: texture_2d<u32>;
 
 // The tile texel of a pixel.

@@ -363,9 +363,8 @@ pub struct Settings {
     pub loop_cap: u32,
     /// Robust mode's final segment length; `None` is a hundredth of the pixel footprint.
     pub final_length: Option<f64>,
-    /// General and robust mode start each ray where the tile pass proved it outside up to (general
-    /// mode's image stays the same, for fewer evaluations); off, every ray is walked from the box on,
-    /// as in the paper. Off by default: the tile pass costs a driver compile of the model's interval
+    /// General mode starts each ray where the tile pass proved it outside up to (the same image, for
+    /// fewer evaluations); off, every ray is walked from the box on, as in the paper. Off by default: the tile pass costs a driver compile of the model's interval
     /// form, which a software driver takes seconds over for some models, so it pays where one shader
     /// draws many frames.
     pub prune: bool,

@@ -80,12 +80,7 @@ fn fs_robust(@builtin(position) pos: vec4<f32>) -> FsOut {
     let r = rc_begin(pos);
     rb_ievals = 0u;
     var hit = Hit(0.0, vec3<f32>(0.0), false);
-    var clip = rc_clip(r.o, r.d);
-    let entry = clip.x;
-    // The tile pass proved the ray outside before its tile's start (tiles.wgsl); the walk's segments
-    // start there, a few ulps early for the rounding of t.
-    let s_start = bitcast<f32>(textureLoad(rc_tiles, rc_tile_of(pos), 0).x);
-    clip.x = max(clip.x, s_start / dot(r.d, P.fwd.xyz) * (1.0 - 4.0 * HFI_ULP));
+    let clip = rc_clip(r.o, r.d);
     if clip.x <= clip.y {
         // Rows of culled folds that can't reach the ray are left out: F keeps its sign along the ray,
         // and the interval over each segment's box still holds F on the segment.
@@ -93,7 +88,7 @@ fn fs_robust(@builtin(position) pos: vec4<f32>) -> FsOut {
         let s = rb_walk(r.o, r.d, clip.x, clip.y);
         if s.found {
             hit = Hit(s.ta, vec3<f32>(0.0), true);
-            if s.ta == entry && rc_inside(rc_f(r.o + r.d * s.ta)) {
+            if s.ta == clip.x && rc_inside(rc_f(r.o + r.d * s.ta)) {
                 // Inside where the ray enters: the solid is clipped by the box.
                 hit.face = rc_entry_face(r.o, r.d);
             } else if !s.sure {
@@ -125,9 +120,7 @@ fn fs_robust(@builtin(position) pos: vec4<f32>) -> FsOut {
             }
         }
     }
-    let tile = rc_tile_evals(pos);
-    rc_evals = rc_evals + tile;
     var out = rc_finish(hit, rc_hit_normal(r, hit));
-    out.stats.w = rb_ievals + tile;
+    out.stats.w = rb_ievals;
     return out;
 }

@@ -221,9 +221,9 @@ pub struct RenderArgs {
     /// this long is missed.
     #[arg(long)]
     pub final_length: Option<f64>,
-    /// `on`: general and robust mode start each ray where a pass over 8×8-pixel tiles proved it empty
-    /// up to, with interval arithmetic (in general mode the same image, for fewer evaluations and one
-    /// more shader compile); `off`: every ray walks from the box, as in the paper.
+    /// `on`: general mode starts each ray where a pass over 8×8-pixel tiles proved it empty up to,
+    /// with interval arithmetic (the same image, for fewer evaluations and one more shader compile);
+    /// `off`: every ray walks from the box, as in the paper.
     #[arg(long, default_value = "off", value_parser = ["on", "off"])]
     pub prune: String,
     /// Write depth as a float32 PFM (+inf for a miss).

@@ -233,13 +233,19 @@ pub fn bench(
                 "" | "prune=off" => false,
                 other => bail!("--modes: `{other}` is not a setting (`prune=off` or `prune=on`)"),
             };
+            if prune && mode != Mode::General {
+                bail!(
+                    "--modes: `{}`: only general mode has the tile pass",
+                    m.trim()
+                );
+            }
             Ok((mode, prune, m.trim().to_string()))
         })
         .collect::<Result<Vec<_>>>()?;
     let gpu = Gpu::new()?;
     let mut head = vec!["model".to_string()];
     // Interval evaluations are robust mode's, and the tile pass's.
-    let intervals = |m: Mode, prune: bool| m == Mode::Robust || (prune && m == Mode::General);
+    let intervals = |m: Mode, prune: bool| m == Mode::Robust || prune;
     for (i, (m, prune, label)) in methods.iter().enumerate() {
         head.push(format!("{label} ms"));
         head.push(format!("{label} evals/px"));
@@ -344,6 +350,9 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
             .collect::<Result<Vec<Mode>>>()?,
         None => vec![Mode::parse(&args.mode).expect("clap checks the mode")],
     };
+    if s.prune && !modes.contains(&Mode::General) {
+        bail!("--prune on: only general mode has the tile pass, and nothing here is drawn in it");
+    }
     let unavailable = |e: shot::ShotError| match e {
         shot::ShotError::Unavailable { span, .. } => {
             let lc = crate::diag::LineIndex::new(&text).line_col(&text, span.start);

@@ -34,7 +34,7 @@ pub const TABLES: Binding = Binding {
     index: 5,
 };
 
-/// Per tile, where the rays of general and robust mode start (`shaders/tiles.wgsl`).
+/// Per tile, where general mode's rays start (`shaders/tiles.wgsl`).
 pub const TILES: Binding = Binding {
     name: "rc_tiles",
     index: 7,
@@ -123,7 +123,9 @@ pub static SPECS: [ModeSpec; 4] = [
         input: None,
         eager: false,
         title: "robust",
-        tiled: true,
+        // Its dyadic walk skips empty space already: the tile pass took 10% of its evaluations away
+        // and made its frames 5–10% slower (the paper's five models at 256² and 512²).
+        tiled: false,
     },
 ];
 

@@ -199,6 +199,10 @@ fn absurd_options_get_clear_messages() {
             vec!["--orbit", "1,2"],
             "--orbit: expected azimuth,elevation,distance",
         ),
+        (
+            vec!["--prune", "on", "--mode", "robust"],
+            "--prune on: only general mode has the tile pass",
+        ),
     ] {
         let mut all = vec!["render", m, "-o", p];
         all.extend(args.iter());
@@ -343,4 +347,12 @@ fn bench_compares_modes_in_a_table() {
     let bad = hypercast(&["bench", "--modes", "general:fast", torus.to_str().unwrap()]);
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("`fast` is not a setting"));
+    let bad = hypercast(&[
+        "bench",
+        "--modes",
+        "robust:prune=on",
+        torus.to_str().unwrap(),
+    ]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("only general mode has the tile pass"));
 }

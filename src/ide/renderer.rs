@@ -40,6 +40,23 @@ pub struct Done {
     pub ms: f64,
 }
 
+/// Runs one request's render, and turns a panic in it into that request's error: the thread goes on
+/// with the next request, and the pane says what went wrong instead of no longer updating.
+fn guarded(
+    render: impl FnOnce() -> Result<shot::Pane, ShotError>,
+) -> Result<shot::Pane, ShotError> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(render)).unwrap_or_else(|panic| {
+        let what = panic
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| panic.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "no message".into());
+        Err(ShotError::Render(crate::render::RenderError::Gpu(format!(
+            "the renderer failed on this frame ({what}); this is a bug in hypercast"
+        ))))
+    })
+}
+
 /// The handle to the render thread. Dropping it ends the thread.
 #[derive(Debug)]
 pub struct Renderer {
@@ -66,7 +83,7 @@ impl Renderer {
                     }
                     for r in batch {
                         let start = Instant::now();
-                        let result = match r.reshade {
+                        let result = guarded(|| match r.reshade {
                             Some(f) => gpu
                                 .reshade(f, &r.settings)
                                 .map(|frame| shot::Pane {
@@ -83,7 +100,7 @@ impl Renderer {
                                 r.mode,
                                 1,
                             ),
-                        };
+                        });
                         let done = Done {
                             id: r.id,
                             pane: r.pane,
@@ -133,5 +150,20 @@ impl Renderer {
             reshade,
         });
         self.next
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_panic_in_a_render_is_that_renders_error() {
+        let e = guarded(|| panic!("min > max")).unwrap_err();
+        let text = e.to_string();
+        assert!(text.contains("min > max"), "{text}");
+        assert!(text.contains("renderer failed"), "{text}");
+        let formatted = guarded(|| panic!("{} rows", 4)).unwrap_err().to_string();
+        assert!(formatted.contains("4 rows"), "{formatted}");
     }
 }

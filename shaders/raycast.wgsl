@@ -210,7 +210,12 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>, pos: vec4<f32>) -> Traced {
             fp = v;
             phase = 2u;
         } else {
-            t = rc_newton_step(t, ft, fp, v, h, a, b);
+            let step = rc_newton_step(t, ft, fp, v, h, a, b);
+            // Converged: a Newton step (not a bisection) that moved t by under a thousandth of the
+            // normal's step, a millionth of the box's diagonal by default. |F| rarely falls below the
+            // tolerance in f32, and without this every hit took all its iterations, three samples each.
+            done = step.newton && abs(step.t - t) < 1e-3 * h;
+            t = step.t;
             i++;
             phase = 0u;
         }
@@ -250,15 +255,21 @@ fn rc_start(ta: f32, fa: f32, tb: f32, fb: f32) -> f32 {
     return t;
 }
 
+// The next iterate, and whether Newton's step gave it (else the bracket's middle).
+struct NewtonStep {
+    t: f32,
+    newton: bool,
+}
+
 // One safeguarded Newton step from t with F(t), F(t + h) and F(t - h): a step that leaves the bracket
 // (a, b), or a vanishing derivative, bisects instead.
-fn rc_newton_step(t: f32, ft: f32, fp: f32, fm: f32, h: f32, a: f32, b: f32) -> f32 {
+fn rc_newton_step(t: f32, ft: f32, fp: f32, fm: f32, h: f32, a: f32, b: f32) -> NewtonStep {
     let df = (fp - fm) / (2.0 * h);
     let tn = t - ft / df;
     if !(df != 0.0) || !(tn > a && tn < b) {
-        return 0.5 * (a + b);
+        return NewtonStep(0.5 * (a + b), false);
     }
-    return tn;
+    return NewtonStep(tn, true);
 }
 
 // The outward normal at p from central differences, for the modes whose hit comes from elsewhere (general

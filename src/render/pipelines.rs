@@ -4,7 +4,7 @@
 use super::device::{build_once, Gpu, RenderError};
 use super::frame::{COLOUR, SHADE_INPUTS, STATS, SURFACE, TILE_STARTS};
 use super::modes::{Input, ModeSpec, BOXES, CONSTANTS, PARAMS, SPECS, TABLES, TILES, TILES_ENTRY};
-use super::uniforms::uniform_entry;
+use super::uniforms::{uint_texture_entry, uniform_entry};
 use crate::codegen::{self, trace::interval_ends, wgsl::ModelWgsl};
 use crate::scene::Mode;
 use std::sync::{Arc, Mutex, OnceLock};
@@ -167,16 +167,7 @@ impl Gpu {
             None => {}
         }
         if tiled {
-            entries.push(wgpu::BindGroupLayoutEntry {
-                binding: TILES.index,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Uint,
-                    view_dimension: wgpu::TextureViewDimension::D2,
-                    multisampled: false,
-                },
-                count: None,
-            });
+            entries.push(uint_texture_entry(TILES));
         }
         if lifted {
             entries.push(uniform_entry(CONSTANTS));
@@ -349,24 +340,14 @@ impl Gpu {
                     label: Some("hypercast shade"),
                     source: wgpu::ShaderSource::Wgsl(super::SHADE.into()),
                 });
-            let texture = |binding: super::modes::Binding| wgpu::BindGroupLayoutEntry {
-                binding: binding.index,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Uint,
-                    view_dimension: wgpu::TextureViewDimension::D2,
-                    multisampled: false,
-                },
-                count: None,
-            };
             let layout = self
                 .device
                 .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                     label: Some("hypercast shade"),
                     entries: &[
                         uniform_entry(PARAMS),
-                        texture(SHADE_INPUTS[0].1),
-                        texture(SHADE_INPUTS[1].1),
+                        uint_texture_entry(SHADE_INPUTS[0].1),
+                        uint_texture_entry(SHADE_INPUTS[1].1),
                     ],
                 });
             let pipeline =

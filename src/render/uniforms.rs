@@ -114,6 +114,21 @@ pub(super) fn storage_entry(binding: Binding) -> wgpu::BindGroupLayoutEntry {
     }
 }
 
+/// An integer texture's entry in a bind group layout (the targets the shading pass reads, the tile
+/// starts), read with `textureLoad`.
+pub(super) fn uint_texture_entry(binding: Binding) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding: binding.index,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Uint,
+            view_dimension: wgpu::TextureViewDimension::D2,
+            multisampled: false,
+        },
+        count: None,
+    }
+}
+
 impl Gpu {
     /// The uniform block of a frame's settings.
     pub(super) fn params_buffer(&self, s: &Settings) -> wgpu::Buffer {

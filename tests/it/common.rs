@@ -107,3 +107,19 @@ pub fn view(text: &str, bbox: hypercast::scene::Aabb, size: u32) -> hypercast::s
     }
     Settings::new(size, size, bbox, camera)
 }
+
+/// How two frames' depths differ: the pixels hit in one only, and the largest gap where both hit.
+pub fn depth_gap(a: &[f32], b: &[f32]) -> (usize, f32) {
+    let class = a
+        .iter()
+        .zip(b)
+        .filter(|(x, y)| x.is_finite() != y.is_finite())
+        .count();
+    let worst = a
+        .iter()
+        .zip(b)
+        .filter(|(x, y)| x.is_finite() && y.is_finite())
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0f32, f32::max);
+    (class, worst)
+}

@@ -577,23 +577,11 @@ fn culled_terms_leave_the_image_as_it_was() {
             assert!(a.depth == b.depth, "{name} on {backend}: depths");
             assert!(a.rgba == b.rgba, "{name} on {backend}: shading");
             let (a, b) = (frame(&culled, Mode::Robust), frame(&plain, Mode::Robust));
-            let class = a
-                .depth
-                .iter()
-                .zip(&b.depth)
-                .filter(|(x, y)| x.is_finite() != y.is_finite())
-                .count();
+            let (class, worst) = common::depth_gap(&a.depth, &b.depth);
             assert!(
                 class <= 8,
                 "{name} robust on {backend}: {class} pixels hit in one only"
             );
-            let worst = a
-                .depth
-                .iter()
-                .zip(&b.depth)
-                .filter(|(x, y)| x.is_finite() && y.is_finite())
-                .map(|(x, y)| (x - y).abs())
-                .fold(0.0f32, f32::max);
             assert!(worst < 1e-3 * diag, "{name} robust on {backend}: {worst}");
         }
     }

@@ -70,20 +70,8 @@ fn a_culled_union_hits_the_same_pixels_with_the_tile_pass() {
         let (pruned, plain, s) = both(gpu, &text, 64);
         let hits = plain.depth.iter().filter(|d| d.is_finite()).count();
         assert!(hits > 64 * 64 / 10, "{hits} hits");
-        let class = pruned
-            .depth
-            .iter()
-            .zip(&plain.depth)
-            .filter(|(a, b)| a.is_finite() != b.is_finite())
-            .count();
+        let (class, worst) = common::depth_gap(&pruned.depth, &plain.depth);
         assert_eq!(class, 0, "on {backend}: pixels hit in one only");
-        let worst = pruned
-            .depth
-            .iter()
-            .zip(&plain.depth)
-            .filter(|(a, b)| a.is_finite() && b.is_finite())
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0f32, f32::max);
         assert!(
             f64::from(worst) < 1e-3 * s.bbox.diagonal(),
             "on {backend}: depths {worst} apart"

@@ -41,6 +41,29 @@ fn rc_tile_evals(pos: vec4<f32>) -> u32 {
     return 0u;
 }
 
+// Dyadic cuts of [lo, hi], nearest first, as robust mode cuts a ray and the tile pass a tile's depth:
+// segment `index` of `level` starts at lo + index·w, w = (hi - lo) / 2^level, and the last one ends at
+// hi exactly.
+fn rc_segment(lo: f32, hi: f32, level: u32, index: u32) -> vec2<f32> {
+    let w = (hi - lo) / f32(1u << level);
+    let a = lo + f32(index) * w;
+    return vec2<f32>(a, select(a + w, hi, index + 1u == (1u << level)));
+}
+
+// After a segment proven empty: on to the next one, climbing out of finished second halves; false when
+// none is left.
+fn rc_segment_next(level: ptr<function, u32>, index: ptr<function, u32>) -> bool {
+    while (*index & 1u) == 1u {
+        *index = *index >> 1u;
+        *level = *level - 1u;
+    }
+    if *level == 0u {
+        return false;
+    }
+    *index = *index + 1u;
+    return true;
+}
+
 // Per-pixel counters: F evaluations, and flags (bit 1: a non-finite F was seen, bit 2: a loop hit its cap).
 var<private> rc_evals: u32;
 var<private> rc_flags: u32;
@@ -102,11 +125,11 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>, pos: vec4<f32>) -> Traced {
     // Where the tile pass (tiles.wgsl) proved the ray outside up to: the walk starts at its last sample
     // before that depth, whose F is known to be negative, so it takes the samples it would have taken
     // from the box's entry on. s is the depth along the view direction, t = s / (d · fwd).
-    let s_start = bitcast<f32>(textureLoad(rc_tiles, rc_tile_of(pos), 0).x);
-    if s_start == bitcast<f32>(0x7f800000u) {
+    let start = textureLoad(rc_tiles, rc_tile_of(pos), 0).x;
+    if start == RC_TILE_NONE {
         return out;
     }
-    let t_start = s_start / dot(d, P.fwd.xyz);
+    let t_start = bitcast<f32>(start) / dot(d, P.fwd.xyz);
     var k = u32(max(floor((t_start - t0) / step) - 1.0, 0.0));
     let n = min(u32(ceil((t1 - t0) / step)), P.counts.w);
     if k > n {

@@ -74,35 +74,33 @@ fn fs_tiles(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<u32> {
         s_hi = max(s_hi, s);
     }
     s_lo = max(s_lo, 0.0);
-    let none = vec4<u32>(0x7f800000u, rc_evals, 0u, 0u);
     if !(s_lo < s_hi) {
-        return none;
+        return rc_tile_start(RC_TILE_NONE);
     }
-    let span = s_hi - s_lo;
     var level = 0u;
     var index = 0u;
     for (var step = 0u; step < RC_TILE_STEPS; step++) {
-        let sw = span / f32(1u << level);
-        let sa = s_lo + f32(index) * sw;
-        let sb = select(sa + sw, s_hi, index + 1u == (1u << level));
-        let f = rc_tile_fi(uv, sa, sb);
+        let slab = rc_segment(s_lo, s_hi, level, index);
+        let f = rc_tile_fi(uv, slab.x, slab.y);
         if hfi_is_nan(f) || f.y < 0.0 {
-            while (index & 1u) == 1u {
-                index = index >> 1u;
-                level = level - 1u;
+            if !rc_segment_next(&level, &index) {
+                return rc_tile_start(RC_TILE_NONE);
             }
-            if level == 0u {
-                return vec4<u32>(0x7f800000u, rc_evals, 0u, 0u);
-            }
-            index = index + 1u;
         } else if level >= RC_TILE_LEVELS || f.x >= 0.0 {
-            return vec4<u32>(bitcast<u32>(sa), rc_evals, 0u, 0u);
+            return rc_tile_start(bitcast<u32>(slab.x));
         } else {
             level = level + 1u;
             index = index * 2u;
         }
     }
     // Out of steps: the next slab is the first not proven empty.
-    let sw = span / f32(1u << level);
-    return vec4<u32>(bitcast<u32>(s_lo + f32(index) * sw), rc_evals, 0u, 0u);
+    return rc_tile_start(bitcast<u32>(rc_segment(s_lo, s_hi, level, index).x));
+}
+
+// A tile's start where no slab may hold surface, as bits (+inf): its rays all miss.
+const RC_TILE_NONE: u32 = 0x7f800000u;
+
+// A tile's texel: the start's bits, and the interval evaluations so far.
+fn rc_tile_start(bits: u32) -> vec4<u32> {
+    return vec4<u32>(bits, rc_evals, 0u, 0u);
 }

@@ -43,20 +43,15 @@ fn rb_walk(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32) -> Segment {
     var level = 0u;
     var index = 0u;
     for (var step = 0u; step < P.flags.y; step++) {
-        let w = span / f32(1u << level);
-        let ta = t0 + f32(index) * w;
-        let tb = select(ta + w, t1, index + 1u == (1u << level));
+        let seg = rc_segment(t0, t1, level, index);
+        let ta = seg.x;
+        let tb = seg.y;
         let f = rb_fi(o, d, ta, tb);
         if hfi_is_nan(f) || f.y < 0.0 {
-            // Outside for certain: on to the next segment, climbing out of finished second halves.
-            while (index & 1u) == 1u {
-                index = index >> 1u;
-                level = level - 1u;
-            }
-            if level == 0u {
+            // Outside for certain: on to the next segment.
+            if !rc_segment_next(&level, &index) {
                 return Segment(t0, t1, false, false);
             }
-            index = index + 1u;
         } else if f.x >= 0.0 {
             return Segment(ta, tb, true, true);
         } else if level >= deepest {

@@ -26,6 +26,8 @@ pub struct Gpu {
     /// The shading pass, built on the first frame.
     pub(super) shade: OnceLock<super::pipelines::Shade>,
     pub(super) building_shade: Mutex<()>,
+    /// The tile starts of frames without the tile pass (one texel of zero), made on the first.
+    pub(super) no_tiles: OnceLock<wgpu::TextureView>,
     /// How long one submission of a frame's model pass may take ([`Gpu::in_pieces`]); `None`: the
     /// whole frame at once.
     pub(super) piece: Option<std::time::Duration>,
@@ -127,6 +129,7 @@ impl Gpu {
             info,
             shade: OnceLock::new(),
             building_shade: Mutex::new(()),
+            no_tiles: OnceLock::new(),
             piece: None,
         }
     }

@@ -251,9 +251,9 @@ impl Gpu {
                 resource: b.as_entire_binding(),
             });
         }
-        // The tile pass, with what every pass binds; where it is off, one texel that starts every ray
-        // at the box.
-        let tiles = match (spec.tiled, s.prune) {
+        // The tile pass, with what every pass binds, and the starts it leaves; where it is off, one
+        // texel that starts every ray at the box.
+        let (tiles_view, tile_pass) = match (spec.tiled, s.prune) {
             (true, true) => {
                 let (pipeline, layout) = self.tiles_pipeline(p)?;
                 let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -270,14 +270,14 @@ impl Gpu {
                     TILE_STARTS,
                     wgpu::TextureUsages::TEXTURE_BINDING,
                 );
-                Some((starts, Some((pipeline, bind))))
+                (
+                    Some(starts.create_view(&Default::default())),
+                    Some((pipeline, bind)),
+                )
             }
-            (true, false) => Some((self.no_tiles(), None)),
-            (false, _) => None,
+            (true, false) => (Some(self.no_tiles().clone()), None),
+            (false, _) => (None, None),
         };
-        let tiles_view = tiles
-            .as_ref()
-            .map(|(t, _)| t.create_view(&Default::default()));
         if let Some(v) = &tiles_view {
             entries.push(wgpu::BindGroupEntry {
                 binding: TILES.index,
@@ -312,7 +312,7 @@ impl Gpu {
         for _ in 0..frames.max(1) {
             let start = Instant::now();
             let mut enc = self.device.create_command_encoder(&Default::default());
-            if let (Some((_, Some((pipeline, bind)))), Some(view)) = (&tiles, &tiles_view) {
+            if let (Some((pipeline, bind)), Some(view)) = (&tile_pass, &tiles_view) {
                 full_screen_pass(
                     &mut enc,
                     "hypercast tiles",
@@ -433,28 +433,32 @@ impl Gpu {
         Ok(enc)
     }
 
-    /// The tile starts of a frame without the tile pass: one texel of zero, every ray from the box on.
-    fn no_tiles(&self) -> wgpu::Texture {
-        wgpu::util::DeviceExt::create_texture_with_data(
-            &self.device,
-            &self.queue,
-            &wgpu::TextureDescriptor {
-                label: Some("no tiles"),
-                size: wgpu::Extent3d {
-                    width: 1,
-                    height: 1,
-                    depth_or_array_layers: 1,
+    /// The tile starts of a frame without the tile pass: one texel of zero, every ray from the box on,
+    /// made once per device.
+    fn no_tiles(&self) -> &wgpu::TextureView {
+        self.no_tiles.get_or_init(|| {
+            wgpu::util::DeviceExt::create_texture_with_data(
+                &self.device,
+                &self.queue,
+                &wgpu::TextureDescriptor {
+                    label: Some("no tiles"),
+                    size: wgpu::Extent3d {
+                        width: 1,
+                        height: 1,
+                        depth_or_array_layers: 1,
+                    },
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: TILE_STARTS.format,
+                    usage: wgpu::TextureUsages::TEXTURE_BINDING,
+                    view_formats: &[],
                 },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: TILE_STARTS.format,
-                usage: wgpu::TextureUsages::TEXTURE_BINDING,
-                view_formats: &[],
-            },
-            wgpu::util::TextureDataOrder::LayerMajor,
-            &[0; 16],
-        )
+                wgpu::util::TextureDataOrder::LayerMajor,
+                &[0; 16],
+            )
+            .create_view(&Default::default())
+        })
     }
 
     /// The mode's own input for one frame, from `data`; an error when `data` is not what the mode reads.

@@ -26,6 +26,7 @@ pub mod ide;
 pub mod interval;
 pub mod ir;
 pub mod library;
+pub mod mesh;
 pub mod render;
 pub mod roots;
 pub mod scene;

@@ -3,6 +3,7 @@
 //! `hypercast check`, `eval` and `bench` are thin shells over the library. Every failure becomes a message
 //! with the file and, where there is one, the line and column; nothing here panics on bad input.
 
+mod mesh;
 mod render;
 
 use crate::diag;
@@ -27,6 +28,7 @@ use std::time::Instant;
   hypercast edit model.hf                      open the IDE on model.hf (a new file is created on save)
   hypercast check model.hf --modes --bounds    diagnostics, the modes it takes, its bounds
   hypercast render model.hf -o out.png --size 256x256 --panes general,exact
+  hypercast mesh model.hf -o out.stl --max-depth 8   a closed mesh for printing
   echo '0 0 0' | hypercast eval model.hf       F at a point
   hypercast bench --modes general,robust examples/torus.hf"
 )]
@@ -84,6 +86,8 @@ enum Command {
     },
     /// Ray cast a model to a PNG (on the GPU, or with --cpu on the CPU reference renderer).
     Render(Box<RenderArgs>),
+    /// Mesh a model's solid (dual contouring) to STL, OBJ, PLY or VRML, by the output's extension.
+    Mesh(Box<mesh::MeshArgs>),
     /// Measure front-end and evaluator speed on a model.
     Bench {
         /// The models (.hf) to measure.
@@ -384,6 +388,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Render(args)) => render::render(&args),
+        Some(Command::Mesh(args)) => mesh::run(&args),
         Some(Command::Generate {
             spheres,
             seed,

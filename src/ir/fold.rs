@@ -42,6 +42,86 @@ struct Shape {
 pub fn fold_runs(o: &mut Object) {
     let body = std::mem::take(&mut o.body);
     o.body = fold_block(o, body);
+    if !o.tables.is_empty() {
+        compact(o);
+    }
+}
+
+/// Drops the expressions that no statement reaches any more (a folded run keeps its first group's
+/// and leaves the rest), keeping the others in order. A model of 3,300 folded calls would otherwise
+/// carry all their expressions in every copy of its IR, and every pass over its arena.
+fn compact(o: &mut Object) {
+    let mut live = vec![false; o.exprs.len()];
+    let mut stack = vec![o.result];
+    for s in &o.body {
+        stmt_exprs(s, &mut stack);
+    }
+    while let Some(id) = stack.pop() {
+        if !std::mem::replace(&mut live[id.0 as usize], true) {
+            o.operands(id, |e| stack.push(e));
+        }
+    }
+    let mut map = vec![u32::MAX; o.exprs.len()];
+    let mut next = 0u32;
+    for (i, &l) in live.iter().enumerate() {
+        if l {
+            map[i] = next;
+            next += 1;
+        }
+    }
+    let m = |e: &mut ExprId| e.0 = map[e.0 as usize];
+    let exprs = std::mem::take(&mut o.exprs);
+    let spans = std::mem::take(&mut o.expr_spans);
+    for (mut e, span) in exprs
+        .into_iter()
+        .zip(spans)
+        .zip(&live)
+        .filter_map(|(x, &l)| l.then_some(x))
+    {
+        match &mut e {
+            Expr::Const(_) | Expr::Scalar(_) | Expr::Object(..) | Expr::Table(..) => {}
+            Expr::Elem(_, a) | Expr::Neg(a) | Expr::Not(a) => m(a),
+            Expr::Binary(_, a, b) | Expr::Compare(_, a, b) | Expr::And(a, b) | Expr::Or(a, b) => {
+                m(a);
+                m(b);
+            }
+            Expr::Call(_, args) => {
+                for a in args {
+                    if let super::Arg::Real(a) = a {
+                        m(a);
+                    }
+                }
+            }
+        }
+        o.exprs.push(e);
+        o.expr_spans.push(span);
+    }
+    m(&mut o.result);
+    remap_stmts(&mut o.body, &map);
+}
+
+fn remap_stmts(stmts: &mut [Stmt], map: &[u32]) {
+    let m = |e: &mut ExprId| e.0 = map[e.0 as usize];
+    for s in stmts {
+        match &mut s.kind {
+            StmtKind::Assign(_, e) => m(e),
+            StmtKind::SetElem(_, i, e) => {
+                m(i);
+                m(e);
+            }
+            StmtKind::SetArray(..) => {}
+            StmtKind::If(c, t, e) => {
+                m(c);
+                remap_stmts(t, map);
+                remap_stmts(e, map);
+            }
+            StmtKind::While(c, b) => {
+                m(c);
+                remap_stmts(b, map);
+            }
+            StmtKind::Fold(_, b) => remap_stmts(b, map),
+        }
+    }
 }
 
 fn fold_block(o: &mut Object, stmts: Vec<Stmt>) -> Vec<Stmt> {

@@ -1,0 +1,363 @@
+//! What a mesh is: closed, manifold, consistently oriented, its volume, and whether it cuts itself.
+//! The CLI reports the first ones after every export; the tests check all of them.
+
+use super::Mesh;
+use glam::DVec3;
+use rayon::prelude::*;
+use std::collections::HashMap;
+
+/// A mesh's topology and volume.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Report {
+    /// Edges in one triangle only.
+    pub boundary_edges: usize,
+    /// Edges in more than two triangles.
+    pub non_manifold_edges: usize,
+    /// Edges whose two triangles run them the same way.
+    pub misoriented_edges: usize,
+    /// Vertices whose triangles don't form one fan (two sheets that meet at a point).
+    pub non_manifold_vertices: usize,
+    /// Triangles that name a vertex twice.
+    pub degenerate: usize,
+    /// The enclosed volume (divergence theorem), positive for outward triangles.
+    pub volume: f64,
+}
+
+impl Report {
+    /// Every edge in exactly two triangles.
+    pub fn closed(&self) -> bool {
+        self.boundary_edges == 0 && self.non_manifold_edges == 0 && self.degenerate == 0
+    }
+
+    /// Closed, with one fan at every vertex and every edge run both ways.
+    pub fn manifold(&self) -> bool {
+        self.closed() && self.misoriented_edges == 0 && self.non_manifold_vertices == 0
+    }
+}
+
+pub fn report(m: &Mesh) -> Report {
+    let mut r = Report {
+        volume: m
+            .triangles
+            .par_iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| m.vertices[i as usize]);
+                a.dot(b.cross(c)) / 6.0
+            })
+            .sum(),
+        ..Report::default()
+    };
+    r.degenerate = m
+        .triangles
+        .iter()
+        .filter(|t| t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+        .count();
+    // Half-edges, grouped by their undirected edge.
+    let mut half: Vec<(u64, bool)> = m
+        .triangles
+        .par_iter()
+        .flat_map_iter(|t| {
+            (0..3).map(move |k| {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                (u64::from(a.min(b)) << 32 | u64::from(a.max(b)), a < b)
+            })
+        })
+        .collect();
+    half.par_sort_unstable();
+    let mut i = 0;
+    while i < half.len() {
+        let j = i + half[i..].iter().take_while(|h| h.0 == half[i].0).count();
+        match j - i {
+            1 => r.boundary_edges += 1,
+            2 if half[i].1 == half[i + 1].1 => r.misoriented_edges += 1,
+            2 => {}
+            _ => r.non_manifold_edges += 1,
+        }
+        i = j;
+    }
+    // Each vertex's link: the edges opposite it, which must form one cycle.
+    let mut link: Vec<(u32, u32, u32)> = m
+        .triangles
+        .par_iter()
+        .flat_map_iter(|t| (0..3).map(move |k| (t[k], t[(k + 1) % 3], t[(k + 2) % 3])))
+        .collect();
+    link.par_sort_unstable();
+    let mut i = 0;
+    while i < link.len() {
+        let j = i + link[i..].iter().take_while(|l| l.0 == link[i].0).count();
+        if !one_cycle(&link[i..j]) {
+            r.non_manifold_vertices += 1;
+        }
+        i = j;
+    }
+    r
+}
+
+/// Whether a vertex's link edges (sorted by their start) chain into one cycle through them all.
+fn one_cycle(edges: &[(u32, u32, u32)]) -> bool {
+    let next = |from: u32| {
+        let k = edges.partition_point(|e| e.1 < from);
+        (k < edges.len() && edges[k].1 == from && (k + 1 == edges.len() || edges[k + 1].1 != from))
+            .then(|| edges[k].2)
+    };
+    let start = edges[0].1;
+    let mut at = start;
+    for _ in 0..edges.len() {
+        match next(at) {
+            Some(n) => at = n,
+            None => return false,
+        }
+    }
+    at == start && {
+        // The walk came back after exactly as many steps as there are edges; it must not have come
+        // back sooner.
+        let mut at = next(start).unwrap_or(start);
+        let mut steps = 1;
+        while at != start {
+            at = next(at).unwrap_or(start);
+            steps += 1;
+        }
+        steps == edges.len()
+    }
+}
+
+/// Pairs of triangles that cross each other: triangles that share no vertex and intersect, or that
+/// share one vertex and the edge of one opposite it passes through the other. Triangles that share
+/// an edge are neighbours and are not tested.
+pub fn self_intersections(m: &Mesh) -> usize {
+    if m.triangles.is_empty() {
+        return 0;
+    }
+    let tri = |i: usize| m.triangles[i].map(|v| m.vertices[v as usize]);
+    // A hash grid as fine as the mean triangle: each triangle is listed in every cell its box meets.
+    let size = m
+        .triangles
+        .iter()
+        .enumerate()
+        .map(|(i, _)| {
+            let [a, b, c] = tri(i);
+            (a.max(b).max(c) - a.min(b).min(c)).max_element()
+        })
+        .sum::<f64>()
+        / m.triangles.len() as f64;
+    let size = if size > 0.0 { size } else { 1.0 };
+    let cell = |p: DVec3| (p / size).floor().as_ivec3();
+    let mut grid: HashMap<glam::IVec3, Vec<u32>> = HashMap::new();
+    for i in 0..m.triangles.len() {
+        let [a, b, c] = tri(i);
+        let (lo, hi) = (cell(a.min(b).min(c)), cell(a.max(b).max(c)));
+        for x in lo.x..=hi.x {
+            for y in lo.y..=hi.y {
+                for z in lo.z..=hi.z {
+                    grid.entry(glam::IVec3::new(x, y, z))
+                        .or_default()
+                        .push(i as u32);
+                }
+            }
+        }
+    }
+    let eps = 1e-9 * size;
+    let cells: Vec<&Vec<u32>> = grid.values().collect();
+    let mut pairs: Vec<(u32, u32)> = cells
+        .par_iter()
+        .flat_map_iter(|list| {
+            let mut found = Vec::new();
+            for (k, &i) in list.iter().enumerate() {
+                for &j in &list[k + 1..] {
+                    let (ti, tj) = (m.triangles[i as usize], m.triangles[j as usize]);
+                    let shared = ti.iter().filter(|v| tj.contains(v)).count();
+                    let hit = match shared {
+                        0 => tri_tri(tri(i as usize), tri(j as usize), eps),
+                        1 => {
+                            let opposite = |t: [u32; 3], o: [u32; 3]| {
+                                let k = (0..3).find(|&k| o.contains(&t[k])).expect("shared");
+                                (
+                                    m.vertices[t[(k + 1) % 3] as usize],
+                                    m.vertices[t[(k + 2) % 3] as usize],
+                                )
+                            };
+                            let (a, b) = opposite(ti, tj);
+                            let (c, d) = opposite(tj, ti);
+                            segment_hits(a, b, tri(j as usize), eps)
+                                || segment_hits(c, d, tri(i as usize), eps)
+                        }
+                        _ => false,
+                    };
+                    if hit {
+                        found.push((i.min(j), i.max(j)));
+                    }
+                }
+            }
+            found
+        })
+        .collect();
+    pairs.par_sort_unstable();
+    pairs.dedup();
+    pairs.len()
+}
+
+/// Whether segment a–b passes through the inside of triangle t (Möller–Trumbore).
+fn segment_hits(a: DVec3, b: DVec3, t: [DVec3; 3], eps: f64) -> bool {
+    let d = b - a;
+    let (e1, e2) = (t[1] - t[0], t[2] - t[0]);
+    let p = d.cross(e2);
+    let det = e1.dot(p);
+    if det.abs() <= eps * eps * eps {
+        return false;
+    }
+    let s = a - t[0];
+    let u = s.dot(p) / det;
+    let q = s.cross(e1);
+    let v = d.dot(q) / det;
+    let w = e2.dot(q) / det;
+    let tol = 1e-9;
+    u > tol && v > tol && u + v < 1.0 - tol && w > tol && w < 1.0 - tol
+}
+
+/// Whether two triangles that share no vertex intersect (Möller's interval test; coplanar pairs
+/// are not counted).
+fn tri_tri(a: [DVec3; 3], b: [DVec3; 3], eps: f64) -> bool {
+    let plane = |t: &[DVec3; 3]| {
+        let n = (t[1] - t[0]).cross(t[2] - t[0]);
+        (n, -n.dot(t[0]))
+    };
+    let dist = |n: DVec3, d: f64, t: &[DVec3; 3]| {
+        let scale = n.length() * eps;
+        t.map(|p| {
+            let v = n.dot(p) + d;
+            if v.abs() <= scale {
+                0.0
+            } else {
+                v
+            }
+        })
+    };
+    let (n1, d1) = plane(&a);
+    let db = dist(n1, d1, &b);
+    if db.iter().all(|&v| v > 0.0) || db.iter().all(|&v| v < 0.0) {
+        return false;
+    }
+    let (n2, d2) = plane(&b);
+    let da = dist(n2, d2, &a);
+    if da.iter().all(|&v| v > 0.0) || da.iter().all(|&v| v < 0.0) {
+        return false;
+    }
+    let dir = n1.cross(n2);
+    if dir.length_squared() <= (n1.length() * n2.length() * 1e-12).powi(2) {
+        return false;
+    }
+    let axis = if dir.x.abs() >= dir.y.abs() && dir.x.abs() >= dir.z.abs() {
+        0
+    } else if dir.y.abs() >= dir.z.abs() {
+        1
+    } else {
+        2
+    };
+    let (Some(ia), Some(ib)) = (span(&a, &da, axis), span(&b, &db, axis)) else {
+        return false;
+    };
+    let tol = eps;
+    ia.0.max(ib.0) < ia.1.min(ib.1) - tol
+}
+
+/// The interval a triangle covers on the planes' common line, projected on `axis`.
+fn span(t: &[DVec3; 3], d: &[f64; 3], axis: usize) -> Option<(f64, f64)> {
+    let p = t.map(|v| v[axis]);
+    // The vertex alone on its side of the other plane.
+    let alone = if d[0] * d[1] > 0.0 {
+        2
+    } else if d[0] * d[2] > 0.0 {
+        1
+    } else if d[1] * d[2] > 0.0 || d[0] != 0.0 {
+        0
+    } else if d[1] != 0.0 {
+        1
+    } else if d[2] != 0.0 {
+        2
+    } else {
+        return None;
+    };
+    let (o1, o2) = ((alone + 1) % 3, (alone + 2) % 3);
+    let at = |o: usize| p[alone] + (p[o] - p[alone]) * d[alone] / (d[alone] - d[o]);
+    let (x, y) = (at(o1), at(o2));
+    (x.is_finite() && y.is_finite()).then(|| (x.min(y), x.max(y)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tetra() -> Mesh {
+        Mesh {
+            vertices: vec![
+                DVec3::ZERO,
+                DVec3::X,
+                DVec3::Y,
+                DVec3::Z,
+            ],
+            triangles: vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
+            ..Mesh::default()
+        }
+    }
+
+    #[test]
+    fn a_tetrahedron_is_closed_and_manifold_with_its_volume() {
+        let r = report(&tetra());
+        assert!(r.manifold(), "{r:?}");
+        assert!((r.volume - 1.0 / 6.0).abs() < 1e-15);
+        assert_eq!(self_intersections(&tetra()), 0);
+    }
+
+    #[test]
+    fn holes_flips_and_pinches_are_found() {
+        let mut open = tetra();
+        open.triangles.pop();
+        assert_eq!(report(&open).boundary_edges, 3);
+        let mut flipped = tetra();
+        flipped.triangles[3] = [1, 3, 2];
+        assert_eq!(report(&flipped).misoriented_edges, 3);
+        // Two tetrahedra that share one vertex: closed, but not manifold there.
+        let mut two = tetra();
+        let off = DVec3::splat(-1.0);
+        two.vertices
+            .extend([off + DVec3::X, off + DVec3::Y, off + DVec3::Z]);
+        two.triangles
+            .extend([[0, 5, 4], [0, 4, 6], [0, 6, 5], [4, 5, 6]]);
+        let r = report(&two);
+        assert!(r.closed() && !r.manifold(), "{r:?}");
+        assert_eq!(r.non_manifold_vertices, 1);
+    }
+
+    #[test]
+    fn crossing_triangles_are_found() {
+        let m = Mesh {
+            vertices: vec![
+                DVec3::new(0.0, 0.0, 0.0),
+                DVec3::new(2.0, 0.0, 0.0),
+                DVec3::new(0.0, 2.0, 0.0),
+                DVec3::new(0.5, 0.5, -1.0),
+                DVec3::new(0.5, 0.5, 1.0),
+                DVec3::new(1.5, 1.5, 1.0),
+            ],
+            triangles: vec![[0, 1, 2], [3, 4, 5]],
+            ..Mesh::default()
+        };
+        assert_eq!(self_intersections(&m), 1);
+        let mut apart = m.clone();
+        apart.vertices[3].z = 0.5;
+        assert_eq!(self_intersections(&apart), 0);
+        // Sharing a vertex, with the other's far edge through it.
+        let shared = Mesh {
+            vertices: vec![
+                DVec3::new(0.0, 0.0, 0.0),
+                DVec3::new(2.0, 0.0, 0.0),
+                DVec3::new(0.0, 2.0, 0.0),
+                DVec3::new(0.5, 0.5, -1.0),
+                DVec3::new(0.5, 0.5, 1.0),
+            ],
+            triangles: vec![[0, 1, 2], [0, 3, 4]],
+            ..Mesh::default()
+        };
+        assert_eq!(self_intersections(&shared), 1);
+    }
+}

@@ -1,0 +1,493 @@
+//! Mesh export: a closed, manifold triangle mesh of the solid `F >= iso` cut by the box, by dual
+//! contouring over an adaptive octree.
+//!
+//! The stages, each a plain function of the one before:
+//! 1. **Octree** ([`build`]). The grid has `2^depth` cubic cells a side and overhangs the box by 1.5
+//!    cells on each side, so that nothing outside the box is inside and the mesh closes there, as hfp
+//!    caps its own. The function sampled is `G = min(F - iso, distance inside the box)`. A cell whose
+//!    interval of G is all `>= 0` or all `< 0` holds no surface and is not split; memory and time go
+//!    with the surface, not the volume. Where a fold's rows can't matter in a cell (the culling of
+//!    [`crate::eval::cull`]), the cell's subtree evaluates a program without them, which keeps G's
+//!    sign and its zero set, and so the mesh: a union of thousands of balls costs each cell the few
+//!    near it.
+//! 2. **Hermite data.** Each finest cell that the octree keeps evaluates its corners; each edge of the
+//!    grid whose ends differ in sign gets its crossing, by bisection on the sign alone (so every cell
+//!    computes the same point, whichever program it runs), and G's gradient there by central
+//!    differences.
+//! 3. **Vertices** ([`contour`]). A cell gets one vertex per component of the surface inside it (the
+//!    polygons of marching cubes with face-consistent rules, [`cube`]), placed by a QEF on its
+//!    component's crossings, so that sharp edges and corners of CSG stay sharp, and clamped to the
+//!    cell, so that no vertex leaves it.
+//! 4. **Faces.** Every sign-changing edge gives the polygon of the four vertices around it, oriented
+//!    outward, split into triangles.
+//!
+//! The mesh is the dual of a marching-cubes surface, which is closed and manifold; where two of its
+//! polygons share two edges (a tunnel thinner than a cell), the dual would join two vertices twice,
+//! and [`contour`] puts a vertex on each of the two joins instead.
+
+pub mod check;
+mod contour;
+mod cube;
+pub mod write;
+
+use crate::eval::cull::row_boxes;
+use crate::eval::interval::IntervalEval;
+use crate::eval::{EvalOptions, Evaluator, Tape};
+use crate::ir::fold::{cullable, Cull};
+use crate::ir::Program;
+use crate::scene::Aabb;
+use glam::DVec3;
+use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
+
+/// The deepest octree: 4096 cells a side.
+pub const MAX_DEPTH: u32 = 12;
+
+/// Bisection steps for an edge's crossing: within 2^-20 of a cell.
+const BISECTIONS: u32 = 20;
+
+/// A cullable fold keeps its own program below this many rows in a cell's subtree only when the rows
+/// it keeps are at most this share of its parent's: a new program costs a compile.
+const SPECIALISE_SHARE: f64 = 0.75;
+
+/// What to mesh.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// The box the mesh is cut by.
+    pub bbox: Aabb,
+    /// The octree's depth: `2^depth` cells a side.
+    pub depth: u32,
+    /// hfp's iso value: the surface is `F = iso`.
+    pub iso: f64,
+    /// The root's `a` array.
+    pub params: Vec<f64>,
+}
+
+/// The cubic grid of the octree's finest cells.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Grid {
+    pub bbox: Aabb,
+    pub depth: u32,
+    /// The corner of cell (0, 0, 0).
+    pub origin: DVec3,
+    /// A finest cell's side.
+    pub cell: f64,
+}
+
+impl Grid {
+    /// `2^depth` cells a side over the box's longest side, with 1.5 cells to spare on each side.
+    pub fn new(bbox: Aabb, depth: u32) -> Grid {
+        let n = f64::from(1u32 << depth);
+        let side = (bbox.max - bbox.min).max_element();
+        let cell = side / (n - 3.0);
+        Grid {
+            bbox,
+            depth,
+            origin: bbox.center() - DVec3::splat(0.5 * n * cell),
+            cell,
+        }
+    }
+
+    /// The shallowest grid whose cells are at most `cell` across, if one is within [`MAX_DEPTH`].
+    pub fn with_cell(bbox: Aabb, cell: f64) -> Option<Grid> {
+        let side = (bbox.max - bbox.min).max_element();
+        (2..=MAX_DEPTH)
+            .map(|d| Grid::new(bbox, d))
+            .find(|g| g.cell <= cell * (1.0 + 1e-12) || side == 0.0)
+    }
+
+    fn n(&self) -> u32 {
+        1 << self.depth
+    }
+
+    /// A grid point. Monotone in each coordinate, so a point of a cell's closed box is inside it as
+    /// the interval evaluator sees it.
+    pub fn point(&self, p: [u32; 3]) -> DVec3 {
+        self.origin + DVec3::new(f64::from(p[0]), f64::from(p[1]), f64::from(p[2])) * self.cell
+    }
+
+    fn cell_box(&self, p: [u32; 3], size: u32) -> (DVec3, DVec3) {
+        (
+            self.point(p),
+            self.point([p[0] + size, p[1] + size, p[2] + size]),
+        )
+    }
+}
+
+/// A triangle mesh with outward (counter-clockwise) triangles.
+#[derive(Clone, Debug, Default)]
+pub struct Mesh {
+    pub vertices: Vec<DVec3>,
+    pub triangles: Vec<[u32; 3]>,
+    /// Per vertex, the model's `s[1..3]` there, when the model has attributes.
+    pub colours: Option<Vec<[f32; 3]>>,
+    /// The grid it was made on.
+    pub grid: Option<Grid>,
+}
+
+/// Where a build is, for a progress bar: `done` of `total` units of work.
+pub trait Progress: Sync {
+    fn advance(&self, done: usize, total: usize);
+}
+
+impl<F: Fn(usize, usize) + Sync> Progress for F {
+    fn advance(&self, done: usize, total: usize) {
+        self(done, total)
+    }
+}
+
+/// `G` at a point from F there: `F - iso`, cut by the box (negative outside it). NaN stays NaN, which
+/// is outside.
+fn cut(f: f64, iso: f64, b: &Aabb, p: DVec3) -> f64 {
+    let v = f - iso;
+    if v.is_nan() {
+        return v;
+    }
+    v.min((p - b.min).min(b.max - p).min_element())
+}
+
+fn inside(g: f64) -> bool {
+    g >= 0.0
+}
+
+/// A crossing of the surface on a grid edge, with G's gradient there.
+#[derive(Clone, Copy, Debug)]
+struct Hermite {
+    p: DVec3,
+    n: DVec3,
+}
+
+/// A finest cell that the surface may cross.
+#[derive(Clone, Copy, Debug)]
+struct Leaf {
+    pos: [u32; 3],
+    /// Bit `c`: corner `c` is inside.
+    signs: u8,
+    /// The first of its own edges' crossings in [`Part::edges`]: its edges from corner 0 along x, y
+    /// and z that change sign, in that order.
+    first_edge: u32,
+}
+
+impl Leaf {
+    fn key(&self) -> u64 {
+        key(self.pos)
+    }
+
+    /// The index of its own edge along `axis`, if that edge changes sign.
+    fn edge(&self, axis: usize) -> Option<u32> {
+        let changes = |a: usize| cube::inside(self.signs, 0) != cube::inside(self.signs, 1 << a);
+        changes(axis).then(|| self.first_edge + (0..axis).filter(|&a| changes(a)).count() as u32)
+    }
+}
+
+fn key(p: [u32; 3]) -> u64 {
+    u64::from(p[0]) | u64::from(p[1]) << 21 | u64::from(p[2]) << 42
+}
+
+/// One task's output.
+#[derive(Default)]
+struct Part {
+    leaves: Vec<Leaf>,
+    edges: Vec<Hermite>,
+    /// Cells handed on to parallel tasks, with the program they run.
+    tasks: Vec<([u32; 3], Arc<Region>)>,
+}
+
+/// The program a subtree evaluates: the model with the rows of its cullable folds that can't matter
+/// there left out.
+#[derive(Debug)]
+struct Region {
+    program: Program,
+    tape: Tape,
+    /// Per cullable fold (in [`cullable`]'s order), the rows kept, as indices into the model's table.
+    rows: Vec<Vec<u32>>,
+}
+
+struct Ctx<'a> {
+    grid: Grid,
+    iso: f64,
+    params: &'a [f64],
+    /// The model with the tables of its cullable folds emptied, to clone regions from.
+    template: Program,
+    full: &'a Program,
+    culls: Vec<Cull>,
+    /// Per cullable fold, per row: where the row may matter.
+    boxes: Vec<Vec<Option<Aabb>>>,
+    options: EvalOptions,
+}
+
+impl<'a> Ctx<'a> {
+    fn region(&self, rows: Vec<Vec<u32>>) -> Region {
+        let mut program = self.template.clone();
+        let root = program.root.0 as usize;
+        for (c, keep) in self.culls.iter().zip(&rows) {
+            let from = &self.full.objects[root].tables[c.table as usize];
+            let to = &mut program.objects[root].tables[c.table as usize];
+            let cols = from.cols as usize;
+            to.data = keep
+                .iter()
+                .flat_map(|&r| from.data[r as usize * cols..(r as usize + 1) * cols].iter())
+                .copied()
+                .collect();
+        }
+        let tape = Tape::new(&program, &self.options);
+        Region {
+            program,
+            tape,
+            rows,
+        }
+    }
+
+    /// A region for the box, if leaving out the rows that can't matter there pays.
+    fn specialise(&self, r: &Region, lo: DVec3, hi: DVec3) -> Option<Region> {
+        let before: usize = r.rows.iter().map(Vec::len).sum();
+        if before == 0 {
+            return None;
+        }
+        let meets = |b: &Option<Aabb>| {
+            b.as_ref()
+                .is_some_and(|b| b.min.cmple(hi).all() && b.max.cmpge(lo).all())
+        };
+        let rows: Vec<Vec<u32>> = r
+            .rows
+            .iter()
+            .zip(&self.boxes)
+            .map(|(keep, boxes)| {
+                keep.iter()
+                    .copied()
+                    .filter(|&i| meets(&boxes[i as usize]))
+                    .collect()
+            })
+            .collect();
+        let after: usize = rows.iter().map(Vec::len).sum();
+        (after as f64 <= SPECIALISE_SHARE * before as f64).then(|| self.region(rows))
+    }
+
+    /// G's interval over a cell says it holds no surface.
+    fn empty(&self, ie: &IntervalEval, lo: DVec3, hi: DVec3) -> bool {
+        let b = &self.grid.bbox;
+        // The distance inside the box, over the cell.
+        let d_lo = (lo - b.min).min(b.max - hi).min_element();
+        let d_hi = (hi - b.min).min(b.max - lo).min_element();
+        if d_hi < 0.0 {
+            return true;
+        }
+        let f = ie.eval(lo.to_array(), hi.to_array());
+        if f.lo.is_nan() || f.hi.is_nan() {
+            return f.is_nan();
+        }
+        let (g_lo, g_hi) = ((f.lo - self.iso).min(d_lo), (f.hi - self.iso).min(d_hi));
+        g_lo >= 0.0 || g_hi < 0.0
+    }
+
+    fn g(&self, ev: &mut Evaluator, p: DVec3) -> f64 {
+        cut(ev.eval(&p.to_array()), self.iso, &self.grid.bbox, p)
+    }
+
+    /// The octree below a cell of `size` finest cells a side. Cells of `stop` are handed on as tasks.
+    #[allow(clippy::too_many_arguments)]
+    fn descend(
+        &self,
+        r: &Arc<Region>,
+        ie: &IntervalEval,
+        ev: &mut Evaluator,
+        cell: [u32; 3],
+        size: u32,
+        stop: u32,
+        out: &mut Part,
+    ) {
+        let (lo, hi) = self.grid.cell_box(cell, size);
+        if let Some(r2) = self.specialise(r, lo, hi) {
+            let r2 = Arc::new(r2);
+            let ie2 = IntervalEval::new(&r2.program, self.params, self.options.loop_cap);
+            let mut ev2 = Evaluator::new(&r2.tape);
+            ev2.set_params(self.params);
+            return self.descend(&r2, &ie2, &mut ev2, cell, size, stop, out);
+        }
+        if self.empty(ie, lo, hi) {
+            return;
+        }
+        if size == stop {
+            out.tasks.push((cell, r.clone()));
+        } else if size == 1 {
+            self.leaf(ev, cell, out);
+        } else {
+            let h = size / 2;
+            for c in 0..8 {
+                let o = cube::corner(c);
+                let child = [cell[0] + o[0] * h, cell[1] + o[1] * h, cell[2] + o[2] * h];
+                self.descend(r, ie, ev, child, h, stop, out);
+            }
+        }
+    }
+
+    fn leaf(&self, ev: &mut Evaluator, cell: [u32; 3], out: &mut Part) {
+        let corner = |c: usize| {
+            let o = cube::corner(c);
+            [cell[0] + o[0], cell[1] + o[1], cell[2] + o[2]]
+        };
+        let mut signs = 0u8;
+        for c in 0..8 {
+            if inside(self.g(ev, self.grid.point(corner(c)))) {
+                signs |= 1 << c;
+            }
+        }
+        if signs == 0 || signs == 255 {
+            return;
+        }
+        let first_edge = out.edges.len() as u32;
+        let a = self.grid.point(cell);
+        let a_in = cube::inside(signs, 0);
+        for axis in 0..3 {
+            if cube::inside(signs, 1 << axis) != a_in {
+                let b = self.grid.point(corner(1 << axis));
+                let p = self.crossing(ev, a, b, a_in);
+                let n = self.gradient(ev, p);
+                out.edges.push(Hermite { p, n });
+            }
+        }
+        out.leaves.push(Leaf {
+            pos: cell,
+            signs,
+            first_edge,
+        });
+    }
+
+    /// Where the sign changes between `a` and `b`, by bisection on the sign alone.
+    fn crossing(&self, ev: &mut Evaluator, a: DVec3, b: DVec3, a_in: bool) -> DVec3 {
+        let (mut t0, mut t1) = (0.0, 1.0);
+        for _ in 0..BISECTIONS {
+            let t = 0.5 * (t0 + t1);
+            if inside(self.g(ev, a.lerp(b, t))) == a_in {
+                t0 = t;
+            } else {
+                t1 = t;
+            }
+        }
+        a.lerp(b, 0.5 * (t0 + t1))
+    }
+
+    /// G's gradient by central differences, a thousandth of a cell wide; zero where it is not finite.
+    fn gradient(&self, ev: &mut Evaluator, p: DVec3) -> DVec3 {
+        let h = 1e-3 * self.grid.cell;
+        let mut n = DVec3::ZERO;
+        for axis in 0..3 {
+            let mut d = DVec3::ZERO;
+            d[axis] = h;
+            n[axis] = self.g(ev, p + d) - self.g(ev, p - d);
+        }
+        let n = n.normalize_or_zero();
+        if n.is_finite() {
+            n
+        } else {
+            DVec3::ZERO
+        }
+    }
+}
+
+/// Meshes the program's root object. `progress` hears of the octree's tasks as they finish.
+pub fn build(program: &Program, o: &Options, progress: &dyn Progress) -> Mesh {
+    let grid = Grid::new(o.bbox, o.depth.clamp(2, MAX_DEPTH));
+    let root = program.root();
+    let culls = cullable(root);
+    let boxes = if culls.is_empty() {
+        Vec::new()
+    } else {
+        row_boxes(program, &o.params, &o.bbox)
+    };
+    let mut template = program.clone();
+    let ri = program.root.0 as usize;
+    for c in &culls {
+        template.objects[ri].tables[c.table as usize].data.clear();
+    }
+    let ctx = Ctx {
+        grid,
+        iso: o.iso,
+        params: &o.params,
+        template,
+        full: program,
+        culls,
+        boxes,
+        options: EvalOptions::default(),
+    };
+    let all_rows = ctx
+        .culls
+        .iter()
+        .map(|c| (0..root.tables[c.table as usize].rows()).collect())
+        .collect();
+    let top = Arc::new(ctx.region(all_rows));
+
+    // The top of the tree on this thread, down to cells of an eighth of the grid, which are the
+    // parallel tasks.
+    let n = grid.n();
+    let stop = (n / 8).max(1);
+    let mut head = Part::default();
+    {
+        let ie = IntervalEval::new(&top.program, &o.params, ctx.options.loop_cap);
+        let mut ev = Evaluator::new(&top.tape);
+        ev.set_params(&o.params);
+        ctx.descend(&top, &ie, &mut ev, [0; 3], n, stop, &mut head);
+    }
+    let total = head.tasks.len();
+    let done = AtomicUsize::new(0);
+    progress.advance(0, total);
+    let parts: Vec<Part> = std::mem::take(&mut head.tasks)
+        .into_par_iter()
+        .map(|(cell, r)| {
+            let ie = IntervalEval::new(&r.program, &o.params, ctx.options.loop_cap);
+            let mut ev = Evaluator::new(&r.tape);
+            ev.set_params(&o.params);
+            let mut part = Part::default();
+            ctx.descend(&r, &ie, &mut ev, cell, stop, 0, &mut part);
+            progress.advance(done.fetch_add(1, Ordering::Relaxed) + 1, total);
+            part
+        })
+        .collect();
+
+    // One list of leaves, sorted by position so that neighbours are found by search.
+    let mut leaves = Vec::new();
+    let mut edges = Vec::new();
+    for p in std::iter::once(head).chain(parts) {
+        let base = edges.len() as u32;
+        leaves.extend(p.leaves.into_iter().map(|mut l| {
+            l.first_edge += base;
+            l
+        }));
+        edges.extend(p.edges);
+    }
+    leaves.par_sort_unstable_by_key(Leaf::key);
+    let mut mesh = contour::contour(&grid, &leaves, &edges);
+    mesh.grid = Some(grid);
+    if root.s_dim >= 3 {
+        mesh.colours = Some(colours(program, &o.params, &mesh.vertices));
+    }
+    mesh
+}
+
+/// The model's `s[1..3]` at each vertex, clamped to [0, 1] (NaN as 0).
+fn colours(program: &Program, params: &[f64], vertices: &[DVec3]) -> Vec<[f32; 3]> {
+    let tape = Tape::new(program, &EvalOptions::default());
+    vertices
+        .par_iter()
+        .map_init(
+            || {
+                let mut ev = Evaluator::new(&tape);
+                ev.set_params(params);
+                ev
+            },
+            |ev, v| {
+                ev.eval(&v.to_array());
+                let s = ev.attributes();
+                [0, 1, 2].map(|i| {
+                    let c = s.get(i).copied().unwrap_or(0.0);
+                    if c.is_nan() {
+                        0.0
+                    } else {
+                        c.clamp(0.0, 1.0) as f32
+                    }
+                })
+            },
+        )
+        .collect()
+}

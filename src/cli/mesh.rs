@@ -1,9 +1,8 @@
 //! `hypercast mesh`: a model's solid to a mesh file, its format from the output's extension.
 
 use super::{load_program, parse_list, read_model};
-use crate::eval::bounds;
 use crate::mesh::{self, check, write::Format, Grid};
-use crate::scene::{self, bbox_from, numbers, Aabb};
+use crate::scene::{self, bbox_from, numbers};
 use anyhow::{anyhow, bail, Context, Result};
 use std::io::BufWriter;
 use std::path::PathBuf;
@@ -64,18 +63,7 @@ pub fn run(args: &MeshArgs) -> Result<ExitCode> {
     let bbox = match &args.bbox {
         Some(b) => bbox_from(&numbers(b).map_err(|e| anyhow!("--bbox: {e}"))?)
             .map_err(|e| anyhow!("--bbox: {e}"))?,
-        None => d
-            .bbox
-            .or_else(|| {
-                bounds::of(&program, &params, &Aabb::default()).map(|b| {
-                    let pad = 0.02 * (b.max - b.min).max_element();
-                    Aabb {
-                        min: b.min - pad,
-                        max: b.max + pad,
-                    }
-                })
-            })
-            .unwrap_or_default(),
+        None => mesh::default_box(&program, &params, d.bbox),
     };
     if !(bbox.min.cmplt(bbox.max).all()) {
         bail!("the box is empty: every side must be longer than 0");
@@ -118,16 +106,23 @@ pub fn run(args: &MeshArgs) -> Result<ExitCode> {
         .and_then(|()| std::io::Write::flush(&mut w))
         .with_context(|| format!("can't write `{}`", args.output.display()))?;
     let r = check::report(&m);
-    let shape = if r.manifold() {
-        "closed and manifold".to_string()
+    let sound = r.manifold() && m.crossings == 0;
+    let shape = if m.triangles.is_empty() {
+        "empty: nothing in the box is inside".to_string()
+    } else if sound {
+        "closed and manifold, no self-intersections".to_string()
     } else {
         format!(
-            "NOT closed and manifold ({} open, {} non-manifold and {} flipped edges, {} pinched vertices)",
-            r.boundary_edges, r.non_manifold_edges, r.misoriented_edges, r.non_manifold_vertices
+            "NOT sound: {} open, {} non-manifold and {} flipped edges, {} pinched vertices, {} crossing triangle pairs",
+            r.boundary_edges,
+            r.non_manifold_edges,
+            r.misoriented_edges,
+            r.non_manifold_vertices,
+            m.crossings
         )
     };
     println!(
-        "{}: {} triangles, {} vertices, cell {:.4}, {:.2} s, volume {:.6}, {shape}",
+        "{}: {} triangles, {} vertices, cell {:.4}, {:.2} s, volume {:.6}; {shape}",
         args.output.display(),
         m.triangles.len(),
         m.vertices.len(),
@@ -135,7 +130,7 @@ pub fn run(args: &MeshArgs) -> Result<ExitCode> {
         elapsed.as_secs_f64(),
         r.volume
     );
-    Ok(if r.manifold() {
+    Ok(if sound {
         ExitCode::SUCCESS
     } else {
         ExitCode::FAILURE

@@ -4,7 +4,6 @@
 use super::Mesh;
 use glam::DVec3;
 use rayon::prelude::*;
-use std::collections::HashMap;
 
 /// A mesh's topology and volume.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -125,42 +124,62 @@ fn one_cycle(edges: &[(u32, u32, u32)]) -> bool {
 /// share one vertex and the edge of one opposite it passes through the other. Triangles that share
 /// an edge are neighbours and are not tested.
 pub fn self_intersections(m: &Mesh) -> usize {
+    crossing_pairs(m).len()
+}
+
+/// The pairs of triangles that [`self_intersections`] counts, each once, lower index first.
+pub fn crossing_pairs(m: &Mesh) -> Vec<(u32, u32)> {
     if m.triangles.is_empty() {
-        return 0;
+        return Vec::new();
     }
     let tri = |i: usize| m.triangles[i].map(|v| m.vertices[v as usize]);
-    // A hash grid as fine as the mean triangle: each triangle is listed in every cell its box meets.
-    let size = m
-        .triangles
-        .iter()
-        .enumerate()
-        .map(|(i, _)| {
-            let [a, b, c] = tri(i);
-            (a.max(b).max(c) - a.min(b).min(c)).max_element()
-        })
-        .sum::<f64>()
+    // A grid twice as coarse as the mean triangle, as a sorted list of (cell, triangle): each
+    // triangle is listed in every cell its box meets, and pairs are tested within a cell.
+    let size = 2.0
+        * m.triangles
+            .par_iter()
+            .enumerate()
+            .map(|(i, _)| {
+                let [a, b, c] = tri(i);
+                (a.max(b).max(c) - a.min(b).min(c)).max_element()
+            })
+            .sum::<f64>()
         / m.triangles.len() as f64;
     let size = if size > 0.0 { size } else { 1.0 };
-    let cell = |p: DVec3| (p / size).floor().as_ivec3();
-    let mut grid: HashMap<glam::IVec3, Vec<u32>> = HashMap::new();
-    for i in 0..m.triangles.len() {
-        let [a, b, c] = tri(i);
-        let (lo, hi) = (cell(a.min(b).min(c)), cell(a.max(b).max(c)));
-        for x in lo.x..=hi.x {
-            for y in lo.y..=hi.y {
-                for z in lo.z..=hi.z {
-                    grid.entry(glam::IVec3::new(x, y, z))
-                        .or_default()
-                        .push(i as u32);
-                }
-            }
+    let cell = |p: DVec3| (p / size).floor().as_i64vec3();
+    let mut listed: Vec<(u64, u32)> = (0..m.triangles.len())
+        .into_par_iter()
+        .flat_map_iter(|i| {
+            let [a, b, c] = tri(i);
+            let (lo, hi) = (cell(a.min(b).min(c)), cell(a.max(b).max(c)));
+            let key = |x: i64, y: i64, z: i64| {
+                // 21 bits a coordinate, wrapped: a collision only tests a pair more.
+                (x as u64 & 0x1f_ffff) | (y as u64 & 0x1f_ffff) << 21 | (z as u64 & 0x1f_ffff) << 42
+            };
+            (lo.x..=hi.x).flat_map(move |x| {
+                (lo.y..=hi.y)
+                    .flat_map(move |y| (lo.z..=hi.z).map(move |z| (key(x, y, z), i as u32)))
+            })
+        })
+        .collect();
+    listed.par_sort_unstable();
+    let mut groups = Vec::new();
+    let mut i = 0;
+    while i < listed.len() {
+        let j = i + listed[i..]
+            .iter()
+            .take_while(|e| e.0 == listed[i].0)
+            .count();
+        if j - i > 1 {
+            groups.push(i..j);
         }
+        i = j;
     }
     let eps = 1e-9 * size;
-    let cells: Vec<&Vec<u32>> = grid.values().collect();
-    let mut pairs: Vec<(u32, u32)> = cells
+    let mut pairs: Vec<(u32, u32)> = groups
         .par_iter()
-        .flat_map_iter(|list| {
+        .flat_map_iter(|g| {
+            let list: Vec<u32> = listed[g.clone()].iter().map(|e| e.1).collect();
             let mut found = Vec::new();
             for (k, &i) in list.iter().enumerate() {
                 for &j in &list[k + 1..] {
@@ -193,7 +212,7 @@ pub fn self_intersections(m: &Mesh) -> usize {
         .collect();
     pairs.par_sort_unstable();
     pairs.dedup();
-    pairs.len()
+    pairs
 }
 
 /// Whether segment a–b passes through the inside of triangle t (Möller–Trumbore).
@@ -289,12 +308,7 @@ mod tests {
 
     fn tetra() -> Mesh {
         Mesh {
-            vertices: vec![
-                DVec3::ZERO,
-                DVec3::X,
-                DVec3::Y,
-                DVec3::Z,
-            ],
+            vertices: vec![DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::Z],
             triangles: vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
             ..Mesh::default()
         }

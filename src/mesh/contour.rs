@@ -9,7 +9,9 @@ use rayon::prelude::*;
 /// slightly curved patch puts its vertex near its crossings' mean rather than far along a tangent.
 const TRUNCATE: f64 = 0.1;
 
-pub(super) fn contour(grid: &Grid, leaves: &[Leaf], edges: &[Hermite]) -> Mesh {
+/// The mesh, and per vertex the mean of its crossings (the fallback where a QEF vertex folds the
+/// surface through itself).
+pub(super) fn contour(grid: &Grid, leaves: &[Leaf], edges: &[Hermite]) -> (Mesh, Vec<DVec3>) {
     let find = |p: [u32; 3]| leaves.binary_search_by_key(&key(p), Leaf::key).ok();
     let table = patterns();
     // The crossing of a leaf's cube edge: its own, or that of the leaf that owns the edge.
@@ -17,9 +19,7 @@ pub(super) fn contour(grid: &Grid, leaves: &[Leaf], edges: &[Hermite]) -> Mesh {
         let (from, _) = cube::edge_corners(e);
         let o = cube::corner(from);
         let owner = find([l.pos[0] + o[0], l.pos[1] + o[1], l.pos[2] + o[2]])?;
-        leaves[owner]
-            .edge(e / 4)
-            .map(|i| edges[i as usize])
+        leaves[owner].edge(e / 4).map(|i| edges[i as usize])
     };
 
     let mut base = Vec::with_capacity(leaves.len());
@@ -28,7 +28,7 @@ pub(super) fn contour(grid: &Grid, leaves: &[Leaf], edges: &[Hermite]) -> Mesh {
         base.push(count);
         count += table[l.signs as usize].components.len() as u32;
     }
-    let mut vertices: Vec<DVec3> = leaves
+    let (mut vertices, mut means): (Vec<DVec3>, Vec<DVec3>) = leaves
         .par_iter()
         .flat_map_iter(|l| {
             let (lo, hi) = grid.cell_box(l.pos, 1);
@@ -37,7 +37,7 @@ pub(super) fn contour(grid: &Grid, leaves: &[Leaf], edges: &[Hermite]) -> Mesh {
                 place(&hs, lo, hi)
             })
         })
-        .collect();
+        .unzip();
 
     // Each leaf's own sign-changing edges give a polygon of the four cells around them.
     let base = &base;
@@ -81,6 +81,7 @@ pub(super) fn contour(grid: &Grid, leaves: &[Leaf], edges: &[Hermite]) -> Mesh {
                     / (m - k) as f64;
                 let v = vertices.len() as u32;
                 vertices.push(at);
+                means.push(at);
                 for s in &sides[k..m] {
                     mids[s.2 as usize][s.3 as usize] = v;
                 }
@@ -95,12 +96,14 @@ pub(super) fn contour(grid: &Grid, leaves: &[Leaf], edges: &[Hermite]) -> Mesh {
         .zip(&mids)
         .flat_map_iter(|(p, m)| triangulate(p, m, &vertices))
         .collect();
-    Mesh {
+    let mesh = Mesh {
         vertices,
         triangles,
         colours: None,
         grid: None,
-    }
+        crossings: 0,
+    };
+    (mesh, means)
 }
 
 /// The four vertices around a sign-changing edge, outward.
@@ -210,23 +213,19 @@ fn triangulate(p: &Polygon, mids: &[u32; 4], vs: &[DVec3]) -> Vec<[u32; 3]> {
 }
 
 /// The point that best fits the crossings' planes, near their mean where they leave a direction
-/// free, clamped to the cell.
-pub(super) fn place(hs: &[Hermite], lo: DVec3, hi: DVec3) -> DVec3 {
+/// free, clamped to the cell; and the mean.
+pub(super) fn place(hs: &[Hermite], lo: DVec3, hi: DVec3) -> (DVec3, DVec3) {
     if hs.is_empty() {
-        return 0.5 * (lo + hi);
+        return (0.5 * (lo + hi), 0.5 * (lo + hi));
     }
     let mass = hs.iter().map(|h| h.p).sum::<DVec3>() / hs.len() as f64;
-    let mut ata = [[0.0f64; 3]; 3];
+    let mut ata = glam::DMat3::ZERO;
     let mut atb = DVec3::ZERO;
     for h in hs.iter().filter(|h| h.n != DVec3::ZERO) {
-        for i in 0..3 {
-            for j in 0..3 {
-                ata[i][j] += h.n[i] * h.n[j];
-            }
-        }
+        ata += glam::DMat3::from_cols(h.n * h.n.x, h.n * h.n.y, h.n * h.n.z);
         atb += h.n * h.n.dot(h.p - mass);
     }
-    let (values, vectors) = eigen(ata);
+    let (values, vectors) = eigen(ata.to_cols_array_2d());
     let largest = values.iter().fold(0.0f64, |m, v| m.max(*v));
     let mut x = mass;
     for k in 0..3 {
@@ -236,10 +235,11 @@ pub(super) fn place(hs: &[Hermite], lo: DVec3, hi: DVec3) -> DVec3 {
             x += u * (u.dot(atb) / values[k]);
         }
     }
+    let mass = mass.clamp(lo, hi);
     if x.is_finite() {
-        x.clamp(lo, hi)
+        (x.clamp(lo, hi), mass)
     } else {
-        mass.clamp(lo, hi)
+        (mass, mass)
     }
 }
 
@@ -265,11 +265,9 @@ fn eigen(mut a: [[f64; 3]; 3]) -> ([f64; 3], [[f64; 3]; 3]) {
                 row[p] = c * kp - s * kq;
                 row[q] = s * kp + c * kq;
             }
-            for k in 0..3 {
-                let (pk, qk) = (a[p][k], a[q][k]);
-                a[p][k] = c * pk - s * qk;
-                a[q][k] = s * pk + c * qk;
-            }
+            let (rp, rq) = (a[p], a[q]);
+            a[p] = std::array::from_fn(|k| c * rp[k] - s * rq[k]);
+            a[q] = std::array::from_fn(|k| s * rp[k] + c * rq[k]);
             for row in v.iter_mut() {
                 let (kp, kq) = (row[p], row[q]);
                 row[p] = c * kp - s * kq;
@@ -307,17 +305,20 @@ mod tests {
             h([0.9, 0.3, 0.9], [0.0, 1.0, 0.0]),
             h([0.9, 0.9, 0.3], [0.0, 0.0, 1.0]),
         ];
-        let x = place(&corner, DVec3::ZERO, DVec3::ONE);
+        let x = place(&corner, DVec3::ZERO, DVec3::ONE).0;
         assert!((x - DVec3::splat(0.3)).length() < 1e-12, "{x}");
         let flat = [
             h([0.2, 0.1, 0.5], [0.0, 0.0, 1.0]),
             h([0.8, 0.7, 0.5], [0.0, 0.0, 1.0]),
         ];
-        let x = place(&flat, DVec3::ZERO, DVec3::ONE);
+        let x = place(&flat, DVec3::ZERO, DVec3::ONE).0;
         assert!((x - DVec3::new(0.5, 0.4, 0.5)).length() < 1e-12, "{x}");
         // A vertex never leaves its cell.
-        let far = [h([0.5, 0.5, 0.5], [1.0, 0.0, 0.0]), h([0.5, 0.5, 0.5], [0.99, 0.141, 0.0])];
-        let x = place(&far, DVec3::ZERO, DVec3::ONE);
+        let far = [
+            h([0.5, 0.5, 0.5], [1.0, 0.0, 0.0]),
+            h([0.5, 0.5, 0.5], [0.99, 0.141, 0.0]),
+        ];
+        let x = place(&far, DVec3::ZERO, DVec3::ONE).0;
         assert!(x.cmpge(DVec3::ZERO).all() && x.cmple(DVec3::ONE).all());
     }
 }

@@ -156,10 +156,17 @@ mod tests {
             for e in 0..12 {
                 let (a, b) = edge_corners(e);
                 let changes = inside(signs as u8, a) != inside(signs as u8, b);
-                assert_eq!(p.component_of[e] != u8::MAX, changes, "pattern {signs} edge {e}");
+                assert_eq!(
+                    p.component_of[e] != u8::MAX,
+                    changes,
+                    "pattern {signs} edge {e}"
+                );
             }
             let total: usize = p.components.iter().map(Vec::len).sum();
-            assert_eq!(total, p.component_of.iter().filter(|&&c| c != u8::MAX).count());
+            assert_eq!(
+                total,
+                p.component_of.iter().filter(|&&c| c != u8::MAX).count()
+            );
             for c in &p.components {
                 assert!(c.len() >= 3, "pattern {signs}: a cycle of {}", c.len());
             }

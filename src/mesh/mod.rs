@@ -124,6 +124,8 @@ pub struct Mesh {
     pub colours: Option<Vec<[f32; 3]>>,
     /// The grid it was made on.
     pub grid: Option<Grid>,
+    /// Pairs of triangles that still cross after [`build`] untangled them ([`check::crossing_pairs`]).
+    pub crossings: usize,
 }
 
 /// Where a build is, for a progress bar: `done` of `total` units of work.
@@ -159,7 +161,7 @@ struct Hermite {
 }
 
 /// A finest cell that the surface may cross.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 struct Leaf {
     pos: [u32; 3],
     /// Bit `c`: corner `c` is inside.
@@ -167,6 +169,8 @@ struct Leaf {
     /// The first of its own edges' crossings in [`Part::edges`]: its edges from corner 0 along x, y
     /// and z that change sign, in that order.
     first_edge: u32,
+    /// The program it was evaluated with.
+    region: Arc<Region>,
 }
 
 impl Leaf {
@@ -179,6 +183,12 @@ impl Leaf {
         let changes = |a: usize| cube::inside(self.signs, 0) != cube::inside(self.signs, 1 << a);
         changes(axis).then(|| self.first_edge + (0..axis).filter(|&a| changes(a)).count() as u32)
     }
+}
+
+/// A cell's corner `c`, in grid points.
+fn offset(cell: [u32; 3], c: usize) -> [u32; 3] {
+    let o = cube::corner(c);
+    [cell[0] + o[0], cell[1] + o[1], cell[2] + o[2]]
 }
 
 fn key(p: [u32; 3]) -> u64 {
@@ -311,7 +321,7 @@ impl<'a> Ctx<'a> {
         if size == stop {
             out.tasks.push((cell, r.clone()));
         } else if size == 1 {
-            self.leaf(ev, cell, out);
+            self.leaf(r, ev, cell, out);
         } else {
             let h = size / 2;
             for c in 0..8 {
@@ -322,36 +332,46 @@ impl<'a> Ctx<'a> {
         }
     }
 
-    fn leaf(&self, ev: &mut Evaluator, cell: [u32; 3], out: &mut Part) {
-        let corner = |c: usize| {
-            let o = cube::corner(c);
-            [cell[0] + o[0], cell[1] + o[1], cell[2] + o[2]]
-        };
+    fn leaf(&self, r: &Arc<Region>, ev: &mut Evaluator, cell: [u32; 3], out: &mut Part) {
         let mut signs = 0u8;
         for c in 0..8 {
-            if inside(self.g(ev, self.grid.point(corner(c)))) {
+            if inside(self.g(ev, self.grid.point(offset(cell, c)))) {
                 signs |= 1 << c;
             }
         }
         if signs == 0 || signs == 255 {
             return;
         }
-        let first_edge = out.edges.len() as u32;
-        let a = self.grid.point(cell);
-        let a_in = cube::inside(signs, 0);
-        for axis in 0..3 {
-            if cube::inside(signs, 1 << axis) != a_in {
-                let b = self.grid.point(corner(1 << axis));
-                let p = self.crossing(ev, a, b, a_in);
-                let n = self.gradient(ev, p);
-                out.edges.push(Hermite { p, n });
-            }
-        }
+        let first_edge = self.own_edges(ev, cell, signs, &mut out.edges);
         out.leaves.push(Leaf {
             pos: cell,
             signs,
             first_edge,
+            region: r.clone(),
         });
+    }
+
+    /// The crossings of a cell's own edges (from corner 0 along x, y, z) that change sign under
+    /// `signs`, appended to `edges`; the index of the first.
+    fn own_edges(
+        &self,
+        ev: &mut Evaluator,
+        cell: [u32; 3],
+        signs: u8,
+        edges: &mut Vec<Hermite>,
+    ) -> u32 {
+        let first = edges.len() as u32;
+        let a = self.grid.point(cell);
+        let a_in = cube::inside(signs, 0);
+        for axis in 0..3 {
+            if cube::inside(signs, 1 << axis) != a_in {
+                let b = self.grid.point(offset(cell, 1 << axis));
+                let p = self.crossing(ev, a, b, a_in);
+                let n = self.gradient(ev, p);
+                edges.push(Hermite { p, n });
+            }
+        }
+        first
     }
 
     /// Where the sign changes between `a` and `b`, by bisection on the sign alone.
@@ -384,6 +404,170 @@ impl<'a> Ctx<'a> {
             DVec3::ZERO
         }
     }
+}
+
+impl Ctx<'_> {
+    /// Gives every grid point one sign for all the leaves it is a corner of. Leaves of different
+    /// regions run different programs, which agree on G's sign except within rounding of 0 (an
+    /// R-function union's value at a point changes in its last bits with the rows it runs): a point
+    /// is inside if any of its leaves found it inside. A leaf whose own edges change because of that
+    /// finds their crossings again. Returns the inside points' keys, sorted.
+    fn agree(&self, leaves: &mut Vec<Leaf>, edges: &mut Vec<Hermite>) -> Vec<u64> {
+        let mut ins: Vec<u64> = leaves
+            .par_iter()
+            .flat_map_iter(|l| {
+                (0..8)
+                    .filter(|&c| cube::inside(l.signs, c))
+                    .map(|c| key(offset(l.pos, c)))
+            })
+            .collect();
+        ins.par_sort_unstable();
+        ins.dedup();
+        let changed: Vec<(usize, u8)> = leaves
+            .par_iter()
+            .enumerate()
+            .filter_map(|(i, l)| {
+                let signs = (0..8)
+                    .filter(|&c| ins.binary_search(&key(offset(l.pos, c))).is_ok())
+                    .fold(0u8, |s, c| s | 1 << c);
+                (signs != l.signs).then_some((i, signs))
+            })
+            .collect();
+        for (i, signs) in changed {
+            let l = &mut leaves[i];
+            let own = |s: u8| (0..3).map(move |a| cube::inside(s, 0) != cube::inside(s, 1 << a));
+            if !own(signs).eq(own(l.signs)) {
+                let mut ev = Evaluator::new(&l.region.tape);
+                ev.set_params(self.params);
+                l.first_edge = self.own_edges(&mut ev, l.pos, signs, edges);
+            }
+            l.signs = signs;
+        }
+        leaves.retain(|l| l.signs != 0 && l.signs != 255);
+        ins
+    }
+
+    /// Adds the cells that a sign-changing edge of a leaf needs and the octree left out: a cell that
+    /// its interval proved empty under its own program, beside a point whose sign another program
+    /// rounded the other way. Their new corners and crossings come from the whole model, and the
+    /// cells they need in turn are added until none is missing, so that every sign-changing edge has
+    /// its four cells and the mesh is closed.
+    fn close(
+        &self,
+        top: &Arc<Region>,
+        leaves: &mut Vec<Leaf>,
+        edges: &mut Vec<Hermite>,
+        inside_points: &[u64],
+    ) {
+        let n = self.grid.n();
+        let mut ins: Vec<u64> = inside_points.to_vec();
+        let mut check: Vec<[u32; 3]> = leaves.iter().map(|l| l.pos).collect();
+        let mut ev = Evaluator::new(&top.tape);
+        ev.set_params(self.params);
+        while !check.is_empty() {
+            let find = |p: [u32; 3]| leaves.binary_search_by_key(&key(p), Leaf::key).is_ok();
+            let mut missing: Vec<[u32; 3]> = check
+                .par_iter()
+                .flat_map_iter(|&pos| {
+                    let l = &leaves[leaves
+                        .binary_search_by_key(&key(pos), Leaf::key)
+                        .expect("a leaf")];
+                    let mut out = Vec::new();
+                    for e in 0..12 {
+                        let (a, b) = cube::edge_corners(e);
+                        if cube::inside(l.signs, a) == cube::inside(l.signs, b) {
+                            continue;
+                        }
+                        let axis = e / 4;
+                        let p = offset(l.pos, a);
+                        let (u, v) = ((axis + 1) % 3, (axis + 2) % 3);
+                        for (du, dv) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                            let mut c = p;
+                            let (Some(cu), Some(cv)) = (p[u].checked_sub(du), p[v].checked_sub(dv))
+                            else {
+                                continue;
+                            };
+                            c[u] = cu;
+                            c[v] = cv;
+                            if c.iter().all(|&x| x < n) && !find(c) {
+                                out.push(c);
+                            }
+                        }
+                    }
+                    out
+                })
+                .collect();
+            missing.sort_unstable_by_key(|&p| key(p));
+            missing.dedup();
+            // A new cell's corners keep the sign they have where a leaf has them; the rest are the
+            // whole model's.
+            let is_corner = |q: [u32; 3]| {
+                (0..8).any(|c| {
+                    let o = cube::corner(c);
+                    match (
+                        q[0].checked_sub(o[0]),
+                        q[1].checked_sub(o[1]),
+                        q[2].checked_sub(o[2]),
+                    ) {
+                        (Some(x), Some(y), Some(z)) => find([x, y, z]),
+                        _ => false,
+                    }
+                })
+            };
+            let mut added = Vec::new();
+            let mut new_inside = Vec::new();
+            for &cell in &missing {
+                let mut signs = 0u8;
+                for c in 0..8 {
+                    let q = offset(cell, c);
+                    let inside_q = if ins.binary_search(&key(q)).is_ok() {
+                        true
+                    } else if is_corner(q) || new_inside.contains(&key(q)) {
+                        false
+                    } else {
+                        let g = self.g(&mut ev, self.grid.point(q));
+                        if inside(g) {
+                            new_inside.push(key(q));
+                        }
+                        inside(g)
+                    };
+                    if inside_q {
+                        signs |= 1 << c;
+                    }
+                }
+                let first_edge = self.own_edges(&mut ev, cell, signs, edges);
+                added.push(Leaf {
+                    pos: cell,
+                    signs,
+                    first_edge,
+                    region: top.clone(),
+                });
+            }
+            ins.extend(new_inside);
+            ins.sort_unstable();
+            ins.dedup();
+            check = added.iter().map(|l| l.pos).collect();
+            leaves.extend(added);
+            leaves.sort_unstable_by_key(Leaf::key);
+        }
+    }
+}
+
+/// The box a mesh is cut by where the user gives none: the model's `-- @bbox` (`directive`), else
+/// its bounds ([`crate::eval::bounds`]) with 2% to spare, so that the cut doesn't flatten what
+/// touches them, else hfp's [-10,10]³.
+pub fn default_box(program: &Program, params: &[f64], directive: Option<Aabb>) -> Aabb {
+    directive
+        .or_else(|| {
+            crate::eval::bounds::of(program, params, &Aabb::default()).map(|b| {
+                let pad = 0.02 * (b.max - b.min).max_element();
+                Aabb {
+                    min: b.min - pad,
+                    max: b.max + pad,
+                }
+            })
+        })
+        .unwrap_or_default()
 }
 
 /// Meshes the program's root object. `progress` hears of the octree's tasks as they finish.
@@ -457,12 +641,53 @@ pub fn build(program: &Program, o: &Options, progress: &dyn Progress) -> Mesh {
         edges.extend(p.edges);
     }
     leaves.par_sort_unstable_by_key(Leaf::key);
-    let mut mesh = contour::contour(&grid, &leaves, &edges);
+    let inside_points = ctx.agree(&mut leaves, &mut edges);
+    ctx.close(&top, &mut leaves, &mut edges, &inside_points);
+    let (mut mesh, means) = contour::contour(&grid, &leaves, &edges);
+    untangle(&mut mesh, &means);
     mesh.grid = Some(grid);
     if root.s_dim >= 3 {
         mesh.colours = Some(colours(program, &o.params, &mesh.vertices));
     }
     mesh
+}
+
+/// Rounds of [`untangle`] before it gives up (every round so far has been the last on the examples).
+const UNTANGLE_ROUNDS: usize = 4;
+
+/// Where triangles cross, their vertices move from the QEF's point to their crossings' mean, the
+/// round after with their neighbours too. A QEF point can fold the surface through itself where
+/// features are closer than a cell (thin walls, the cusps of a gyroid); the mean is inside the
+/// crossings' hull and seldom does, and the vertices that don't cross keep their sharp corners.
+fn untangle(m: &mut Mesh, means: &[DVec3]) {
+    for round in 0..=UNTANGLE_ROUNDS {
+        let pairs = check::crossing_pairs(m);
+        m.crossings = pairs.len();
+        if pairs.is_empty() || round == UNTANGLE_ROUNDS {
+            return;
+        }
+        let mut moved = vec![false; m.vertices.len()];
+        for (a, b) in pairs {
+            for t in [a, b] {
+                for v in m.triangles[t as usize] {
+                    moved[v as usize] = true;
+                }
+            }
+        }
+        if round > 0 {
+            let first = moved.clone();
+            for t in &m.triangles {
+                if t.iter().any(|&v| first[v as usize]) {
+                    for &v in t {
+                        moved[v as usize] = true;
+                    }
+                }
+            }
+        }
+        for (v, _) in moved.iter().enumerate().filter(|(_, &m)| m) {
+            m.vertices[v] = means[v];
+        }
+    }
 }
 
 /// The model's `s[1..3]` at each vertex, clamped to [0, 1] (NaN as 0).

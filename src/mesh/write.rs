@@ -61,7 +61,11 @@ fn obj(m: &Mesh, w: &mut impl Write) -> io::Result<()> {
     for (i, v) in m.vertices.iter().enumerate() {
         match &m.colours {
             // The common extension that viewers read: colour after the position.
-            Some(c) => writeln!(w, "v {} {} {} {} {} {}", v.x, v.y, v.z, c[i][0], c[i][1], c[i][2])?,
+            Some(c) => writeln!(
+                w,
+                "v {} {} {} {} {} {}",
+                v.x, v.y, v.z, c[i][0], c[i][1], c[i][2]
+            )?,
             None => writeln!(w, "v {} {} {}", v.x, v.y, v.z)?,
         }
     }
@@ -76,7 +80,10 @@ fn ply(m: &Mesh, w: &mut impl Write) -> io::Result<()> {
     writeln!(w, "element vertex {}", m.vertices.len())?;
     writeln!(w, "property float x\nproperty float y\nproperty float z")?;
     if m.colours.is_some() {
-        writeln!(w, "property uchar red\nproperty uchar green\nproperty uchar blue")?;
+        writeln!(
+            w,
+            "property uchar red\nproperty uchar green\nproperty uchar blue"
+        )?;
     }
     writeln!(w, "element face {}", m.triangles.len())?;
     writeln!(w, "property list uchar int vertex_indices\nend_header")?;
@@ -99,10 +106,20 @@ fn ply(m: &Mesh, w: &mut impl Write) -> io::Result<()> {
 
 /// hfp's layout: one `Shape` with an `IndexedFaceSet`, in hfp's default face colour (50, 200, 80).
 fn vrml(m: &Mesh, w: &mut impl Write) -> io::Result<()> {
-    writeln!(w, "#VRML V2.0 utf8\n# hypercast: {} triangles", m.triangles.len())?;
+    writeln!(
+        w,
+        "#VRML V2.0 utf8\n# hypercast: {} triangles",
+        m.triangles.len()
+    )?;
     writeln!(w, "Shape {{\n  appearance Appearance {{")?;
-    writeln!(w, "    material Material {{ diffuseColor 0.196 0.784 0.314 }}\n  }}")?;
-    writeln!(w, "  geometry IndexedFaceSet {{\n    solid TRUE\n    ccw TRUE")?;
+    writeln!(
+        w,
+        "    material Material {{ diffuseColor 0.196 0.784 0.314 }}\n  }}"
+    )?;
+    writeln!(
+        w,
+        "  geometry IndexedFaceSet {{\n    solid TRUE\n    ccw TRUE"
+    )?;
     writeln!(w, "    coord Coordinate {{ point [")?;
     for v in &m.vertices {
         writeln!(w, "      {} {} {},", v.x, v.y, v.z)?;
@@ -133,6 +150,7 @@ mod tests {
             triangles: vec![[0, 1, 2], [0, 2, 3]],
             colours: Some(vec![[1.0, 0.0, 0.0]; 4]),
             grid: None,
+            crossings: 0,
         }
     }
 

@@ -242,3 +242,96 @@ fn generate_writes_a_model_that_folds_and_refuses_no_spheres() {
         text(&none.stderr)
     );
 }
+
+#[test]
+fn mesh_writes_each_format_and_says_what_it_made() {
+    let m = temp_model(
+        "ball.hf",
+        "-- @bbox -1.5,1.5\nm(x[3], a[1]) { array c[3]; c = [0, 0, 0]; m = hfSphere(x, c, a[1]); }",
+    );
+    let dir = m.parent().unwrap().to_path_buf();
+    for ext in ["stl", "obj", "ply", "wrl"] {
+        let out_path = dir.join(format!("ball.{ext}"));
+        let out = hypercast(
+            &[
+                "mesh",
+                m.to_str().unwrap(),
+                "-o",
+                out_path.to_str().unwrap(),
+                "--max-depth",
+                "5",
+                "-a",
+                "1",
+            ],
+            "",
+        );
+        assert!(out.status.success(), "{ext}: {}", text(&out.stderr));
+        let said = text(&out.stdout);
+        assert!(
+            said.contains("triangles")
+                && said.contains("closed and manifold, no self-intersections"),
+            "{said}"
+        );
+        let bytes = std::fs::read(&out_path).unwrap();
+        let triangles: usize = said
+            .split(": ")
+            .nth(1)
+            .and_then(|s| s.split(' ').next())
+            .unwrap()
+            .parse()
+            .unwrap();
+        match ext {
+            "stl" => assert_eq!(bytes.len(), 84 + 50 * triangles),
+            "obj" => assert_eq!(
+                text(&bytes).lines().filter(|l| l.starts_with("f ")).count(),
+                triangles
+            ),
+            "ply" => assert!(text(&bytes[..200]).contains(&format!("element face {triangles}"))),
+            _ => assert!(text(&bytes).starts_with("#VRML V2.0 utf8")),
+        }
+    }
+}
+
+#[test]
+fn mesh_rejects_bad_options_with_a_message_and_writes_nothing() {
+    let m = temp_model(
+        "ball2.hf",
+        "m(x[3], a[1]) { m = 1 - x[1]^2 - x[2]^2 - x[3]^2; }",
+    );
+    let dir = m.parent().unwrap().to_path_buf();
+    let out_path = dir.join("never.stl");
+    let out_str = out_path.to_str().unwrap();
+    let cases: [(&[&str], &str); 5] = [
+        (&["--max-depth", "13"], "13 is not in 2..=12"),
+        (&["--cell", "0"], "--cell must be a positive number"),
+        (&["--cell", "1e-9"], "needs more than 2^12 cells"),
+        (&["--bbox", "1,1,1,1,1,1"], "the box is empty"),
+        (&["--iso", "inf"], "--iso must be a finite number"),
+    ];
+    for (flags, message) in cases {
+        let mut args = vec!["mesh", m.to_str().unwrap(), "-o", out_str];
+        args.extend_from_slice(flags);
+        let out = hypercast(&args, "");
+        assert!(!out.status.success(), "{flags:?} succeeded");
+        assert!(
+            text(&out.stderr).contains(message),
+            "{flags:?}: {}",
+            text(&out.stderr)
+        );
+        assert!(!out_path.exists(), "{flags:?} wrote a file");
+    }
+    let out = hypercast(&["mesh", m.to_str().unwrap(), "-o", "x.step"], "");
+    assert!(
+        text(&out.stderr).contains("unknown mesh format"),
+        "{}",
+        text(&out.stderr)
+    );
+    let broken = temp_model("broken.hf", "m(x[3], a[1]) { m = x[1] +; }");
+    let out = hypercast(&["mesh", broken.to_str().unwrap(), "-o", out_str], "");
+    assert!(!out.status.success());
+    assert!(
+        text(&out.stderr).contains("broken.hf:1:"),
+        "{}",
+        text(&out.stderr)
+    );
+}

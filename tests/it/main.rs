@@ -17,6 +17,7 @@ mod ide_window;
 mod interval_boxes;
 mod ir_snapshots;
 mod library_edges;
+mod mesh;
 mod modes;
 mod reference_values;
 mod robustness;

@@ -252,6 +252,27 @@ impl Camera {
         }
     }
 
+    /// Where a point lands in a `w`×`h` image, in pixels from the top left corner (pixel (i, j)'s
+    /// centre is at (i + 0.5, j + 0.5)), and its depth along the view: the inverse of [`Camera::ray`].
+    /// `None` for a point behind a perspective eye.
+    pub fn project(&self, p: DVec3, w: u32, h: u32) -> Option<(f64, f64, f64)> {
+        let b = self.basis();
+        let d = p - self.eye;
+        let (x, y, z) = (d.dot(b.r), d.dot(b.u), d.dot(b.f));
+        let (u, v) = match self.projection {
+            Projection::Ortho(half) => (x / half, y / half),
+            Projection::Perspective(fov) => {
+                if z <= 0.0 {
+                    return None;
+                }
+                let t = (fov.to_radians() * 0.5).tan();
+                (x / (z * t), y / (z * t))
+            }
+        };
+        let (wf, hf) = (f64::from(w), f64::from(h));
+        Some(((u * hf / wf + 1.0) * 0.5 * wf, (1.0 - v) * 0.5 * hf, z))
+    }
+
     /// The world-space width of one pixel at the box centre: the finest detail the image can show there.
     pub fn pixel_footprint(&self, b: &Aabb, h: u32) -> f64 {
         let half = match self.projection {
@@ -581,6 +602,30 @@ pub fn bbox_from(v: &[f64]) -> Result<Aabb, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn project_undoes_ray() {
+        for projection in [Projection::Ortho(1.5), Projection::Perspective(40.0)] {
+            let cam = Camera {
+                eye: DVec3::new(3.0, -4.0, 2.0),
+                target: DVec3::new(0.1, 0.2, -0.3),
+                up: DVec3::Z,
+                projection,
+            };
+            for (i, j) in [(0, 0), (7, 3), (12, 9)] {
+                let (o, d) = cam.ray(i, j, 13, 10);
+                let (x, y, _) = cam.project(o + 2.5 * d, 13, 10).unwrap();
+                assert!(
+                    (x - (f64::from(i) + 0.5)).abs() < 1e-9,
+                    "{projection:?}: {x}"
+                );
+                assert!(
+                    (y - (f64::from(j) + 0.5)).abs() < 1e-9,
+                    "{projection:?}: {y}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn camera_convention() {

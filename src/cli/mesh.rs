@@ -105,31 +105,8 @@ pub fn run(args: &MeshArgs) -> Result<ExitCode> {
     mesh::write::write(&m, format, &mut w)
         .and_then(|()| std::io::Write::flush(&mut w))
         .with_context(|| format!("can't write `{}`", args.output.display()))?;
-    let r = check::report(&m);
-    let sound = r.manifold() && m.crossings == 0;
-    let shape = if m.triangles.is_empty() {
-        "empty: nothing in the box is inside".to_string()
-    } else if sound {
-        "closed and manifold, no self-intersections".to_string()
-    } else {
-        format!(
-            "NOT sound: {} open, {} non-manifold and {} flipped edges, {} pinched vertices, {} crossing triangle pairs",
-            r.boundary_edges,
-            r.non_manifold_edges,
-            r.misoriented_edges,
-            r.non_manifold_vertices,
-            m.crossings
-        )
-    };
-    println!(
-        "{}: {} triangles, {} vertices, cell {:.4}, {:.2} s, volume {:.6}; {shape}",
-        args.output.display(),
-        m.triangles.len(),
-        m.vertices.len(),
-        grid.cell,
-        elapsed.as_secs_f64(),
-        r.volume
-    );
+    let (line, sound) = check::summary(&m, elapsed.as_secs_f64());
+    println!("{}: {line}", args.output.display());
     Ok(if sound {
         ExitCode::SUCCESS
     } else {

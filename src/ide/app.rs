@@ -10,7 +10,7 @@ use super::latency::Latency;
 use super::pane::{Pane, Panes};
 use super::probe::{self, Probe};
 use super::renderer::{Done, Renderer};
-use super::session::{ExportChoice, PaneState, Prefs, Session};
+use super::session::{ExportChoice, MeshChoice, PaneState, Prefs, Session};
 use super::view::{Look, View};
 use super::watch::{FileEvent, Seen, Watcher};
 use crate::diag::LineIndex;
@@ -81,6 +81,11 @@ pub enum Command {
     /// Export with the current choices, asking for the file with the system's dialog.
     ExportPick,
     ExportTo(PathBuf),
+    MeshExportDialog(bool),
+    SetMeshChoice(MeshChoice),
+    /// Export a mesh, asking for the file with the system's dialog.
+    MeshExportPick,
+    MeshExportTo(PathBuf),
     Resolve(Resolution),
     Orbit(usize, f32, f32),
     Zoom(usize, f32),
@@ -250,6 +255,11 @@ pub struct IdeApp {
     /// The model's values at the point last clicked in a pane.
     pub probe: Option<Probe>,
     pub show_export: bool,
+    pub show_mesh_export: bool,
+    /// The mesh export running, if any.
+    pub mesh_job: Option<super::mesh_export::MeshJob>,
+    /// The last exported mesh, drawn over the panes while [`MeshChoice::wireframe`] is on.
+    pub wireframe: Option<Arc<crate::mesh::Mesh>>,
     /// Where the session is saved; `None` keeps nothing (tests).
     session_path: Option<PathBuf>,
     session_saved: Option<Session>,
@@ -361,6 +371,9 @@ impl IdeApp {
             editor: None,
             probe: None,
             show_export: false,
+            show_mesh_export: false,
+            mesh_job: None,
+            wireframe: None,
             session_path,
             session_saved: Some(session.clone()),
             session_checked: Instant::now(),
@@ -752,6 +765,11 @@ impl IdeApp {
             ctx.request_repaint();
         }
         self.frame_by_bounds();
+        if self.poll_mesh_job() {
+            // The progress bar moves; a tenth of a second is smooth enough and costs the software
+            // adapter few frames.
+            ctx.request_repaint_after(Duration::from_millis(100));
+        }
         match self.interacting_until {
             // Back to the preview's resolution once the user lets go: `resized` draws the reduced
             // frames again.
@@ -1085,6 +1103,22 @@ impl IdeApp {
                 self.status = self.export_to(&p).unwrap_or_else(|e| e);
                 self.show_export = false;
             }
+            Command::MeshExportDialog(open) => self.show_mesh_export = open,
+            Command::SetMeshChoice(m) => self.prefs.mesh = m,
+            Command::MeshExportPick => {
+                let path = self.default_mesh_path();
+                let d = rfd::FileDialog::new()
+                    .add_filter("Mesh", &["stl", "obj", "ply", "wrl"])
+                    .set_file_name(path.file_name().unwrap_or_default().to_string_lossy());
+                let d = match path.parent().filter(|d| !d.as_os_str().is_empty()) {
+                    Some(dir) => d.set_directory(dir),
+                    None => d,
+                };
+                if let Some(p) = d.save_file() {
+                    self.apply(Command::MeshExportTo(p));
+                }
+            }
+            Command::MeshExportTo(p) => self.status = self.export_mesh_to(&p),
             Command::Resolve(r) => {
                 self.work.doc.resolve(r);
                 self.show_diff = false;

@@ -12,7 +12,9 @@
 //!   window's own wgpu device; each pane's newest request wins, one is in flight at a time, and a result
 //!   older than the frame shown is dropped. The UI thread never renders;
 //! - bounds ([`bounds::Bounds`], the `hypercast-bounds` thread): the shown program → its bounds, which
-//!   frame a model without `-- @bbox` when it is opened and on F.
+//!   frame a model without `-- @bbox` when it is opened and on F;
+//! - mesh export ([`mesh_export`], a `hypercast-mesh` thread per export): the shown program → a mesh
+//!   file, and the mesh for the panes' wireframe.
 
 pub mod app;
 pub mod bounds;
@@ -22,6 +24,7 @@ pub mod document;
 pub mod examples;
 pub mod export;
 pub mod latency;
+pub mod mesh_export;
 pub mod pane;
 pub mod probe;
 pub mod renderer;

@@ -56,6 +56,25 @@ impl Default for ExportChoice {
     }
 }
 
+/// The mesh export dialog's choices.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct MeshChoice {
+    /// The octree's depth (`hypercast mesh --max-depth`).
+    pub depth: u32,
+    /// Draw the exported mesh's edges over the panes.
+    pub wireframe: bool,
+}
+
+impl Default for MeshChoice {
+    fn default() -> Self {
+        MeshChoice {
+            depth: 7,
+            wireframe: true,
+        }
+    }
+}
+
 /// The IDE's settings that outlive a run: the app holds them as they are saved, so nothing is copied
 /// between the two.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -76,6 +95,7 @@ pub struct Prefs {
     /// for the adapter.
     pub preview: Option<u32>,
     pub export: ExportChoice,
+    pub mesh: MeshChoice,
 }
 
 impl Default for Prefs {
@@ -90,6 +110,7 @@ impl Default for Prefs {
             on_save_only: false,
             preview: None,
             export: ExportChoice::default(),
+            mesh: MeshChoice::default(),
         }
     }
 }

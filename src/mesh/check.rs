@@ -34,6 +34,38 @@ impl Report {
     }
 }
 
+/// `N triangles, M vertices, …; closed and manifold, no self-intersections` (or what is wrong): what
+/// the CLI prints and the IDE's status bar shows after an export. Also whether the mesh is sound.
+pub fn summary(m: &Mesh, seconds: f64) -> (String, bool) {
+    let r = report(m);
+    let sound = r.manifold() && m.crossings == 0;
+    let shape = if m.triangles.is_empty() {
+        "empty: nothing in the box is inside".to_string()
+    } else if sound {
+        "closed and manifold, no self-intersections".to_string()
+    } else {
+        format!(
+            "NOT sound: {} open, {} non-manifold and {} flipped edges, {} pinched vertices, {} \
+             crossing triangle pairs",
+            r.boundary_edges,
+            r.non_manifold_edges,
+            r.misoriented_edges,
+            r.non_manifold_vertices,
+            m.crossings
+        )
+    };
+    let cell = m.grid.map_or(0.0, |g| g.cell);
+    (
+        format!(
+            "{} triangles, {} vertices, cell {cell:.4}, {seconds:.2} s, volume {:.6}; {shape}",
+            m.triangles.len(),
+            m.vertices.len(),
+            r.volume
+        ),
+        sound,
+    )
+}
+
 pub fn report(m: &Mesh) -> Report {
     let mut r = Report {
         volume: m

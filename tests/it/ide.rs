@@ -609,3 +609,91 @@ fn a_click_on_a_pane_gives_the_models_values_at_that_point() {
     app.apply(Command::Probe(0, 0.01, 0.01));
     assert_eq!(app.probe, Some(p));
 }
+
+#[test]
+fn a_mesh_exports_off_the_ui_thread_and_shows_as_a_wireframe_over_the_pane() {
+    if !gpu_or_skip() {
+        return;
+    }
+    let dir = temp_dir("mesh");
+    let path = dir.join("ball.hf");
+    std::fs::write(&path, MODEL).unwrap();
+    let p = path.clone();
+    let mut h = Harness::builder()
+        .with_size([900.0, 600.0])
+        .with_accessibility_check(false)
+        .wgpu()
+        .build_eframe(move |cc| IdeApp::for_window(Some(p), cc, None));
+    step_until(&mut h, "every pane's frame", |a| {
+        a.idle()
+            && a.panes
+                .iter()
+                .all(|p| p.frame.is_some() && p.rect.is_some())
+    });
+    let before = h.render().unwrap();
+
+    // A format nobody reads is refused with a message, and nothing starts.
+    h.state_mut()
+        .apply(Command::MeshExportTo(dir.join("ball.step")));
+    assert!(
+        h.state().status.contains("unknown mesh format"),
+        "{}",
+        h.state().status
+    );
+    assert!(h.state().mesh_job.is_none());
+
+    h.state_mut().prefs.mesh.depth = 5;
+    let out = dir.join("ball.stl");
+    h.state_mut().apply(Command::MeshExportTo(out.clone()));
+    assert!(h.state().mesh_job.is_some(), "{}", h.state().status);
+    step_until(&mut h, "the mesh", |a| a.mesh_job.is_none());
+    let status = h.state().status.clone();
+    assert!(status.contains("closed and manifold"), "{status}");
+    let m = h
+        .state()
+        .wireframe
+        .clone()
+        .expect("the mesh is kept for the wireframe");
+    let bytes = std::fs::read(&out).unwrap();
+    assert_eq!(bytes.len(), 84 + 50 * m.triangles.len());
+
+    // The wireframe is drawn over the pane: its pixels change there, and only there.
+    h.step();
+    let after = h.render().unwrap();
+    let ppp = h.ctx.pixels_per_point();
+    let rects: Vec<egui::Rect> = h.state().panes.iter().map(|p| p.rect.unwrap()).collect();
+    // The status bar's line at the bottom changes too.
+    let status_top = after.height() as f32 / ppp - 30.0;
+    let (mut inside, mut outside) = (0, 0);
+    for (x, y, px) in after.enumerate_pixels() {
+        let at = egui::pos2(x as f32 / ppp, y as f32 / ppp);
+        if px != before.get_pixel(x, y) && at.y < status_top {
+            if rects.iter().any(|r| r.expand(1.0).contains(at)) {
+                inside += 1;
+            } else {
+                outside += 1;
+            }
+        }
+    }
+    assert!(inside > 500, "{inside} pixels of the panes changed");
+    assert_eq!(outside, 0, "pixels changed outside the panes");
+
+    // The wireframe is the mesh's front half, in the pane's pixels.
+    let a = h.state();
+    let f = a.panes[0].frame.as_ref().unwrap();
+    let s = a.pane_settings(0, f.width, f.height);
+    let edges =
+        hypercast::ide::mesh_export::wireframe(&m, &s.camera, f.width, f.height, usize::MAX);
+    let share = edges.len() as f64 / (3 * m.triangles.len()) as f64;
+    assert!(
+        (0.35..0.65).contains(&share),
+        "{share} of the edges face the eye"
+    );
+    assert!(
+        edges
+            .iter()
+            .flatten()
+            .all(|p| (0.0..=f.width as f32).contains(&p[0])
+                && (0.0..=f.height as f32).contains(&p[1]))
+    );
+}

@@ -118,6 +118,50 @@ pub(super) fn dialogs(app: &mut IdeApp, ctx: &egui::Context, out: &mut Vec<Comma
     }
 }
 
+/// File ▸ Export mesh….
+pub(super) fn mesh_export(app: &IdeApp, ctx: &egui::Context, out: &mut Vec<Command>) {
+    if !app.show_mesh_export {
+        return;
+    }
+    let mut open = true;
+    let mut m = app.prefs.mesh;
+    egui::Window::new("Export mesh")
+        .open(&mut open)
+        .collapsible(false)
+        .show(ctx, |ui| {
+            egui::Grid::new("mesh-export").num_columns(2).show(ui, |ui| {
+                ui.label("depth");
+                ui.horizontal(|ui| {
+                    ui.add(egui::Slider::new(&mut m.depth, 2..=crate::mesh::MAX_DEPTH));
+                    ui.weak(format!(
+                        "{} cells along the box's longest side",
+                        (1u32 << m.depth) - 3
+                    ));
+                });
+                ui.end_row();
+                ui.label("show");
+                ui.checkbox(&mut m.wireframe, "the mesh as a wireframe over the panes");
+                ui.end_row();
+            });
+            ui.label("Dual contouring over an octree: a closed, manifold mesh with sharp edges, cut by the panes' box. The format follows the file's extension: .stl, .obj, .ply (with the model's s[] colours) or .wrl.");
+            ui.horizontal(|ui| {
+                if ui.button("Save as…").clicked() {
+                    out.push(Command::MeshExportPick);
+                }
+                let path = app.default_mesh_path();
+                if ui.button(format!("Save to {}", path.display())).clicked() {
+                    out.push(Command::MeshExportTo(path));
+                }
+            });
+        });
+    if m != app.prefs.mesh {
+        out.push(Command::SetMeshChoice(m));
+    }
+    if !open {
+        out.push(Command::MeshExportDialog(false));
+    }
+}
+
 /// Help ▸ Keyboard shortcuts and Help ▸ HyperFun library.
 fn help(app: &mut IdeApp, ctx: &egui::Context, out: &mut Vec<Command>) {
     let mut open = true;

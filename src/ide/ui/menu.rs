@@ -71,6 +71,13 @@ pub(super) fn menu_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Comman
             {
                 out.push(Command::Export);
             }
+            if ui
+                .add_enabled(app.mesh_job.is_none(), egui::Button::new("Export mesh…"))
+                .on_hover_text("a closed mesh of the model for printing and other tools: STL, OBJ, PLY or VRML")
+                .clicked()
+            {
+                out.push(Command::MeshExportDialog(true));
+            }
         });
         ui.menu_button("View", |ui| {
             if ui
@@ -91,6 +98,17 @@ pub(super) fn menu_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Comman
             let mut s = app.prefs.settings_open;
             if ui.checkbox(&mut s, "Settings panel").changed() {
                 out.push(Command::ShowSettings(s));
+            }
+            let mut m = app.prefs.mesh;
+            if ui
+                .add_enabled(
+                    app.wireframe.is_some(),
+                    egui::Checkbox::new(&mut m.wireframe, "Mesh wireframe"),
+                )
+                .on_hover_text("the last exported mesh's edges over the panes")
+                .changed()
+            {
+                out.push(Command::SetMeshChoice(m));
             }
         });
         ui.menu_button("Edit", |ui| {

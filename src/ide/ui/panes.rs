@@ -21,6 +21,9 @@ pub(super) fn viewports(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Comma
     }
 }
 
+/// The most mesh edges a pane draws over its image (a mesh that dense is a grey veil there anyway).
+const WIREFRAME_EDGES: usize = 300_000;
+
 /// The height under a pane's image for its statistics line.
 const STATS_HEIGHT: f32 = 22.0;
 
@@ -125,6 +128,22 @@ fn pane(
         );
     }
     let rect = r.rect;
+    if let (Some(m), true, Some(f)) = (&app.wireframe, app.prefs.mesh.wireframe, &p.frame) {
+        // In the frame's pixels, with the camera the pane draws with now, scaled to where it is.
+        let s = app.pane_settings(i, f.width, f.height);
+        let scale = rect.size() / egui::vec2(f.width as f32, f.height as f32);
+        let stroke = egui::Stroke::new(
+            0.5,
+            egui::Color32::from_rgba_unmultiplied(20, 230, 120, 150),
+        );
+        let painter = ui.painter_at(rect);
+        for [a, b] in
+            crate::ide::mesh_export::wireframe(m, &s.camera, f.width, f.height, WIREFRAME_EDGES)
+        {
+            let at = |p: [f32; 2]| rect.min + egui::vec2(p[0], p[1]) * scale;
+            painter.line_segment([at(a), at(b)], stroke);
+        }
+    }
     if r.clicked() || r.drag_started() {
         out.push(Command::Focus(i));
     }

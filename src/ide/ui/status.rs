@@ -21,6 +21,14 @@ pub(super) fn status_bar(app: &IdeApp, ui: &mut egui::Ui) {
             ui.label("software renderer")
                 .on_hover_text("no GPU was found: Mesa draws on the CPU, so previews are small and drop to half size while you drag");
         }
+        if let Some(job) = &app.mesh_job {
+            ui.add(
+                egui::ProgressBar::new(job.fraction())
+                    .desired_width(160.0)
+                    .show_percentage(),
+            )
+            .on_hover_text(format!("meshing to {}", job.path.display()));
+        }
         ui.label(&app.status);
     });
 }

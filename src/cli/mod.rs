@@ -4,6 +4,7 @@
 //! with the file and, where there is one, the line and column; nothing here panics on bad input.
 
 mod mesh;
+mod mesh_bench;
 mod render;
 
 use crate::diag;
@@ -91,7 +92,7 @@ enum Command {
     /// Measure front-end and evaluator speed on a model.
     Bench {
         /// The models (.hf) to measure.
-        #[arg(required = true)]
+        #[arg(required_unless_present = "mesh")]
         files: Vec<PathBuf>,
         /// The object to measure (default: my_model, else the file's first object).
         #[arg(long)]
@@ -113,6 +114,10 @@ enum Command {
         /// Frames per mode (the median is reported), with `--modes`.
         #[arg(long, default_value_t = 3)]
         frames: u32,
+        /// Time the mesher on its benchmark torus and CSG part at these octree depths (beside
+        /// Fidget's mesher in a build with `--features fidget`), instead of the models.
+        #[arg(long, value_name = "DEPTHS", num_args = 0..=1, default_missing_value = "6,7,8")]
+        mesh: Option<String>,
     },
     /// Write a machine-generated model to standard output: a union of SPHERES spheres of radius 0.3
     /// with centres uniform in [-5,5]³, as a converter writes one (for benchmarks of big models).
@@ -416,7 +421,21 @@ fn run(cli: Cli) -> Result<ExitCode> {
             modes,
             size,
             frames,
+            mesh,
         }) => {
+            if let Some(depths) = mesh {
+                let depths = depths
+                    .split(',')
+                    .map(|d| match d.trim().parse::<u32>() {
+                        Ok(d) if (2..=crate::mesh::MAX_DEPTH).contains(&d) => Ok(d),
+                        _ => Err(anyhow!(
+                            "--mesh: `{d}` is not a depth from 2 to {}",
+                            crate::mesh::MAX_DEPTH
+                        )),
+                    })
+                    .collect::<Result<Vec<u32>>>()?;
+                return mesh_bench::run(&depths);
+            }
             if let Some(modes) = modes {
                 return render::bench(&files, &modes, size, frames);
             }

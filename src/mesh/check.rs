@@ -265,73 +265,18 @@ fn segment_hits(a: DVec3, b: DVec3, t: [DVec3; 3], eps: f64) -> bool {
     u > tol && v > tol && u + v < 1.0 - tol && w > tol && w < 1.0 - tol
 }
 
-/// Whether two triangles that share no vertex intersect (Möller's interval test; coplanar pairs
-/// are not counted).
+/// Whether two triangles that share no vertex cross: where they do (and are not coplanar), their
+/// common segment ends on an edge of one inside the other, so one of the six edges pierces the other
+/// triangle. Edge tests stay exact where the planes are nearly parallel, which the interval test on
+/// the planes' common line does not.
 fn tri_tri(a: [DVec3; 3], b: [DVec3; 3], eps: f64) -> bool {
-    let plane = |t: &[DVec3; 3]| {
-        let n = (t[1] - t[0]).cross(t[2] - t[0]);
-        (n, -n.dot(t[0]))
-    };
-    let dist = |n: DVec3, d: f64, t: &[DVec3; 3]| {
-        let scale = n.length() * eps;
-        t.map(|p| {
-            let v = n.dot(p) + d;
-            if v.abs() <= scale {
-                0.0
-            } else {
-                v
-            }
-        })
-    };
-    let (n1, d1) = plane(&a);
-    let db = dist(n1, d1, &b);
-    if db.iter().all(|&v| v > 0.0) || db.iter().all(|&v| v < 0.0) {
+    let lo = |t: &[DVec3; 3]| t[0].min(t[1]).min(t[2]);
+    let hi = |t: &[DVec3; 3]| t[0].max(t[1]).max(t[2]);
+    if lo(&a).cmpgt(hi(&b) + eps).any() || lo(&b).cmpgt(hi(&a) + eps).any() {
         return false;
     }
-    let (n2, d2) = plane(&b);
-    let da = dist(n2, d2, &a);
-    if da.iter().all(|&v| v > 0.0) || da.iter().all(|&v| v < 0.0) {
-        return false;
-    }
-    let dir = n1.cross(n2);
-    if dir.length_squared() <= (n1.length() * n2.length() * 1e-12).powi(2) {
-        return false;
-    }
-    let axis = if dir.x.abs() >= dir.y.abs() && dir.x.abs() >= dir.z.abs() {
-        0
-    } else if dir.y.abs() >= dir.z.abs() {
-        1
-    } else {
-        2
-    };
-    let (Some(ia), Some(ib)) = (span(&a, &da, axis), span(&b, &db, axis)) else {
-        return false;
-    };
-    let tol = eps;
-    ia.0.max(ib.0) < ia.1.min(ib.1) - tol
-}
-
-/// The interval a triangle covers on the planes' common line, projected on `axis`.
-fn span(t: &[DVec3; 3], d: &[f64; 3], axis: usize) -> Option<(f64, f64)> {
-    let p = t.map(|v| v[axis]);
-    // The vertex alone on its side of the other plane.
-    let alone = if d[0] * d[1] > 0.0 {
-        2
-    } else if d[0] * d[2] > 0.0 {
-        1
-    } else if d[1] * d[2] > 0.0 || d[0] != 0.0 {
-        0
-    } else if d[1] != 0.0 {
-        1
-    } else if d[2] != 0.0 {
-        2
-    } else {
-        return None;
-    };
-    let (o1, o2) = ((alone + 1) % 3, (alone + 2) % 3);
-    let at = |o: usize| p[alone] + (p[o] - p[alone]) * d[alone] / (d[alone] - d[o]);
-    let (x, y) = (at(o1), at(o2));
-    (x.is_finite() && y.is_finite()).then(|| (x.min(y), x.max(y)))
+    (0..3).any(|k| segment_hits(a[k], a[(k + 1) % 3], b, eps))
+        || (0..3).any(|k| segment_hits(b[k], b[(k + 1) % 3], a, eps))
 }
 
 #[cfg(test)]

@@ -10,10 +10,10 @@
 //!    [`crate::eval::cull`]), the cell's subtree evaluates a program without them, which keeps G's
 //!    sign and its zero set, and so the mesh: a union of thousands of balls costs each cell the few
 //!    near it.
-//! 2. **Hermite data.** Each finest cell that the octree keeps evaluates its corners; each edge of the
-//!    grid whose ends differ in sign gets its crossing, by bisection on the sign alone (so every cell
-//!    computes the same point, whichever program it runs), and G's gradient there by central
-//!    differences.
+//! 2. **Hermite data.** Each finest cell that the octree keeps evaluates its corners (a cell two a side
+//!    evaluates its 27 points at once, without intervals); each edge of the grid whose ends differ in
+//!    sign gets its crossing, by regula falsi, from the one cell that owns it, and G's gradient there
+//!    by forward differences.
 //! 3. **Vertices** ([`contour`]). A cell gets one vertex per component of the surface inside it (the
 //!    polygons of marching cubes with face-consistent rules, [`cube`]), placed by a QEF on its
 //!    component's crossings, so that sharp edges and corners of CSG stay sharp, and clamped to the
@@ -44,8 +44,10 @@ use std::sync::Arc;
 /// The deepest octree: 4096 cells a side.
 pub const MAX_DEPTH: u32 = 12;
 
-/// Bisection steps for an edge's crossing: within 2^-20 of a cell.
+/// An edge's crossing is found within 2^-BISECTIONS of the edge...
 const BISECTIONS: u32 = 20;
+/// ...in at most this many evaluations (regula falsi takes 4 to 8 where F is smooth).
+const CROSSING_STEPS: u32 = 30;
 
 /// A cullable fold keeps its own program below this many rows in a cell's subtree only when the rows
 /// it keeps are at most this share of its parent's: a new program costs a compile.
@@ -322,6 +324,8 @@ impl<'a> Ctx<'a> {
             out.tasks.push((cell, r.clone()));
         } else if size == 1 {
             self.leaf(r, ev, cell, out);
+        } else if size == 2 {
+            self.block(r, ev, cell, out);
         } else {
             let h = size / 2;
             for c in 0..8 {
@@ -333,16 +337,47 @@ impl<'a> Ctx<'a> {
     }
 
     fn leaf(&self, r: &Arc<Region>, ev: &mut Evaluator, cell: [u32; 3], out: &mut Part) {
-        let mut signs = 0u8;
-        for c in 0..8 {
-            if inside(self.g(ev, self.grid.point(offset(cell, c)))) {
-                signs |= 1 << c;
-            }
+        let values = std::array::from_fn(|c| self.g(ev, self.grid.point(offset(cell, c))));
+        self.leaf_from(r, ev, cell, &values, out);
+    }
+
+    /// The eight finest cells of a cell two a side, from its 27 grid points: at this size an
+    /// interval evaluation per cell costs more than the points it would spare.
+    fn block(&self, r: &Arc<Region>, ev: &mut Evaluator, cell: [u32; 3], out: &mut Part) {
+        let mut v = [0.0f64; 27];
+        for (k, value) in v.iter_mut().enumerate() {
+            let p = [k % 3, k / 3 % 3, k / 9].map(|o| o as u32);
+            *value = self.g(
+                ev,
+                self.grid
+                    .point([cell[0] + p[0], cell[1] + p[1], cell[2] + p[2]]),
+            );
         }
+        for child in 0..8 {
+            let o = cube::corner(child);
+            let values = std::array::from_fn(|c| {
+                let q = cube::corner(c);
+                v[(o[0] + q[0] + 3 * (o[1] + q[1]) + 9 * (o[2] + q[2])) as usize]
+            });
+            self.leaf_from(r, ev, offset(cell, child), &values, out);
+        }
+    }
+
+    fn leaf_from(
+        &self,
+        r: &Arc<Region>,
+        ev: &mut Evaluator,
+        cell: [u32; 3],
+        values: &[f64; 8],
+        out: &mut Part,
+    ) {
+        let signs = (0..8)
+            .filter(|&c| inside(values[c]))
+            .fold(0u8, |s, c| s | 1 << c);
         if signs == 0 || signs == 255 {
             return;
         }
-        let first_edge = self.own_edges(ev, cell, signs, &mut out.edges);
+        let first_edge = self.own_edges(ev, cell, signs, Some(values), &mut out.edges);
         out.leaves.push(Leaf {
             pos: cell,
             signs,
@@ -352,43 +387,115 @@ impl<'a> Ctx<'a> {
     }
 
     /// The crossings of a cell's own edges (from corner 0 along x, y, z) that change sign under
-    /// `signs`, appended to `edges`; the index of the first.
+    /// `signs`, appended to `edges`; the index of the first. `values` are G at its corners, where
+    /// they are known.
     fn own_edges(
         &self,
         ev: &mut Evaluator,
         cell: [u32; 3],
         signs: u8,
+        values: Option<&[f64; 8]>,
         edges: &mut Vec<Hermite>,
     ) -> u32 {
         let first = edges.len() as u32;
         let a = self.grid.point(cell);
         let a_in = cube::inside(signs, 0);
-        for axis in 0..3 {
-            if cube::inside(signs, 1 << axis) != a_in {
+        let mut value = |c: usize, p: DVec3| match values {
+            Some(v) => v[c],
+            None => self.g(ev, p),
+        };
+        let fa = value(0, a);
+        let ends: Vec<(DVec3, f64)> = (0..3)
+            .filter(|&axis| cube::inside(signs, 1 << axis) != a_in)
+            .map(|axis| {
                 let b = self.grid.point(offset(cell, 1 << axis));
-                let p = self.crossing(ev, a, b, a_in);
-                let n = self.gradient(ev, p);
-                edges.push(Hermite { p, n });
-            }
+                (b, value(1 << axis, b))
+            })
+            .collect();
+        for (b, fb) in ends {
+            let p = self.crossing(ev, a, b, fa, fb, a_in);
+            let n = self.gradient(ev, p);
+            edges.push(Hermite { p, n });
         }
         first
     }
 
-    /// Where the sign changes between `a` and `b`, by bisection on the sign alone.
-    fn crossing(&self, ev: &mut Evaluator, a: DVec3, b: DVec3, a_in: bool) -> DVec3 {
-        let (mut t0, mut t1) = (0.0, 1.0);
-        for _ in 0..BISECTIONS {
-            let t = 0.5 * (t0 + t1);
-            if inside(self.g(ev, a.lerp(b, t))) == a_in {
-                t0 = t;
+    /// Where G crosses 0 between `a` (inside if `a_in`) and `b` (the other side), whose values are
+    /// `fa` and `fb`: regula falsi with the Illinois rule, within 2^-20 of the edge. Where the values
+    /// disagree with the sides asked for (a grid point whose sign another program rounded the other
+    /// way, [`Ctx::agree`]), G is within rounding of 0 at that end, and the crossing is there.
+    fn crossing(
+        &self,
+        ev: &mut Evaluator,
+        a: DVec3,
+        b: DVec3,
+        fa: f64,
+        fb: f64,
+        a_in: bool,
+    ) -> DVec3 {
+        if inside(fa) != a_in {
+            return a;
+        }
+        if inside(fb) == a_in {
+            return b;
+        }
+        self.illinois(ev, a, b, fa, fb, a_in)
+    }
+    fn illinois(
+        &self,
+        ev: &mut Evaluator,
+        a: DVec3,
+        b: DVec3,
+        fa: f64,
+        fb: f64,
+        a_in: bool,
+    ) -> DVec3 {
+        let (mut t0, mut f0, mut t1, mut f1) = (0.0f64, fa, 1.0f64, fb);
+        let mut kept = 0i8;
+        for _ in 0..CROSSING_STEPS {
+            let w = t1 - t0;
+            if w <= 1.0 / f64::from(1u32 << BISECTIONS) {
+                break;
+            }
+            // The secant's point, kept a hundredth of the bracket from its ends; the midpoint where
+            // the values can't be interpolated (infinite, NaN).
+            let secant = t0 + w * f0 / (f0 - f1);
+            let t = if secant.is_finite() {
+                secant.clamp(t0 + 0.01 * w, t1 - 0.01 * w)
             } else {
-                t1 = t;
+                t0 + 0.5 * w
+            };
+            let f = self.g(ev, a.lerp(b, t));
+            if f == 0.0 {
+                return a.lerp(b, t);
+            }
+            if inside(f) == a_in {
+                (t0, f0) = (t, f);
+                // The same end moved twice: halve the other's weight (Illinois), so that the
+                // bracket closes from both sides.
+                if kept == -1 {
+                    f1 *= 0.5;
+                }
+                kept = -1;
+            } else {
+                (t1, f1) = (t, f);
+                if kept == 1 {
+                    f0 *= 0.5;
+                }
+                kept = 1;
             }
         }
-        a.lerp(b, 0.5 * (t0 + t1))
+        let secant = t0 + (t1 - t0) * f0 / (f0 - f1);
+        let t = if secant.is_finite() && (t0..=t1).contains(&secant) {
+            secant
+        } else {
+            0.5 * (t0 + t1)
+        };
+        a.lerp(b, t)
     }
 
-    /// G's gradient by central differences, a thousandth of a cell wide; zero where it is not finite.
+    /// G's gradient by forward differences, a thousandth of a cell long; zero where it is not
+    /// finite.
     fn gradient(&self, ev: &mut Evaluator, p: DVec3) -> DVec3 {
         let h = 1e-3 * self.grid.cell;
         let mut n = DVec3::ZERO;
@@ -439,7 +546,7 @@ impl Ctx<'_> {
             if !own(signs).eq(own(l.signs)) {
                 let mut ev = Evaluator::new(&l.region.tape);
                 ev.set_params(self.params);
-                l.first_edge = self.own_edges(&mut ev, l.pos, signs, edges);
+                l.first_edge = self.own_edges(&mut ev, l.pos, signs, None, edges);
             }
             l.signs = signs;
         }
@@ -535,7 +642,7 @@ impl Ctx<'_> {
                         signs |= 1 << c;
                     }
                 }
-                let first_edge = self.own_edges(&mut ev, cell, signs, edges);
+                let first_edge = self.own_edges(&mut ev, cell, signs, None, edges);
                 added.push(Leaf {
                     pos: cell,
                     signs,

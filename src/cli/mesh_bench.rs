@@ -1,0 +1,153 @@
+//! `hypercast bench --mesh`: the mesher's time and size on a torus and a CSG part at depths 6 to 8,
+//! beside Fidget 0.5.1's mesher (Manifold Dual Contouring on its JIT) on the same functions, in the
+//! same cube, at the same cell size, when hypercast is built with `--features fidget`.
+
+use crate::hyperfun::{compile, Options};
+use crate::mesh::{self, check, Grid};
+use crate::scene::Aabb;
+use anyhow::{anyhow, Result};
+use glam::DVec3;
+use std::process::ExitCode;
+use std::time::Instant;
+
+/// The benchmark's shapes: HyperFun, and the box they are meshed in.
+pub(crate) struct Shape {
+    pub name: &'static str,
+    pub text: &'static str,
+    pub bbox: Aabb,
+}
+
+pub(crate) fn shapes() -> [Shape; 2] {
+    [
+        Shape {
+            name: "torus",
+            text: "m(x[3], a[1]) { array c[3]; c = [0, 0, 0]; m = hfTorusZ(x, c, 2.2, 0.8); }",
+            bbox: Aabb {
+                min: DVec3::new(-3.2, -3.2, -1.2),
+                max: DVec3::new(3.2, 3.2, 1.2),
+            },
+        },
+        Shape {
+            name: "CSG part",
+            text: "m(x[3], a[1]) { array v[3], c[3]; v = [-1, -1, -1]; c = [0, 0, 0];
+                m = (hfBlock(x, v, 2, 2, 2) & hfSphere(x, c, 1.35))
+                    \\ (hfCylinderX(x, c, 0.5) | hfCylinderY(x, c, 0.5) | hfCylinderZ(x, c, 0.5)); }",
+            bbox: Aabb {
+                min: DVec3::splat(-1.1),
+                max: DVec3::splat(1.1),
+            },
+        },
+    ]
+}
+
+/// The best of three runs, in seconds, and what the last one returned.
+fn best<T>(mut run: impl FnMut() -> T) -> (f64, T) {
+    let mut out = None;
+    let mut fastest = f64::INFINITY;
+    for _ in 0..3 {
+        let t = Instant::now();
+        let v = run();
+        fastest = fastest.min(t.elapsed().as_secs_f64());
+        out = Some(v);
+    }
+    (fastest, out.expect("three runs"))
+}
+
+pub fn run(depths: &[u32]) -> Result<ExitCode> {
+    println!("| shape | depth | cell | hypercast | triangles | sound | Fidget 0.5.1 | triangles | ratio |");
+    println!("|---|---|---|---|---|---|---|---|---|");
+    for s in shapes() {
+        let c = compile(s.text, &Options::default());
+        let ok = !c.has_errors();
+        let program = c
+            .program
+            .filter(|_| ok)
+            .ok_or_else(|| anyhow!("{}: the benchmark's model does not compile", s.name))?;
+        for &depth in depths {
+            let o = mesh::Options {
+                bbox: s.bbox,
+                depth,
+                iso: 0.0,
+                params: Vec::new(),
+            };
+            let (secs, m) = best(|| mesh::build(&program, &o, &|_, _| {}));
+            let (_, sound) = check::summary(&m, secs);
+            let grid = Grid::new(s.bbox, depth);
+            let (peer_ms, peer_tris, ratio) = match peer(s.name, &grid) {
+                Some((t, n)) => (
+                    format!("{:.0} ms", t * 1e3),
+                    n.to_string(),
+                    format!("{:.2}×", t / secs),
+                ),
+                None => ("–".into(), "–".into(), "–".into()),
+            };
+            println!(
+                "| {} | {depth} | {:.4} | {:.0} ms | {} | {} | {peer_ms} | {peer_tris} | {ratio} |",
+                s.name,
+                grid.cell,
+                secs * 1e3,
+                m.triangles.len(),
+                if sound { "yes" } else { "NO" },
+            );
+        }
+    }
+    if cfg!(not(feature = "fidget")) {
+        println!("\n(Fidget's columns need a build with `--features fidget`.)");
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(not(feature = "fidget"))]
+fn peer(_: &str, _: &Grid) -> Option<(f64, usize)> {
+    None
+}
+
+/// Fidget's mesher on the same function (negated: Fidget's inside is negative), over the same grid:
+/// its [-1, 1]³ is mapped onto hypercast's grid cube, so that its cells are hypercast's.
+#[cfg(feature = "fidget")]
+fn peer(name: &str, grid: &Grid) -> Option<(f64, usize)> {
+    use fidget::context::Tree;
+    let half = 0.5 * f64::from(1u32 << grid.depth) * grid.cell;
+    let centre = grid.origin + DVec3::splat(half);
+    // Model coordinates from Fidget's unit cube.
+    let at = |v: Tree, c: f64| v * (half as f32) + (c as f32);
+    let (x, y, z) = (
+        at(Tree::x(), centre.x),
+        at(Tree::y(), centre.y),
+        at(Tree::z(), centre.z),
+    );
+    let and = |a: Tree, b: Tree| a.clone() + b.clone() - (a.square() + b.square()).sqrt();
+    let or = |a: Tree, b: Tree| a.clone() + b.clone() + (a.square() + b.square()).sqrt();
+    let f = match name {
+        "torus" => {
+            let (big, small) = (2.2f32, 0.8f32);
+            let rho = (x.square() + y.square()).sqrt();
+            Tree::constant(small * small)
+                - x.square()
+                - y.square()
+                - z.square()
+                - Tree::constant(big * big)
+                + rho * (2.0 * big)
+        }
+        _ => {
+            let slab = |v: &Tree| (v.clone() + 1.0) * (Tree::constant(1.0) - v.clone());
+            let block = and(and(slab(&x), slab(&y)), slab(&z));
+            let ball = Tree::constant(1.35f32 * 1.35) - x.square() - y.square() - z.square();
+            let cyl = |a: &Tree, b: &Tree| Tree::constant(0.25) - a.square() - b.square();
+            let holes = or(or(cyl(&y, &z), cyl(&x, &z)), cyl(&x, &y));
+            and(and(block, ball), -holes)
+        }
+    };
+    let shape = fidget::jit::JitShape::from(-f);
+    let bound = shape.try_into().ok()?;
+    let settings = fidget::mesh::Settings {
+        depth: grid.depth as u8,
+        ..Default::default()
+    };
+    let (secs, n) = best(|| {
+        fidget::mesh::Octree::build(&bound, &settings)
+            .map(|o| o.walk_dual().triangles.len())
+            .unwrap_or(0)
+    });
+    Some((secs, n))
+}

@@ -54,7 +54,7 @@ fn best<T>(mut run: impl FnMut() -> T) -> (f64, T) {
 }
 
 pub fn run(depths: &[u32]) -> Result<ExitCode> {
-    println!("| shape | depth | cell | hypercast | triangles | sound | Fidget 0.5.1 | triangles | ratio |");
+    println!("| shape | depth | cell | hypercast | triangles | closed, manifold | Fidget 0.5.1 | triangles | ratio |");
     println!("|---|---|---|---|---|---|---|---|---|");
     for s in shapes() {
         let c = compile(s.text, &Options::default());

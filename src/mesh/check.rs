@@ -34,25 +34,28 @@ impl Report {
     }
 }
 
-/// `N triangles, M vertices, …; closed and manifold, no self-intersections` (or what is wrong): what
-/// the CLI prints and the IDE's status bar shows after an export. Also whether the mesh is sound.
+/// `N triangles, M vertices, …; closed and manifold` (or what is wrong), and the pairs of triangles
+/// that still cross, if any: what the CLI prints and the IDE's status bar shows after an export. Also
+/// whether the mesh is closed and manifold.
 pub fn summary(m: &Mesh, seconds: f64) -> (String, bool) {
     let r = report(m);
-    let sound = r.manifold() && m.crossings == 0;
-    let shape = if m.triangles.is_empty() {
+    let mut shape = if m.triangles.is_empty() {
         "empty: nothing in the box is inside".to_string()
-    } else if sound {
-        "closed and manifold, no self-intersections".to_string()
+    } else if r.manifold() {
+        "closed and manifold".to_string()
     } else {
         format!(
-            "NOT sound: {} open, {} non-manifold and {} flipped edges, {} pinched vertices, {} \
-             crossing triangle pairs",
-            r.boundary_edges,
-            r.non_manifold_edges,
-            r.misoriented_edges,
-            r.non_manifold_vertices,
-            m.crossings
+            "NOT closed and manifold: {} open, {} non-manifold and {} flipped edges, {} pinched \
+             vertices",
+            r.boundary_edges, r.non_manifold_edges, r.misoriented_edges, r.non_manifold_vertices
         )
+    };
+    shape += &match m.crossings {
+        0 => ", no self-intersections".to_string(),
+        n => format!(
+            ", but {n} pairs of triangles cross (surfaces closer than a cell: a finer --max-depth \
+             parts them)"
+        ),
     };
     let cell = m.grid.map_or(0.0, |g| g.cell);
     (
@@ -62,7 +65,7 @@ pub fn summary(m: &Mesh, seconds: f64) -> (String, bool) {
             m.vertices.len(),
             r.volume
         ),
-        sound,
+        r.manifold(),
     )
 }
 

@@ -9,9 +9,17 @@ use rayon::prelude::*;
 /// slightly curved patch puts its vertex near its crossings' mean rather than far along a tangent.
 const TRUNCATE: f64 = 0.1;
 
+/// A vertex's origin: its finest cell and its QEF, for merging; `None` for a vertex put on a face
+/// between two cells ([`contour`]), which never merges.
+pub(super) type Origin = Option<([u32; 3], Qef)>;
+
 /// The mesh, and per vertex the mean of its crossings (the fallback where a QEF vertex folds the
-/// surface through itself).
-pub(super) fn contour(grid: &Grid, leaves: &[Leaf], edges: &[Hermite]) -> (Mesh, Vec<DVec3>) {
+/// surface through itself) and its origin.
+pub(super) fn contour(
+    grid: &Grid,
+    leaves: &[Leaf],
+    edges: &[Hermite],
+) -> (Mesh, Vec<DVec3>, Vec<Origin>) {
     let find = |p: [u32; 3]| leaves.binary_search_by_key(&key(p), Leaf::key).ok();
     let table = patterns();
     // The crossing of a leaf's cube edge: its own, or that of the leaf that owns the edge.
@@ -28,16 +36,20 @@ pub(super) fn contour(grid: &Grid, leaves: &[Leaf], edges: &[Hermite]) -> (Mesh,
         base.push(count);
         count += table[l.signs as usize].components.len() as u32;
     }
-    let (mut vertices, mut means): (Vec<DVec3>, Vec<DVec3>) = leaves
+    let placed: Vec<(DVec3, DVec3, Origin)> = leaves
         .par_iter()
         .flat_map_iter(|l| {
             let (lo, hi) = grid.cell_box(l.pos, 1);
             table[l.signs as usize].components.iter().map(move |c| {
                 let hs: Vec<Hermite> = c.iter().filter_map(|&e| crossing(l, e)).collect();
-                place(&hs, lo, hi)
+                let q = Qef::of(&hs);
+                (q.solve(lo, hi).0, q.mean(lo, hi), Some((l.pos, q)))
             })
         })
-        .unzip();
+        .collect();
+    let mut vertices: Vec<DVec3> = placed.iter().map(|p| p.0).collect();
+    let mut means: Vec<DVec3> = placed.iter().map(|p| p.1).collect();
+    let mut origins: Vec<Origin> = placed.into_iter().map(|p| p.2).collect();
 
     // Each leaf's own sign-changing edges give a polygon of the four cells around them.
     let base = &base;
@@ -82,6 +94,7 @@ pub(super) fn contour(grid: &Grid, leaves: &[Leaf], edges: &[Hermite]) -> (Mesh,
                 let v = vertices.len() as u32;
                 vertices.push(at);
                 means.push(at);
+                origins.push(None);
                 for s in &sides[k..m] {
                     mids[s.2 as usize][s.3 as usize] = v;
                 }
@@ -103,7 +116,7 @@ pub(super) fn contour(grid: &Grid, leaves: &[Leaf], edges: &[Hermite]) -> (Mesh,
         grid: None,
         crossings: 0,
     };
-    (mesh, means)
+    (mesh, means, origins)
 }
 
 /// The four vertices around a sign-changing edge, outward.
@@ -212,34 +225,96 @@ fn triangulate(p: &Polygon, mids: &[u32; 4], vs: &[DVec3]) -> Vec<[u32; 3]> {
         .collect()
 }
 
-/// The point that best fits the crossings' planes, near their mean where they leave a direction
-/// free, clamped to the cell; and the mean.
-pub(super) fn place(hs: &[Hermite], lo: DVec3, hi: DVec3) -> (DVec3, DVec3) {
-    if hs.is_empty() {
-        return (0.5 * (lo + hi), 0.5 * (lo + hi));
-    }
-    let mass = hs.iter().map(|h| h.p).sum::<DVec3>() / hs.len() as f64;
-    let mut ata = glam::DMat3::ZERO;
-    let mut atb = DVec3::ZERO;
-    for h in hs.iter().filter(|h| h.n != DVec3::ZERO) {
-        ata += glam::DMat3::from_cols(h.n * h.n.x, h.n * h.n.y, h.n * h.n.z);
-        atb += h.n * h.n.dot(h.p - mass);
-    }
-    let (values, vectors) = eigen(ata.to_cols_array_2d());
-    let largest = values.iter().fold(0.0f64, |m, v| m.max(*v));
-    let mut x = mass;
-    for k in 0..3 {
-        // The eigenvalues of AᵀA are the squares of A's singular values.
-        if largest > 0.0 && values[k] > TRUNCATE * TRUNCATE * largest {
-            let u = DVec3::new(vectors[0][k], vectors[1][k], vectors[2][k]);
-            x += u * (u.dot(atb) / values[k]);
+/// A quadratic error function: the squared distances of a point from the planes of crossings,
+/// summed. Sums of them are the QEF of a merged cell.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Qef {
+    ata: glam::DMat3,
+    atb: DVec3,
+    btb: f64,
+    /// The crossings' sum and count, for the mean.
+    sum: DVec3,
+    count: f64,
+    planes: f64,
+}
+
+impl Default for Qef {
+    /// No planes (glam's default matrix is the identity, not zero).
+    fn default() -> Qef {
+        Qef {
+            ata: glam::DMat3::ZERO,
+            atb: DVec3::ZERO,
+            btb: 0.0,
+            sum: DVec3::ZERO,
+            count: 0.0,
+            planes: 0.0,
         }
     }
-    let mass = mass.clamp(lo, hi);
-    if x.is_finite() {
-        (x.clamp(lo, hi), mass)
-    } else {
-        (mass, mass)
+}
+
+impl std::ops::AddAssign for Qef {
+    fn add_assign(&mut self, o: Qef) {
+        self.ata += o.ata;
+        self.atb += o.atb;
+        self.btb += o.btb;
+        self.sum += o.sum;
+        self.count += o.count;
+        self.planes += o.planes;
+    }
+}
+
+impl Qef {
+    pub(super) fn of(hs: &[Hermite]) -> Qef {
+        let mut q = Qef::default();
+        for h in hs {
+            q.sum += h.p;
+            q.count += 1.0;
+            if h.n != DVec3::ZERO {
+                let d = h.n.dot(h.p);
+                q.ata += glam::DMat3::from_cols(h.n * h.n.x, h.n * h.n.y, h.n * h.n.z);
+                q.atb += h.n * d;
+                q.btb += d * d;
+                q.planes += 1.0;
+            }
+        }
+        q
+    }
+
+    /// The crossings' mean, clamped to the box (its centre where there are none).
+    pub(super) fn mean(&self, lo: DVec3, hi: DVec3) -> DVec3 {
+        if self.count == 0.0 {
+            return 0.5 * (lo + hi);
+        }
+        (self.sum / self.count).clamp(lo, hi)
+    }
+
+    /// The point in the box that fits the planes best, and its RMS distance from them.
+    pub(super) fn solve(&self, lo: DVec3, hi: DVec3) -> (DVec3, f64) {
+        if self.count == 0.0 {
+            return (self.mean(lo, hi), 0.0);
+        }
+        let mass = self.sum / self.count;
+        // Around the mean: AᵀA (x − m) = Aᵀb − AᵀA m, with A's small singular values dropped.
+        let rhs = self.atb - self.ata * mass;
+        let (values, vectors) = eigen(self.ata.to_cols_array_2d());
+        let largest = values.iter().fold(0.0f64, |m, v| m.max(*v));
+        let mut x = mass;
+        for k in 0..3 {
+            // The eigenvalues of AᵀA are the squares of A's singular values.
+            if largest > 0.0 && values[k] > TRUNCATE * TRUNCATE * largest {
+                let u = DVec3::new(vectors[0][k], vectors[1][k], vectors[2][k]);
+                x += u * (u.dot(rhs) / values[k]);
+            }
+        }
+        let x = if x.is_finite() { x } else { mass };
+        let x = x.clamp(lo, hi);
+        let err = x.dot(self.ata * x) - 2.0 * x.dot(self.atb) + self.btb;
+        let rms = if self.planes > 0.0 {
+            (err.max(0.0) / self.planes).sqrt()
+        } else {
+            0.0
+        };
+        (x, rms)
     }
 }
 
@@ -282,6 +357,12 @@ fn eigen(mut a: [[f64; 3]; 3]) -> ([f64; 3], [[f64; 3]; 3]) {
 mod tests {
     use super::*;
 
+    /// The QEF's point in the box, and the crossings' mean.
+    fn place(hs: &[Hermite], lo: DVec3, hi: DVec3) -> (DVec3, DVec3) {
+        let q = Qef::of(hs);
+        (q.solve(lo, hi).0, q.mean(lo, hi))
+    }
+
     #[test]
     fn eigen_rebuilds_the_matrix() {
         let m = [[4.0, 1.0, -2.0], [1.0, 2.0, 0.5], [-2.0, 0.5, 3.0]];
@@ -307,6 +388,11 @@ mod tests {
         ];
         let x = place(&corner, DVec3::ZERO, DVec3::ONE).0;
         assert!((x - DVec3::splat(0.3)).length() < 1e-12, "{x}");
+        let (_, rms) = Qef::of(&corner).solve(DVec3::ZERO, DVec3::ONE);
+        assert!(rms < 1e-9, "{rms}");
+        // Off the corner by 0.1 in x only: one plane of three is 0.1 away.
+        let (_, rms) = Qef::of(&corner).solve(DVec3::new(0.4, 0.0, 0.0), DVec3::ONE);
+        assert!((rms - 0.1 / 3f64.sqrt()).abs() < 1e-9, "{rms}");
         let flat = [
             h([0.2, 0.1, 0.5], [0.0, 0.0, 1.0]),
             h([0.8, 0.7, 0.5], [0.0, 0.0, 1.0]),

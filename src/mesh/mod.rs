@@ -28,6 +28,7 @@
 pub mod check;
 mod contour;
 mod cube;
+mod simplify;
 pub mod write;
 
 use crate::eval::cull::row_boxes;
@@ -750,7 +751,9 @@ pub fn build(program: &Program, o: &Options, progress: &dyn Progress) -> Mesh {
     leaves.par_sort_unstable_by_key(Leaf::key);
     let inside_points = ctx.agree(&mut leaves, &mut edges);
     ctx.close(&top, &mut leaves, &mut edges, &inside_points);
-    let (mut mesh, means) = contour::contour(&grid, &leaves, &edges);
+    let (mut mesh, mut means, origins) = contour::contour(&grid, &leaves, &edges);
+    drop(leaves);
+    simplify::merge(&mut mesh, &mut means, &origins, &grid);
     untangle(&mut mesh, &means);
     mesh.grid = Some(grid);
     if root.s_dim >= 3 {

@@ -297,3 +297,24 @@ fn iso_moves_the_surface_and_the_box_caps_what_it_cuts() {
         "a vertex {lowest} below the cut"
     );
 }
+
+#[test]
+fn a_model_with_attributes_colours_its_vertices() {
+    let text = "m(x[3], a[1], s[3]) { array c[3]; c = [0, 0, 0];
+        s[1] = 1; s[2] = (x[3] + 1) / 2; s[3] = 7; m = hfSphere(x, c, 1); }";
+    let m = mesh_in(text, around(1.2), 5);
+    let colours = m.colours.as_ref().expect("s[] gives colours");
+    assert_eq!(colours.len(), m.vertices.len());
+    for (v, c) in m.vertices.iter().zip(colours) {
+        // s[3] = 7 is clamped to 1; s[2] follows the height.
+        assert_eq!((c[0], c[2]), (1.0, 1.0));
+        assert!(
+            (f64::from(c[1]) - (v.z + 1.0) / 2.0).abs() < 1e-6,
+            "{c:?} at {v}"
+        );
+    }
+    assert!(mesh_in(SPHERE, around(1.2), 5).colours.is_none());
+    let mut ply = Vec::new();
+    hypercast::mesh::write::write(&m, hypercast::mesh::write::Format::Ply, &mut ply).unwrap();
+    assert!(String::from_utf8_lossy(&ply[..300]).contains("property uchar red"));
+}

@@ -98,16 +98,13 @@ pub fn report(m: &Mesh) -> Report {
         })
         .collect();
     half.par_sort_unstable();
-    let mut i = 0;
-    while i < half.len() {
-        let j = i + half[i..].iter().take_while(|h| h.0 == half[i].0).count();
-        match j - i {
+    for e in half.chunk_by(|a, b| a.0 == b.0) {
+        match e.len() {
             1 => r.boundary_edges += 1,
-            2 if half[i].1 == half[i + 1].1 => r.misoriented_edges += 1,
+            2 if e[0].1 == e[1].1 => r.misoriented_edges += 1,
             2 => {}
             _ => r.non_manifold_edges += 1,
         }
-        i = j;
     }
     // Each vertex's link: the edges opposite it, which must form one cycle.
     let mut link: Vec<(u32, u32, u32)> = m
@@ -116,14 +113,10 @@ pub fn report(m: &Mesh) -> Report {
         .flat_map_iter(|t| (0..3).map(move |k| (t[k], t[(k + 1) % 3], t[(k + 2) % 3])))
         .collect();
     link.par_sort_unstable();
-    let mut i = 0;
-    while i < link.len() {
-        let j = i + link[i..].iter().take_while(|l| l.0 == link[i].0).count();
-        if !one_cycle(&link[i..j]) {
-            r.non_manifold_vertices += 1;
-        }
-        i = j;
-    }
+    r.non_manifold_vertices = link
+        .chunk_by(|a, b| a.0 == b.0)
+        .filter(|l| !one_cycle(l))
+        .count();
     r
 }
 
@@ -198,23 +191,15 @@ pub fn crossing_pairs(m: &Mesh) -> Vec<(u32, u32)> {
         })
         .collect();
     listed.par_sort_unstable();
-    let mut groups = Vec::new();
-    let mut i = 0;
-    while i < listed.len() {
-        let j = i + listed[i..]
-            .iter()
-            .take_while(|e| e.0 == listed[i].0)
-            .count();
-        if j - i > 1 {
-            groups.push(i..j);
-        }
-        i = j;
-    }
+    let groups: Vec<&[(u64, u32)]> = listed
+        .chunk_by(|a, b| a.0 == b.0)
+        .filter(|g| g.len() > 1)
+        .collect();
     let eps = 1e-9 * size;
     let mut pairs: Vec<(u32, u32)> = groups
         .par_iter()
         .flat_map_iter(|g| {
-            let list: Vec<u32> = listed[g.clone()].iter().map(|e| e.1).collect();
+            let list: Vec<u32> = g.iter().map(|e| e.1).collect();
             let mut found = Vec::new();
             for (k, &i) in list.iter().enumerate() {
                 for &j in &list[k + 1..] {
@@ -342,13 +327,7 @@ mod tests {
         assert_eq!(self_intersections(&apart), 0);
         // Sharing a vertex, with the other's far edge through it.
         let shared = Mesh {
-            vertices: vec![
-                DVec3::new(0.0, 0.0, 0.0),
-                DVec3::new(2.0, 0.0, 0.0),
-                DVec3::new(0.0, 2.0, 0.0),
-                DVec3::new(0.5, 0.5, -1.0),
-                DVec3::new(0.5, 0.5, 1.0),
-            ],
+            vertices: m.vertices[..5].to_vec(),
             triangles: vec![[0, 1, 2], [0, 3, 4]],
             ..Mesh::default()
         };

@@ -79,29 +79,21 @@ pub(super) fn contour(
         .collect();
     sides.par_sort_unstable();
     let mut mids: Vec<[u32; 4]> = vec![[u32::MAX; 4]; polygons.len()];
-    let mut i = 0;
-    while i < sides.len() {
-        let j = i + sides[i..].iter().take_while(|s| s.0 == sides[i].0).count();
-        if j - i > 2 {
-            let mut k = i;
-            while k < j {
-                let m = k + sides[k..j].iter().take_while(|s| s.1 == sides[k].1).count();
-                let at = sides[k..m]
-                    .iter()
-                    .map(|s| polygons[s.2 as usize].crossing)
-                    .sum::<DVec3>()
-                    / (m - k) as f64;
-                let v = vertices.len() as u32;
-                vertices.push(at);
-                means.push(at);
-                origins.push(None);
-                for s in &sides[k..m] {
-                    mids[s.2 as usize][s.3 as usize] = v;
-                }
-                k = m;
+    for pair in sides.chunk_by(|a, b| a.0 == b.0).filter(|p| p.len() > 2) {
+        for segment in pair.chunk_by(|a, b| a.1 == b.1) {
+            let at = segment
+                .iter()
+                .map(|s| polygons[s.2 as usize].crossing)
+                .sum::<DVec3>()
+                / segment.len() as f64;
+            let v = vertices.len() as u32;
+            vertices.push(at);
+            means.push(at);
+            origins.push(None);
+            for s in segment {
+                mids[s.2 as usize][s.3 as usize] = v;
             }
         }
-        i = j;
     }
 
     let triangles = polygons

@@ -440,17 +440,6 @@ impl<'a> Ctx<'a> {
         if inside(fb) == a_in {
             return b;
         }
-        self.illinois(ev, a, b, fa, fb, a_in)
-    }
-    fn illinois(
-        &self,
-        ev: &mut Evaluator,
-        a: DVec3,
-        b: DVec3,
-        fa: f64,
-        fb: f64,
-        a_in: bool,
-    ) -> DVec3 {
         let (mut t0, mut f0, mut t1, mut f1) = (0.0f64, fa, 1.0f64, fb);
         let mut kept = 0i8;
         for _ in 0..CROSSING_STEPS {

@@ -40,17 +40,8 @@ pub(super) fn merge(m: &mut Mesh, means: &mut Vec<DVec3>, origins: &[Origin], gr
             .filter_map(|v| cell[v].map(|c| (super::key(c.map(|x| x >> level)), v as u32)))
             .collect();
         groups.sort_unstable();
-        let mut i = 0;
-        while i < groups.len() {
-            let j = i + groups[i..]
-                .iter()
-                .take_while(|g| g.0 == groups[i].0)
-                .count();
-            let g: Vec<u32> = groups[i..j].iter().map(|g| g.1).collect();
-            i = j;
-            if g.len() < 2 {
-                continue;
-            }
+        for block in groups.chunk_by(|a, b| a.0 == b.0).filter(|b| b.len() > 1) {
+            let g: Vec<u32> = block.iter().map(|g| g.1).collect();
             let mut q = Qef::default();
             for &v in &g {
                 q += qef[v as usize];

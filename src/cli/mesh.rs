@@ -77,7 +77,7 @@ pub fn run(args: &MeshArgs) -> Result<ExitCode> {
                 mesh::MAX_DEPTH
             )
         })?,
-        None => Grid::new(bbox, args.max_depth.unwrap_or(7)),
+        None => Grid::new(bbox, args.max_depth.unwrap_or(mesh::DEFAULT_DEPTH)),
     };
     let options = mesh::Options {
         bbox,

@@ -69,7 +69,7 @@ pub struct MeshChoice {
 impl Default for MeshChoice {
     fn default() -> Self {
         MeshChoice {
-            depth: 7,
+            depth: crate::mesh::DEFAULT_DEPTH,
             wireframe: true,
         }
     }

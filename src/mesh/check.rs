@@ -199,10 +199,9 @@ pub fn crossing_pairs(m: &Mesh) -> Vec<(u32, u32)> {
     let mut pairs: Vec<(u32, u32)> = groups
         .par_iter()
         .flat_map_iter(|g| {
-            let list: Vec<u32> = g.iter().map(|e| e.1).collect();
             let mut found = Vec::new();
-            for (k, &i) in list.iter().enumerate() {
-                for &j in &list[k + 1..] {
+            for (k, &(_, i)) in g.iter().enumerate() {
+                for &(_, j) in &g[k + 1..] {
                     let (ti, tj) = (m.triangles[i as usize], m.triangles[j as usize]);
                     let shared = ti.iter().filter(|v| tj.contains(v)).count();
                     let hit = match shared {

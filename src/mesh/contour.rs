@@ -1,7 +1,7 @@
 //! Dual contouring's vertices and faces, from the octree's leaves (see the module above).
 
 use super::cube::{self, patterns};
-use super::{key, Grid, Hermite, Leaf, Mesh};
+use super::{find, key, Grid, Hermite, Leaf, Mesh};
 use glam::DVec3;
 use rayon::prelude::*;
 
@@ -20,13 +20,12 @@ pub(super) fn contour(
     leaves: &[Leaf],
     edges: &[Hermite],
 ) -> (Mesh, Vec<DVec3>, Vec<Origin>) {
-    let find = |p: [u32; 3]| leaves.binary_search_by_key(&key(p), Leaf::key).ok();
     let table = patterns();
     // The crossing of a leaf's cube edge: its own, or that of the leaf that owns the edge.
     let crossing = |l: &Leaf, e: usize| -> Option<Hermite> {
         let (from, _) = cube::edge_corners(e);
         let o = cube::corner(from);
-        let owner = find([l.pos[0] + o[0], l.pos[1] + o[1], l.pos[2] + o[2]])?;
+        let owner = find(leaves, [l.pos[0] + o[0], l.pos[1] + o[1], l.pos[2] + o[2]])?;
         leaves[owner].edge(e / 4).map(|i| edges[i as usize])
     };
 
@@ -53,13 +52,12 @@ pub(super) fn contour(
 
     // Each leaf's own sign-changing edges give a polygon of the four cells around them.
     let base = &base;
-    let find = &find;
     let polygons: Vec<Polygon> = leaves
         .par_iter()
         .flat_map_iter(|l| {
             (0..3).filter_map(move |axis| {
                 let edge = edges[l.edge(axis)? as usize];
-                polygon(l, axis, edge.p, leaves, base, find)
+                polygon(l, axis, edge.p, leaves, base)
             })
         })
         .collect();
@@ -127,7 +125,6 @@ fn polygon(
     crossing: DVec3,
     leaves: &[Leaf],
     base: &[u32],
-    find: &impl Fn([u32; 3]) -> Option<usize>,
 ) -> Option<Polygon> {
     let (b, c) = ((axis + 1) % 3, (axis + 2) % 3);
     let g = l.pos;
@@ -144,7 +141,7 @@ fn polygon(
         let mut p = g;
         p[b] = u32::try_from(i64::from(g[b]) + db).ok()?;
         p[c] = u32::try_from(i64::from(g[c]) + dc).ok()?;
-        let li = find(p)?;
+        let li = find(leaves, p)?;
         let mut o = [0u32; 3];
         o[b] = u32::from(db == -1);
         o[c] = u32::from(dc == -1);

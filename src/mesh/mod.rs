@@ -13,7 +13,7 @@
 //! 2. **Hermite data.** Each finest cell that the octree keeps evaluates its corners (a cell two a side
 //!    evaluates its 27 points at once, without intervals); each edge of the grid whose ends differ in
 //!    sign gets its crossing, by regula falsi, from the one cell that owns it, and G's gradient there
-//!    by forward differences.
+//!    by central differences.
 //! 3. **Vertices** ([`contour`]). A cell gets one vertex per component of the surface inside it (the
 //!    polygons of marching cubes with face-consistent rules, [`cube`]), placed by a QEF on its
 //!    component's crossings, so that sharp edges and corners of CSG stay sharp, and clamped to the
@@ -45,13 +45,17 @@ use std::sync::Arc;
 /// The deepest octree: 4096 cells a side.
 pub const MAX_DEPTH: u32 = 12;
 
-/// An edge's crossing is found within 2^-BISECTIONS of the edge...
-const BISECTIONS: u32 = 20;
+/// The octree's depth where the user gives none (`hypercast mesh`, the IDE's export): 125 cells
+/// along the box's longest side.
+pub const DEFAULT_DEPTH: u32 = 7;
+
+/// An edge's crossing is found within 2^-CROSSING_BITS of the edge...
+const CROSSING_BITS: u32 = 20;
 /// ...in at most this many evaluations (regula falsi takes 4 to 8 where F is smooth).
 const CROSSING_STEPS: u32 = 30;
 
-/// A cullable fold keeps its own program below this many rows in a cell's subtree only when the rows
-/// it keeps are at most this share of its parent's: a new program costs a compile.
+/// A subtree gets a program of its own only where the rows it keeps are at most this share of its
+/// parent's: a new program costs a compile.
 const SPECIALISE_SHARE: f64 = 0.75;
 
 /// What to mesh.
@@ -196,6 +200,11 @@ fn offset(cell: [u32; 3], c: usize) -> [u32; 3] {
 
 fn key(p: [u32; 3]) -> u64 {
     u64::from(p[0]) | u64::from(p[1]) << 21 | u64::from(p[2]) << 42
+}
+
+/// The leaf at a cell, in leaves sorted by [`Leaf::key`].
+fn find(leaves: &[Leaf], p: [u32; 3]) -> Option<usize> {
+    leaves.binary_search_by_key(&key(p), Leaf::key).ok()
 }
 
 /// One task's output.
@@ -401,19 +410,14 @@ impl<'a> Ctx<'a> {
         let first = edges.len() as u32;
         let a = self.grid.point(cell);
         let a_in = cube::inside(signs, 0);
-        let mut value = |c: usize, p: DVec3| match values {
+        let value = |ev: &mut Evaluator, c: usize, p: DVec3| match values {
             Some(v) => v[c],
             None => self.g(ev, p),
         };
-        let fa = value(0, a);
-        let ends: Vec<(DVec3, f64)> = (0..3)
-            .filter(|&axis| cube::inside(signs, 1 << axis) != a_in)
-            .map(|axis| {
-                let b = self.grid.point(offset(cell, 1 << axis));
-                (b, value(1 << axis, b))
-            })
-            .collect();
-        for (b, fb) in ends {
+        let fa = value(ev, 0, a);
+        for axis in (0..3).filter(|&axis| cube::inside(signs, 1 << axis) != a_in) {
+            let b = self.grid.point(offset(cell, 1 << axis));
+            let fb = value(ev, 1 << axis, b);
             let p = self.crossing(ev, a, b, fa, fb, a_in);
             let n = self.gradient(ev, p);
             edges.push(Hermite { p, n });
@@ -444,7 +448,7 @@ impl<'a> Ctx<'a> {
         let mut kept = 0i8;
         for _ in 0..CROSSING_STEPS {
             let w = t1 - t0;
-            if w <= 1.0 / f64::from(1u32 << BISECTIONS) {
+            if w <= 1.0 / f64::from(1u32 << CROSSING_BITS) {
                 break;
             }
             // The secant's point, kept a hundredth of the bracket from its ends; the midpoint where
@@ -484,7 +488,7 @@ impl<'a> Ctx<'a> {
         a.lerp(b, t)
     }
 
-    /// G's gradient by forward differences, a thousandth of a cell long; zero where it is not
+    /// G's gradient by central differences, a thousandth of a cell apart; zero where it is not
     /// finite.
     fn gradient(&self, ev: &mut Evaluator, p: DVec3) -> DVec3 {
         let h = 1e-3 * self.grid.cell;
@@ -562,13 +566,11 @@ impl Ctx<'_> {
         let mut ev = Evaluator::new(&top.tape);
         ev.set_params(self.params);
         while !check.is_empty() {
-            let find = |p: [u32; 3]| leaves.binary_search_by_key(&key(p), Leaf::key).is_ok();
+            let here = |p: [u32; 3]| find(leaves, p).is_some();
             let mut missing: Vec<[u32; 3]> = check
                 .par_iter()
                 .flat_map_iter(|&pos| {
-                    let l = &leaves[leaves
-                        .binary_search_by_key(&key(pos), Leaf::key)
-                        .expect("a leaf")];
+                    let l = &leaves[find(leaves, pos).expect("a leaf")];
                     let mut out = Vec::new();
                     for e in 0..12 {
                         let (a, b) = cube::edge_corners(e);
@@ -586,7 +588,7 @@ impl Ctx<'_> {
                             };
                             c[u] = cu;
                             c[v] = cv;
-                            if c.iter().all(|&x| x < n) && !find(c) {
+                            if c.iter().all(|&x| x < n) && !here(c) {
                                 out.push(c);
                             }
                         }
@@ -606,7 +608,7 @@ impl Ctx<'_> {
                         q[1].checked_sub(o[1]),
                         q[2].checked_sub(o[2]),
                     ) {
-                        (Some(x), Some(y), Some(z)) => find([x, y, z]),
+                        (Some(x), Some(y), Some(z)) => here([x, y, z]),
                         _ => false,
                     }
                 })
@@ -751,7 +753,7 @@ pub fn build(program: &Program, o: &Options, progress: &dyn Progress) -> Mesh {
     mesh
 }
 
-/// Rounds of [`untangle`] before it gives up (every round so far has been the last on the examples).
+/// Rounds of [`untangle`] before it gives up and reports the crossings left.
 const UNTANGLE_ROUNDS: usize = 4;
 
 /// Where triangles cross, their vertices move from the QEF's point to their crossings' mean, the

@@ -21,7 +21,8 @@ const TOLERANCE: f64 = 0.1;
 pub(super) fn merge(m: &mut Mesh, means: &mut Vec<DVec3>, origins: &[Origin], grid: &Grid) {
     let n = m.vertices.len();
     let mut alive = vec![true; n];
-    let mut cell: Vec<Option<[u32; 3]>> = origins.iter().map(|o| o.map(|(c, _)| c)).collect();
+    // A vertex's finest cell; a merged vertex keeps its first member's, which is in the block.
+    let cell = |v: usize| origins[v].map(|(c, _)| c);
     let mut qef: Vec<Qef> = origins
         .iter()
         .map(|o| o.map_or(Qef::default(), |(_, q)| q))
@@ -37,7 +38,7 @@ pub(super) fn merge(m: &mut Mesh, means: &mut Vec<DVec3>, origins: &[Origin], gr
     for level in 1..=LEVELS {
         let mut groups: Vec<(u64, u32)> = (0..n)
             .filter(|&v| alive[v])
-            .filter_map(|v| cell[v].map(|c| (super::key(c.map(|x| x >> level)), v as u32)))
+            .filter_map(|v| cell(v).map(|c| (super::key(c.map(|x| x >> level)), v as u32)))
             .collect();
         groups.sort_unstable();
         for block in groups.chunk_by(|a, b| a.0 == b.0).filter(|b| b.len() > 1) {
@@ -46,7 +47,7 @@ pub(super) fn merge(m: &mut Mesh, means: &mut Vec<DVec3>, origins: &[Origin], gr
             for &v in &g {
                 q += qef[v as usize];
             }
-            let c = cell[g[0] as usize].expect("a cell vertex");
+            let c = cell(g[0] as usize).expect("a cell vertex");
             let corner = c.map(|x| x >> level << level);
             let (lo, hi) = grid.cell_box(corner, 1 << level);
             let (x, rms) = q.solve(lo, hi);
@@ -75,7 +76,6 @@ pub(super) fn merge(m: &mut Mesh, means: &mut Vec<DVec3>, origins: &[Origin], gr
             m.vertices[v0 as usize] = x;
             means[v0 as usize] = q.mean(lo, hi);
             qef[v0 as usize] = q;
-            cell[v0 as usize] = Some(c);
         }
     }
     // Drop the merged vertices and the triangles that went, renumbering the rest.

@@ -21,6 +21,8 @@ pub struct CpuFrame {
     pub depth: Vec<f64>,
     /// Outward unit normals at the hits (zero for misses).
     pub normals: Vec<DVec3>,
+    /// F evaluations per pixel: samples, bisection and normal (the cost the paper's CPU column pays).
+    pub evals: Vec<u32>,
 }
 
 fn inside(v: f64) -> bool {
@@ -32,7 +34,7 @@ pub fn render(tape: &Tape, s: &Settings, oversample: u32) -> CpuFrame {
     let (w, h) = (s.width, s.height);
     let step = s.step() / f64::from(oversample.max(1));
     let eps = s.eps();
-    let rows: Vec<Vec<(f64, DVec3)>> = (0..h)
+    let rows: Vec<Vec<Pixel>> = (0..h)
         .into_par_iter()
         .map_init(
             || {
@@ -43,17 +45,30 @@ pub fn render(tape: &Tape, s: &Settings, oversample: u32) -> CpuFrame {
             |ev, j| (0..w).map(|i| pixel(ev, s, i, j, step, eps)).collect(),
         )
         .collect();
-    let (depth, normals) = rows.into_iter().flatten().unzip();
+    frame(w, h, rows.into_iter().flatten())
+}
+
+/// Depth, normal and evaluations of one pixel.
+type Pixel = (f64, DVec3, u32);
+
+fn frame(width: u32, height: u32, pixels: impl Iterator<Item = Pixel>) -> CpuFrame {
+    let (mut depth, mut normals, mut evals) = (Vec::new(), Vec::new(), Vec::new());
+    for (t, n, e) in pixels {
+        depth.push(t);
+        normals.push(n);
+        evals.push(e);
+    }
     CpuFrame {
-        width: w,
-        height: h,
+        width,
+        height,
         depth,
         normals,
+        evals,
     }
 }
 
-fn pixel(ev: &mut Evaluator, s: &Settings, i: u32, j: u32, step: f64, eps: f64) -> (f64, DVec3) {
-    let miss = (f64::INFINITY, DVec3::ZERO);
+fn pixel(ev: &mut Evaluator, s: &Settings, i: u32, j: u32, step: f64, eps: f64) -> Pixel {
+    let miss = (f64::INFINITY, DVec3::ZERO, 0);
     let (o, d) = s.camera.ray(i, j, s.width, s.height);
     let Some((t0, t1)) = s.bbox.clip(o, d) else {
         return miss;
@@ -61,8 +76,9 @@ fn pixel(ev: &mut Evaluator, s: &Settings, i: u32, j: u32, step: f64, eps: f64) 
     let at = |t: f64| o + d * t;
     let f = |ev: &mut Evaluator, t: f64| ev.eval(&at(t).to_array());
     if inside(f(ev, t0)) {
-        return (t0, face_normal(s, at(t0), d));
+        return (t0, face_normal(s, at(t0), d), 1);
     }
+    let mut evals = 1;
     let n = ((t1 - t0) / step).ceil().min(1e7) as usize;
     let mut pts = [[0.0; 3]; CHUNK];
     let mut vals = [0.0; CHUNK];
@@ -74,6 +90,8 @@ fn pixel(ev: &mut Evaluator, s: &Settings, i: u32, j: u32, step: f64, eps: f64) 
             *p = at((t0 + (k + q) as f64 * step).min(t1)).to_array();
         }
         ev.eval_batch(&pts[..m], &mut vals[..m]);
+        // The batch is evaluated whole, so it is paid for whole.
+        evals += m as u32;
         if let Some(q) = vals[..m].iter().position(|&v| inside(v)) {
             let hi = (t0 + (k + q) as f64 * step).min(t1);
             let lo = if q == 0 {
@@ -81,22 +99,30 @@ fn pixel(ev: &mut Evaluator, s: &Settings, i: u32, j: u32, step: f64, eps: f64) 
             } else {
                 (t0 + (k + q - 1) as f64 * step).min(t1)
             };
-            let t = bisect(ev, &at, lo, hi);
-            return (t, normal(ev, at(t), d, eps));
+            let t = bisect(ev, &at, lo, hi, &mut evals);
+            return (t, normal(ev, at(t), d, eps), evals + 6);
         }
         prev = (t0 + (k + m - 1) as f64 * step).min(t1);
         k += m;
     }
-    miss
+    (miss.0, miss.1, evals)
 }
 
-/// Shrinks [lo, hi] (lo outside, hi inside) to the first inside point at f64 precision.
-fn bisect(ev: &mut Evaluator, at: &impl Fn(f64) -> DVec3, mut lo: f64, mut hi: f64) -> f64 {
+/// Shrinks [lo, hi] (lo outside, hi inside) to the first inside point at f64 precision, counting its
+/// evaluations in `evals`.
+fn bisect(
+    ev: &mut Evaluator,
+    at: &impl Fn(f64) -> DVec3,
+    mut lo: f64,
+    mut hi: f64,
+    evals: &mut u32,
+) -> f64 {
     for _ in 0..64 {
         let mid = 0.5 * (lo + hi);
         if mid <= lo || mid >= hi {
             break;
         }
+        *evals += 1;
         if inside(ev.eval(&at(mid).to_array())) {
             hi = mid;
         } else {
@@ -194,40 +220,143 @@ pub fn first_runs(
             |ev, k| {
                 let (o, d) = s.camera.ray(k % w, k / w, w, h);
                 let (t0, t1) = s.bbox.clip(o, d)?;
-                let n = ((t1 - t0) / step).ceil() as u64;
-                let at = |i: u64| (t0 + i as f64 * step).min(t1);
-                // Whether samples i..=end are all outside (looking for a run) or all inside (in one).
-                let settled = |i: u64, end: u64, in_run: bool| {
-                    let (a, b) = (o + d * at(i), o + d * at(end));
-                    let f = intervals.eval(a.min(b).to_array(), a.max(b).to_array());
-                    if in_run {
-                        f.lo >= 0.0 && f.hi.is_finite()
-                    } else {
-                        f.is_nan() || f.hi < 0.0
-                    }
-                };
-                let mut t_in = None;
-                let mut i = 0;
-                'walk: while i <= n {
-                    for size in [4096, 512, CHUNK as u64] {
-                        let end = (i + size).min(n);
-                        if i % size == 0 && end > i && settled(i, end, t_in.is_some()) {
-                            i = end;
-                            continue 'walk;
-                        }
-                    }
-                    for i in i..(i + CHUNK as u64).min(n + 1) {
-                        let v = ev.eval(&(o + d * at(i)).to_array());
-                        match (t_in, inside(v)) {
-                            (None, true) => t_in = Some(at(i)),
-                            (Some(a), false) => return Some((a, at(i))),
-                            _ => {}
-                        }
-                    }
-                    i += CHUNK as u64;
-                }
-                t_in.map(|a| (a, t1))
+                let ray = Walk::new(o, d, t0, t1, step);
+                let i = ray.next_change(ev, &intervals, 0, false)?;
+                let exit = ray.next_change(ev, &intervals, i, true);
+                Some((ray.at(i), exit.map_or(t1, |e| ray.at(e))))
             },
         )
         .collect()
+}
+
+/// The accuracy reference: as [`render`] sampling every `step`, with the same hits, bisection and
+/// normals, but stepping over stretches that the interval evaluator proves outside ([`first_runs`]), so
+/// that a sixteenth of the finest setting anyone sweeps stays affordable. Its evaluation counts are not
+/// a method's cost and are left at zero.
+pub fn reference(tape: &Tape, program: &crate::ir::Program, s: &Settings, step: f64) -> CpuFrame {
+    let intervals = crate::eval::interval::IntervalEval::new(program, &s.params, s.loop_cap);
+    let (w, h, eps) = (s.width, s.height, s.eps());
+    let pixels: Vec<Pixel> = (0..w * h)
+        .into_par_iter()
+        .map_init(
+            || {
+                let mut ev = Evaluator::new(tape);
+                ev.set_params(&s.params);
+                ev
+            },
+            |ev, k| {
+                let miss = (f64::INFINITY, DVec3::ZERO, 0);
+                let (o, d) = s.camera.ray(k % w, k / w, w, h);
+                let Some((t0, t1)) = s.bbox.clip(o, d) else {
+                    return miss;
+                };
+                let ray = Walk::new(o, d, t0, t1, step);
+                match ray.next_change(ev, &intervals, 0, false) {
+                    None => miss,
+                    Some(0) => (t0, face_normal(s, o + d * t0, d), 0),
+                    Some(i) => {
+                        let at = |t: f64| o + d * t;
+                        let t = bisect(ev, &at, ray.at(i - 1), ray.at(i), &mut 0);
+                        (t, normal(ev, at(t), d, eps), 0)
+                    }
+                }
+            },
+        )
+        .collect();
+    frame(w, h, pixels.into_iter())
+}
+
+/// A ray's samples `t0 + i·step` (the last clamped to `t1`), walked with interval skips.
+struct Walk {
+    o: DVec3,
+    d: DVec3,
+    t0: f64,
+    t1: f64,
+    step: f64,
+    /// The last sample's index.
+    n: u64,
+}
+
+impl Walk {
+    fn new(o: DVec3, d: DVec3, t0: f64, t1: f64, step: f64) -> Walk {
+        let n = ((t1 - t0) / step).ceil() as u64;
+        Walk {
+            o,
+            d,
+            t0,
+            t1,
+            step,
+            n,
+        }
+    }
+
+    fn at(&self, i: u64) -> f64 {
+        (self.t0 + i as f64 * self.step).min(self.t1)
+    }
+
+    /// The first sample from `from` on that is inside (`in_run` false) or outside (`in_run` true).
+    fn next_change(
+        &self,
+        ev: &mut Evaluator,
+        intervals: &crate::eval::interval::IntervalEval,
+        from: u64,
+        in_run: bool,
+    ) -> Option<u64> {
+        // Whether samples i..=end are all outside (looking for a run) or all inside (in one).
+        let settled = |i: u64, end: u64| {
+            let (a, b) = (self.o + self.d * self.at(i), self.o + self.d * self.at(end));
+            let f = intervals.eval(a.min(b).to_array(), a.max(b).to_array());
+            if in_run {
+                f.lo >= 0.0 && f.hi.is_finite()
+            } else {
+                f.is_nan() || f.hi < 0.0
+            }
+        };
+        let mut i = from;
+        'walk: while i <= self.n {
+            for size in [4096, 512, CHUNK as u64] {
+                let end = (i + size).min(self.n);
+                if i % size == 0 && end > i && settled(i, end) {
+                    i = end;
+                    continue 'walk;
+                }
+            }
+            // Up to the next multiple of CHUNK, where the skips can start again.
+            let stop = (i / CHUNK as u64 + 1) * CHUNK as u64;
+            for i in i..stop.min(self.n + 1) {
+                let v = ev.eval(&(self.o + self.d * self.at(i)).to_array());
+                if inside(v) != in_run {
+                    return Some(i);
+                }
+            }
+            i = stop;
+        }
+        None
+    }
+}
+
+/// Normals at given hits (`roots::depths`' form: `None` a miss, `Some((t, face))`), as [`render`] finds
+/// them, for a reference whose depths come from exact roots.
+pub fn at_hits(tape: &Tape, s: &Settings, hits: &[Option<(f64, bool)>]) -> CpuFrame {
+    let (w, h, eps) = (s.width, s.height, s.eps());
+    let pixels: Vec<Pixel> = hits
+        .par_iter()
+        .enumerate()
+        .map_init(
+            || {
+                let mut ev = Evaluator::new(tape);
+                ev.set_params(&s.params);
+                ev
+            },
+            |ev, (k, hit)| {
+                let (o, d) = s.camera.ray(k as u32 % w, k as u32 / w, w, h);
+                match *hit {
+                    None => (f64::INFINITY, DVec3::ZERO, 0),
+                    Some((t, true)) => (t, face_normal(s, o + d * t, d), 0),
+                    Some((t, false)) => (t, normal(ev, o + d * t, d, eps), 0),
+                }
+            },
+        )
+        .collect();
+    frame(w, h, pixels.into_iter())
 }

@@ -14,6 +14,7 @@
 //!
 //! [`builtins`] is the one table of built-in and library functions that every stage reads.
 
+pub mod accuracy;
 pub mod builtins;
 pub mod cli;
 pub mod codegen;
@@ -32,3 +33,4 @@ pub mod roots;
 pub mod scene;
 pub mod shot;
 pub mod span;
+pub mod study;

@@ -6,6 +6,7 @@
 mod mesh;
 mod mesh_bench;
 mod render;
+mod study;
 
 use crate::diag;
 use crate::eval::{EvalOptions, Evaluator, Status, Tape};
@@ -31,7 +32,7 @@ use std::time::Instant;
   hypercast render model.hf -o out.png --size 256x256 --panes general,exact
   hypercast mesh model.hf -o out.stl --max-depth 8   a closed mesh for printing
   echo '0 0 0' | hypercast eval model.hf       F at a point
-  hypercast bench --modes general,robust examples/torus.hf"
+  hypercast bench examples/torus.hf examples/cup.hf -o bench   speed against accuracy"
 )]
 struct Cli {
     #[command(subcommand)]
@@ -89,36 +90,10 @@ enum Command {
     Render(Box<RenderArgs>),
     /// Mesh a model's solid (dual contouring) to STL, OBJ, PLY or VRML, by the output's extension.
     Mesh(Box<mesh::MeshArgs>),
-    /// Measure front-end and evaluator speed on a model.
-    Bench {
-        /// The models (.hf) to measure.
-        #[arg(required_unless_present = "mesh")]
-        files: Vec<PathBuf>,
-        /// The object to measure (default: my_model, else the file's first object).
-        #[arg(long)]
-        object: Option<String>,
-        /// Points to evaluate on one thread.
-        #[arg(long, default_value_t = 1_000_000)]
-        points: usize,
-        /// Repetitions of parse + sema; the median is reported.
-        #[arg(long, default_value_t = 200)]
-        runs: usize,
-        /// Render the models in these modes instead (e.g. `general,robust`) and print a Markdown table of
-        /// frame time and evaluations per pixel, each mode beside the first. `general:prune=on` is
-        /// general mode after the tile pass (`render --prune`).
-        #[arg(long)]
-        modes: Option<String>,
-        /// The rendered image's side, with `--modes`.
-        #[arg(long, default_value_t = 256)]
-        size: u32,
-        /// Frames per mode (the median is reported), with `--modes`.
-        #[arg(long, default_value_t = 3)]
-        frames: u32,
-        /// Time the mesher on its benchmark torus and CSG part at these octree depths (beside
-        /// Fidget's mesher in a build with `--features fidget`), instead of the models.
-        #[arg(long, value_name = "DEPTHS", num_args = 0..=1, default_missing_value = "6,7,8")]
-        mesh: Option<String>,
-    },
+    /// Measure speed against accuracy: every method through its settings, timed and compared with a
+    /// reference image, into results, tables and charts in `-o DIR` (or, with `--eval`, `--modes` or
+    /// `--mesh`, the narrower benchmarks).
+    Bench(Box<BenchArgs>),
     /// Write a machine-generated model to standard output: a union of SPHERES spheres of radius 0.3
     /// with centres uniform in [-5,5]³, as a converter writes one (for benchmarks of big models).
     Generate {
@@ -136,6 +111,62 @@ enum Command {
         #[arg(long)]
         max: bool,
     },
+}
+
+#[derive(clap::Args, Debug)]
+struct BenchArgs {
+    /// The models (.hf) to measure.
+    #[arg(required_unless_present_any = ["mesh", "stability"])]
+    files: Vec<PathBuf>,
+    /// The folder the results go to: results.csv and .json, table.md, a chart per model and size
+    /// (PNG and SVG), stability.md, and the references' cache.
+    #[arg(short = 'o', long = "output", value_name = "DIR")]
+    output: Option<PathBuf>,
+    /// Image sides to measure at.
+    #[arg(long, value_name = "N,N,...", default_value = "256")]
+    sizes: String,
+    /// The methods to measure: general, robust, exact, procedural (GPU modes) and cpu (the CPU
+    /// reference renderer at the GPU's sampling).
+    #[arg(
+        long,
+        value_name = "M,M,...",
+        default_value = "general,robust,exact,procedural,cpu"
+    )]
+    methods: String,
+    /// Frames timed after a warm-up frame (the median is reported).
+    #[arg(long, default_value_t = 3)]
+    frames: u32,
+    /// The stability suite's models (files, or folders of .hf files): each method at its default
+    /// setting, with a verdict, into stability.md.
+    #[arg(long, value_name = "FILES", num_args = 1..)]
+    stability: Vec<PathBuf>,
+    /// The image side of the stability suite.
+    #[arg(long, default_value_t = 128)]
+    stability_size: u32,
+    /// The front end and evaluator micro-benchmark instead: parse plus sema, and F at random points.
+    #[arg(long)]
+    eval: bool,
+    /// With --eval: the object to measure (default: my_model, else the file's first object).
+    #[arg(long)]
+    object: Option<String>,
+    /// With --eval: points to evaluate on one thread.
+    #[arg(long, default_value_t = 1_000_000)]
+    points: usize,
+    /// With --eval: repetitions of parse + sema; the median is reported.
+    #[arg(long, default_value_t = 200)]
+    runs: usize,
+    /// Render the models in these modes instead (e.g. `general,robust`) and print a Markdown table of
+    /// frame time and evaluations per pixel, each mode beside the first. `general:prune=on` is
+    /// general mode after the tile pass (`render --prune`).
+    #[arg(long)]
+    modes: Option<String>,
+    /// The rendered image's side, with `--modes`.
+    #[arg(long, default_value_t = 256)]
+    size: u32,
+    /// Time the mesher on its benchmark torus and CSG part at these octree depths (beside
+    /// Fidget's mesher in a build with `--features fidget`), instead of the models.
+    #[arg(long, value_name = "DEPTHS", num_args = 0..=1, default_missing_value = "6,7,8")]
+    mesh: Option<String>,
 }
 
 #[derive(clap::Args, Debug, Clone)]
@@ -407,23 +438,17 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 Spelling::Run
             };
             let join = if max { Join::Max } else { Join::RUnion };
-            print!(
-                "{}",
-                sphere_union(spheres as usize, 0.3, seed, join, spelling)
-            );
-            Ok(ExitCode::SUCCESS)
+            let text = sphere_union(spheres as usize, 0.3, seed, join, spelling);
+            // A reader that stops early (`| head`) is not an error; print! would panic on it.
+            match std::io::stdout().lock().write_all(text.as_bytes()) {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                    Err(anyhow!("can't write the model: {e}"))
+                }
+                _ => Ok(ExitCode::SUCCESS),
+            }
         }
-        Some(Command::Bench {
-            files,
-            object,
-            points,
-            runs,
-            modes,
-            size,
-            frames,
-            mesh,
-        }) => {
-            if let Some(depths) = mesh {
+        Some(Command::Bench(b)) => {
+            if let Some(depths) = &b.mesh {
                 let depths = depths
                     .split(',')
                     .map(|d| match d.trim().parse::<u32>() {
@@ -436,21 +461,32 @@ fn run(cli: Cli) -> Result<ExitCode> {
                     .collect::<Result<Vec<u32>>>()?;
                 return mesh_bench::run(&depths);
             }
-            if let Some(modes) = modes {
-                return render::bench(&files, &modes, size, frames);
+            if let Some(modes) = &b.modes {
+                return render::bench(&b.files, modes, b.size, b.frames);
+            }
+            if !b.eval {
+                return study::run(&study::Args {
+                    files: &b.files,
+                    output: b.output.as_deref(),
+                    sizes: &b.sizes,
+                    methods: &b.methods,
+                    frames: b.frames,
+                    stability: &b.stability,
+                    stability_size: b.stability_size,
+                });
             }
             let mut code = ExitCode::SUCCESS;
-            for file in files {
-                let text = read_model(&file)?;
+            for file in &b.files {
+                let text = read_model(file)?;
                 let options = Options {
-                    object: object.clone(),
+                    object: b.object.clone(),
                 };
                 code = bench(
                     &file.display().to_string(),
                     &text,
                     &options,
-                    points,
-                    runs.max(1),
+                    b.points,
+                    b.runs.max(1),
                 )?;
             }
             Ok(code)

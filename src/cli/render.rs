@@ -209,18 +209,33 @@ fn json_string(s: &str) -> String {
 /// `hypercast bench --modes`: each model rendered at `size`² in every mode, as `render` would with no
 /// other flags, and a Markdown table of the median frame time and the evaluations per pixel, each mode
 /// beside the first (the ratio of frame times).
-pub fn bench(
-    files: &[std::path::PathBuf],
-    modes: &str,
-    size: u32,
-    frames: u32,
-) -> Result<ExitCode> {
+/// A model's own settings (its box, camera and parameters, as `render` with no flags takes them) at
+/// `size`×`size`, for the benchmarks.
+pub fn model_settings(file: &Path, text: &str, program: &Program, size: u32) -> Result<Settings> {
     #[derive(clap::Parser)]
     struct Flags {
         #[command(flatten)]
         args: RenderArgs,
     }
     use clap::Parser as _;
+    let size_flag = format!("{size}x{size}");
+    let flags = Flags::try_parse_from([
+        std::ffi::OsStr::new("bench"),
+        file.as_os_str(),
+        "-o".as_ref(),
+        "-".as_ref(),
+        "--size".as_ref(),
+        size_flag.as_ref(),
+    ])?;
+    settings(&flags.args, text, Some(program))
+}
+
+pub fn bench(
+    files: &[std::path::PathBuf],
+    modes: &str,
+    size: u32,
+    frames: u32,
+) -> Result<ExitCode> {
     // Each a mode, with `:prune=on` or `:prune=off` after it (the tile pass; off by default).
     let methods = modes
         .split(',')
@@ -262,16 +277,7 @@ pub fn bench(
         let name = file.display().to_string();
         let text = read_model(file)?;
         let program = load_program(file, None)?;
-        let size_flag = format!("{size}x{size}");
-        let flags = Flags::try_parse_from([
-            std::ffi::OsStr::new("bench"),
-            file.as_os_str(),
-            "-o".as_ref(),
-            "-".as_ref(),
-            "--size".as_ref(),
-            size_flag.as_ref(),
-        ])?;
-        let s = settings(&flags.args, &text, Some(&program))?;
+        let s = model_settings(file, &text, &program, size)?;
         let pipeline = gpu
             .pipeline(&wgsl::generate(&program))
             .map_err(|e| anyhow!("{name}: {e}"))?;

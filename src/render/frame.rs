@@ -303,7 +303,8 @@ impl Gpu {
         let texture = |t: Target, usage| self.target(size, t, usage);
         let read_back = wgpu::TextureUsages::COPY_SRC;
         let shaded = wgpu::TextureUsages::TEXTURE_BINDING;
-        let surface = texture(SURFACE, shaded);
+        // Read back only on request ([`Gpu::normals`]).
+        let surface = texture(SURFACE, read_back | shaded);
         let stats = texture(STATS, read_back | shaded);
         let colour = texture(COLOUR, read_back);
         let view = |t: &wgpu::Texture| t.create_view(&Default::default());
@@ -565,6 +566,33 @@ impl Gpu {
             reshaded_ms,
             ..frame
         })
+    }
+
+    /// The unit normals the model pass found, row by row from the top (zero where a ray missed), for
+    /// accuracy measurements; `None` for a frame that kept no trace on the GPU.
+    pub fn normals(&self, frame: &Frame) -> Result<Option<Vec<[f32; 3]>>, RenderError> {
+        let Some(traced) = &frame.traced else {
+            return Ok(None);
+        };
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let bytes = self
+            .read_back(
+                &[(traced.surface.clone(), SURFACE)],
+                frame.width,
+                frame.height,
+            )?
+            .pop()
+            .unwrap_or_default();
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(e.to_string()));
+        }
+        let word = |c: &[u8]| f32::from_le_bytes([c[0], c[1], c[2], c[3]]);
+        Ok(Some(
+            bytes
+                .chunks_exact(16)
+                .map(|p| [word(&p[0..4]), word(&p[4..8]), word(&p[8..12])])
+                .collect(),
+        ))
     }
 
     /// Records the shading pass: `inputs` (surface, statistics) in, `colour` out.

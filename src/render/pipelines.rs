@@ -295,6 +295,16 @@ impl Gpu {
         self.full_screen_pipeline(module, layout, entry, &[SURFACE.format, STATS.format])
     }
 
+    /// Builds what a frame of `mode` needs and has not built yet (its pipeline, the tile pass's with
+    /// `prune`, the shading pass), so that a benchmark can time compiling apart from frames.
+    pub fn prepare(&self, p: &ModelPipeline, mode: Mode, prune: bool) -> Result<(), RenderError> {
+        self.mode_pipeline(p, mode)?;
+        if prune && ModeSpec::of(mode).tiled {
+            self.tiles_pipeline(p)?;
+        }
+        self.shade().map(|_| ())
+    }
+
     /// The tile pass's pipeline, built on first use, and its bind group layout.
     pub(super) fn tiles_pipeline<'p>(
         &self,

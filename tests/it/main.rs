@@ -22,6 +22,7 @@ mod modes;
 mod reference_values;
 mod robustness;
 mod stress;
+mod study;
 mod tables;
 mod tidy;
 mod tiles;

@@ -127,6 +127,7 @@ pub fn run(a: &Args) -> Result<ExitCode> {
         frames: a.frames,
         defaults_only: false,
         cache: Some(dir.join("cache")),
+        extra: Vec::new(),
     };
     let stress_options = Options {
         defaults_only: true,

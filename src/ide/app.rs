@@ -86,6 +86,11 @@ pub enum Command {
     /// Export a mesh, asking for the file with the system's dialog.
     MeshExportPick,
     MeshExportTo(PathBuf),
+    /// View ▸ Speed against accuracy: open or close its window.
+    StudyWindow(bool),
+    /// Measure speed against accuracy on the program shown, in the background.
+    StartStudy,
+    SetStudyAxis(super::study::Axis),
     Resolve(Resolution),
     Orbit(usize, f32, f32),
     Zoom(usize, f32),
@@ -258,6 +263,11 @@ pub struct IdeApp {
     pub show_mesh_export: bool,
     /// The mesh export running, if any.
     pub mesh_job: Option<super::mesh_export::MeshJob>,
+    pub show_study: bool,
+    /// The speed-against-accuracy run going, if any, and the last one's results.
+    pub study_job: Option<super::study::StudyJob>,
+    pub study: Option<super::study::Study>,
+    pub study_axis: super::study::Axis,
     /// The last exported mesh, drawn over the panes while [`MeshChoice::wireframe`] is on.
     pub wireframe: Option<Arc<crate::mesh::Mesh>>,
     /// Where the session is saved; `None` keeps nothing (tests).
@@ -373,6 +383,10 @@ impl IdeApp {
             show_export: false,
             show_mesh_export: false,
             mesh_job: None,
+            show_study: false,
+            study_job: None,
+            study: None,
+            study_axis: Default::default(),
             wireframe: None,
             session_path,
             session_saved: Some(session.clone()),
@@ -765,7 +779,7 @@ impl IdeApp {
             ctx.request_repaint();
         }
         self.frame_by_bounds();
-        if self.poll_mesh_job() {
+        if self.poll_mesh_job() | self.poll_study_job() {
             // The progress bar moves; a tenth of a second is smooth enough and costs the software
             // adapter few frames.
             ctx.request_repaint_after(Duration::from_millis(100));
@@ -1104,6 +1118,9 @@ impl IdeApp {
                 self.show_export = false;
             }
             Command::MeshExportDialog(open) => self.show_mesh_export = open,
+            Command::StudyWindow(open) => self.show_study = open,
+            Command::StartStudy => self.status = self.start_study(),
+            Command::SetStudyAxis(a) => self.study_axis = a,
             Command::SetMeshChoice(m) => self.prefs.mesh = m,
             Command::MeshExportPick => {
                 let path = self.default_mesh_path();

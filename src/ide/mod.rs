@@ -15,6 +15,8 @@
 //!   frame a model without `-- @bbox` when it is opened and on F;
 //! - mesh export ([`mesh_export`], a `hypercast-mesh` thread per export): the shown program → a mesh
 //!   file, and the mesh for the panes' wireframe.
+//! - speed against accuracy ([`study`], a `hypercast-study` thread with its own GPU device): the
+//!   benchmark's study of the shown program, charted with egui_plot, each pane's setting marked.
 
 pub mod app;
 pub mod bounds;
@@ -29,6 +31,7 @@ pub mod pane;
 pub mod probe;
 pub mod renderer;
 pub mod session;
+pub mod study;
 pub mod ui;
 pub mod view;
 pub mod watch;

@@ -219,6 +219,8 @@ pub struct Options {
     pub defaults_only: bool,
     /// Where references are cached; `None` computes each one afresh.
     pub cache: Option<std::path::PathBuf>,
+    /// Settings measured besides the methods' own (the IDE's panes, marked on its chart).
+    pub extra: Vec<Variant>,
 }
 
 /// A step of a run, for a progress bar.
@@ -230,19 +232,21 @@ pub enum Progress<'a> {
 
 /// How many steps [`run_model`] reports through its `progress`: the reference, then every variant.
 pub fn steps(model: &Model, options: &Options) -> usize {
-    1 + options
-        .methods
-        .iter()
-        .map(|&m| planned(m, &model.settings, options).len())
-        .sum::<usize>()
+    1 + plan(&model.settings, options).len()
 }
 
-fn planned(method: Method, base: &Settings, options: &Options) -> Vec<Variant> {
-    let mut v = variants(method, base);
-    if options.defaults_only {
-        v.truncate(1);
+/// Every variant measured: each method's, then the extra ones.
+fn plan(base: &Settings, options: &Options) -> Vec<Variant> {
+    let mut out = Vec::new();
+    for &m in &options.methods {
+        let mut v = variants(m, base);
+        if options.defaults_only {
+            v.truncate(1);
+        }
+        out.extend(v);
     }
-    v
+    out.extend(options.extra.iter().cloned());
+    out
 }
 
 /// Measures `model` with every method of `options`: the reference row first, then a row per variant;
@@ -300,8 +304,15 @@ pub fn run_model(
     let start = Instant::now();
     let pipeline: ModelPipeline = gpu.pipeline(&crate::codegen::wgsl::generate(model.program))?;
     let module_ms = ms(start);
-    for &method in &options.methods {
-        let variants = planned(method, base, options);
+    let plan = plan(base, options);
+    let mut methods: Vec<Method> = Vec::new();
+    for v in &plan {
+        if !methods.contains(&v.method) {
+            methods.push(v.method);
+        }
+    }
+    for method in methods {
+        let variants: Vec<&Variant> = plan.iter().filter(|v| v.method == method).collect();
         let Some(mode) = method.mode() else {
             let start = Instant::now();
             let tape = Tape::new(

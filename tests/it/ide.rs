@@ -697,3 +697,69 @@ fn a_mesh_exports_off_the_ui_thread_and_shows_as_a_wireframe_over_the_pane() {
                 && (0.0..=f.height as f32).contains(&p[1]))
     );
 }
+
+/// View ▸ Speed against accuracy measures the shown program off the UI thread, charts it, and marks
+/// each pane's own setting: a pane sampling 32 intervals measures as the sweep's `intervals=32`.
+#[test]
+fn speed_against_accuracy_runs_in_the_background_and_marks_each_pane() {
+    if !gpu_or_skip() {
+        return;
+    }
+    let dir = temp_dir("study");
+    let path = dir.join("ball.hf");
+    std::fs::write(&path, MODEL).unwrap();
+    let p = path.clone();
+    let mut h = Harness::builder()
+        .with_size([900.0, 600.0])
+        .with_accessibility_check(false)
+        .wgpu()
+        .build_eframe(move |cc| IdeApp::for_window(Some(p), cc, None));
+    step_until(&mut h, "every pane's frame", |a| {
+        a.idle() && a.panes.iter().all(|p| p.frame.is_some())
+    });
+    h.state_mut().prefs.look.tracing.sampling = hypercast::scene::Sampling::Steps(32);
+    h.state_mut().apply(Command::StudyWindow(true));
+    // A new window lays itself out on its first frame and shows on the next.
+    h.step();
+    h.step();
+    h.get_by_label("Measure");
+    h.state_mut().apply(Command::StartStudy);
+    assert!(h.state().study_job.is_some(), "{}", h.state().status);
+    // The UI keeps running while it measures.
+    h.step();
+    step_until(&mut h, "the study", |a| a.study_job.is_none());
+    let a = h.state();
+    let study = a.study.as_ref().unwrap_or_else(|| panic!("{}", a.status));
+    assert_eq!(study.panes.len(), a.panes.len());
+    let sweep = study
+        .rows
+        .iter()
+        .find(|r| r.setting == "intervals=32")
+        .expect("general mode's sweep");
+    for (i, r) in &study.panes {
+        assert_eq!(
+            r.method,
+            hypercast::study::Method::of(a.panes[*i].state.mode)
+        );
+        assert!(r.total_ms().is_finite() && r.errors.misclassified_pct.is_finite());
+        if r.method == hypercast::study::Method::General {
+            // The same settings, so the same work, pixel for pixel.
+            assert_eq!(r.evals_per_pixel, sweep.evals_per_pixel);
+            assert_eq!(r.errors, sweep.errors);
+        }
+    }
+    // The reference row against itself, and a method at each of its settings.
+    assert!(study.rows.iter().any(|r| r.setting.starts_with("reference")
+        && r.errors == hypercast::accuracy::Errors::default()));
+    assert!(
+        study
+            .rows
+            .iter()
+            .filter(|r| r.method == hypercast::study::Method::Robust)
+            .count()
+            >= 5
+    );
+    h.step();
+    h.get_by_label("misclassified");
+    h.get_by_label("depth error");
+}

@@ -162,6 +162,94 @@ pub(super) fn mesh_export(app: &IdeApp, ctx: &egui::Context, out: &mut Vec<Comma
     }
 }
 
+/// View ▸ Speed against accuracy: a run's chart, each pane's setting marked on it.
+pub(super) fn study(app: &IdeApp, ctx: &egui::Context, out: &mut Vec<Command>) {
+    use super::super::study::{point, series, Axis, SIZE};
+    use egui_plot::{Legend, Line, MarkerShape, Plot, PlotPoint, Points, Text};
+    if !app.show_study {
+        return;
+    }
+    let mut open = true;
+    egui::Window::new("Speed against accuracy")
+        .open(&mut open)
+        .default_size([640.0, 460.0])
+        .show(ctx, |ui| {
+            ui.horizontal(|ui| {
+                let running = app.study_job.is_some();
+                if ui
+                    .add_enabled(!running, egui::Button::new("Measure"))
+                    .on_hover_text(format!(
+                        "every method through its settings, and each pane's, at {SIZE}×{SIZE} against a reference image (`hypercast bench` does the same at any size)"
+                    ))
+                    .clicked()
+                {
+                    out.push(Command::StartStudy);
+                }
+                let mut axis = app.study_axis;
+                ui.selectable_value(&mut axis, Axis::Misclassified, "misclassified");
+                ui.selectable_value(&mut axis, Axis::Depth, "depth error");
+                if axis != app.study_axis {
+                    out.push(Command::SetStudyAxis(axis));
+                }
+            });
+            let Some(study) = &app.study else {
+                ui.label("No run yet: Measure times each method on the model shown and compares its image with a reference.");
+                return;
+            };
+            ui.weak(format!("{} · log axes; zero error sits on the floor", study.machine));
+            let axis = app.study_axis;
+            let ms = |v: f64| match 10f64.powf(v) {
+                p if p >= 10.0 => format!("{p:.0}"),
+                p if p >= 1.0 => format!("{p:.1}"),
+                p => format!("{p:.2}"),
+            };
+            let error = |v: f64| format!("{:.1e}", 10f64.powf(v));
+            Plot::new("study")
+                .legend(Legend::default())
+                .x_axis_label("frame time (ms)")
+                .y_axis_label(axis.label())
+                .x_axis_formatter(move |m, _| ms(m.value))
+                .y_axis_formatter(move |m, _| error(m.value))
+                .show(ui, |plot| {
+                    for (c, pts) in series(study, axis) {
+                        let colour = method_colour(c.method);
+                        if c.joined {
+                            plot.line(Line::new(c.label.clone(), pts.clone()).color(colour));
+                        }
+                        plot.points(Points::new(c.label, pts).color(colour).radius(3.5).filled(true));
+                    }
+                    for (i, r) in &study.panes {
+                        let p = point(r, axis);
+                        let label = format!("pane {} ({})", i + 1, r.method.name());
+                        plot.points(
+                            Points::new(label.clone(), vec![p])
+                                .shape(MarkerShape::Diamond)
+                                .radius(8.0)
+                                .color(egui::Color32::from_rgb(240, 170, 20)),
+                        );
+                        plot.text(Text::new(label.clone(), PlotPoint::new(p[0], p[1]), format!("   {label}")));
+                    }
+                });
+            for s in &study.skipped {
+                ui.weak(format!("{} mode: {}", s.method.name(), s.reason));
+            }
+        });
+    if !open {
+        out.push(Command::StudyWindow(false));
+    }
+}
+
+fn method_colour(m: crate::study::Method) -> egui::Color32 {
+    use crate::study::Method;
+    match m {
+        Method::General => egui::Color32::from_rgb(31, 119, 180),
+        Method::Robust => egui::Color32::from_rgb(214, 39, 40),
+        Method::Exact => egui::Color32::from_rgb(44, 160, 44),
+        Method::Procedural => egui::Color32::from_rgb(148, 103, 189),
+        Method::Cpu => egui::Color32::from_rgb(127, 127, 127),
+    }
+}
+
 /// Help ▸ Keyboard shortcuts and Help ▸ HyperFun library.
 fn help(app: &mut IdeApp, ctx: &egui::Context, out: &mut Vec<Command>) {
     let mut open = true;

@@ -95,6 +95,13 @@ pub(super) fn menu_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Comman
             if ui.button("Reset the camera").clicked() {
                 out.push(Command::ResetView);
             }
+            if ui
+                .button("Speed against accuracy…")
+                .on_hover_text("every method's frame time against its error on this model, with each pane's setting marked")
+                .clicked()
+            {
+                out.push(Command::StudyWindow(true));
+            }
             let mut s = app.prefs.settings_open;
             if ui.checkbox(&mut s, "Settings panel").changed() {
                 out.push(Command::ShowSettings(s));

@@ -143,6 +143,7 @@ pub fn panels(app: &mut IdeApp, ui: &mut egui::Ui) -> Vec<Command> {
         .show(ui, |ui| status::diagnostics(app, ui, &mut out));
     dialogs::dialogs(app, &ctx, &mut out);
     dialogs::mesh_export(app, &ctx, &mut out);
+    dialogs::study(app, &ctx, &mut out);
     if app.prefs.settings_open {
         egui::Panel::right("settings")
             .frame(side)

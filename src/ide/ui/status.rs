@@ -29,6 +29,14 @@ pub(super) fn status_bar(app: &IdeApp, ui: &mut egui::Ui) {
             )
             .on_hover_text(format!("meshing to {}", job.path.display()));
         }
+        if let Some(job) = &app.study_job {
+            ui.add(
+                egui::ProgressBar::new(job.fraction())
+                    .desired_width(160.0)
+                    .show_percentage(),
+            )
+            .on_hover_text("measuring speed against accuracy");
+        }
         ui.label(&app.status);
     });
 }

@@ -289,8 +289,9 @@ fn hfi_abs(a: vec2<f32>) -> vec2<f32> {
 }
 
 fn hfi_sqrt(a: vec2<f32>) -> vec2<f32> {
-    if hfi_is_nan(a) {
-        return a;
+    // Entirely below 0: NaN at every point (robust mode skips it), not the whole line.
+    if hfi_is_nan(a) || a.y < 0.0 {
+        return hfi_nan();
     }
     if a.x < 0.0 {
         return hfi_entire();
@@ -337,8 +338,9 @@ fn hfi_exp(a: vec2<f32>) -> vec2<f32> {
 }
 
 fn hfi_log(a: vec2<f32>) -> vec2<f32> {
-    if hfi_is_nan(a) {
-        return a;
+    // Entirely below 0: NaN at every point (robust mode skips it), not the whole line.
+    if hfi_is_nan(a) || a.y < 0.0 {
+        return hfi_nan();
     }
     if a.x < 0.0 {
         return hfi_entire();
@@ -586,8 +588,8 @@ fn hfi_atan2(a: vec2<f32>, b: vec2<f32>) -> vec2<f32> {
 // The other one-argument built-ins (eval::interval::math1). Each is its own function: a driver inlines
 // every call, and a switch over the function would be inlined whole at each.
 fn hfi_logd(v: vec2<f32>) -> vec2<f32> {
-    if hfi_is_nan(v) {
-        return v;
+    if hfi_is_nan(v) || v.y < 0.0 {
+        return hfi_nan();
     }
     if v.x < 0.0 {
         return hfi_entire();

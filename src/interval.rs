@@ -280,8 +280,9 @@ impl Num for Interval {
     }
 
     fn sqrt(self) -> Interval {
-        if self.is_nan() {
-            return self;
+        // Entirely below 0: NaN at every point, which robust mode and pruning skip, not the whole line.
+        if self.is_nan() || self.hi < 0.0 {
+            return Interval::NAN;
         }
         if self.lo < 0.0 {
             return Interval::ENTIRE;
@@ -310,8 +311,9 @@ impl Num for Interval {
     }
 
     fn ln(self) -> Interval {
-        if self.is_nan() {
-            return self;
+        // Entirely below 0: NaN at every point, which robust mode and pruning skip, not the whole line.
+        if self.is_nan() || self.hi < 0.0 {
+            return Interval::NAN;
         }
         if self.lo < 0.0 {
             return Interval::ENTIRE;
@@ -731,6 +733,10 @@ mod tests {
         );
         assert!(a.sqrt().is_entire());
         assert!(a.ln().is_entire());
+        // Entirely outside the domain: NaN at every point, for certain.
+        let below = Interval::new(-2.0, -1.0);
+        assert!(below.sqrt().is_nan() && below.ln().is_nan());
+        assert!(Interval::new(-1.0, 0.0).sqrt().is_entire());
         assert!((Interval::point(1.0) / a).is_entire());
         assert!(Interval::lit(f64::NAN).is_nan() && Interval::lit(f64::NAN).contains(f64::NAN));
         assert!(!Interval::NAN.contains(0.0) && (Interval::NAN + a).is_nan());

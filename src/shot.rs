@@ -183,6 +183,7 @@ mod tests {
             interval_evals: vec![0; (w * h) as usize],
             flags: vec![0; (w * h) as usize],
             frame_ms: vec![1.0],
+            gpu_ms: Vec::new(),
             reshaded_ms: None,
             traced: None,
         }

@@ -114,9 +114,9 @@ pub fn run(a: &Args) -> Result<ExitCode> {
         bail!("--frames: at least one frame is timed");
     }
     // Every model is read and compiled before the GPU is opened: a broken one costs nothing.
-    let mut names = Vec::new();
-    let models = load(a.files, &mut names)?;
-    let stress = load(&expand(a.stability)?, &mut names)?;
+    // The sweep and the stability suite name their models apart: a model may be in both.
+    let models = load(a.files, &mut Vec::new())?;
+    let stress = load(&expand(a.stability)?, &mut Vec::new())?;
     std::fs::create_dir_all(dir)
         .with_context(|| format!("can't make the folder `{}`", dir.display()))?;
     let gpu = Gpu::new()?;
@@ -163,7 +163,7 @@ pub fn run(a: &Args) -> Result<ExitCode> {
     );
     let mut rows = Vec::new();
     let mut stability_rows = Vec::new();
-    let mut skipped = Vec::new();
+    let (mut main_skipped, mut stress_skipped) = (Vec::new(), Vec::new());
     for (model, o) in &prepared {
         let size = model.settings.width;
         let (r, s) = study::run_model(&gpu, model, o, &mut |p| {
@@ -178,14 +178,13 @@ pub fn run(a: &Args) -> Result<ExitCode> {
         .map_err(|e| anyhow!("{}: {e}", model.name))?;
         if o.defaults_only {
             stability_rows.extend(r);
+            stress_skipped.extend(s);
         } else {
             rows.extend(r);
+            main_skipped.extend(s);
         }
-        skipped.extend(s);
     }
     bar.finish_and_clear();
-    let is_stress = |name: &str| stress.iter().any(|m| m.name == name);
-    let (main_skipped, stress_skipped) = skipped.into_iter().partition(|s| !is_stress(&s.model));
     let main = report::Results {
         machine: machine.clone(),
         rows,

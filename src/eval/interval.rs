@@ -587,6 +587,8 @@ fn math1(f: Func, v: Interval) -> Interval {
         Func::Exp => v.exp(),
         Func::Log => v.ln(),
         Func::Logd if v.lo >= 0.0 => rising(v, f64::log10),
+        // Entirely below 0: NaN at every point.
+        Func::Logd if v.hi < 0.0 => Interval::NAN,
         Func::Sin => v.sin(),
         Func::Cos => v.cos(),
         Func::Tan => v.tan(),

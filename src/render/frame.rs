@@ -28,6 +28,9 @@ pub struct Frame {
     pub flags: Vec<u32>,
     /// Wall time of each frame, submission to completion (of a frame shaded again: those of its trace).
     pub frame_ms: Vec<f64>,
+    /// Each frame's GPU time from timestamp queries, first pass's start to the shading pass's end;
+    /// empty where the adapter has no timestamps (or the frame was drawn in bands).
+    pub gpu_ms: Vec<f64>,
     /// For a frame shaded again ([`Gpu::reshade`]), the wall time of that shading pass.
     pub reshaded_ms: Option<f64>,
     /// What the model's pass left on the GPU, for [`Gpu::reshade`]; `None` for frames made elsewhere.
@@ -174,11 +177,24 @@ fn full_screen_pass(
     bind: &wgpu::BindGroup,
     rows: Option<(u32, u32, u32)>,
 ) {
+    timed_pass(enc, label, attachments, pipeline, bind, rows, None)
+}
+
+/// [`full_screen_pass`], writing timestamps at its start and end where `timestamps` says.
+fn timed_pass(
+    enc: &mut wgpu::CommandEncoder,
+    label: &str,
+    attachments: &[Option<wgpu::RenderPassColorAttachment>],
+    pipeline: &wgpu::RenderPipeline,
+    bind: &wgpu::BindGroup,
+    rows: Option<(u32, u32, u32)>,
+    timestamps: Option<wgpu::RenderPassTimestampWrites>,
+) {
     let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
         label: Some(label),
         color_attachments: attachments,
         depth_stencil_attachment: None,
-        timestamp_writes: None,
+        timestamp_writes: timestamps,
         occlusion_query_set: None,
         multiview_mask: None,
     });
@@ -310,43 +326,59 @@ impl Gpu {
         let view = |t: &wgpu::Texture| t.create_view(&Default::default());
         let (surface_view, colour_view, stats_view) = (view(&surface), view(&colour), view(&stats));
         let mut frame_ms = Vec::new();
+        // A frame drawn in one submission is timed on the GPU too where the adapter can.
+        let clock = (self.piece.is_none()).then(|| self.clock()).flatten();
+        let mut gpu_ms = Vec::new();
         for _ in 0..frames.max(1) {
             let start = Instant::now();
             let mut enc = self.device.create_command_encoder(&Default::default());
-            if let (Some((pipeline, bind)), Some(view)) = (&tile_pass, &tiles_view) {
-                full_screen_pass(
+            let first = clock.as_ref().map(|c| c.writes(true));
+            let first = if let (Some((pipeline, bind)), Some(view)) = (&tile_pass, &tiles_view) {
+                timed_pass(
                     &mut enc,
                     "hypercast tiles",
                     &[attach(view)],
                     pipeline,
                     bind,
                     None,
+                    first,
                 );
-            }
+                None
+            } else {
+                first
+            };
             match self.piece {
-                None => full_screen_pass(
+                None => timed_pass(
                     &mut enc,
                     "hypercast raycast",
                     &[attach(&surface_view), attach(&stats_view)],
                     pipeline,
                     &bind,
                     None,
+                    first,
                 ),
                 Some(piece) => {
                     enc =
                         self.bands(enc, piece, s, pipeline, &bind, [&surface_view, &stats_view])?
                 }
             }
-            self.shade_pass(
+            self.shade_pass_timed(
                 &mut enc,
                 shade,
                 &uniform,
                 [&surface_view, &stats_view],
                 &colour_view,
+                clock.as_ref().map(|c| c.writes(false)),
             );
+            if let Some(c) = &clock {
+                c.resolve(&mut enc);
+            }
             self.queue.submit([enc.finish()]);
             wait(&self.device)?;
             frame_ms.push(start.elapsed().as_secs_f64() * 1e3);
+            if let Some(c) = &clock {
+                gpu_ms.push(c.read(self)?);
+            }
         }
         let mut read = self
             .read_back(
@@ -381,6 +413,7 @@ impl Gpu {
             flags: words.iter().skip(1).step_by(4).copied().collect(),
             interval_evals: words.iter().skip(3).step_by(4).copied().collect(),
             frame_ms,
+            gpu_ms,
             reshaded_ms: None,
             traced: Some(Arc::new(Traced {
                 surface,
@@ -604,6 +637,18 @@ impl Gpu {
         inputs: [&wgpu::TextureView; 2],
         colour: &wgpu::TextureView,
     ) {
+        self.shade_pass_timed(enc, shade, uniform, inputs, colour, None)
+    }
+
+    fn shade_pass_timed(
+        &self,
+        enc: &mut wgpu::CommandEncoder,
+        shade: &Shade,
+        uniform: &wgpu::Buffer,
+        inputs: [&wgpu::TextureView; 2],
+        colour: &wgpu::TextureView,
+        timestamps: Option<wgpu::RenderPassTimestampWrites>,
+    ) {
         let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("hypercast shade"),
             layout: &shade.layout,
@@ -622,14 +667,44 @@ impl Gpu {
                 },
             ],
         });
-        full_screen_pass(
+        timed_pass(
             enc,
             "hypercast shade",
             &[attach(colour)],
             &shade.pipeline,
             &bind,
             None,
+            timestamps,
         );
+    }
+
+    /// Two timestamps per frame, where the device has them ([`Gpu::open`] asks for the feature).
+    fn clock(&self) -> Option<Clock> {
+        if !self
+            .device
+            .features()
+            .contains(wgpu::Features::TIMESTAMP_QUERY)
+        {
+            return None;
+        }
+        let buffer = |usage| {
+            self.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("hypercast timestamps"),
+                size: 16,
+                usage,
+                mapped_at_creation: false,
+            })
+        };
+        Some(Clock {
+            set: self.device.create_query_set(&wgpu::QuerySetDescriptor {
+                label: Some("hypercast frame"),
+                ty: wgpu::QueryType::Timestamp,
+                count: 2,
+            }),
+            resolved: buffer(wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC),
+            read: buffer(wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ),
+            period_ns: f64::from(self.queue.get_timestamp_period()),
+        })
     }
 
     /// A render target, with whatever else it is used for.
@@ -703,5 +778,44 @@ impl Gpu {
             Ok(out)
         };
         (0..buffers.len()).map(read).collect()
+    }
+}
+
+/// A frame's timestamp queries: the first pass writes the start, the shading pass the end.
+struct Clock {
+    set: wgpu::QuerySet,
+    resolved: wgpu::Buffer,
+    read: wgpu::Buffer,
+    period_ns: f64,
+}
+
+impl Clock {
+    fn writes(&self, start: bool) -> wgpu::RenderPassTimestampWrites<'_> {
+        wgpu::RenderPassTimestampWrites {
+            query_set: &self.set,
+            beginning_of_pass_write_index: start.then_some(0),
+            end_of_pass_write_index: (!start).then_some(1),
+        }
+    }
+
+    fn resolve(&self, enc: &mut wgpu::CommandEncoder) {
+        enc.resolve_query_set(&self.set, 0..2, &self.resolved, 0);
+        enc.copy_buffer_to_buffer(&self.resolved, 0, &self.read, 0, 16);
+    }
+
+    /// The frame's GPU time in ms, once its submission is done.
+    fn read(&self, gpu: &Gpu) -> Result<f64, RenderError> {
+        let slice = self.read.slice(..);
+        slice.map_async(wgpu::MapMode::Read, |_| {});
+        wait(&gpu.device)?;
+        let ticks = {
+            let data = slice
+                .get_mapped_range()
+                .map_err(|e| RenderError::Gpu(format!("reading the timestamps failed: {e}")))?;
+            let t = |i: usize| u64::from_le_bytes(data[i..i + 8].try_into().unwrap_or_default());
+            t(8).saturating_sub(t(0))
+        };
+        self.read.unmap();
+        Ok(ticks as f64 * self.period_ns / 1e6)
     }
 }

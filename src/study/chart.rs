@@ -137,11 +137,8 @@ fn draw<DB: DrawingBackend>(
             .y_desc(y_label)
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16))
-            .x_label_formatter(&|v| match *v {
-                v if v >= 10.0 => format!("{v:.0}"),
-                v if v >= 1.0 => format!("{v:.1}"),
-                v => format!("{v:.2}"),
-            })
+            .x_labels(12)
+            .x_label_formatter(&|v| ms_label(*v))
             .y_label_formatter(&|v| format!("{v:.0e}"))
             .draw()
             .map_err(err)?;
@@ -186,6 +183,21 @@ fn draw<DB: DrawingBackend>(
             .map_err(err)?;
     }
     root.present().map_err(err)
+}
+
+/// A frame-time tick's label: only at 1, 2 and 5 times a power of ten (plotters places a tick at every
+/// multiple of one, and their labels would overlap near each decade's end).
+fn ms_label(v: f64) -> String {
+    let decade = 10f64.powf(v.log10().floor());
+    let m = v / decade;
+    if ![1.0, 2.0, 5.0].iter().any(|k| (m - k).abs() < 0.01) {
+        return String::new();
+    }
+    match v {
+        v if v >= 10.0 => format!("{v:.0}"),
+        v if v >= 1.0 => format!("{v:.1}"),
+        v => format!("{v:.2}"),
+    }
 }
 
 /// The chart as an SVG document.
@@ -235,6 +247,14 @@ mod tests {
                 ..Errors::default()
             },
         }
+    }
+
+    #[test]
+    fn frame_time_ticks_are_labelled_at_one_two_and_five() {
+        let labels: Vec<String> = [2.0, 3.0, 10.0, 50.0, 70.0, 0.5, 1000.0]
+            .map(ms_label)
+            .to_vec();
+        assert_eq!(labels, ["2.0", "", "10", "50", "", "0.50", "1000"]);
     }
 
     #[test]

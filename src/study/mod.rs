@@ -383,12 +383,19 @@ pub fn run_model(
                 .collect();
             let depth: Vec<f64> = f.depth.iter().map(|&d| f64::from(d)).collect();
             let e = against(&depth, &normals);
-            // The first frame is the warm-up.
-            let mut timed = f.frame_ms[1.min(f.frame_ms.len() - 1)..].to_vec();
+            // The GPU's own clock where it has one, else wall time; the first frame is the warm-up.
+            let (times, timer) = if f.gpu_ms.is_empty() {
+                (&f.frame_ms, "wall")
+            } else {
+                (&f.gpu_ms, "gpu")
+            };
+            let mut timed = times[1.min(times.len() - 1)..].to_vec();
             let frame_ms = accuracy::percentile(&mut timed, 0.5);
             let cpu = pane.cpu_roots_ms.unwrap_or(0.0);
             let intervals = f.mean_interval_evals();
-            rows.push(row(v, compile, frame_ms, cpu, &f.evals, intervals, e));
+            let mut r = row(v, compile, frame_ms, cpu, &f.evals, intervals, e);
+            r.timer = timer.into();
+            rows.push(r);
         }
     }
     Ok((rows, skipped))

@@ -185,6 +185,24 @@ pub fn stability(results: &Results, about: &[(String, String)], methods: &[Metho
         crate::accuracy::MISSED_PCT,
         crate::accuracy::WRONG_DEPTH
     );
+    // The verdicts at a glance, then the numbers behind them.
+    let head: Vec<&str> = methods.iter().map(|m| m.name()).collect();
+    let _ = writeln!(out, "| model | {} |", head.join(" | "));
+    let _ = writeln!(out, "|---|{}", "---|".repeat(methods.len()));
+    for model in models(rows) {
+        let size = rows.iter().find(|r| r.model == model).map_or(0, |r| r.size);
+        let cells: Vec<String> = methods
+            .iter()
+            .map(|&m| {
+                default_row(rows, model, m, size).map_or("—".into(), |r| {
+                    let v: Vec<&str> = Verdict::of(&r.errors).iter().map(|v| v.text()).collect();
+                    v.join(", ")
+                })
+            })
+            .collect();
+        let _ = writeln!(out, "| {model} | {} |", cells.join(" | "));
+    }
+    out.push_str("\n## The errors\n\n");
     out.push_str(
         "| model | method | misclassified % | depth p99 | normal p99 (°) | NaN pixels | verdict |\n",
     );
@@ -292,7 +310,8 @@ mod tests {
         let t = table(&results, 64, &[Method::General, Method::Exact]);
         assert!(t.contains("| torus | 250.0 | — |"), "{t}");
         assert!(t.contains("| shell | 100.0 | — |"), "{t}");
-        let s = stability(&results, &[], &[Method::General]);
+        let s = stability(&results, &[], &[Method::General, Method::Exact]);
+        assert!(s.contains("| shell | missed geometry | — |"), "{s}");
         assert!(s.contains("| shell | general | 2.000 |"), "{s}");
         assert!(s.contains("missed geometry"), "{s}");
         assert!(

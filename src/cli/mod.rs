@@ -136,9 +136,9 @@ struct BenchArgs {
     /// Frames timed after a warm-up frame (the median is reported).
     #[arg(long, default_value_t = 3)]
     frames: u32,
-    /// The stability suite's models (files, or folders of .hf files): each method at its default
-    /// setting, with a verdict, into stability.md.
-    #[arg(long, value_name = "FILES", num_args = 1..)]
+    /// The stability suite's models (files, or folders of .hf files; alone, examples/stress): each
+    /// method at its default setting, with a verdict, into stability.md.
+    #[arg(long, value_name = "FILES", num_args = 0.., default_missing_value = "examples/stress")]
     stability: Vec<PathBuf>,
     /// The image side of the stability suite.
     #[arg(long, default_value_t = 128)]

@@ -25,11 +25,17 @@ fn robust_mode_misses_no_run_of_its_final_length() {
     }
     let dir = common::examples_dir().join("stress");
     let files = common::hf_files(&dir);
-    assert!(files.len() >= 7, "{}", files.len());
+    assert!(files.len() >= 15, "{}", files.len());
     let mut failures = Vec::new();
     let mut shell_general_misses = 0;
     for path in &files {
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        // Its reference walks 1,000 leaves' intervals at a thousandth of a pixel: two minutes of this
+        // build's CPU. Folds are held to the unfolded run in tables.rs, and `bench --stability` checks
+        // this model against its exact roots.
+        if name == "deep_csg.hf" {
+            continue;
+        }
         let text = std::fs::read_to_string(path).unwrap();
         let program = compile(&text, &Options::default()).program.unwrap();
         let s = settings(&text, 64);

@@ -203,6 +203,16 @@ fn bad_study_options_get_a_message_and_write_nothing() {
     }
     let o = hypercast(&["bench", path(&torus)]);
     assert!(String::from_utf8_lossy(&o.stderr).contains("-o DIR"));
+    // `--stability` alone means examples/stress, which a folder without it lacks.
+    let elsewhere = std::env::temp_dir();
+    let o = Command::new(env!("CARGO_BIN_EXE_hypercast"))
+        .args(["bench", "--stability", "-o", path(&dir)])
+        .current_dir(&elsewhere)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(stderr.contains("can't read `examples/stress`"), "{stderr}");
+    assert!(!dir.exists());
     // A broken model is reported at its line and column, before anything runs.
     let broken = std::env::temp_dir().join(format!("hypercast-study-{}.hf", std::process::id()));
     std::fs::write(&broken, "m(x[3], a[1]) {\n  m = 1 +;\n}\n").unwrap();

@@ -81,8 +81,11 @@ fn delete_and_recreate() {
 fn twenty_saves_within_200_ms_end_with_the_last() {
     // The watcher promises the final content only for a burst whose saves come closer together than
     // `STABLE`; a busy machine sometimes sleeps much longer than asked, and such a run proves nothing,
-    // so it is tried again.
-    for attempt in 0..5 {
+    // so it is tried again, after a pause: under a suite's load, quiet moments come and go.
+    for attempt in 0..30 {
+        if attempt > 0 {
+            std::thread::sleep(Duration::from_millis(200));
+        }
         let d = dir(&format!("burst{attempt}"));
         let f = d.join("m.hf");
         std::fs::write(&f, "s").unwrap();

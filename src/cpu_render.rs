@@ -37,15 +37,18 @@ pub fn render(tape: &Tape, s: &Settings, oversample: u32) -> CpuFrame {
     let rows: Vec<Vec<Pixel>> = (0..h)
         .into_par_iter()
         .map_init(
-            || {
-                let mut ev = Evaluator::new(tape);
-                ev.set_params(&s.params);
-                ev
-            },
+            || evaluator(tape, s),
             |ev, j| (0..w).map(|i| pixel(ev, s, i, j, step, eps)).collect(),
         )
         .collect();
     frame(w, h, rows.into_iter().flatten())
+}
+
+/// An evaluator of `tape` with the settings' `a` values, one per worker thread.
+fn evaluator<'t>(tape: &'t Tape, s: &Settings) -> Evaluator<'t> {
+    let mut ev = Evaluator::new(tape);
+    ev.set_params(&s.params);
+    ev
 }
 
 /// Depth, normal and evaluations of one pixel.
@@ -212,11 +215,7 @@ pub fn first_runs(
     (0..w * h)
         .into_par_iter()
         .map_init(
-            || {
-                let mut ev = Evaluator::new(tape);
-                ev.set_params(&s.params);
-                ev
-            },
+            || evaluator(tape, s),
             |ev, k| {
                 let (o, d) = s.camera.ray(k % w, k / w, w, h);
                 let (t0, t1) = s.bbox.clip(o, d)?;
@@ -239,11 +238,7 @@ pub fn reference(tape: &Tape, program: &crate::ir::Program, s: &Settings, step: 
     let pixels: Vec<Pixel> = (0..w * h)
         .into_par_iter()
         .map_init(
-            || {
-                let mut ev = Evaluator::new(tape);
-                ev.set_params(&s.params);
-                ev
-            },
+            || evaluator(tape, s),
             |ev, k| {
                 let miss = (f64::INFINITY, DVec3::ZERO, 0);
                 let (o, d) = s.camera.ray(k % w, k / w, w, h);
@@ -343,11 +338,7 @@ pub fn at_hits(tape: &Tape, s: &Settings, hits: &[Option<(f64, bool)>]) -> CpuFr
         .par_iter()
         .enumerate()
         .map_init(
-            || {
-                let mut ev = Evaluator::new(tape);
-                ev.set_params(&s.params);
-                ev
-            },
+            || evaluator(tape, s),
             |ev, (k, hit)| {
                 let (o, d) = s.camera.ray(k as u32 % w, k as u32 / w, w, h);
                 match *hit {

@@ -168,20 +168,8 @@ fn attach_with(
 }
 
 /// Records one pass of the full-screen triangle, drawing only the rows `rows` (width, first row,
-/// count) when given.
+/// count) when given, and writing timestamps at its start or end where `timestamps` says.
 fn full_screen_pass(
-    enc: &mut wgpu::CommandEncoder,
-    label: &str,
-    attachments: &[Option<wgpu::RenderPassColorAttachment>],
-    pipeline: &wgpu::RenderPipeline,
-    bind: &wgpu::BindGroup,
-    rows: Option<(u32, u32, u32)>,
-) {
-    timed_pass(enc, label, attachments, pipeline, bind, rows, None)
-}
-
-/// [`full_screen_pass`], writing timestamps at its start and end where `timestamps` says.
-fn timed_pass(
     enc: &mut wgpu::CommandEncoder,
     label: &str,
     attachments: &[Option<wgpu::RenderPassColorAttachment>],
@@ -334,7 +322,7 @@ impl Gpu {
             let mut enc = self.device.create_command_encoder(&Default::default());
             let first = clock.as_ref().map(|c| c.writes(true));
             let first = if let (Some((pipeline, bind)), Some(view)) = (&tile_pass, &tiles_view) {
-                timed_pass(
+                full_screen_pass(
                     &mut enc,
                     "hypercast tiles",
                     &[attach(view)],
@@ -348,7 +336,7 @@ impl Gpu {
                 first
             };
             match self.piece {
-                None => timed_pass(
+                None => full_screen_pass(
                     &mut enc,
                     "hypercast raycast",
                     &[attach(&surface_view), attach(&stats_view)],
@@ -362,7 +350,7 @@ impl Gpu {
                         self.bands(enc, piece, s, pipeline, &bind, [&surface_view, &stats_view])?
                 }
             }
-            self.shade_pass_timed(
+            self.shade_pass(
                 &mut enc,
                 shade,
                 &uniform,
@@ -452,6 +440,7 @@ impl Gpu {
                 pipeline,
                 bind,
                 Some((s.width, y, rows)),
+                None,
             );
             let index = self.queue.submit([enc.finish()]);
             super::device::wait_for(&self.device, Some(index))?;
@@ -583,6 +572,7 @@ impl Gpu {
             &uniform,
             [&view(&traced.surface), &view(&traced.stats)],
             &view(&colour),
+            None,
         );
         self.queue.submit([enc.finish()]);
         wait(&self.device)?;
@@ -636,17 +626,6 @@ impl Gpu {
         uniform: &wgpu::Buffer,
         inputs: [&wgpu::TextureView; 2],
         colour: &wgpu::TextureView,
-    ) {
-        self.shade_pass_timed(enc, shade, uniform, inputs, colour, None)
-    }
-
-    fn shade_pass_timed(
-        &self,
-        enc: &mut wgpu::CommandEncoder,
-        shade: &Shade,
-        uniform: &wgpu::Buffer,
-        inputs: [&wgpu::TextureView; 2],
-        colour: &wgpu::TextureView,
         timestamps: Option<wgpu::RenderPassTimestampWrites>,
     ) {
         let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -667,7 +646,7 @@ impl Gpu {
                 },
             ],
         });
-        timed_pass(
+        full_screen_pass(
             enc,
             "hypercast shade",
             &[attach(colour)],

@@ -610,26 +610,32 @@ fn a_click_on_a_pane_gives_the_models_values_at_that_point() {
     assert_eq!(app.probe, Some(p));
 }
 
-#[test]
-fn a_mesh_exports_off_the_ui_thread_and_shows_as_a_wireframe_over_the_pane() {
-    if !gpu_or_skip() {
-        return;
-    }
-    let dir = temp_dir("mesh");
+/// A 900×600 window on the ball model in a fresh folder (the test's `name`), once every pane has drawn
+/// and been laid out.
+fn ball_window(name: &str) -> (std::path::PathBuf, Harness<'static, IdeApp>) {
+    let dir = temp_dir(name);
     let path = dir.join("ball.hf");
     std::fs::write(&path, MODEL).unwrap();
-    let p = path.clone();
     let mut h = Harness::builder()
         .with_size([900.0, 600.0])
         .with_accessibility_check(false)
         .wgpu()
-        .build_eframe(move |cc| IdeApp::for_window(Some(p), cc, None));
+        .build_eframe(move |cc| IdeApp::for_window(Some(path), cc, None));
     step_until(&mut h, "every pane's frame", |a| {
         a.idle()
             && a.panes
                 .iter()
                 .all(|p| p.frame.is_some() && p.rect.is_some())
     });
+    (dir, h)
+}
+
+#[test]
+fn a_mesh_exports_off_the_ui_thread_and_shows_as_a_wireframe_over_the_pane() {
+    if !gpu_or_skip() {
+        return;
+    }
+    let (dir, mut h) = ball_window("mesh");
     let before = h.render().unwrap();
 
     // A format nobody reads is refused with a message, and nothing starts.
@@ -705,18 +711,7 @@ fn speed_against_accuracy_runs_in_the_background_and_marks_each_pane() {
     if !gpu_or_skip() {
         return;
     }
-    let dir = temp_dir("study");
-    let path = dir.join("ball.hf");
-    std::fs::write(&path, MODEL).unwrap();
-    let p = path.clone();
-    let mut h = Harness::builder()
-        .with_size([900.0, 600.0])
-        .with_accessibility_check(false)
-        .wgpu()
-        .build_eframe(move |cc| IdeApp::for_window(Some(p), cc, None));
-    step_until(&mut h, "every pane's frame", |a| {
-        a.idle() && a.panes.iter().all(|p| p.frame.is_some())
-    });
+    let (_dir, mut h) = ball_window("study");
     h.state_mut().prefs.look.tracing.sampling = hypercast::scene::Sampling::Steps(32);
     h.state_mut().apply(Command::StudyWindow(true));
     // A new window lays itself out on its first frame and shows on the next.

@@ -667,6 +667,30 @@ fn hfi_trunc(v: vec2<f32>) -> vec2<f32> {
     return select(vec2<f32>(trunc(v.x), trunc(v.y)), v, hfi_is_nan(v));
 }
 
+// C's (int)v as a real: non-decreasing within int's range; NaN and values outside it give INT_MIN.
+fn hfi_cint(v: vec2<f32>) -> vec2<f32> {
+    let int_min = -2147483648.0;
+    if hfi_is_nan(v) {
+        return vec2<f32>(int_min, int_min);
+    }
+    if v.x >= int_min && v.y < 2147483648.0 {
+        return vec2<f32>(trunc(v.x), trunc(v.y));
+    }
+    return vec2<f32>(int_min, max(trunc(min(v.y, 2147483520.0)), int_min));
+}
+
+// C fmod: |fmod(a, b)| < |b|, with the sign of a; NaN for an infinite a or a zero b.
+fn hfi_fmod(a: vec2<f32>, b: vec2<f32>) -> vec2<f32> {
+    if hfi_is_nan(a) || hfi_is_nan(b) {
+        return hfi_nan();
+    }
+    if !hfi_finite(a) || !hfi_finite(b) || (b.x <= 0.0 && b.y >= 0.0) {
+        return hfi_entire();
+    }
+    let m = max(abs(b.x), abs(b.y));
+    return vec2<f32>(select(-m, 0.0, a.x >= 0.0), select(m, 0.0, a.y <= 0.0));
+}
+
 fn hfi_frac(v: vec2<f32>) -> vec2<f32> {
     if hfi_is_nan(v) {
         return v;

@@ -3,14 +3,15 @@
 
 @group(0) @binding(1) var surface_t: texture_2d<u32>;
 @group(0) @binding(2) var stats_t: texture_2d<u32>;
+// The attribute pass's colours (alpha 1 at a hit of a model that assigns `s`), or one transparent texel.
+@group(0) @binding(3) var attributes_t: texture_2d<f32>;
 
-fn rc_shade(p: vec3<f32>, n_in: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
+fn rc_shade(p: vec3<f32>, n_in: vec3<f32>, d: vec3<f32>, base: vec3<f32>) -> vec3<f32> {
     // Two-sided: a surface seen from behind (inside a clipped solid) is lit like its front.
     var n = n_in;
     if dot(n, d) > 0.0 {
         n = -n;
     }
-    let base = P.color.xyz;
     var c = base * P.light1_pos.w;
     let lights = array<vec4<f32>, 4>(P.light0_pos, P.light0_color, P.light1_pos, P.light1_color);
     for (var k = 0u; k < 2u; k++) {
@@ -38,7 +39,10 @@ fn fs_shade(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     } else {
         let r = rc_ray(pos);
         let n = bitcast<vec3<f32>>(textureLoad(surface_t, at, 0).xyz);
-        color = vec4<f32>(rc_shade(r.o + r.d * bitcast<f32>(stats.z), n, r.d), 1.0);
+        let last = vec2<i32>(textureDimensions(attributes_t)) - vec2<i32>(1);
+        let attr = textureLoad(attributes_t, min(at, last), 0);
+        let base = select(P.color.xyz, attr.xyz, attr.w > 0.5);
+        color = vec4<f32>(rc_shade(r.o + r.d * bitcast<f32>(stats.z), n, r.d, base), 1.0);
     }
     if (stats.y & RC_LOOP_CAP) != 0u {
         // A pixel whose model loop hit the cap is shown as an error.

@@ -26,6 +26,8 @@ pub enum Group {
     /// Rewrites its first (array) argument in place and returns 1.
     SpaceMap,
     Distance,
+    /// The attribute library (`hfA_*`, ATTRIBUTES.md): colours and other attributes of points.
+    Attribute,
     Other,
 }
 
@@ -248,36 +250,58 @@ funcs! {
         "distance-based blended intersection of f1 and f2 within a band of width r";
     Sawtooth "hfSawtooth" sawtooth Other [Real t, Real n, Real a, Real f]
         "Fourier sawtooth at t: n-1 sine terms, frequency f, scaled by 2/(a*pi)";
+
+    AWave "hfA_Wave" a_wave Attribute [Real t, Real b1, Real b2, Real freq]
+        "wave between b1 and b2: (1 + sin(freq*t))/2 mapped onto the two bounds";
+    ACheckerBoard "hfA_CheckerBoard" a_checker_board Attribute [Array x, Array block, Array gap, Array out, Array cblock, Array cgap] mut [3]
+        "3-D checkerboard: out = cblock in a block, cgap in a gap; returns 1";
+    AUnion "hfA_Union" a_union Attribute [Real f1, Real f2, Array out, Array c1, Array c2, Real op] mut [2]
+        "R-union of f1, f2 (returned); out = c1, c2 or op (0..4) of both where inside";
+    ACrackles "hfA_Crackles" a_crackles Attribute [Array x, Array out, Real freq, Array cin, Array table] mut [1 3]
+        "crackle noise looked up in table: out = the matching colour of cin; returns 1";
+    ACircles "hfA_Circles" a_circles Attribute [Array x, Array out, Array cin, Array table] mut [1 2]
+        "concentric shells of width 1 looked up in table: out = colour of cin; returns 1";
+    ANoiseG "hfA_NoiseG" a_noise_g Attribute [Array x, Real freq, Real phase]
+        "Gardner noise in [0, 1] at x, frequency freq, phase phase";
+    ANoiseP "hfA_NoiseP" a_noise_p Attribute [Array x]
+        "Perlin gradient noise at x, about -1 to 1";
+    ATurbulence "hfA_Turbulence" a_turbulence Attribute [Array x, Real freq]
+        "turbulence: sum of |2*noise - 1|/f over octaves f = freq, freq/2, ... >= 1";
+    ASetColor "hfA_SetColor" a_set_color Attribute [Real f, Array s, Real r, Real g, Real b] mut [1]
+        "where f >= 0, s[1..3] = r, g, b; returns 1";
+    ASetAttributes "hfA_SetAttributes" a_set_attributes Attribute [Real f, Array s, Array src] mut [1]
+        "where f >= 0, s = src (as many elements as both have); returns 1";
+    ALerp "hfA_Lerp" a_lerp Attribute [Array out, Array c1, Array c2, Real f, Real fmin, Real fmax] mut [0]
+        "out = c1 to c2 as f goes from fmin to fmax (clamped); returns t";
+    ACerp "hfA_Cerp" a_cerp Attribute [Array out, Array c1, Array c2, Real f, Real fmin, Real fmax] mut [0]
+        "the same as hfA_Lerp (as in the original); returns t";
+    AClamp "hfA_Clamp" a_clamp Attribute [Real f, Real a, Real b]
+        "f clamped to [a, b]";
+    AFloor "hfA_Floor" a_floor Attribute [Real v]
+        "v truncated toward zero (not floor: hfA_Floor(-1.5) = -1)";
+    APulse "hfA_Pulse" a_pulse Attribute [Real f, Real hi, Real lo]
+        "1 where lo <= f <= hi, else 0 (the upper bound comes first)";
+    ALookUpTable "hfA_LookUpTable" a_look_up_table Attribute [Real t, Array out, Array cm, Array e] mut [1]
+        "out = colour k of cm where e[k] <= t < e[k+1], else the last; returns 1";
+    ASmoothLookUpTable "hfA_SmoothLookUpTable" a_smooth_look_up_table Attribute [Real t, Array out, Array cm, Array e] mut [1]
+        "out = colours k, k+1 of cm blended over e[k] <= t < e[k+1], else the last";
+    AStep "hfA_Step" a_step Attribute [Real f, Real a]
+        "0 where f < a, else 1";
+    ASmoothStep "hfA_SmoothStep" a_smooth_step Attribute [Real u1, Real u2, Real u3, Real f, Real a, Real b]
+        "smooth step of f from a to b (u1..u3 are ignored, as in the original)";
+    AModulo "hfA_Modulo" a_modulo Attribute [Real a, Real b]
+        "a modulo b, in [0, b) for b > 0";
+    ASpline "hfA_Spline" a_spline Attribute [Array out, Array knots, Real t, Real tmin, Real tmax] mut [0]
+        "Catmull-Rom spline through the knots (len(out) each) as t goes tmin to tmax";
+    ARGBToHSV "hfA_RGBToHSV" a_rgb_to_hsv Attribute [Array rgb, Array hsv] mut [1]
+        "hsv = rgb as hue (degrees), saturation, value; returns 1";
+    AHSVToRGB "hfA_HSVToRGB" a_hsv_to_rgb Attribute [Array hsv, Array rgb] mut [1]
+        "rgb = hsv (hue in degrees, saturation, value) as red, green, blue; returns 1";
 }
 
-/// Names the original interpreter reserves for functions hypercast does not implement yet: the attribute
-/// library (it comes with procedural textures) and the R package's callback.
-pub static UNSUPPORTED: &[&str] = &[
-    "hfR",
-    "hfA_Wave",
-    "hfA_CheckerBoard",
-    "hfA_Union",
-    "hfA_Crackles",
-    "hfA_Circles",
-    "hfA_NoiseG",
-    "hfA_NoiseP",
-    "hfA_Turbulence",
-    "hfA_SetColor",
-    "hfA_SetAttributes",
-    "hfA_Lerp",
-    "hfA_Cerp",
-    "hfA_Clamp",
-    "hfA_Floor",
-    "hfA_Pulse",
-    "hfA_LookUpTable",
-    "hfA_SmoothLookUpTable",
-    "hfA_Step",
-    "hfA_SmoothStep",
-    "hfA_Modulo",
-    "hfA_Spline",
-    "hfA_RGBToHSV",
-    "hfA_HSVToRGB",
-];
+/// Names the original interpreter reserves for functions hypercast does not implement: the R package's
+/// callback.
+pub static UNSUPPORTED: &[&str] = &["hfR"];
 
 impl FuncInfo {
     /// The call as users write it, with the arguments' names: `hfTorusZ(x, center, R, r0)`.

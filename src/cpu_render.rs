@@ -166,21 +166,50 @@ fn face_normal(s: &Settings, p: DVec3, d: DVec3) -> DVec3 {
         .map_or(-d, |g| g.1)
 }
 
+/// The object's attributes `s[1..3]` at each hit, clamped to [0, 1] (NaN black), as the GPU's
+/// attribute pass makes them: the colours [`shade`] lights. `None` when the object assigns no `s`.
+pub fn attributes(tape: &Tape, s: &Settings, f: &CpuFrame) -> Option<Vec<DVec3>> {
+    if !tape.has_attributes() {
+        return None;
+    }
+    let mut ev = evaluator(tape, s);
+    let colours = f
+        .depth
+        .iter()
+        .enumerate()
+        .map(|(k, &t)| {
+            if !t.is_finite() {
+                return DVec3::ZERO;
+            }
+            let (o, d) = s
+                .camera
+                .ray(k as u32 % f.width, k as u32 / f.width, f.width, f.height);
+            ev.eval(&(o + d * t).to_array());
+            let a = ev.attributes();
+            let c = |i: usize| a.get(i).copied().filter(|v| !v.is_nan()).unwrap_or(0.0);
+            DVec3::new(c(0), c(1), c(2)).clamp(DVec3::ZERO, DVec3::ONE)
+        })
+        .collect();
+    Some(colours)
+}
+
 /// Phong shading of a CPU frame with the settings' lights and material, as the GPU shades: RGBA bytes.
-pub fn shade(s: &Settings, f: &CpuFrame) -> Vec<u8> {
+/// `colours`, where given ([`attributes`]), replace the material's colour pixel by pixel.
+pub fn shade(s: &Settings, f: &CpuFrame, colours: Option<&[DVec3]>) -> Vec<u8> {
     let mut out = Vec::with_capacity(f.depth.len() * 4);
     let m = &s.material;
     for (k, (&t, &n)) in f.depth.iter().zip(&f.normals).enumerate() {
         let (i, j) = (k as u32 % f.width, k as u32 / f.width);
         let (o, d) = s.camera.ray(i, j, f.width, f.height);
+        let base = colours.and_then(|c| c.get(k)).copied().unwrap_or(m.color);
         let (c, alpha) = if t.is_finite() {
             let p = o + d * t;
             let n = if n.dot(d) > 0.0 { -n } else { n };
-            let mut c = m.color * m.ambient;
+            let mut c = base * m.ambient;
             for l in &s.lights {
                 let ld = (l.position - p).normalize();
                 let ndl = n.dot(ld).max(0.0);
-                c += l.color * (m.diffuse * ndl) * m.color;
+                c += l.color * (m.diffuse * ndl) * base;
                 if ndl > 0.0 {
                     let r = (-ld) - 2.0 * (-ld).dot(n) * n;
                     c += l.color * (m.specular * r.dot(-d).max(0.0).powf(m.shininess));

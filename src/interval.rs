@@ -378,6 +378,53 @@ impl Num for Interval {
         Interval::ENTIRE
     }
 
+    /// Non-decreasing and exact.
+    fn floor(self) -> Interval {
+        if self.is_nan() || self.is_entire() {
+            return self;
+        }
+        Interval::new(self.lo.floor(), self.hi.floor())
+    }
+
+    /// Non-decreasing within `int`'s range; NaN and values outside it give `INT_MIN`.
+    fn cint(self) -> Interval {
+        const INT_MIN: f64 = -2147483648.0;
+        if self.is_nan() {
+            return Interval::point(INT_MIN);
+        }
+        if self.lo > -2147483649.0 && self.hi < 2147483648.0 {
+            return Interval::new(self.lo.trunc(), self.hi.trunc());
+        }
+        // Some values leave the range (or are NaN, in the whole line): INT_MIN, and up to the
+        // largest truncation within it.
+        let top = if self.hi < 2147483648.0 {
+            self.hi.trunc()
+        } else {
+            2147483647.0
+        };
+        Interval::new(INT_MIN, top.max(INT_MIN))
+    }
+
+    /// `|fmod(a, b)| < |b|`, with the sign of `a`; one value at a point.
+    fn fmod(self, o: Interval) -> Interval {
+        if self.is_nan() || o.is_nan() {
+            return Interval::NAN;
+        }
+        if let (Some(a), Some(b)) = (self.point(), o.point()) {
+            return Interval::point(a % b);
+        }
+        // fmod(±inf, b) and fmod(a, 0) are NaN.
+        let finite = self.lo.is_finite() && self.hi.is_finite();
+        if !finite || o.is_entire() || (o.lo <= 0.0 && o.hi >= 0.0) {
+            return Interval::ENTIRE;
+        }
+        let m = o.lo.abs().max(o.hi.abs());
+        Interval::new(
+            if self.lo >= 0.0 { 0.0 } else { -m },
+            if self.hi <= 0.0 { 0.0 } else { m },
+        )
+    }
+
     /// Every comparison with NaN is false.
     fn lt(self, o: Interval) -> Tri {
         if self.is_nan() || o.is_nan() {
@@ -537,6 +584,10 @@ impl CpuNum for Interval {
 
     fn unknown() -> Interval {
         Interval::ENTIRE
+    }
+
+    fn between(lo: f64, hi: f64) -> Interval {
+        Interval::new(lo, hi)
     }
 }
 
@@ -719,6 +770,51 @@ mod tests {
                 Spec::Fixed(vec![0.0, 0.5, 0.0, 1.0, -1.0, 0.5]),
                 Spec::Fixed(vec![1.5, 0.8]),
                 real(0.0, 0.5),
+            ],
+            boxes,
+        );
+        // The attribute library: table reads at an index that is not one value, truncations and
+        // loops whose exit the intervals may not decide.
+        check(Func::ANoiseP, &[Spec::Box], boxes);
+        check(Func::ATurbulence, &[Spec::Box, real(0.5, 8.0)], boxes);
+        check(
+            Func::ANoiseG,
+            &[Spec::Box, real(0.5, 4.0), real(-2.0, 2.0)],
+            boxes,
+        );
+        check(
+            Func::AWave,
+            &[
+                real(-3.0, 3.0),
+                real(0.0, 1.0),
+                real(0.0, 1.0),
+                real(1.0, 6.0),
+            ],
+            boxes,
+        );
+        check(Func::AModulo, &[real(-5.0, 5.0), real(0.5, 2.0)], boxes);
+        check(Func::AFloor, &[real(-5.0, 5.0)], boxes);
+        check(
+            Func::ASmoothStep,
+            &[
+                real(0.0, 1.0),
+                real(0.0, 1.0),
+                real(0.0, 1.0),
+                real(-1.0, 2.0),
+                real(-0.5, 0.0),
+                real(1.0, 1.5),
+            ],
+            boxes,
+        );
+        check(
+            Func::AUnion,
+            &[
+                real(-2.0, 2.0),
+                real(-2.0, 2.0),
+                Spec::Fixed(vec![0.0; 3]),
+                c(),
+                Spec::Fixed(vec![1.0, 0.0, 0.5]),
+                real(0.0, 5.0),
             ],
             boxes,
         );

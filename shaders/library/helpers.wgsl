@@ -27,6 +27,46 @@ const HF_LIB_F64_HALF_ULP: f32 = 1.1102230246251565e-16;
 const HF_LIB_SAW_MAX_TERMS: f32 = 1000000.0;
 // @end
 
+// @helper hf_lib_cint
+// C's conversion (int)v as a real (ATTRIBUTES.md §0): toward zero, and INT_MIN, what x86-64 gives, for
+// NaN and out of range. WGSL's own conversion saturates instead.
+fn hf_lib_cint(v: f32) -> f32 {
+    if hf_is_nan(v) || !(v >= -2147483648.0 && v < 2147483648.0) {
+        return -2147483648.0;
+    }
+    return trunc(v);
+}
+// @end
+
+// @helper hf_lib_perlin
+// Row trunc(v) mod 256 (two's complement) of the attribute library's Perlin tables, which lead hf_tables
+// in a model that calls hfA_NoiseP or hfA_Turbulence (codegen puts them there): the unit gradient and, in
+// w, the permutation.
+fn hf_lib_perlin_row(v: f32) -> vec4<f32> {
+    let r = 4u * (u32(i32(v)) & 255u);
+    return vec4<f32>(hf_tables[r], hf_tables[r + 1u], hf_tables[r + 2u], hf_tables[r + 3u]);
+}
+// @end
+
+// @helper hf_lib_perlin_i
+// @needs hf_lib_perlin
+// A Perlin table read at an interval: the row where the interval is one value, else the tables' range
+// (a gradient's f32 one ulp each way, for the f64 it stands for).
+fn hfi_perm(v: vec2<f32>) -> vec2<f32> {
+    if v.x == v.y {
+        return hfi_c(hf_lib_perlin_row(v.x).w);
+    }
+    return vec2<f32>(0.0, 255.0);
+}
+
+fn hfi_grad(v: vec2<f32>, k: u32) -> vec2<f32> {
+    if v.x == v.y {
+        return hfi_k(hf_lib_perlin_row(v.x)[k]);
+    }
+    return vec2<f32>(-1.0, 1.0);
+}
+// @end
+
 // @helper hf_lib_at3
 // Elements i, i+1, i+2 of an array (NaN past the end).
 fn hf_lib_at3(base: u32, len: u32, i: u32) -> vec3<f32> {

@@ -85,6 +85,10 @@ enum Command {
         /// (`-inf`/`inf` where unbounded; NaN anywhere in the box gives `-inf inf`).
         #[arg(long)]
         interval: bool,
+        /// Print `F s1 s2 s3` per point: F and the object's attributes (its `s` array, 0 where the
+        /// model leaves an element unassigned or has fewer).
+        #[arg(long, conflicts_with = "interval")]
+        attributes: bool,
     },
     /// Ray cast a model to a PNG (on the GPU, or with --cpu on the CPU reference renderer).
     Render(Box<RenderArgs>),
@@ -363,6 +367,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             params,
             points,
             interval,
+            attributes,
         }) => {
             let program = load_program(&file, object)?;
             let params = parse_list(params.as_deref().unwrap_or(""), "-a")?;
@@ -418,7 +423,13 @@ fn run(cli: Cli) -> Result<ExitCode> {
                         EvalOptions::default().loop_cap
                     );
                 }
-                writeln!(out, "{v}")?;
+                if attributes {
+                    let s = ev.attributes();
+                    let at = |i: usize| s.get(i).copied().unwrap_or(0.0);
+                    writeln!(out, "{v} {} {} {}", at(0), at(1), at(2))?;
+                } else {
+                    writeln!(out, "{v}")?;
+                }
             }
             out.flush()?;
             Ok(ExitCode::SUCCESS)

@@ -332,7 +332,9 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
         let start = Instant::now();
         let f = cpu_render::render(&tape, &s, 4);
         let ms = start.elapsed().as_secs_f64() * 1e3;
-        write_png(&args.output, s.width, s.height, &cpu_render::shade(&s, &f))?;
+        let colours = cpu_render::attributes(&tape, &s, &f);
+        let rgba = cpu_render::shade(&s, &f, colours.as_deref());
+        write_png(&args.output, s.width, s.height, &rgba)?;
         if let Some(d) = &args.depth {
             let depth: Vec<f32> = f.depth.iter().map(|&v| v as f32).collect();
             write_pfm(d, s.width, s.height, &depth)?;

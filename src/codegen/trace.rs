@@ -107,6 +107,9 @@ struct Recorder {
     /// Bumped by every array write and at every loop's start and end: an element read is the same
     /// value only within one epoch.
     epoch: u32,
+    /// Array writes traced so far (a loop whose body writes leaves memory unknown after an exit the
+    /// intervals don't decide).
+    writes: u32,
     /// Printing the interval form.
     interval: bool,
     /// Printing a term list's variant ([`print_listed`]): the next loop is the term loop of that list.
@@ -374,6 +377,25 @@ impl Num for Val {
         Val(emit(format!("hf_lib_pow({}, {})", self.0, e.0)))
     }
 
+    fn floor(self) -> Val {
+        call1("floor", "floor", self)
+    }
+
+    /// f32/WGSL: the library's `hf_lib_cint` (WGSL's conversion saturates; C's gives INT_MIN).
+    fn cint(self) -> Val {
+        if !interval() {
+            need("hf_lib_cint");
+        }
+        call1("hf_lib_cint", "cint", self)
+    }
+
+    fn fmod(self, o: Val) -> Val {
+        if interval() {
+            return Val(emit(format!("hfi_fmod({}, {})", self.0, o.0)));
+        }
+        Val(emit(format!("{} % {}", self.0, o.0)))
+    }
+
     /// The interval form's `hfi_within`; nothing at a point (the bounds are not even traced).
     fn within(self, bounds: impl FnOnce() -> (Val, Val)) -> Val {
         if interval() {
@@ -601,6 +623,7 @@ impl Mem<Val> for Args {
     fn set(&mut self, a: usize, i: Idx, v: Val) {
         let f = if interval() { "hfi_set" } else { "hf_set" };
         line(&format!("{f}(p{a}, p{a}_len, {}, {});", i.0, v.0));
+        REC.with(|r| r.borrow_mut().writes += 1);
         new_epoch();
     }
 
@@ -621,6 +644,64 @@ impl Mem<Val> for Args {
             return Bool(emit(format!("select(0u, 1u, p{a}_len == {n}u)")));
         }
         Bool(emit(format!("p{a}_len == {n}u")))
+    }
+
+    fn idx_mad(&self, a: Idx, b: Idx, c: Idx) -> Idx {
+        match (a.0, b.0, c.0) {
+            (Term::U(a), Term::U(b), Term::U(c)) => {
+                Idx(Term::U(a.saturating_mul(b).saturating_add(c)))
+            }
+            (Term::U(0), _, c) | (_, Term::U(0), c) => Idx(c),
+            (a, b, Term::U(0)) => Idx(emit(format!("{a} * {b}"))),
+            (a, b, c) => Idx(emit(format!("{a} * {b} + {c}"))),
+        }
+    }
+
+    fn idx_div(&self, a: Idx, b: Idx) -> Idx {
+        Idx(emit(format!(
+            "select(0u, {} / {}, {} != 0u)",
+            a.0, b.0, b.0
+        )))
+    }
+
+    fn idx_sub(&self, a: Idx, k: usize) -> Idx {
+        Idx(emit(format!("select(0u, {} - {k}u, {} >= {k}u)", a.0, a.0)))
+    }
+
+    fn idx_min(&self, a: Idx, b: Idx) -> Idx {
+        Idx(emit(format!("min({}, {})", a.0, b.0)))
+    }
+
+    fn idx_eq(&self, a: Idx, b: Idx) -> Bool {
+        if interval() {
+            return Bool(emit(format!("select(0u, 1u, {} == {})", a.0, b.0)));
+        }
+        Bool(emit(format!("{} == {}", a.0, b.0)))
+    }
+
+    fn idx_num(&self, i: Idx) -> Val {
+        if interval() {
+            return Val(emit(format!("hfi_c(f32({}))", i.0)));
+        }
+        Val(emit(format!("f32({})", i.0)))
+    }
+
+    fn perm(&mut self, v: Val) -> Val {
+        if interval() {
+            need("hf_lib_perlin_i");
+            return Val(emit(format!("hfi_perm({})", v.0)));
+        }
+        need("hf_lib_perlin");
+        Val(emit(format!("hf_lib_perlin_row({}).w", v.0)))
+    }
+
+    fn grad(&mut self, v: Val, k: usize) -> Val {
+        if interval() {
+            need("hf_lib_perlin_i");
+            return Val(emit(format!("hfi_grad({}, {k}u)", v.0)));
+        }
+        need("hf_lib_perlin");
+        Val(emit(format!("hf_lib_perlin_row({})[{k}]", v.0)))
     }
 
     fn repeat<const K: usize>(
@@ -680,10 +761,20 @@ impl Mem<Val> for Args {
         let i = fresh();
         line(&format!("for (var i{i} = 0u; i{i} < {max}u; i{i}++) {{"));
         indent(1);
+        let writes = REC.with(|r| r.borrow().writes);
         let (stop, next) = body(self, vars.map(|v| Val(Term::Var(v))));
         if interval() {
-            // An exit the intervals don't decide leaves nothing known: the model is the whole line.
-            line(&format!("if {} == 2u {{ hfi_whole = true; }}", stop.0));
+            // An exit the intervals don't decide leaves nothing known of the loop's state, which
+            // becomes the whole line; where the body writes arrays, nothing is known of them either,
+            // and the model is the whole line.
+            line(&format!("if {} == 2u {{", stop.0));
+            for v in vars {
+                line(&format!("    v{v} = hfi_entire();"));
+            }
+            if REC.with(|r| r.borrow().writes) != writes {
+                line("    hfi_whole = true;");
+            }
+            line("}");
             line(&format!("if {} != 0u {{ break; }}", stop.0));
         } else {
             line(&format!("if {} {{ break; }}", stop.0));

@@ -50,11 +50,17 @@ pub struct ModelWgsl {
     /// `@group(0) @binding(4)`; empty when the numbers are in the text.
     pub constants: Vec<f32>,
     /// The folded runs' tables (`ir::fold`), read from the storage buffer `hf_tables` at
-    /// `@group(0) @binding(5)`; empty (and the binding absent) when the model has none.
+    /// `@group(0) @binding(5)`, after the attribute library's Perlin tables where the model calls
+    /// hfA_NoiseP or hfA_Turbulence (256 rows of gradient and permutation); empty (and the binding
+    /// absent) when the model has neither.
     pub tables: Vec<f32>,
     /// The program, when the root has folds a ray culls: the renderer bounds their rows
     /// (`eval::cull::row_boxes`) for the scene's box and fills `hf_boxes` at `@group(0) @binding(6)`.
     pub cull: Option<std::sync::Arc<Program>>,
+    /// Whether the rendered object assigns its `s` array: then a frame runs the attribute pass
+    /// (`shaders/attributes.wgsl`), whose `s[1..3]` at each hit (`fn hf_attributes`) is the colour
+    /// that the shading pass lights, as hfp's `-ct` colours a mesh.
+    pub attributes: bool,
 }
 
 impl ModelWgsl {
@@ -173,6 +179,19 @@ fn layout(p: &Program) -> Layout {
     let mut frames = vec![None; p.objects.len()];
     let mut next = 0u32;
     let mut data = Vec::new();
+    // The attribute library's Perlin tables lead `hf_tables` where a model calls for them (read by
+    // `hf_lib_perlin_row`): a table read at a computed index wants a buffer, since an indexed WGSL
+    // constant is copied into a local array at every read, which took lavapipe minutes to compile.
+    if p.used_funcs()
+        .iter()
+        .any(|f| matches!(f, Func::ANoiseP | Func::ATurbulence))
+    {
+        let t = crate::library::attributes::perlin();
+        for (g, p) in t.g.iter().zip(t.p) {
+            data.extend(g.iter().map(|&c| c as f32));
+            data.push(f32::from(p));
+        }
+    }
     for id in p.reachable() {
         let o = &p.objects[id.0 as usize];
         let mut alloc = |n: u32| {
@@ -1253,6 +1272,14 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
     e.line(&format!("return hf_obj{}();", program.root.0));
     e.indent -= 1;
     e.line("}");
+    // The attribute pass's read of the root's s[1..3] after `hf_model` (NaN past the array's end).
+    e.line("fn hf_attributes() -> vec3<f32> {");
+    e.line(&format!(
+        "    return vec3<f32>(hf_at({s}u, {n}u, 0u), hf_at({s}u, {n}u, 1u), hf_at({s}u, {n}u, 2u));",
+        s = frame.s,
+        n = root.s_dim
+    ));
+    e.line("}");
     // What the modes' shaders call before they evaluate the model along a stretch of a ray.
     cull_function(&mut e);
     interval_form(&mut e, &used);
@@ -1265,6 +1292,7 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
         constants: e.lifted.unwrap_or_default(),
         tables: layout.tables.clone(),
         cull: (!e.culled.is_empty()).then(|| std::sync::Arc::new(program.clone())),
+        attributes: program.root_assigns_s(),
     }
 }
 
@@ -1471,7 +1499,33 @@ fn interval_form(e: &mut Emitter, used: &[Func]) {
     for l in INTERVAL_PRELUDE.lines() {
         e.line(l);
     }
-    for f in used.iter().filter(|f| f.info().group != Group::Math) {
+    // The helper sections only the interval forms call (the point forms' are in the library text
+    // already, with what they need).
+    let lib: Vec<Func> = used
+        .iter()
+        .copied()
+        .filter(|f| f.info().group != Group::Math)
+        .collect();
+    let point_needs: BTreeSet<&str> = lib
+        .iter()
+        .filter_map(|f| printed()[*f as usize].as_ref())
+        .flat_map(|p| p.needs.iter().copied())
+        .collect();
+    let interval_needs: BTreeSet<&str> = lib
+        .iter()
+        .filter_map(|f| printed_interval()[*f as usize].as_ref())
+        .flat_map(|p| p.needs.iter().copied())
+        .filter(|n| !point_needs.contains(n))
+        .collect();
+    for s in sections()
+        .iter()
+        .filter(|s| interval_needs.contains(s.name.as_str()))
+    {
+        for l in s.text.lines() {
+            e.line(l);
+        }
+    }
+    for f in &lib {
         if let Some(p) = &printed_interval()[*f as usize] {
             for l in p.text.lines() {
                 e.line(l);

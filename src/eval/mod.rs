@@ -237,6 +237,8 @@ pub struct Tape {
     pool: Vec<f64>,
     lib_args: Vec<LibArg>,
     loop_cap: u32,
+    /// Whether the root assigns its attributes ([`crate::ir::Program::root_assigns_s`]).
+    attributes: bool,
 }
 
 struct Builder {
@@ -299,7 +301,13 @@ impl Tape {
             pool: b.pool,
             lib_args: b.lib_args,
             loop_cap: options.loop_cap,
+            attributes: program.root_assigns_s(),
         }
+    }
+
+    /// Whether the rendered object assigns its `s` array, whose `s[1..3]` then colour its surface.
+    pub fn has_attributes(&self) -> bool {
+        self.attributes
     }
 
     /// The rendered object's x dimension.

@@ -46,7 +46,11 @@ pub fn compile(text: &str, options: &Options) -> Compiled {
     let mut program = None;
     if !diagnostics.iter().any(Diagnostic::is_error) && !file.objects.is_empty() {
         match sema::choose_root(&file, options.object.as_deref()) {
-            Ok(root) => program = Some(sema::lower(&file, root)),
+            Ok(root) => {
+                let lowered = sema::lower(&file, root);
+                diagnostics.extend(sema::attribute_overruns(&lowered));
+                program = Some(lowered);
+            }
             Err(d) => diagnostics.push(d),
         }
     }

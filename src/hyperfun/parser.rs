@@ -1325,12 +1325,8 @@ impl<'t> Parser<'t> {
     #[inline(never)]
     fn unsupported(&mut self, t: Token, f: &str) -> Fail {
         self.report(
-            Diagnostic::error(t.span, format!("`{f}` is not supported by hypercast yet"))
-                .with_hint(if f == "hfR" {
-                    "hfR calls back into R; it exists only in the R package"
-                } else {
-                    "the attribute library comes with procedural textures"
-                }),
+            Diagnostic::error(t.span, format!("`{f}` is not supported by hypercast"))
+                .with_hint("hfR calls back into R; it exists only in the R package"),
         );
         Fail
     }

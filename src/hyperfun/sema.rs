@@ -210,3 +210,128 @@ impl Lowerer {
         done.pop().expect("the root is lowered last")
     }
 }
+
+/// Warnings for the attribute library's calls that read or write past the end of an array argument
+/// (ATTRIBUTES.md §0, §5). Each function takes its counts from the declared length of one array and
+/// indexes the others blindly; the lengths are static, so every such overrun shows here. hypercast
+/// reads NaN past an end and drops the writes, where the original reaches the next array's storage.
+pub fn attribute_overruns(program: &Program) -> Vec<Diagnostic> {
+    use crate::builtins::Func;
+    let mut out = Vec::new();
+    for o in &program.objects {
+        for (e, span) in o.exprs.iter().zip(&o.expr_spans) {
+            let Expr::Call(f, args) = e else { continue };
+            let arr = |k: usize| match args.get(k) {
+                Some(Arg::Array(a)) => Some(*a),
+                _ => None,
+            };
+            let len = |k: usize| arr(k).map_or(0, |a| o.array_len(a) as usize);
+            // (argument, elements the call touches, whether it writes them)
+            let mut uses: Vec<(usize, usize, bool)> = Vec::new();
+            let mut note = None;
+            // The stray store of hfA_Crackles and hfA_Circles past the end: (argument, 0-based index).
+            let mut stray = None;
+            match f {
+                Func::ACheckerBoard => {
+                    uses.extend([(0, 3, false), (1, 3, false), (2, 3, false)]);
+                    if len(4) == len(5) {
+                        uses.push((3, len(4), true));
+                    } else {
+                        note = Some(format!(
+                            "`{}` has {} elements and `{}` {}: hfA_CheckerBoard writes nothing unless \
+                             they have the same length",
+                            o.array_name(arr(4).unwrap_or(ArrayRef::X)),
+                            len(4),
+                            o.array_name(arr(5).unwrap_or(ArrayRef::X)),
+                            len(5)
+                        ));
+                    }
+                }
+                Func::AUnion | Func::ALerp | Func::ACerp => {
+                    let (out, c1, c2) = if *f == Func::AUnion {
+                        (2, 3, 4)
+                    } else {
+                        (0, 1, 2)
+                    };
+                    uses.extend([(c1, len(out), false), (c2, len(out), false)]);
+                }
+                Func::ACrackles | Func::ACircles => {
+                    let (out, cin, table) = if *f == Func::ACrackles {
+                        (1, 3, 4)
+                    } else {
+                        (1, 2, 3)
+                    };
+                    uses.push((0, 3, false));
+                    // The colours of the intervals, then the stray store of 1.1 into cin[len(table)].
+                    uses.push((cin, len(out) * len(table).saturating_sub(1), false));
+                    if len(table) >= len(cin) {
+                        stray = Some((cin, len(table)));
+                    }
+                }
+                Func::ANoiseG | Func::ANoiseP | Func::ATurbulence => uses.push((0, 3, false)),
+                Func::ASetColor => uses.push((1, 3, true)),
+                Func::ALookUpTable | Func::ASmoothLookUpTable => {
+                    uses.push((2, len(3) * len(1), false));
+                }
+                Func::ASpline => {
+                    let knots = len(1).checked_div(len(0)).unwrap_or(0);
+                    if knots < 6 {
+                        note = Some(format!(
+                            "hfA_Spline gets {knots} knots of {} elements from `{}`: it needs at least 4, \
+                             and at t = tmax fewer than 6 read before the array (NaN here)",
+                            len(0),
+                            o.array_name(arr(1).unwrap_or(ArrayRef::X)),
+                        ));
+                    }
+                }
+                Func::ARGBToHSV | Func::AHSVToRGB => uses.extend([(0, 3, false), (1, 3, true)]),
+                _ => {}
+            }
+            for (k, n, write) in uses {
+                let Some(a) = arr(k) else { continue };
+                let have = o.array_len(a) as usize;
+                if n > have {
+                    let (verb, then) = if write {
+                        ("writes", "the writes past its end are dropped (the original overwrites the arrays after it)")
+                    } else {
+                        ("reads", "the elements past its end read as NaN (the original reads the arrays after it)")
+                    };
+                    out.push(
+                        Diagnostic::warning(
+                            *span,
+                            format!(
+                                "`{}` {verb} {n} elements of `{}`, which has {have}",
+                                f.name(),
+                                o.array_name(a)
+                            ),
+                        )
+                        .with_hint(then),
+                    );
+                }
+            }
+            if let Some((k, at)) = stray.and_then(|(k, at)| Some((arr(k)?, at))) {
+                out.push(
+                    Diagnostic::warning(
+                        *span,
+                        format!(
+                            "`{}` stores 1.1 into `{}[{}]`, past the end of `{}`, which has {}",
+                            f.name(),
+                            o.array_name(k),
+                            at + 1,
+                            o.array_name(k),
+                            o.array_len(k)
+                        ),
+                    )
+                    .with_hint(
+                        "the original always stores 1.1 at the table's length plus one, here \
+                         overwriting the arrays after it; hypercast drops the store",
+                    ),
+                );
+            }
+            if let Some(n) = note {
+                out.push(Diagnostic::warning(*span, n));
+            }
+        }
+    }
+    out
+}

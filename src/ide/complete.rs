@@ -149,6 +149,7 @@ pub fn group_name(g: Group) -> &'static str {
         Group::Blend => "operation on function values",
         Group::SpaceMap => "space mapping",
         Group::Distance => "distance function",
+        Group::Attribute => "attribute (colour)",
         Group::Other => "other",
     }
 }

@@ -12,6 +12,7 @@ pub const EXAMPLES: &[(&str, &str)] = &[
     ("gyroid.hf", include_str!("../../examples/gyroid.hf")),
     ("noise.hf", include_str!("../../examples/noise.hf")),
     ("nut.hf", include_str!("../../examples/nut.hf")),
+    ("painted.hf", include_str!("../../examples/painted.hf")),
     ("rabbit.hf", include_str!("../../examples/rabbit.hf")),
     ("sandbox.hf", include_str!("../../examples/sandbox.hf")),
     ("stand.hf", include_str!("../../examples/stand.hf")),

@@ -181,6 +181,41 @@ impl Object {
         out
     }
 
+    /// Whether the object writes its `s` array (its attributes) itself: an element or the whole
+    /// array assigned, or `s` passed to a library function that writes that argument. The objects it
+    /// passes its `s` to (which copy theirs back) are [`Object::s_callees`].
+    pub fn writes_s(&self) -> bool {
+        let by_calls = self.exprs.iter().any(|e| match e {
+            Expr::Call(f, args) => f
+                .info()
+                .mutates
+                .iter()
+                .any(|&k| matches!(args.get(k), Some(Arg::Array(ArrayRef::S)))),
+            _ => false,
+        });
+        // An explicit stack: statements nest at most 64 deep, but no walk here recurses on input.
+        let mut todo: Vec<&Stmt> = self.body.iter().collect();
+        while let Some(st) = todo.pop() {
+            match &st.kind {
+                StmtKind::SetElem(ArrayRef::S, ..) | StmtKind::SetArray(ArrayRef::S, _) => {
+                    return true
+                }
+                StmtKind::If(_, a, b) => todo.extend(a.iter().chain(b)),
+                StmtKind::While(_, b) | StmtKind::Fold(_, b) => todo.extend(b),
+                _ => {}
+            }
+        }
+        by_calls
+    }
+
+    /// The objects this one calls with its own `s`.
+    pub fn s_callees(&self) -> impl Iterator<Item = ObjectId> + '_ {
+        self.exprs.iter().filter_map(|e| match e {
+            Expr::Object(id, arrays) if arrays[2] == ArrayRef::S => Some(*id),
+            _ => None,
+        })
+    }
+
     pub fn array_len(&self, a: ArrayRef) -> u32 {
         match a {
             ArrayRef::X => self.x_dim,
@@ -201,6 +236,26 @@ impl Object {
 }
 
 impl Program {
+    /// Whether evaluating the root may leave attributes in its `s`: it writes them, or an object it
+    /// passes its `s` to does.
+    pub fn root_assigns_s(&self) -> bool {
+        let mut seen = vec![false; self.objects.len()];
+        let mut todo = vec![self.root];
+        while let Some(id) = todo.pop() {
+            let Some(o) = self.objects.get(id.0 as usize) else {
+                continue;
+            };
+            if std::mem::replace(&mut seen[id.0 as usize], true) {
+                continue;
+            }
+            if o.writes_s() {
+                return true;
+            }
+            todo.extend(o.s_callees());
+        }
+        false
+    }
+
     pub fn root(&self) -> &Object {
         &self.objects[self.root.0 as usize]
     }

@@ -12,6 +12,7 @@
 //! Functions that can't be written over the trait are twins, one for the CPU in `eval::library` and
 //! one in `shaders/library/`: see [`generic`] and ARCHITECTURE.md.
 
+pub mod attributes;
 pub mod convolution;
 pub mod distance;
 pub mod num;
@@ -77,6 +78,7 @@ pub fn generic(f: Func) -> bool {
 /// [`generic`]. The match is exhaustive on purpose: a function added to the builtins table does not
 /// compile until it is written here or named a twin.
 pub fn call<N: Num, M: Mem<N>>(f: Func, m: &mut M) -> Option<N> {
+    use attributes as at;
     use convolution as cv;
     use distance as d;
     use operations as op;
@@ -190,6 +192,35 @@ pub fn call<N: Num, M: Mem<N>>(f: Func, m: &mut M) -> Option<N> {
         Func::DTorusZ => d::dtorus(m, 2, x, a1, r(m, 2), r(m, 3)),
         Func::DBlendUni => d::d_blend(true, r(m, 0), r(m, 1), r(m, 2)),
         Func::DBlendInt => d::d_blend(false, r(m, 0), r(m, 1), r(m, 2)),
+
+        Func::AWave => at::wave(r(m, 0), r(m, 1), r(m, 2), r(m, 3)),
+        Func::ACheckerBoard => {
+            let [b, g, o, cb, cg] = [1, 2, 3, 4, 5].map(|k| a(m, k));
+            at::checker_board(m, x, b, g, o, cb, cg)
+        }
+        Func::AUnion => {
+            let [o, c1, c2] = [2, 3, 4].map(|k| a(m, k));
+            at::union(m, r(m, 0), r(m, 1), o, c1, c2, r(m, 5))
+        }
+        Func::ACrackles => at::crackles(m, x, a1, r(m, 2), a(m, 3), a(m, 4)),
+        Func::ACircles => at::circles(m, x, a1, a(m, 2), a(m, 3)),
+        Func::ANoiseG => at::noise_g(m, x, r(m, 1), r(m, 2)),
+        Func::ANoiseP => at::noise_p(m, x),
+        Func::ATurbulence => at::turbulence(m, x, r(m, 1)),
+        Func::ASetColor => at::set_color(m, r(m, 0), a1, [2, 3, 4].map(|k| r(m, k))),
+        Func::ASetAttributes => at::set_attributes(m, r(m, 0), a1, a(m, 2)),
+        Func::ALerp | Func::ACerp => at::lerp(m, x, a1, a(m, 2), r(m, 3), r(m, 4), r(m, 5)),
+        Func::AClamp => at::clamp(r(m, 0), r(m, 1), r(m, 2)),
+        Func::AFloor => r(m, 0).cint(),
+        Func::APulse => at::pulse(r(m, 0), r(m, 1), r(m, 2)),
+        Func::ALookUpTable => at::look_up_table(m, false, r(m, 0), a1, a(m, 2), a(m, 3)),
+        Func::ASmoothLookUpTable => at::look_up_table(m, true, r(m, 0), a1, a(m, 2), a(m, 3)),
+        Func::AStep => at::step(r(m, 0), r(m, 1)),
+        Func::ASmoothStep => at::smooth_step(r(m, 3), r(m, 4), r(m, 5)),
+        Func::AModulo => at::modulo(r(m, 0), r(m, 1)),
+        Func::ASpline => at::spline(m, x, a1, r(m, 2), r(m, 3), r(m, 4)),
+        Func::ARGBToHSV => at::rgb_to_hsv(m, x, a1),
+        Func::AHSVToRGB => at::hsv_to_rgb(m, x, a1),
     })
 }
 

@@ -39,6 +39,13 @@ pub trait Num:
     fn atan(self) -> Self;
     /// C `pow(self, e)`.
     fn powf(self, e: Self) -> Self;
+    /// C `floor`.
+    fn floor(self) -> Self;
+    /// C's conversion `(int)v` as a real: toward zero, and `INT_MIN` (what x86-64 gives) for NaN and
+    /// for values out of `int`'s range.
+    fn cint(self) -> Self;
+    /// C `fmod(self, o)`.
+    fn fmod(self, o: Self) -> Self;
 
     fn lt(self, o: Self) -> Self::Bool;
     fn le(self, o: Self) -> Self::Bool;
@@ -138,6 +145,24 @@ pub trait Mem<N: Num> {
     /// Whether the array has exactly `n` elements (the library's "chk" test of a point).
     fn has_len(&self, a: Self::Arr, n: usize) -> N::Bool;
 
+    /// `a·b + c` of indices known only when the call runs (the attribute library's `d·i + j` over a
+    /// colour table of `d`-element colours), saturating on the CPU.
+    fn idx_mad(&self, a: Self::Idx, b: Self::Idx, c: Self::Idx) -> Self::Idx;
+    /// `a / b` rounded down, 0 when `b` is 0.
+    fn idx_div(&self, a: Self::Idx, b: Self::Idx) -> Self::Idx;
+    /// `a − k`, 0 below 0.
+    fn idx_sub(&self, a: Self::Idx, k: usize) -> Self::Idx;
+    fn idx_min(&self, a: Self::Idx, b: Self::Idx) -> Self::Idx;
+    fn idx_eq(&self, a: Self::Idx, b: Self::Idx) -> N::Bool;
+    /// The index as a number.
+    fn idx_num(&self, i: Self::Idx) -> N;
+
+    /// Row `trunc(v) mod 256` (two's complement) of the attribute library's Perlin permutation
+    /// (ATTRIBUTES.md §3.8): a table read at a computed index, which no array argument is.
+    fn perm(&mut self, v: N) -> N;
+    /// Component `k` of the unit gradient in row `trunc(v) mod 256` of the Perlin tables.
+    fn grad(&mut self, v: N, k: usize) -> N;
+
     /// Runs `body` for `i = 0 .. n`, threading the state `s` through.
     fn repeat<const K: usize>(
         &mut self,
@@ -201,6 +226,24 @@ impl Num for f64 {
     #[inline]
     fn powf(self, e: f64) -> f64 {
         f64::powf(self, e)
+    }
+    #[inline]
+    fn floor(self) -> f64 {
+        f64::floor(self)
+    }
+    #[inline]
+    fn cint(self) -> f64 {
+        // In range, C's conversion truncates; everything else is x86-64's "integer indefinite".
+        if self > -2147483649.0 && self < 2147483648.0 {
+            self.trunc()
+        } else {
+            -2147483648.0
+        }
+    }
+    #[inline]
+    fn fmod(self, o: f64) -> f64 {
+        // Rust's `%` on floats is C's fmod, exactly.
+        self % o
     }
     #[inline]
     fn lt(self, o: f64) -> bool {
@@ -308,6 +351,8 @@ pub trait CpuNum: Num {
     fn point(self) -> Option<f64>;
     /// What stands for any value at all (a loop's state after an exit it can't decide).
     fn unknown() -> Self;
+    /// What stands for any value in `[lo, hi]` (a table read at an index that is not one value).
+    fn between(lo: f64, hi: f64) -> Self;
 }
 
 impl CpuNum for f64 {
@@ -323,6 +368,16 @@ impl CpuNum for f64 {
     fn unknown() -> f64 {
         f64::NAN
     }
+    /// Never needed: every f64 is one value.
+    fn between(_: f64, _: f64) -> f64 {
+        f64::NAN
+    }
+}
+
+/// The Perlin row that `v` names: `trunc(v) & 255`, in two's complement.
+fn perlin_row(v: f64) -> usize {
+    // `as i64` truncates and saturates (NaN gives 0, as C's INT_MIN & 255 does).
+    ((v as i64) & 255) as usize
 }
 
 /// An index that may be any (a vertex number that is an interval): what it reads is
@@ -407,6 +462,50 @@ impl<T: CpuNum> Mem<T> for CpuMem<'_, T> {
     #[inline]
     fn has_len(&self, (_, len): (usize, usize), n: usize) -> T::Bool {
         T::truth(len == n)
+    }
+
+    #[inline]
+    fn idx_mad(&self, a: usize, b: usize, c: usize) -> usize {
+        a.saturating_mul(b).saturating_add(c)
+    }
+
+    #[inline]
+    fn idx_div(&self, a: usize, b: usize) -> usize {
+        a.checked_div(b).unwrap_or(0)
+    }
+
+    #[inline]
+    fn idx_sub(&self, a: usize, k: usize) -> usize {
+        a.saturating_sub(k)
+    }
+
+    #[inline]
+    fn idx_min(&self, a: usize, b: usize) -> usize {
+        a.min(b)
+    }
+
+    #[inline]
+    fn idx_eq(&self, a: usize, b: usize) -> T::Bool {
+        T::truth(a == b)
+    }
+
+    #[inline]
+    fn idx_num(&self, i: usize) -> T {
+        T::lit(i as f64)
+    }
+
+    fn perm(&mut self, v: T) -> T {
+        match v.point() {
+            Some(v) => T::lit(f64::from(super::attributes::perlin().p[perlin_row(v)])),
+            None => T::between(0.0, 255.0),
+        }
+    }
+
+    fn grad(&mut self, v: T, k: usize) -> T {
+        match v.point() {
+            Some(v) => T::lit(super::attributes::perlin().g[perlin_row(v)][k]),
+            None => T::between(-1.0, 1.0),
+        }
     }
 
     #[inline]

@@ -28,6 +28,8 @@ pub struct Gpu {
     pub(super) building_shade: Mutex<()>,
     /// The tile starts of frames without the tile pass (one texel of zero), made on the first.
     pub(super) no_tiles: OnceLock<wgpu::TextureView>,
+    /// The attributes of frames whose model has none ([`ATTRIBUTES`](super::frame)).
+    pub(super) no_attributes: OnceLock<wgpu::TextureView>,
     /// How long one submission of a frame's model pass may take ([`Gpu::in_pieces`]); `None`: the
     /// whole frame at once.
     pub(super) piece: Option<std::time::Duration>,
@@ -132,6 +134,7 @@ impl Gpu {
             shade: OnceLock::new(),
             building_shade: Mutex::new(()),
             no_tiles: OnceLock::new(),
+            no_attributes: OnceLock::new(),
             piece: None,
         }
     }

@@ -3,7 +3,8 @@
 
 use super::device::{wait, Gpu, RenderError};
 use super::modes::{
-    Binding, Input, ModeData, ModeSpec, BOXES, CONSTANTS, PARAMS, TABLES, TILES, TILES_ENTRY,
+    Binding, Input, ModeData, ModeSpec, ATTRIBUTES_ENTRY, ATTR_STATS, BOXES, CONSTANTS, PARAMS,
+    TABLES, TILES, TILES_ENTRY,
 };
 use super::pipelines::{ModelPipeline, Shade};
 use super::MAX_SIZE;
@@ -42,6 +43,8 @@ pub struct Frame {
 pub struct Traced {
     surface: wgpu::Texture,
     stats: wgpu::Texture,
+    /// The attribute pass's colours, for a model that has them.
+    attributes: Option<wgpu::Texture>,
     settings: Settings,
 }
 
@@ -123,8 +126,16 @@ pub(super) const TILE_STARTS: Target = Target {
 /// The side of a tile in pixels (`RC_TILE` in tiles.wgsl).
 pub const TILE: u32 = 8;
 
+/// The attribute pass's output: `s[1..3]` at the hit, alpha 1 where there is one
+/// (`shaders/attributes.wgsl`); for a model without attributes, one transparent texel.
+pub(super) const ATTRIBUTES: Target = Target {
+    label: "attributes",
+    format: wgpu::TextureFormat::Rgba8Unorm,
+    bytes_per_pixel: 4,
+};
+
 /// What the shading pass reads, and where (`shaders/shade.wgsl`).
-pub const SHADE_INPUTS: [(Target, Binding); 2] = [
+pub const SHADE_INPUTS: [(Target, Binding); 3] = [
     (
         SURFACE,
         Binding {
@@ -137,6 +148,13 @@ pub const SHADE_INPUTS: [(Target, Binding); 2] = [
         Binding {
             name: "stats_t",
             index: 2,
+        },
+    ),
+    (
+        ATTRIBUTES,
+        Binding {
+            name: "attributes_t",
+            index: 3,
         },
     ),
 ];
@@ -304,6 +322,11 @@ impl Gpu {
         });
         let pipeline = self.mode_pipeline(p, mode)?;
         let shade = self.shade()?;
+        let attr_pass = if p.attributes {
+            Some(self.attributes_pipeline(p)?)
+        } else {
+            None
+        };
         let texture = |t: Target, usage| self.target(size, t, usage);
         let read_back = wgpu::TextureUsages::COPY_SRC;
         let shaded = wgpu::TextureUsages::TEXTURE_BINDING;
@@ -313,6 +336,34 @@ impl Gpu {
         let colour = texture(COLOUR, read_back);
         let view = |t: &wgpu::Texture| t.create_view(&Default::default());
         let (surface_view, colour_view, stats_view) = (view(&surface), view(&colour), view(&stats));
+        // The attribute pass binds what the model's pass does but its mode's own input and the tile
+        // starts, and reads the statistics.
+        let attributes = attr_pass.map(|(pipeline, layout)| {
+            let mut e: Vec<wgpu::BindGroupEntry> = entries
+                .iter()
+                .filter(|e| {
+                    [PARAMS, CONSTANTS, TABLES, BOXES]
+                        .iter()
+                        .any(|b| b.index == e.binding)
+                })
+                .cloned()
+                .collect();
+            e.push(wgpu::BindGroupEntry {
+                binding: ATTR_STATS.index,
+                resource: wgpu::BindingResource::TextureView(&stats_view),
+            });
+            let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some(ATTRIBUTES_ENTRY),
+                layout,
+                entries: &e,
+            });
+            let target = texture(ATTRIBUTES, read_back | shaded);
+            (pipeline, bind, target)
+        });
+        let attr_view = match &attributes {
+            Some((_, _, t)) => view(t),
+            None => self.no_attributes().clone(),
+        };
         let mut frame_ms = Vec::new();
         // A frame drawn in one submission is timed on the GPU too where the adapter can.
         let clock = (self.piece.is_none()).then(|| self.clock()).flatten();
@@ -350,11 +401,22 @@ impl Gpu {
                         self.bands(enc, piece, s, pipeline, &bind, [&surface_view, &stats_view])?
                 }
             }
+            if let Some((pipeline, bind, _)) = &attributes {
+                full_screen_pass(
+                    &mut enc,
+                    "hypercast attributes",
+                    &[attach(&attr_view)],
+                    pipeline,
+                    bind,
+                    None,
+                    None,
+                );
+            }
             self.shade_pass(
                 &mut enc,
                 shade,
                 &uniform,
-                [&surface_view, &stats_view],
+                [&surface_view, &stats_view, &attr_view],
                 &colour_view,
                 clock.as_ref().map(|c| c.writes(false)),
             );
@@ -406,6 +468,7 @@ impl Gpu {
             traced: Some(Arc::new(Traced {
                 surface,
                 stats,
+                attributes: attributes.map(|(_, _, t)| t),
                 settings: s.clone(),
             })),
         })
@@ -479,6 +542,33 @@ impl Gpu {
                 },
                 wgpu::util::TextureDataOrder::LayerMajor,
                 &[0; 16],
+            )
+            .create_view(&Default::default())
+        })
+    }
+
+    /// The attributes of a frame whose model has none: one transparent texel, made once per device.
+    fn no_attributes(&self) -> &wgpu::TextureView {
+        self.no_attributes.get_or_init(|| {
+            wgpu::util::DeviceExt::create_texture_with_data(
+                &self.device,
+                &self.queue,
+                &wgpu::TextureDescriptor {
+                    label: Some("no attributes"),
+                    size: wgpu::Extent3d {
+                        width: 1,
+                        height: 1,
+                        depth_or_array_layers: 1,
+                    },
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: ATTRIBUTES.format,
+                    usage: wgpu::TextureUsages::TEXTURE_BINDING,
+                    view_formats: &[],
+                },
+                wgpu::util::TextureDataOrder::LayerMajor,
+                &[0; 4],
             )
             .create_view(&Default::default())
         })
@@ -564,13 +654,17 @@ impl Gpu {
         let uniform = self.params_buffer(s);
         let colour = self.target(traced.surface.size(), COLOUR, wgpu::TextureUsages::COPY_SRC);
         let view = |t: &wgpu::Texture| t.create_view(&Default::default());
+        let attr_view = match &traced.attributes {
+            Some(t) => view(t),
+            None => self.no_attributes().clone(),
+        };
         let start = Instant::now();
         let mut enc = self.device.create_command_encoder(&Default::default());
         self.shade_pass(
             &mut enc,
             shade,
             &uniform,
-            [&view(&traced.surface), &view(&traced.stats)],
+            [&view(&traced.surface), &view(&traced.stats), &attr_view],
             &view(&colour),
             None,
         );
@@ -618,13 +712,35 @@ impl Gpu {
         ))
     }
 
-    /// Records the shading pass: `inputs` (surface, statistics) in, `colour` out.
+    /// The colours the attribute pass found (`s[1..3]` at each hit, RGBA with alpha 255 at a hit, row
+    /// by row from the top); `None` for a model without attributes or a frame that kept no trace.
+    pub fn attributes(&self, frame: &Frame) -> Result<Option<Vec<[u8; 4]>>, RenderError> {
+        let Some(texture) = frame.traced.as_ref().and_then(|t| t.attributes.clone()) else {
+            return Ok(None);
+        };
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let bytes = self
+            .read_back(&[(texture, ATTRIBUTES)], frame.width, frame.height)?
+            .pop()
+            .unwrap_or_default();
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(e.to_string()));
+        }
+        Ok(Some(
+            bytes
+                .chunks_exact(4)
+                .map(|c| [c[0], c[1], c[2], c[3]])
+                .collect(),
+        ))
+    }
+
+    /// Records the shading pass: `inputs` (surface, statistics, attributes) in, `colour` out.
     fn shade_pass(
         &self,
         enc: &mut wgpu::CommandEncoder,
         shade: &Shade,
         uniform: &wgpu::Buffer,
-        inputs: [&wgpu::TextureView; 2],
+        inputs: [&wgpu::TextureView; 3],
         colour: &wgpu::TextureView,
         timestamps: Option<wgpu::RenderPassTimestampWrites>,
     ) {
@@ -643,6 +759,10 @@ impl Gpu {
                 wgpu::BindGroupEntry {
                     binding: SHADE_INPUTS[1].1.index,
                     resource: wgpu::BindingResource::TextureView(inputs[1]),
+                },
+                wgpu::BindGroupEntry {
+                    binding: SHADE_INPUTS[2].1.index,
+                    resource: wgpu::BindingResource::TextureView(inputs[2]),
                 },
             ],
         });

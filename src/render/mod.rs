@@ -4,7 +4,8 @@
 //! A frame is two passes. The model's pass, compiled for every model (the generated WGSL, then
 //! `common.wgsl`, `raycast.wgsl` and each mode's own shader), writes each pixel's surface (normal, hit)
 //! and statistics (evaluations, flags, depth) to two integer targets; the shading pass, compiled once per
-//! device, lights them into the colour target. Nothing here panics on a GPU error: errors are captured
+//! device, lights them into the colour target. A model whose object assigns its attributes (`s`) has
+//! the attribute pass between them (`fs_attributes`): its `s[1..3]` at each hit are the colour to light. Nothing here panics on a GPU error: errors are captured
 //! with error scopes and returned, and the device's uncaptured-error handler only logs.
 //!
 //! - [`device`]: opening an adapter, [`Gpu`], errors;
@@ -40,6 +41,7 @@ pub fn raycast() -> &'static str {
             t.push_str(spec.shader);
         }
         t.push_str(include_str!("../../shaders/tiles.wgsl"));
+        t.push_str(include_str!("../../shaders/attributes.wgsl"));
         t
     })
 }

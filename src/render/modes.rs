@@ -43,6 +43,16 @@ pub const TILES: Binding = Binding {
 /// The tile pass's entry point.
 pub const TILES_ENTRY: &str = "fs_tiles";
 
+/// The attribute pass's input: the model pass's statistics, for the hits' depths
+/// (`shaders/attributes.wgsl`).
+pub const ATTR_STATS: Binding = Binding {
+    name: "attr_stats_t",
+    index: 8,
+};
+
+/// The attribute pass's entry point.
+pub const ATTRIBUTES_ENTRY: &str = "fs_attributes";
+
 /// What a mode reads besides the uniform block.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Input {

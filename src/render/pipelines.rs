@@ -2,8 +2,11 @@
 //! device.
 
 use super::device::{build_once, Gpu, RenderError};
-use super::frame::{COLOUR, SHADE_INPUTS, STATS, SURFACE, TILE_STARTS};
-use super::modes::{Input, ModeSpec, BOXES, CONSTANTS, PARAMS, SPECS, TABLES, TILES, TILES_ENTRY};
+use super::frame::{ATTRIBUTES, COLOUR, SHADE_INPUTS, STATS, SURFACE, TILE_STARTS};
+use super::modes::{
+    Input, ModeSpec, ATTRIBUTES_ENTRY, ATTR_STATS, BOXES, CONSTANTS, PARAMS, SPECS, TABLES, TILES,
+    TILES_ENTRY,
+};
 use super::uniforms::{uint_texture_entry, uniform_entry};
 use crate::codegen::{self, trace::interval_ends, wgsl::ModelWgsl};
 use crate::scene::Mode;
@@ -41,6 +44,12 @@ pub struct ModelPipeline {
     tiles: Arc<OnceLock<wgpu::RenderPipeline>>,
     /// Its bind group layout: what every mode binds, and no mode's own input.
     tiles_layout: Arc<wgpu::BindGroupLayout>,
+    /// The attribute pass's pipeline (`fs_attributes`), once built, for a model that assigns its
+    /// attributes ([`ModelPipeline::attributes`]); and its layout: the tile pass's and the statistics.
+    attr: Arc<OnceLock<wgpu::RenderPipeline>>,
+    attr_layout: Arc<wgpu::BindGroupLayout>,
+    /// Whether the model's object assigns its `s` array, so that its frames colour hits by it.
+    pub attributes: bool,
     /// Held while a lazy pipeline is built, so that a second thread waits for it instead of compiling
     /// the same shader again.
     building: Arc<Mutex<()>>,
@@ -110,6 +119,7 @@ impl Gpu {
             })
             .collect();
         let tiles_layout = self.mode_layout((TILES_ENTRY, None, false), lifted, tabled, culled);
+        let attr_layout = self.mode_layout((ATTRIBUTES_ENTRY, None, false), lifted, tabled, culled);
         let modes: Vec<OnceLock<wgpu::RenderPipeline>> =
             SPECS.iter().map(|_| OnceLock::new()).collect();
         for (spec, cell) in SPECS.iter().zip(&modes).filter(|(s, _)| s.eager) {
@@ -130,6 +140,9 @@ impl Gpu {
             modes: Arc::new(modes),
             tiles: Arc::default(),
             tiles_layout: Arc::new(tiles_layout),
+            attr: Arc::default(),
+            attr_layout: Arc::new(attr_layout),
+            attributes: model.attributes,
             building: Arc::new(Mutex::new(())),
             constants: lifted.then(|| self.constants_buffer(&model.constants)),
             tables: self.tables_buffer(&model.tables),
@@ -177,6 +190,9 @@ impl Gpu {
         }
         if culled {
             entries.push(super::uniforms::storage_entry(BOXES));
+        }
+        if label == ATTRIBUTES_ENTRY {
+            entries.push(uint_texture_entry(ATTR_STATS));
         }
         self.device
             .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -302,6 +318,9 @@ impl Gpu {
         if prune && ModeSpec::of(mode).tiled {
             self.tiles_pipeline(p)?;
         }
+        if p.attributes {
+            self.attributes_pipeline(p)?;
+        }
         self.shade().map(|_| ())
     }
 
@@ -315,6 +334,28 @@ impl Gpu {
             let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
             let made =
                 self.full_screen_pipeline(&p.module, layout, TILES_ENTRY, &[TILE_STARTS.format]);
+            match pollster::block_on(scope.pop()) {
+                Some(e) => Err(RenderError::Gpu(e.to_string())),
+                None => Ok(made),
+            }
+        })?;
+        Ok((pipeline, layout))
+    }
+
+    /// The attribute pass's pipeline, built on first use, and its bind group layout.
+    pub(super) fn attributes_pipeline<'p>(
+        &self,
+        p: &'p ModelPipeline,
+    ) -> Result<(&'p wgpu::RenderPipeline, &'p wgpu::BindGroupLayout), RenderError> {
+        let layout: &wgpu::BindGroupLayout = &p.attr_layout;
+        let pipeline = build_once(&p.attr, &p.building, || {
+            let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+            let made = self.full_screen_pipeline(
+                &p.module,
+                layout,
+                ATTRIBUTES_ENTRY,
+                &[ATTRIBUTES.format],
+            );
             match pollster::block_on(scope.pop()) {
                 Some(e) => Err(RenderError::Gpu(e.to_string())),
                 None => Ok(made),
@@ -358,6 +399,16 @@ impl Gpu {
                         uniform_entry(PARAMS),
                         uint_texture_entry(SHADE_INPUTS[0].1),
                         uint_texture_entry(SHADE_INPUTS[1].1),
+                        wgpu::BindGroupLayoutEntry {
+                            binding: SHADE_INPUTS[2].1.index,
+                            visibility: wgpu::ShaderStages::FRAGMENT,
+                            ty: wgpu::BindingType::Texture {
+                                sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                                view_dimension: wgpu::TextureViewDimension::D2,
+                                multisampled: false,
+                            },
+                            count: None,
+                        },
                     ],
                 });
             let pipeline =

@@ -202,6 +202,19 @@ impl Num for Sym {
             _ => Sym::Bad(Why::NotPolynomial),
         }
     }
+    fn floor(self) -> Sym {
+        self.unary(f64::floor)
+    }
+    fn cint(self) -> Sym {
+        self.unary(<f64 as Num>::cint)
+    }
+    fn fmod(self, o: Sym) -> Sym {
+        match (self, o) {
+            (Sym::Const(a), Sym::Const(b)) => Sym::Const(a % b),
+            (Sym::Bad(w), _) | (_, Sym::Bad(w)) => Sym::Bad(w),
+            _ => Sym::Bad(Why::NotPolynomial),
+        }
+    }
     fn lt(self, o: Sym) -> Option<bool> {
         self.compare(o, |a, b| a < b)
     }
@@ -263,6 +276,10 @@ impl CpuNum for Sym {
     }
     fn unknown() -> Sym {
         Sym::Bad(Why::Condition)
+    }
+    /// A table read at an index that depends on the point.
+    fn between(_: f64, _: f64) -> Sym {
+        Sym::Bad(Why::NotPolynomial)
     }
 }
 

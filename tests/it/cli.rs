@@ -3,7 +3,7 @@
 use std::io::Write;
 use std::process::{Command, Output, Stdio};
 
-fn hypercast(args: &[&str], stdin: &str) -> Output {
+pub(crate) fn hypercast(args: &[&str], stdin: &str) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_hypercast"))
         .args(args)
         .stdin(Stdio::piped())

@@ -111,6 +111,10 @@ fn every_kind_of_error() {
         ("object_call_scalar_argument", o("m(x[3], a[1]) { m = 1; }\nn(x[3], a[1]) { v = 2; n = m(x, v); }\n"), "2:33: Only array name expected"),
         // Warnings only.
         ("mixed_csg_and_arithmetic", body("my_model = x[1] | x[2] + 1;"), "3:24: warning"),
+        // The attribute library's static overruns (ATTRIBUTES.md §5): a model of hfp's runs, with warnings.
+        ("attribute_write_overrun", o("m(x[3], a[1], s[1])\n{\n  d = hfA_SetColor(1, s, 7, 8, 9);\n  m = 1;\n}\n"), "3:7: warning"),
+        ("attribute_stray_store", body("array o[3], c[3], t[3];\no = [0, 0, 0];\nc = [1, 0, 0];\nt = [0, 0.5, 1];\nd = hfA_Circles(x, o, c, t);\nmy_model = 1;"), "7:5: warning"),
+        ("attribute_checker_lengths", body("array b[3], o[3], c1[3], c2[2];\nb = [1, 1, 1];\no = [0, 0, 0];\nc1 = [1, 1, 1];\nc2 = [0, 0];\nd = hfA_CheckerBoard(x, b, b, o, c1, c2);\nmy_model = 1;"), "8:5: warning"),
         ("negation_binds_tighter_than_power", body("my_model = 1 + -x[1]^2;"), "3:21: warning"),
         ("misread_literal", body("my_model = x[1] - 1e-12;"), "3:19: warning"),
     ];

@@ -1,6 +1,7 @@
 //! hypercast's integration tests, one binary: each module was once a test binary of its own, and each of
 //! those linked wgpu and eframe again (see docs/performance.md for the build times).
 
+mod attributes;
 mod bounds;
 mod builtins_table;
 mod cli;

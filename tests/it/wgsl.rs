@@ -259,7 +259,9 @@ fn printed_library_functions_are_as_reviewed() {
 /// `render::SHADE_INPUTS`), and each mode's entry point is there: naga reads them back.
 #[test]
 fn shader_bindings_and_entry_points_are_the_named_ones() {
-    use hypercast::render::modes::{CONSTANTS, PARAMS, SPECS, TILES, TILES_ENTRY};
+    use hypercast::render::modes::{
+        ATTRIBUTES_ENTRY, ATTR_STATS, CONSTANTS, PARAMS, SPECS, TILES, TILES_ENTRY,
+    };
     fn bindings(source: &str) -> (naga::Module, Vec<(String, u32)>) {
         let module = naga::front::wgsl::parse_str(source).unwrap();
         let mut b: Vec<(String, u32)> = module
@@ -283,14 +285,19 @@ fn shader_bindings_and_entry_points_are_the_named_ones() {
     let lifted = wgsl::generate_lifted(&program).expect("a sphere has numbers to lift");
     let (module, got) = bindings(&format!("{}{}", lifted.source, raycast()));
     let want = sorted(
-        [PARAMS, CONSTANTS, TILES]
+        [PARAMS, CONSTANTS, TILES, ATTR_STATS]
             .into_iter()
             .chain(SPECS.iter().filter_map(|s| s.input.map(|i| i.binding())))
             .map(|b| (b.name.to_string(), b.index))
             .collect(),
     );
     assert_eq!(got, want);
-    assert!(module.entry_points.iter().any(|e| e.name == TILES_ENTRY));
+    for entry in [TILES_ENTRY, ATTRIBUTES_ENTRY] {
+        assert!(
+            module.entry_points.iter().any(|e| e.name == entry),
+            "{entry}"
+        );
+    }
     for spec in &SPECS {
         assert!(
             module.entry_points.iter().any(|e| e.name == spec.entry),

@@ -19,6 +19,10 @@ struct Params {
     background: vec4<f32>,
     counts: vec4<u32>,       // x: Newton iterations, y: loop cap, z: NaN bits, w: max intervals
     flags: vec4<u32>,        // x: transparent misses, y: robust mode's most segments, z: bits of its final length, w: 0 (hf_zero)
+    texture: vec4<u32>,      // x: texture or view (TX_* in shade.wgsl, 0 none), y: octaves, z: axis, w: 1 for a view
+    texture_f: vec4<f32>,    // x: scale, y: turbulence, z: evaluations at the top of the evals view
+    texture_c0: vec4<f32>,
+    texture_c1: vec4<f32>,
     params: array<vec4<f32>, 16>,
 }
 

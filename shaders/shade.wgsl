@@ -27,11 +27,138 @@ fn rc_shade(p: vec3<f32>, n_in: vec3<f32>, d: vec3<f32>, base: vec3<f32>) -> vec
     return clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
 }
 
+// Solid textures and diagnostic views (src/texture.rs holds their parameters and the CPU twin of the
+// patterns, in the same f32 operations). TX_* are TextureKind's codes.
+const TX_CHECKER: u32 = 1u;
+const TX_STRIPES: u32 = 2u;
+const TX_RINGS: u32 = 3u;
+const TX_MARBLE: u32 = 4u;
+const TX_WOOD: u32 = 5u;
+const TX_GRANITE: u32 = 6u;
+const TX_RAMP: u32 = 7u;
+const TX_NORMAL: u32 = 8u;
+const TX_DEPTH: u32 = 9u;
+const TX_EVALS: u32 = 10u;
+const TX_PI: f32 = 3.14159265358979;
+
+// A 32-bit hash of a lattice point.
+fn tx_hash(c: vec3<i32>) -> u32 {
+    var h = (u32(c.x) * 73856093u) ^ (u32(c.y) * 19349663u) ^ (u32(c.z) * 83492791u);
+    h = (h ^ (h >> 16u)) * 0x7feb352du;
+    h = (h ^ (h >> 15u)) * 0x846ca68bu;
+    return h ^ (h >> 16u);
+}
+
+// The corner's gradient, each component in [-1, 1] from ten bits of its hash.
+fn tx_gradient(h: u32) -> vec3<f32> {
+    return vec3<f32>(f32(h & 1023u), f32((h >> 10u) & 1023u), f32((h >> 20u) & 1023u)) / 511.5 - 1.0;
+}
+
+fn tx_corner(i: vec3<i32>, f: vec3<f32>, d: vec3<i32>) -> f32 {
+    return dot(tx_gradient(tx_hash(i + d)), f - vec3<f32>(d));
+}
+
+// Gradient noise: 0 at lattice points, smooth between.
+fn tx_noise(p: vec3<f32>) -> f32 {
+    let fl = floor(p);
+    let f = p - fl;
+    let u = f * f * (vec3<f32>(3.0) - 2.0 * f);
+    let i = vec3<i32>(fl);
+    let x00 = mix(tx_corner(i, f, vec3<i32>(0, 0, 0)), tx_corner(i, f, vec3<i32>(1, 0, 0)), u.x);
+    let x10 = mix(tx_corner(i, f, vec3<i32>(0, 1, 0)), tx_corner(i, f, vec3<i32>(1, 1, 0)), u.x);
+    let x01 = mix(tx_corner(i, f, vec3<i32>(0, 0, 1)), tx_corner(i, f, vec3<i32>(1, 0, 1)), u.x);
+    let x11 = mix(tx_corner(i, f, vec3<i32>(0, 1, 1)), tx_corner(i, f, vec3<i32>(1, 1, 1)), u.x);
+    return mix(mix(x00, x10, u.y), mix(x01, x11, u.y), u.z);
+}
+
+fn tx_turbulence(p: vec3<f32>, octaves: u32) -> f32 {
+    var sum = 0.0;
+    var f = 1.0;
+    for (var k = 0u; k < octaves; k++) {
+        sum = sum + abs(tx_noise(p * f)) / f;
+        f = f * 2.0;
+    }
+    return sum;
+}
+
+// The pattern's blend from colour 1 (0) to colour 2 (1) at p.
+fn tx_pattern(p: vec3<f32>) -> f32 {
+    let kind = P.texture.x;
+    let s = P.texture_f.x;
+    let axis = P.texture.z;
+    let along = p[axis];
+    var q = p;
+    q[axis] = 0.0;
+    let across = length(q);
+    var turb = 0.0;
+    if P.texture_f.y != 0.0 {
+        turb = P.texture_f.y * tx_turbulence(p * s, P.texture.y);
+    }
+    switch kind {
+        case TX_CHECKER: {
+            let c = floor(p * s);
+            return step(0.25, fract((c.x + c.y + c.z) * 0.5));
+        }
+        case TX_STRIPES: {
+            return step(0.5, fract(along * s + turb));
+        }
+        case TX_RINGS: {
+            return step(0.5, fract(across * s + turb));
+        }
+        case TX_MARBLE: {
+            return 0.5 + 0.5 * sin((along * s + 4.0 * turb) * TX_PI);
+        }
+        case TX_WOOD: {
+            let g = fract(across * s + turb);
+            return g * g;
+        }
+        case TX_GRANITE: {
+            return smoothstep(0.35, 0.65, 2.5 * tx_turbulence(p * (4.0 * s), P.texture.y));
+        }
+        default: {
+            let lo = P.box_min[axis];
+            let hi = P.box_max[axis];
+            return clamp((along - lo) / (hi - lo), 0.0, 1.0);
+        }
+    }
+}
+
+// Blue, cyan, green, yellow, red as t goes from 0 to 1.
+fn tx_heat(t: f32) -> vec3<f32> {
+    let c = clamp(t, 0.0, 1.0) * 4.0;
+    return clamp(vec3<f32>(c - 2.0, select(c, 4.0 - c, c > 2.0), 2.0 - c), vec3<f32>(0.0), vec3<f32>(1.0));
+}
+
+// A diagnostic view's colour at a hit, unlit.
+fn tx_view(pos: vec4<f32>, stats: vec4<u32>, n: vec3<f32>) -> vec3<f32> {
+    switch P.texture.x {
+        case TX_NORMAL: {
+            return n * 0.5 + 0.5;
+        }
+        case TX_DEPTH: {
+            // Near light, far dark, over the box's extent along the view.
+            let centre = 0.5 * (P.box_min.xyz + P.box_max.xyz);
+            let half = 0.5 * length(P.box_max.xyz - P.box_min.xyz);
+            let mid = length(centre - P.eye.xyz);
+            let t = (bitcast<f32>(stats.z) - (mid - half)) / (2.0 * half);
+            return vec3<f32>(1.0 - 0.85 * clamp(t, 0.0, 1.0));
+        }
+        default: {
+            return tx_heat(f32(stats.x) / P.texture_f.z);
+        }
+    }
+}
+
 @fragment
 fn fs_shade(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     let at = vec2<i32>(pos.xy);
     let stats = textureLoad(stats_t, at, 0);
     var color = P.background;
+    let view = P.texture.w != 0u;
+    if view && P.texture.x == TX_EVALS && pos.y > P.fwd.w - 6.0 {
+        // The heat map's legend along the bottom: 0 at the left, the scale's top at the right.
+        return vec4<f32>(tx_heat(pos.x / P.up.w), 1.0);
+    }
     if (stats.y & RC_HIT) == 0u {
         if P.flags.x != 0u {
             color = vec4<f32>(P.background.xyz, 0.0);
@@ -41,8 +168,16 @@ fn fs_shade(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
         let n = bitcast<vec3<f32>>(textureLoad(surface_t, at, 0).xyz);
         let last = vec2<i32>(textureDimensions(attributes_t)) - vec2<i32>(1);
         let attr = textureLoad(attributes_t, min(at, last), 0);
-        let base = select(P.color.xyz, attr.xyz, attr.w > 0.5);
-        color = vec4<f32>(rc_shade(r.o + r.d * bitcast<f32>(stats.z), n, r.d, base), 1.0);
+        let p = r.o + r.d * bitcast<f32>(stats.z);
+        var base = select(P.color.xyz, attr.xyz, attr.w > 0.5);
+        if view {
+            color = vec4<f32>(tx_view(pos, stats, n), 1.0);
+        } else {
+            if P.texture.x != 0u {
+                base = mix(P.texture_c0.xyz, P.texture_c1.xyz, tx_pattern(p));
+            }
+            color = vec4<f32>(rc_shade(p, n, r.d, base), 1.0);
+        }
     }
     if (stats.y & RC_LOOP_CAP) != 0u {
         // A pixel whose model loop hit the cap is shown as an error.

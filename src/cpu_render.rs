@@ -194,16 +194,24 @@ pub fn attributes(tape: &Tape, s: &Settings, f: &CpuFrame) -> Option<Vec<DVec3>>
 }
 
 /// Phong shading of a CPU frame with the settings' lights and material, as the GPU shades: RGBA bytes.
-/// `colours`, where given ([`attributes`]), replace the material's colour pixel by pixel.
+/// `colours`, where given ([`attributes`]), replace the material's colour pixel by pixel, and a solid
+/// texture replaces both (the diagnostic views are the GPU's only).
 pub fn shade(s: &Settings, f: &CpuFrame, colours: Option<&[DVec3]>) -> Vec<u8> {
     let mut out = Vec::with_capacity(f.depth.len() * 4);
     let m = &s.material;
     for (k, (&t, &n)) in f.depth.iter().zip(&f.normals).enumerate() {
         let (i, j) = (k as u32 % f.width, k as u32 / f.width);
         let (o, d) = s.camera.ray(i, j, f.width, f.height);
-        let base = colours.and_then(|c| c.get(k)).copied().unwrap_or(m.color);
+        let mut base = colours.and_then(|c| c.get(k)).copied().unwrap_or(m.color);
         let (c, alpha) = if t.is_finite() {
             let p = o + d * t;
+            // A solid texture's colour, from the shading pass's CPU twin.
+            if let Some(c) =
+                m.texture
+                    .colour(p.as_vec3(), s.bbox.min.as_vec3(), s.bbox.max.as_vec3())
+            {
+                base = c.as_dvec3();
+            }
             let n = if n.dot(d) > 0.0 { -n } else { n };
             let mut c = base * m.ambient;
             for l in &s.lights {

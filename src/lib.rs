@@ -10,7 +10,8 @@
 //! - [`scene`]: box, camera and settings shared by [`render`] (wgpu) and [`cpu_render`] (the reference);
 //! - [`ide`]: the editor's state and live reload (watcher → document → compiler);
 //! - [`cli`]: the `hypercast` command line;
-//! - [`generate`]: machine-written models for benchmarks and tests.
+//! - [`generate`]: machine-written models for benchmarks and tests;
+//! - [`texture`]: solid procedural textures and diagnostic views, which the shading pass draws.
 //!
 //! [`builtins`] is the one table of built-in and library functions that every stage reads.
 
@@ -34,3 +35,4 @@ pub mod scene;
 pub mod shot;
 pub mod span;
 pub mod study;
+pub mod texture;

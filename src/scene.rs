@@ -300,6 +300,10 @@ pub struct Material {
     pub diffuse: f64,
     pub specular: f64,
     pub shininess: f64,
+    /// A solid texture or a diagnostic view in place of the colour ([`crate::texture`]); only the
+    /// shading pass reads it, so a change shades the frame again without a trace.
+    #[serde(default)]
+    pub texture: crate::texture::Texture,
 }
 
 impl Default for Material {
@@ -310,6 +314,7 @@ impl Default for Material {
             diffuse: 0.75,
             specular: 0.35,
             shininess: 32.0,
+            texture: crate::texture::Texture::default(),
         }
     }
 }

@@ -29,7 +29,7 @@ use std::time::Instant;
   hypercast                                    open the IDE on the last file, or the bundled torus
   hypercast edit model.hf                      open the IDE on model.hf (a new file is created on save)
   hypercast check model.hf --modes --bounds    diagnostics, the modes it takes, its bounds
-  hypercast render model.hf -o out.png --size 256x256 --panes general,exact
+  hypercast render model.hf -o out.png --size 256x256 --panes general,exact+marble
   hypercast mesh model.hf -o out.stl --max-depth 8   a closed mesh for printing
   echo '0 0 0' | hypercast eval model.hf       F at a point
   hypercast bench examples/torus.hf examples/cup.hf -o bench   speed against accuracy"
@@ -164,7 +164,11 @@ struct BenchArgs {
     /// general mode after the tile pass (`render --prune`).
     #[arg(long)]
     modes: Option<String>,
-    /// The rendered image's side, with `--modes`.
+    /// Render the models plain and with each texture and view instead, and print a Markdown table of
+    /// each one's cost: the frame time with it beside the plain frame, and its shading pass alone.
+    #[arg(long, conflicts_with = "modes")]
+    textures: bool,
+    /// The rendered image's side, with `--modes` or `--textures`.
     #[arg(long, default_value_t = 256)]
     size: u32,
     /// Time the mesher on its benchmark torus and CSG part at these octree depths (beside
@@ -289,8 +293,22 @@ pub struct RenderArgs {
     pub mode: String,
     /// Draw these modes side by side in one image (each at --size), e.g. `general,exact`; overrides
     /// --mode.
-    #[arg(long, value_name = "MODE,MODE,...", conflicts_with = "cpu")]
+    /// Each pane may carry its own texture and parameters: `general,exact+marble:scale=2,turbulence=0.6`.
+    #[arg(
+        long,
+        value_name = "MODE[+TEXTURE[:K=V,...]],...",
+        conflicts_with = "cpu"
+    )]
     pub panes: Option<String>,
+    /// A solid texture in place of the material's colour (checker, stripes, rings, marble, wood,
+    /// granite, ramp) or a diagnostic view drawn unlit (normal, depth, evals: F evaluations per pixel
+    /// as a heat map, its legend along the bottom).
+    #[arg(long, value_name = "NAME")]
+    pub texture: Option<String>,
+    /// The texture's parameters: scale, turbulence, octaves (1-8), axis (x, y, z), color1 and color2
+    /// (rrggbb), max (the evals view's top), e.g. `scale=2,turbulence=0.6`.
+    #[arg(long, value_name = "K=V,...", requires = "texture")]
+    pub texture_param: Option<String>,
 }
 
 pub fn main() -> ExitCode {
@@ -474,6 +492,9 @@ fn run(cli: Cli) -> Result<ExitCode> {
             }
             if let Some(modes) = &b.modes {
                 return render::bench(&b.files, modes, b.size, b.frames);
+            }
+            if b.textures {
+                return render::bench_textures(&b.files, b.size, b.frames);
             }
             if !b.eval {
                 return study::run(&study::Args {

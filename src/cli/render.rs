@@ -12,6 +12,7 @@ use crate::scene::{
     self, bbox_from, numbers, Aabb, Camera, Light, Mode, Projection, Sampling, Settings,
 };
 use crate::shot;
+use crate::texture::Texture;
 use anyhow::{anyhow, bail, Context, Result};
 use glam::DVec3;
 use std::fmt::Write as _;
@@ -169,9 +170,50 @@ pub fn settings(args: &RenderArgs, text: &str, program: Option<&Program>) -> Res
             *slot = v;
         }
     }
+    if let Some(name) = &args.texture {
+        let mut t = Texture::parse(name).map_err(|e| anyhow!("--texture: {e}"))?;
+        if let Some(p) = &args.texture_param {
+            t.set_params(p)
+                .map_err(|e| anyhow!("--texture-param: {e}"))?;
+        }
+        s.material.texture = t;
+    }
     s.params = params;
     s.loop_cap = args.loop_cap;
     Ok(s)
+}
+
+/// `--panes`: modes, each with its own texture where it names one (`exact+marble:scale=2,turbulence=0.6`;
+/// a `key=value` after a comma belongs to the pane before it).
+fn parse_panes(list: &str) -> Result<Vec<(Mode, Option<Texture>)>> {
+    let mut specs: Vec<String> = Vec::new();
+    for item in list.split(',') {
+        match specs.last_mut() {
+            Some(last) if item.contains('=') && last.contains(':') => {
+                last.push(',');
+                last.push_str(item);
+            }
+            _ => specs.push(item.to_string()),
+        }
+    }
+    specs
+        .iter()
+        .map(|spec| {
+            let (mode, texture) = spec.split_once('+').unwrap_or((spec, ""));
+            let m = Mode::parse(mode).ok_or_else(|| {
+                let all: Vec<&str> = Mode::ALL.iter().map(|m| m.name()).collect();
+                anyhow!(
+                    "--panes: `{}` is not a mode ({})",
+                    mode.trim(),
+                    all.join(", ")
+                )
+            })?;
+            let t = (!texture.is_empty())
+                .then(|| Texture::parse(texture).map_err(|e| anyhow!("--panes: {e}")))
+                .transpose()?;
+            Ok((m, t))
+        })
+        .collect()
 }
 
 /// Writes a float32 PFM: "Pf", little-endian (negative scale), rows bottom to top.
@@ -228,6 +270,54 @@ pub fn model_settings(file: &Path, text: &str, program: &Program, size: u32) -> 
         size_flag.as_ref(),
     ])?;
     settings(&flags.args, text, Some(program))
+}
+
+/// `bench --textures`: per model, the plain frame and each texture's (median of `frames` after a
+/// warm-up), and each one's shading pass alone (a reshade of the same trace).
+pub fn bench_textures(files: &[std::path::PathBuf], size: u32, frames: u32) -> Result<ExitCode> {
+    use crate::texture::TextureKind;
+    let gpu = Gpu::new()?;
+    println!("| model | texture | frame ms | / plain | shading pass ms |");
+    println!("|---|---|---|---|---|");
+    for file in files {
+        let name = file.display().to_string();
+        let text = read_model(file)?;
+        let program = load_program(file, None)?;
+        let s = model_settings(file, &text, &program, size)?;
+        let pipeline = gpu
+            .pipeline(&wgsl::generate(&program))
+            .map_err(|e| anyhow!("{name}: {e}"))?;
+        // The warm-up frame compiles the passes.
+        gpu.render(&pipeline, &s, 1)
+            .map_err(|e| anyhow!("{name}: {e}"))?;
+        let short = file
+            .file_name()
+            .map_or(name.clone(), |n| n.to_string_lossy().into_owned());
+        let mut plain_ms = None;
+        for kind in TextureKind::ALL {
+            let mut t = s.clone();
+            t.material.texture = crate::texture::Texture::of(kind);
+            let frame = gpu
+                .render(&pipeline, &t, frames.max(1))
+                .map_err(|e| anyhow!("{name}: {e}"))?;
+            let ms = frame.median_frame_ms();
+            let plain = *plain_ms.get_or_insert(ms);
+            let mut shading: Vec<f64> = Vec::new();
+            let mut last = frame;
+            for _ in 0..frames.max(1) {
+                last = gpu.reshade(last, &t).map_err(|e| anyhow!("{name}: {e}"))?;
+                shading.extend(last.reshaded_ms);
+            }
+            shading.sort_by(f64::total_cmp);
+            println!(
+                "| {short} | {} | {ms:.1} | {:.2} | {:.2} |",
+                kind.name(),
+                ms / plain,
+                shading[shading.len() / 2]
+            );
+        }
+    }
+    Ok(ExitCode::SUCCESS)
 }
 
 pub fn bench(
@@ -323,6 +413,12 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
     let s = settings(args, &text, Some(&program))?;
     let name = args.file.display().to_string();
     if args.cpu {
+        if s.material.texture.kind.is_view() {
+            bail!(
+                "--texture {}: the diagnostic views are drawn by the GPU's shading pass only",
+                s.material.texture.kind.name()
+            );
+        }
         let tape = Tape::new(
             &program,
             &EvalOptions {
@@ -346,18 +442,22 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
         );
         return Ok(ExitCode::SUCCESS);
     }
-    let modes = match &args.panes {
-        Some(list) => list
-            .split(',')
-            .map(|m| {
-                Mode::parse(m).ok_or_else(|| {
-                    let all: Vec<&str> = Mode::ALL.iter().map(|m| m.name()).collect();
-                    anyhow!("--panes: `{}` is not a mode ({})", m.trim(), all.join(", "))
-                })
-            })
-            .collect::<Result<Vec<Mode>>>()?,
-        None => vec![Mode::parse(&args.mode).expect("clap checks the mode")],
+    let panes_spec = match &args.panes {
+        Some(list) => parse_panes(list)?,
+        None => vec![(Mode::parse(&args.mode).expect("clap checks the mode"), None)],
     };
+    let modes: Vec<Mode> = panes_spec.iter().map(|p| p.0).collect();
+    // Each pane's settings: its own texture, else the command's.
+    let pane_settings: Vec<Settings> = panes_spec
+        .iter()
+        .map(|(_, t)| {
+            let mut ps = s.clone();
+            if let Some(t) = t {
+                ps.material.texture = *t;
+            }
+            ps
+        })
+        .collect();
     if s.prune && !modes.contains(&Mode::General) {
         bail!("--prune on: only general mode has the tile pass, and nothing here is drawn in it");
     }
@@ -393,14 +493,14 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
     };
     let mut panes = Vec::new();
     let mut compile_ms = Vec::new();
-    for &m in &modes {
+    for (&m, ps) in modes.iter().zip(&pane_settings) {
         // The first frame includes the driver's shader compilation (llvmpipe compiles at the first draw).
         let begin = Instant::now();
-        let first = shot::render_mode(&gpu, &pipeline, &program, &s, m, 1).map_err(unavailable)?;
+        let first = shot::render_mode(&gpu, &pipeline, &program, ps, m, 1).map_err(unavailable)?;
         let since = if panes.is_empty() { start } else { begin };
         compile_ms.push(since.elapsed().as_secs_f64() * 1e3 - first.cpu_roots_ms.unwrap_or(0.0));
         panes.push(if args.frames > 0 {
-            shot::render_mode(&gpu, &pipeline, &program, &s, m, args.frames).map_err(unavailable)?
+            shot::render_mode(&gpu, &pipeline, &program, ps, m, args.frames).map_err(unavailable)?
         } else {
             first
         });
@@ -411,7 +511,14 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
         w,
         h,
         &rgba,
-        &shot::metadata(&name, &modes.iter().map(|m| (*m, &s)).collect::<Vec<_>>()),
+        &shot::metadata(
+            &name,
+            &modes
+                .iter()
+                .copied()
+                .zip(&pane_settings)
+                .collect::<Vec<_>>(),
+        ),
     )
     .map_err(|e| anyhow!("can't encode the PNG: {e}"))?;
     std::fs::write(&args.output, png)

@@ -102,6 +102,8 @@ pub enum Command {
     SetPaneMode(usize, Mode),
     SetLinked(usize, bool),
     SetPaneMaterial(usize, Option<Material>),
+    /// A pane's own texture or view (`None`: its material's), drawn by shading the frame again.
+    SetPaneTexture(usize, Option<crate::texture::Texture>),
     AddPane,
     RemovePane(usize),
     Focus(usize),
@@ -572,10 +574,16 @@ impl IdeApp {
         // back, so that the model fits its width as well (two or three panes side by side are tall).
         let tall = (f64::from(height) / f64::from(width.max(1))).max(1.0);
         let camera = self.pane_view(pane).camera(&bbox, dist * tall);
-        let material = self.panes.get(pane).and_then(|p| p.state.material.as_ref());
-        self.prefs
+        let state = self.panes.get(pane).map(|p| &p.state);
+        let material = state.and_then(|p| p.material.as_ref());
+        let mut s = self
+            .prefs
             .look
-            .settings(width, height, bbox, camera, material, &self.params)
+            .settings(width, height, bbox, camera, material, &self.params);
+        if let Some(t) = state.and_then(|p| p.texture) {
+            s.material.texture = t;
+        }
+        s
     }
 
     fn interacting(&self) -> bool {
@@ -1192,6 +1200,12 @@ impl IdeApp {
             Command::SetPaneMaterial(i, m) => {
                 if let Some(p) = self.panes.get_mut(i) {
                     p.state.material = m;
+                    self.redraw(i);
+                }
+            }
+            Command::SetPaneTexture(i, t) => {
+                if let Some(p) = self.panes.get_mut(i) {
+                    p.state.texture = t;
                     self.redraw(i);
                 }
             }

@@ -23,6 +23,8 @@ pub struct PaneState {
     pub view: View,
     /// The pane's own material; `None` shares the look's.
     pub material: Option<Material>,
+    /// The pane's texture or view; `None` takes its material's.
+    pub texture: Option<crate::texture::Texture>,
 }
 
 impl Default for PaneState {
@@ -32,6 +34,7 @@ impl Default for PaneState {
             linked: true,
             view: View::default(),
             material: None,
+            texture: None,
         }
     }
 }

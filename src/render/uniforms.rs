@@ -39,6 +39,10 @@ pub(super) struct Params {
     background: [f32; 4],
     counts: [u32; 4],
     flags: [u32; 4],
+    texture: [u32; 4],
+    texture_f: [f32; 4],
+    texture_c0: [f32; 4],
+    texture_c1: [f32; 4],
     params: [[f32; 4]; 16],
 }
 
@@ -57,6 +61,7 @@ pub(super) fn params(s: &Settings) -> Params {
         a[i / 4][i % 4] = *v as f32;
     }
     let m = &s.material;
+    let t = &m.texture;
     Params {
         eye: v4(s.camera.eye, ortho),
         right: v4(b.r, tan),
@@ -82,6 +87,15 @@ pub(super) fn params(s: &Settings) -> Params {
             (s.final_length() as f32).to_bits(),
             0,
         ],
+        texture: [
+            t.kind.code(),
+            t.octaves.clamp(1, 8),
+            t.axis.min(2),
+            u32::from(t.kind.is_view()),
+        ],
+        texture_f: [t.scale as f32, t.turbulence as f32, t.max_evals as f32, 0.0],
+        texture_c0: v4(t.colors[0], 0.0),
+        texture_c1: v4(t.colors[1], 0.0),
         params: a,
     }
 }
@@ -211,6 +225,22 @@ mod tests {
             ),
             ("counts", std::ptr::addr_of!(p.counts) as usize - base, 16),
             ("flags", std::ptr::addr_of!(p.flags) as usize - base, 16),
+            ("texture", std::ptr::addr_of!(p.texture) as usize - base, 16),
+            (
+                "texture_f",
+                std::ptr::addr_of!(p.texture_f) as usize - base,
+                16,
+            ),
+            (
+                "texture_c0",
+                std::ptr::addr_of!(p.texture_c0) as usize - base,
+                16,
+            ),
+            (
+                "texture_c1",
+                std::ptr::addr_of!(p.texture_c1) as usize - base,
+                16,
+            ),
             ("params", std::ptr::addr_of!(p.params) as usize - base, 256),
         ];
         let wgsl = wgsl_layout();

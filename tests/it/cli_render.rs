@@ -356,3 +356,80 @@ fn bench_compares_modes_in_a_table() {
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("only general mode has the tile pass"));
 }
+
+#[test]
+fn textures_on_the_command_line_and_in_panes() {
+    if !gpu_available() {
+        eprintln!("skipped: no GPU adapter");
+        return;
+    }
+    let model = tmp("textured.hf");
+    std::fs::write(&model, SPHERE).unwrap();
+    let m = model.to_str().unwrap();
+    let (plain, marble, panes) = (tmp("plain.png"), tmp("marble.png"), tmp("panes.png"));
+    let run = |extra: &[&str], out: &std::path::Path| {
+        let mut args = vec!["render", m, "--size", "48x48", "-o", out.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        let o = hypercast(&args);
+        assert!(
+            o.status.success(),
+            "{extra:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        image::open(out).unwrap().to_rgba8()
+    };
+    let a = run(&[], &plain);
+    let b = run(
+        &[
+            "--texture",
+            "marble",
+            "--texture-param",
+            "scale=3,turbulence=0.5",
+        ],
+        &marble,
+    );
+    assert_ne!(a.as_raw(), b.as_raw(), "the texture shows");
+    // A textured exact pane beside a plain general one: the left is the plain image.
+    let c = run(
+        &["--panes", "general,exact+marble:scale=3,turbulence=0.5"],
+        &panes,
+    );
+    assert_eq!(c.dimensions(), (96, 48));
+    let left: Vec<u8> = (0..48)
+        .flat_map(|y| (0..48).map(move |x| (x, y)))
+        .flat_map(|(x, y)| c.get_pixel(x, y).0)
+        .collect();
+    assert_eq!(left, *a.as_raw());
+    // Bad textures and parameters: a message, exit 1, and no image.
+    for (extra, why) in [
+        (vec!["--texture", "velvet"], "`velvet` is not a texture"),
+        (
+            vec!["--texture", "wood", "--texture-param", "grain=2"],
+            "`grain` is not a texture parameter",
+        ),
+        (
+            vec!["--panes", "general+wood:scale=x"],
+            "scale: `x` is not a number",
+        ),
+        (
+            vec!["--cpu", "--texture", "evals"],
+            "GPU's shading pass only",
+        ),
+    ] {
+        let out = tmp("bad.png");
+        let _ = std::fs::remove_file(&out);
+        let mut args = vec!["render", m, "--size", "16x16", "-o", out.to_str().unwrap()];
+        args.extend_from_slice(&extra);
+        let o = hypercast(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{extra:?}");
+        assert!(err.contains(why), "{extra:?}: {err}");
+        assert!(!out.exists(), "{extra:?}");
+    }
+    // The benchmark of the textures' cost: one row per texture and view.
+    let o = hypercast(&["bench", "--textures", m, "--size", "32", "--frames", "1"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let table = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(table.lines().count(), 2 + 11, "{table}");
+    assert!(table.contains("| marble |"), "{table}");
+}

@@ -758,3 +758,64 @@ fn speed_against_accuracy_runs_in_the_background_and_marks_each_pane() {
     h.get_by_label("misclassified");
     h.get_by_label("depth error");
 }
+
+#[test]
+fn a_textured_exact_pane_beside_a_general_one_reshades_on_a_texture_change() {
+    use hypercast::texture::{Texture, TextureKind};
+    if !gpu_or_skip() {
+        return;
+    }
+    let dir = temp_dir("texture");
+    let path = dir.join("ball.hf");
+    std::fs::write(&path, MODEL).unwrap();
+    let mut app = IdeApp::new(Some(path), None);
+    app.prefs.preview = Some(64);
+    tick_until(&mut app, "the panes", all_drawn);
+    while app.panes.len() < 2 {
+        app.apply(Command::AddPane);
+    }
+    app.apply(Command::SetPaneMode(1, hypercast::scene::Mode::Exact));
+    tick_until(&mut app, "the exact pane", all_drawn);
+    let plain = app.panes[1].frame.as_ref().unwrap().rgba.clone();
+    let marble = Texture::parse("marble:scale=2,turbulence=0.6").unwrap();
+    app.apply(Command::SetPaneTexture(1, Some(marble)));
+    tick_until(&mut app, "the exact pane shaded again", |a| {
+        a.panes[1]
+            .frame
+            .as_ref()
+            .is_some_and(|f| f.reshaded_ms.is_some())
+    });
+    let got = app.panes[1].frame.as_ref().unwrap();
+    assert_ne!(got.rgba, plain, "the texture shows");
+    assert_eq!(
+        app.pane_settings(0, 8, 8).material.texture.kind,
+        TextureKind::None
+    );
+    // The same pixels as tracing the pane again with its texture.
+    let program = hypercast::hyperfun::compile(MODEL, &Default::default())
+        .program
+        .unwrap();
+    let gpu = hypercast::render::Gpu::new().unwrap();
+    let pipeline = gpu
+        .pipeline(&hypercast::codegen::wgsl::generate(&program))
+        .unwrap();
+    let s = app.pane_settings(1, got.width, got.height);
+    assert_eq!(s.material.texture, marble);
+    let want = hypercast::shot::render_mode(
+        &gpu,
+        &pipeline,
+        &program,
+        &s,
+        hypercast::scene::Mode::Exact,
+        1,
+    )
+    .unwrap()
+    .frame;
+    let worst = got
+        .rgba
+        .iter()
+        .zip(&want.rgba)
+        .map(|(a, b)| a.abs_diff(*b))
+        .max();
+    assert!(worst <= Some(2), "differs by {worst:?}");
+}

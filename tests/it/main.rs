@@ -25,6 +25,7 @@ mod robustness;
 mod stress;
 mod study;
 mod tables;
+mod textures;
 mod tidy;
 mod tiles;
 mod watch;

@@ -27,6 +27,52 @@ const WIREFRAME_EDGES: usize = 300_000;
 /// The height under a pane's image for its statistics line.
 const STATS_HEIGHT: f32 = 22.0;
 
+/// A pane's texture or view, and its two main parameters; every change only shades the frame again.
+fn texture_menu(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) {
+    use crate::texture::{Texture, TextureKind};
+    let shown = app.pane_settings(i, 1, 1).material.texture;
+    let mut kind = shown.kind;
+    egui::ComboBox::from_id_salt(("texture", i))
+        .selected_text(match kind {
+            TextureKind::None => "plain",
+            k => k.name(),
+        })
+        .show_ui(ui, |ui| {
+            for k in TextureKind::ALL {
+                let label = match k {
+                    TextureKind::None => "plain",
+                    k => k.name(),
+                };
+                ui.selectable_value(&mut kind, k, label);
+            }
+        })
+        .response
+        .on_hover_text("a solid texture, or a diagnostic view drawn unlit");
+    if kind != shown.kind {
+        out.push(Command::SetPaneTexture(i, Some(Texture::of(kind))));
+        return;
+    }
+    if kind == TextureKind::None || kind.is_view() {
+        return;
+    }
+    let mut t = shown;
+    let scale = ui.add(
+        egui::DragValue::new(&mut t.scale)
+            .range(0.01..=100.0)
+            .speed(0.02)
+            .prefix("scale "),
+    );
+    let turbulence = ui.add(
+        egui::DragValue::new(&mut t.turbulence)
+            .range(0.0..=10.0)
+            .speed(0.02)
+            .prefix("turbulence "),
+    );
+    if (scale.changed() || turbulence.changed()) && t != shown {
+        out.push(Command::SetPaneTexture(i, Some(t)));
+    }
+}
+
 /// Draws one pane; returns where its image is, and the area (in points) the image may fill.
 fn pane(
     app: &IdeApp,
@@ -49,6 +95,7 @@ fn pane(
         if mode != p.state.mode {
             out.push(Command::SetPaneMode(i, mode));
         }
+        texture_menu(app, i, ui, out);
         let mut linked = p.state.linked;
         if ui
             .toggle_value(&mut linked, "linked")

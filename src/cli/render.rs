@@ -272,6 +272,26 @@ pub fn model_settings(file: &Path, text: &str, program: &Program, size: u32) -> 
     settings(&flags.args, text, Some(program))
 }
 
+/// A benchmark's model: its name as given and its file name, program, settings at `size`², and
+/// pipeline.
+fn bench_model(
+    gpu: &Gpu,
+    file: &Path,
+    size: u32,
+) -> Result<(String, String, Program, Settings, render::ModelPipeline)> {
+    let name = file.display().to_string();
+    let text = read_model(file)?;
+    let program = load_program(file, None)?;
+    let s = model_settings(file, &text, &program, size)?;
+    let pipeline = gpu
+        .pipeline(&wgsl::generate(&program))
+        .map_err(|e| anyhow!("{name}: {e}"))?;
+    let short = file
+        .file_name()
+        .map_or(name.clone(), |n| n.to_string_lossy().into_owned());
+    Ok((name, short, program, s, pipeline))
+}
+
 /// `bench --textures`: per model, the plain frame and each texture's (median of `frames` after a
 /// warm-up), and each one's shading pass alone (a reshade of the same trace).
 pub fn bench_textures(files: &[std::path::PathBuf], size: u32, frames: u32) -> Result<ExitCode> {
@@ -280,19 +300,10 @@ pub fn bench_textures(files: &[std::path::PathBuf], size: u32, frames: u32) -> R
     println!("| model | texture | frame ms | / plain | shading pass ms |");
     println!("|---|---|---|---|---|");
     for file in files {
-        let name = file.display().to_string();
-        let text = read_model(file)?;
-        let program = load_program(file, None)?;
-        let s = model_settings(file, &text, &program, size)?;
-        let pipeline = gpu
-            .pipeline(&wgsl::generate(&program))
-            .map_err(|e| anyhow!("{name}: {e}"))?;
+        let (name, short, _, s, pipeline) = bench_model(&gpu, file, size)?;
         // The warm-up frame compiles the passes.
         gpu.render(&pipeline, &s, 1)
             .map_err(|e| anyhow!("{name}: {e}"))?;
-        let short = file
-            .file_name()
-            .map_or(name.clone(), |n| n.to_string_lossy().into_owned());
         let mut plain_ms = None;
         for kind in TextureKind::ALL {
             let mut t = s.clone();
@@ -364,16 +375,8 @@ pub fn bench(
     println!("| {} |", head.join(" | "));
     println!("|{}", "---|".repeat(head.len()));
     for file in files {
-        let name = file.display().to_string();
-        let text = read_model(file)?;
-        let program = load_program(file, None)?;
-        let s = model_settings(file, &text, &program, size)?;
-        let pipeline = gpu
-            .pipeline(&wgsl::generate(&program))
-            .map_err(|e| anyhow!("{name}: {e}"))?;
-        let mut row = vec![file
-            .file_name()
-            .map_or(name.clone(), |n| n.to_string_lossy().into_owned())];
+        let (name, short, program, s, pipeline) = bench_model(&gpu, file, size)?;
+        let mut row = vec![short];
         let mut first_ms = None;
         for (m, prune, _) in &methods {
             let s = Settings {

@@ -522,56 +522,39 @@ impl Gpu {
     /// The tile starts of a frame without the tile pass: one texel of zero, every ray from the box on,
     /// made once per device.
     fn no_tiles(&self) -> &wgpu::TextureView {
-        self.no_tiles.get_or_init(|| {
-            wgpu::util::DeviceExt::create_texture_with_data(
-                &self.device,
-                &self.queue,
-                &wgpu::TextureDescriptor {
-                    label: Some("no tiles"),
-                    size: wgpu::Extent3d {
-                        width: 1,
-                        height: 1,
-                        depth_or_array_layers: 1,
-                    },
-                    mip_level_count: 1,
-                    sample_count: 1,
-                    dimension: wgpu::TextureDimension::D2,
-                    format: TILE_STARTS.format,
-                    usage: wgpu::TextureUsages::TEXTURE_BINDING,
-                    view_formats: &[],
-                },
-                wgpu::util::TextureDataOrder::LayerMajor,
-                &[0; 16],
-            )
-            .create_view(&Default::default())
-        })
+        self.no_tiles
+            .get_or_init(|| self.one_texel("no tiles", TILE_STARTS))
     }
 
     /// The attributes of a frame whose model has none: one transparent texel, made once per device.
     fn no_attributes(&self) -> &wgpu::TextureView {
-        self.no_attributes.get_or_init(|| {
-            wgpu::util::DeviceExt::create_texture_with_data(
-                &self.device,
-                &self.queue,
-                &wgpu::TextureDescriptor {
-                    label: Some("no attributes"),
-                    size: wgpu::Extent3d {
-                        width: 1,
-                        height: 1,
-                        depth_or_array_layers: 1,
-                    },
-                    mip_level_count: 1,
-                    sample_count: 1,
-                    dimension: wgpu::TextureDimension::D2,
-                    format: ATTRIBUTES.format,
-                    usage: wgpu::TextureUsages::TEXTURE_BINDING,
-                    view_formats: &[],
+        self.no_attributes
+            .get_or_init(|| self.one_texel("no attributes", ATTRIBUTES))
+    }
+
+    /// A 1×1 texture of target `t`'s format, all zero bytes, for a pass's input that a frame lacks.
+    fn one_texel(&self, label: &str, t: Target) -> wgpu::TextureView {
+        wgpu::util::DeviceExt::create_texture_with_data(
+            &self.device,
+            &self.queue,
+            &wgpu::TextureDescriptor {
+                label: Some(label),
+                size: wgpu::Extent3d {
+                    width: 1,
+                    height: 1,
+                    depth_or_array_layers: 1,
                 },
-                wgpu::util::TextureDataOrder::LayerMajor,
-                &[0; 4],
-            )
-            .create_view(&Default::default())
-        })
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: t.format,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING,
+                view_formats: &[],
+            },
+            wgpu::util::TextureDataOrder::LayerMajor,
+            &vec![0; t.bytes_per_pixel as usize],
+        )
+        .create_view(&Default::default())
     }
 
     /// The mode's own input for one frame, from `data`; an error when `data` is not what the mode reads.

@@ -7,7 +7,7 @@ use super::modes::{
     Input, ModeSpec, ATTRIBUTES_ENTRY, ATTR_STATS, BOXES, CONSTANTS, PARAMS, SPECS, TABLES, TILES,
     TILES_ENTRY,
 };
-use super::uniforms::{uint_texture_entry, uniform_entry};
+use super::uniforms::{float_texture_entry, uint_texture_entry, uniform_entry};
 use crate::codegen::{self, trace::interval_ends, wgsl::ModelWgsl};
 use crate::scene::Mode;
 use std::sync::{Arc, Mutex, OnceLock};
@@ -166,16 +166,7 @@ impl Gpu {
     ) -> wgpu::BindGroupLayout {
         let mut entries = vec![uniform_entry(PARAMS)];
         match input {
-            Some(Input::PixelDepths(b)) => entries.push(wgpu::BindGroupLayoutEntry {
-                binding: b.index,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                    view_dimension: wgpu::TextureViewDimension::D2,
-                    multisampled: false,
-                },
-                count: None,
-            }),
+            Some(Input::PixelDepths(b)) => entries.push(float_texture_entry(b)),
             Some(Input::Words(b, _)) => entries.push(uniform_entry(b)),
             None => {}
         }
@@ -329,17 +320,7 @@ impl Gpu {
         &self,
         p: &'p ModelPipeline,
     ) -> Result<(&'p wgpu::RenderPipeline, &'p wgpu::BindGroupLayout), RenderError> {
-        let layout: &wgpu::BindGroupLayout = &p.tiles_layout;
-        let pipeline = build_once(&p.tiles, &p.building, || {
-            let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-            let made =
-                self.full_screen_pipeline(&p.module, layout, TILES_ENTRY, &[TILE_STARTS.format]);
-            match pollster::block_on(scope.pop()) {
-                Some(e) => Err(RenderError::Gpu(e.to_string())),
-                None => Ok(made),
-            }
-        })?;
-        Ok((pipeline, layout))
+        self.lazy_pass(p, &p.tiles, &p.tiles_layout, TILES_ENTRY, TILE_STARTS)
     }
 
     /// The attribute pass's pipeline, built on first use, and its bind group layout.
@@ -347,15 +328,21 @@ impl Gpu {
         &self,
         p: &'p ModelPipeline,
     ) -> Result<(&'p wgpu::RenderPipeline, &'p wgpu::BindGroupLayout), RenderError> {
-        let layout: &wgpu::BindGroupLayout = &p.attr_layout;
-        let pipeline = build_once(&p.attr, &p.building, || {
+        self.lazy_pass(p, &p.attr, &p.attr_layout, ATTRIBUTES_ENTRY, ATTRIBUTES)
+    }
+
+    /// A pass of the model's module besides its modes, with one output, built in `cell` on first use.
+    fn lazy_pass<'p>(
+        &self,
+        p: &'p ModelPipeline,
+        cell: &'p OnceLock<wgpu::RenderPipeline>,
+        layout: &'p wgpu::BindGroupLayout,
+        entry: &str,
+        output: super::frame::Target,
+    ) -> Result<(&'p wgpu::RenderPipeline, &'p wgpu::BindGroupLayout), RenderError> {
+        let pipeline = build_once(cell, &p.building, || {
             let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-            let made = self.full_screen_pipeline(
-                &p.module,
-                layout,
-                ATTRIBUTES_ENTRY,
-                &[ATTRIBUTES.format],
-            );
+            let made = self.full_screen_pipeline(&p.module, layout, entry, &[output.format]);
             match pollster::block_on(scope.pop()) {
                 Some(e) => Err(RenderError::Gpu(e.to_string())),
                 None => Ok(made),
@@ -399,16 +386,7 @@ impl Gpu {
                         uniform_entry(PARAMS),
                         uint_texture_entry(SHADE_INPUTS[0].1),
                         uint_texture_entry(SHADE_INPUTS[1].1),
-                        wgpu::BindGroupLayoutEntry {
-                            binding: SHADE_INPUTS[2].1.index,
-                            visibility: wgpu::ShaderStages::FRAGMENT,
-                            ty: wgpu::BindingType::Texture {
-                                sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                                view_dimension: wgpu::TextureViewDimension::D2,
-                                multisampled: false,
-                            },
-                            count: None,
-                        },
+                        float_texture_entry(SHADE_INPUTS[2].1),
                     ],
                 });
             let pipeline =

@@ -143,6 +143,21 @@ pub(super) fn uint_texture_entry(binding: Binding) -> wgpu::BindGroupLayoutEntry
     }
 }
 
+/// A float texture's entry in a bind group layout (exact mode's depths, the attributes the shading
+/// pass reads), read with `textureLoad`.
+pub(super) fn float_texture_entry(binding: Binding) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding: binding.index,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Float { filterable: false },
+            view_dimension: wgpu::TextureViewDimension::D2,
+            multisampled: false,
+        },
+        count: None,
+    }
+}
+
 impl Gpu {
     /// The uniform block of a frame's settings.
     pub(super) fn params_buffer(&self, s: &Settings) -> wgpu::Buffer {

@@ -209,7 +209,7 @@ fn golden_dir() -> PathBuf {
 }
 
 /// Compares with a tolerance: a pixel differs when a channel is off by more than 24; at most 1% may differ.
-fn compare_golden(name: &str, frame: &render::Frame) -> Result<(), String> {
+pub(crate) fn compare_golden(name: &str, frame: &render::Frame) -> Result<(), String> {
     let path = golden_dir().join(format!("{name}.png"));
     if std::env::var_os("UPDATE_GOLDEN").is_some() {
         image::save_buffer(
@@ -250,7 +250,7 @@ fn compare_golden(name: &str, frame: &render::Frame) -> Result<(), String> {
     if share > 0.01 {
         let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
         let save = |suffix: &str, data: &[u8]| {
-            let p = out.join(format!("{name}-{suffix}.png"));
+            let p = out.join(format!("{}-{suffix}.png", name.replace('/', "-")));
             image::save_buffer(&p, data, w, h, image::ExtendedColorType::Rgba8).unwrap();
             p
         };

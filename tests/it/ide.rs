@@ -507,27 +507,11 @@ fn a_new_material_lights_the_panes_again_without_tracing_them() {
     };
     tick_until(&mut app, "the panes lit again", lit_again);
     // The same pixels as tracing the model again with the new look.
-    let program = hypercast::hyperfun::compile(MODEL, &Default::default())
-        .program
-        .unwrap();
-    let gpu = hypercast::render::Gpu::new().unwrap();
-    let pipeline = gpu
-        .pipeline(&hypercast::codegen::wgsl::generate(&program))
-        .unwrap();
     for (i, p) in app.panes.iter().enumerate() {
         let got = p.frame.as_ref().unwrap();
         assert_ne!(got.rgba, before[i], "pane {i} shows the new look");
-        let s = app.pane_settings(i, 64, 64);
-        let want = hypercast::shot::render_mode(&gpu, &pipeline, &program, &s, p.state.mode, 1)
-            .unwrap()
-            .frame;
-        let worst = got
-            .rgba
-            .iter()
-            .zip(&want.rgba)
-            .map(|(a, b)| a.abs_diff(*b))
-            .max();
-        assert!(worst <= Some(2), "pane {i} differs by {worst:?}");
+        let worst = gap_to_a_fresh_trace(&app, i);
+        assert!(worst <= 2, "pane {i} differs by {worst}");
     }
     // Moving the camera needs a trace.
     app.apply(Command::Orbit(0, 30.0, 0.0));
@@ -792,6 +776,14 @@ fn a_textured_exact_pane_beside_a_general_one_reshades_on_a_texture_change() {
         TextureKind::None
     );
     // The same pixels as tracing the pane again with its texture.
+    assert_eq!(app.pane_settings(1, 8, 8).material.texture, marble);
+    let worst = gap_to_a_fresh_trace(&app, 1);
+    assert!(worst <= 2, "differs by {worst}");
+}
+
+/// The largest channel difference between pane `i`'s frame and a fresh render of MODEL with the
+/// pane's settings and mode.
+fn gap_to_a_fresh_trace(app: &IdeApp, i: usize) -> u8 {
     let program = hypercast::hyperfun::compile(MODEL, &Default::default())
         .program
         .unwrap();
@@ -799,23 +791,16 @@ fn a_textured_exact_pane_beside_a_general_one_reshades_on_a_texture_change() {
     let pipeline = gpu
         .pipeline(&hypercast::codegen::wgsl::generate(&program))
         .unwrap();
-    let s = app.pane_settings(1, got.width, got.height);
-    assert_eq!(s.material.texture, marble);
-    let want = hypercast::shot::render_mode(
-        &gpu,
-        &pipeline,
-        &program,
-        &s,
-        hypercast::scene::Mode::Exact,
-        1,
-    )
-    .unwrap()
-    .frame;
-    let worst = got
-        .rgba
+    let p = &app.panes[i];
+    let got = p.frame.as_ref().unwrap();
+    let s = app.pane_settings(i, got.width, got.height);
+    let want = hypercast::shot::render_mode(&gpu, &pipeline, &program, &s, p.state.mode, 1)
+        .unwrap()
+        .frame;
+    got.rgba
         .iter()
         .zip(&want.rgba)
         .map(|(a, b)| a.abs_diff(*b))
-        .max();
-    assert!(worst <= Some(2), "differs by {worst:?}");
+        .max()
+        .unwrap_or(0)
 }

@@ -6,10 +6,8 @@ use crate::common;
 use glam::{DVec3, Vec3};
 use hypercast::codegen::wgsl;
 use hypercast::hyperfun::{compile, Options};
-use hypercast::render::Frame;
 use hypercast::scene::{Aabb, Settings};
 use hypercast::texture::{Texture, TextureKind};
-use std::path::PathBuf;
 
 const MODEL: &str = "-- @camera orbit 30,35,6.5
 textured(x[3], a[1])
@@ -44,33 +42,6 @@ fn differing(a: &[u8], b: &[u8], tol: u8) -> usize {
         .count()
 }
 
-/// The golden image of `name` (`tests/golden/textures/NAME.png`).
-fn golden(name: &str, frame: &Frame) -> Result<(), String> {
-    let path =
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("tests/golden/textures/{name}.png"));
-    if std::env::var_os("UPDATE_GOLDEN").is_some() {
-        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-        image::save_buffer(
-            &path,
-            &frame.rgba,
-            frame.width,
-            frame.height,
-            image::ExtendedColorType::Rgba8,
-        )
-        .unwrap();
-        return Ok(());
-    }
-    let want = image::open(&path)
-        .map_err(|e| format!("{}: {e} (UPDATE_GOLDEN=1 makes it)", path.display()))?
-        .to_rgba8();
-    // As the examples' goldens: at most 1% of the pixels off by more than 24 in a channel.
-    let off = differing(&frame.rgba, want.as_raw(), 24);
-    if off * 100 > (frame.width * frame.height) as usize {
-        return Err(format!("{name}: {off} pixels differ"));
-    }
-    Ok(())
-}
-
 #[test]
 fn every_texture_and_view_matches_its_golden_image_on_both_backends() {
     let (program, s) = scene(96);
@@ -102,7 +73,7 @@ fn every_texture_and_view_matches_its_golden_image_on_both_backends() {
             {
                 continue;
             }
-            if let Err(e) = golden(&name, &frame) {
+            if let Err(e) = crate::gpu::compare_golden(&format!("textures/{name}"), &frame) {
                 failures.push(format!("{backend}: {e}"));
             }
         }

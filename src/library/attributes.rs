@@ -10,7 +10,7 @@
 //! matches, since no array here is read at an index computed from a value.
 
 use super::num::{Mem, Num};
-use super::{sq, EPS};
+use super::{get3, sq, EPS};
 use std::sync::OnceLock;
 
 fn lit<N: Num>(v: f64) -> N {
@@ -83,12 +83,6 @@ pub fn perlin() -> &'static Perlin {
         }
         Perlin { p, g }
     })
-}
-
-/// Components 0..2 of `x`.
-fn point3<N: Num, M: Mem<N>>(m: &mut M, x: M::Arr) -> [N; 3] {
-    let i = m.idx(0);
-    super::at3(m, x, i)
 }
 
 /// `out[i] = c ? v : out[i]`: the original's conditional store.
@@ -196,7 +190,7 @@ const G01_MIN: f64 = -6.380_013_773_614_475_5;
 
 /// hfA_NoiseG(x, freq, phase), §3.5.
 pub fn noise_g<N: Num, M: Mem<N>>(m: &mut M, x: M::Arr, freq: N, phase: N) -> N {
-    let [x0, x1, x2] = point3(m, x);
+    let [x0, x1, x2] = get3(m, x);
     g01(x0, x1, x2, phase, freq)
 }
 
@@ -221,7 +215,7 @@ pub fn crackles<N: Num, M: Mem<N>>(
     cin: M::Arr,
     table: M::Arr,
 ) -> N {
-    let [x0, x1, x2] = point3(m, x);
+    let [x0, x1, x2] = get3(m, x);
     let phase = ((sq(x0).sqrt() + sq(x1).sqrt()) + sq(x2).sqrt()) / lit(3.0);
     let two = lit::<N>(2.0);
     let nx = lit::<N>(-1.0) + g01(x0, x0, x2, phase, freq) * two;
@@ -243,7 +237,7 @@ pub fn circles<N: Num, M: Mem<N>>(
     cin: M::Arr,
     table: M::Arr,
 ) -> N {
-    let [x0, x1, x2] = point3(m, x);
+    let [x0, x1, x2] = get3(m, x);
     let noise = ((x0 * x0 + x1 * x1) + x2 * x2).sqrt().fmod(lit(1.0));
     lookup_intervals(m, out, cin, table, noise, true)
 }
@@ -317,7 +311,7 @@ fn noise3<N: Num, M: Mem<N>>(m: &mut M, c: [N; 3]) -> N {
 
 /// hfA_NoiseP(x), §3.9.
 pub fn noise_p<N: Num, M: Mem<N>>(m: &mut M, x: M::Arr) -> N {
-    let p = point3(m, x);
+    let p = get3(m, x);
     noise3(m, p)
 }
 
@@ -326,7 +320,7 @@ const MAX_OCTAVES: usize = 1025;
 
 /// hfA_Turbulence(x, freq), §3.10: octaves f = freq, freq/2, … while f >= 1.
 pub fn turbulence<N: Num, M: Mem<N>>(m: &mut M, x: M::Arr, freq: N) -> N {
-    let [x0, x1, x2] = point3(m, x);
+    let [x0, x1, x2] = get3(m, x);
     let [t, _] = m.repeat_until(MAX_OCTAVES, [lit(0.0), freq], |m, [t, f]| {
         let stop = N::not(f.ge(lit(1.0)));
         let n = noise3(m, [x0 * f, x1 * f, x2 * f]);
@@ -513,7 +507,7 @@ const MAX_WRAPS: usize = 1000;
 
 /// hfA_RGBToHSV(rgb, hsv), §3.18: the hue in degrees, in (−60, 300], not wrapped.
 pub fn rgb_to_hsv<N: Num, M: Mem<N>>(m: &mut M, rgb: M::Arr, hsv: M::Arr) -> N {
-    let [r, g, b] = point3(m, rgb);
+    let [r, g, b] = get3(m, rgb);
     let lo = |a: N, b: N| N::select(a.lt(b), a, b);
     let hi = |a: N, b: N| N::select(a.gt(b), a, b);
     let mn = lo(r, lo(g, b));
@@ -534,7 +528,7 @@ pub fn rgb_to_hsv<N: Num, M: Mem<N>>(m: &mut M, rgb: M::Arr, hsv: M::Arr) -> N {
 
 /// hfA_HSVToRGB(hsv, rgb), §3.19.
 pub fn hsv_to_rgb<N: Num, M: Mem<N>>(m: &mut M, hsv: M::Arr, rgb: M::Arr) -> N {
-    let [h, s, v] = point3(m, hsv);
+    let [h, s, v] = get3(m, hsv);
     let full = lit::<N>(360.0);
     let [h] = m.repeat_until(MAX_WRAPS, [h], |_, [h]| {
         (N::not(h.lt(lit(0.0))), [h + full])

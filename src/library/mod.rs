@@ -50,6 +50,12 @@ fn at3<N: Num, M: Mem<N>>(m: &mut M, a: M::Arr, i: M::Idx) -> [N; 3] {
     [m.at(a, i), m.at(a, i1), m.at(a, i2)]
 }
 
+/// Components 0..2 of a point array, NaN where missing (none of its callers checks its length).
+fn get3<N: Num, M: Mem<N>>(m: &mut M, x: M::Arr) -> [N; 3] {
+    let i0 = m.idx(0);
+    at3(m, x, i0)
+}
+
 /// Stores components 0..2 of a point; those past the end are dropped.
 fn put3<N: Num, M: Mem<N>>(m: &mut M, a: M::Arr, v: [N; 3]) {
     for (k, v) in v.into_iter().enumerate() {

@@ -1,7 +1,7 @@
 //! LIBRARY.md §1: core primitives.
 
 use super::num::{Mem, Num};
-use super::{at3, guard, rel, sq, EPS, S13};
+use super::{at3, get3, guard, rel, sq, EPS, S13};
 
 /// The point `x` as three values and whether it has exactly three (the "chk" test).
 pub(super) fn point<N: Num, M: Mem<N>>(m: &mut M, x: M::Arr) -> (N::Bool, [N; 3]) {
@@ -146,12 +146,6 @@ pub fn superell<N: Num, M: Mem<N>>(
         - (u.abs().powf(e) + v.abs().powf(e)).powf(s2 / s1)
         - w.abs().powf(N::lit(2.0) / s1);
     guard(ok, f, S13)
-}
-
-/// The point's three components, NaN where missing (the blob functions do not check its length).
-fn get3<N: Num, M: Mem<N>>(m: &mut M, x: M::Arr) -> [N; 3] {
-    let z = m.idx(0);
-    at3(m, x, z)
 }
 
 /// Element `i` of each of three coordinate arrays: a blob's centre.

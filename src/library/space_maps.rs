@@ -3,13 +3,7 @@
 //! any is stored.
 
 use super::num::{Mem, Num};
-use super::{at3, put3, sq, EPS};
-
-/// Components 0..2 of the point of a space mapping, NaN where missing.
-fn get3<N: Num, M: Mem<N>>(m: &mut M, xt: M::Arr) -> [N; 3] {
-    let z = m.idx(0);
-    at3(m, xt, z)
-}
+use super::{at3, get3, put3, sq, EPS};
 
 /// hfScale3D(xt, sx, sy, sz).
 pub fn scale3d<N: Num, M: Mem<N>>(m: &mut M, xt: M::Arr, sx: N, sy: N, sz: N) -> N {

@@ -574,16 +574,24 @@ impl IdeApp {
         // back, so that the model fits its width as well (two or three panes side by side are tall).
         let tall = (f64::from(height) / f64::from(width.max(1))).max(1.0);
         let camera = self.pane_view(pane).camera(&bbox, dist * tall);
-        let state = self.panes.get(pane).map(|p| &p.state);
-        let material = state.and_then(|p| p.material.as_ref());
+        let material = self.panes.get(pane).and_then(|p| p.state.material.as_ref());
         let mut s = self
             .prefs
             .look
             .settings(width, height, bbox, camera, material, &self.params);
-        if let Some(t) = state.and_then(|p| p.texture) {
-            s.material.texture = t;
-        }
+        s.material.texture = self.pane_texture(pane);
         s
+    }
+
+    /// The texture a pane draws with: its own, else its material's (its own material, else the look's).
+    pub fn pane_texture(&self, pane: usize) -> crate::texture::Texture {
+        let state = self.panes.get(pane).map(|p| &p.state);
+        state.and_then(|p| p.texture).unwrap_or_else(|| {
+            state
+                .and_then(|p| p.material.as_ref())
+                .unwrap_or(&self.prefs.look.shading.material)
+                .texture
+        })
     }
 
     fn interacting(&self) -> bool {

@@ -30,7 +30,7 @@ const STATS_HEIGHT: f32 = 22.0;
 /// A pane's texture or view, and its two main parameters; every change only shades the frame again.
 fn texture_menu(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) {
     use crate::texture::{Texture, TextureKind};
-    let shown = app.pane_settings(i, 1, 1).material.texture;
+    let shown = app.pane_texture(i);
     let mut kind = shown.kind;
     egui::ComboBox::from_id_salt(("texture", i))
         .selected_text(match kind {

@@ -175,14 +175,15 @@ impl Frame {
     }
 }
 
-fn layout(p: &Program) -> Layout {
+/// Memory slots and tables for `p`, which calls the library functions `used`.
+fn layout(p: &Program, used: &[Func]) -> Layout {
     let mut frames = vec![None; p.objects.len()];
     let mut next = 0u32;
     let mut data = Vec::new();
     // The attribute library's Perlin tables lead `hf_tables` where a model calls for them (read by
     // `hf_lib_perlin_row`): a table read at a computed index wants a buffer, since an indexed WGSL
     // constant is copied into a local array at every read, which took lavapipe minutes to compile.
-    if p.used_funcs()
+    if used
         .iter()
         .any(|f| matches!(f, Func::ANoiseP | Func::ATurbulence))
     {
@@ -1198,9 +1199,9 @@ pub fn generate_lifted(program: &Program) -> Option<ModelWgsl> {
 }
 
 fn emit(program: &Program, lift: bool) -> ModelWgsl {
-    let mut layout = layout(program);
-    let terms = term_data(program, &mut layout.tables);
     let used = program.used_funcs();
+    let mut layout = layout(program, &used);
+    let terms = term_data(program, &mut layout.tables);
     let mut e = Emitter {
         program,
         layout: &layout,

@@ -172,23 +172,25 @@ pub fn attributes(tape: &Tape, s: &Settings, f: &CpuFrame) -> Option<Vec<DVec3>>
     if !tape.has_attributes() {
         return None;
     }
-    let mut ev = evaluator(tape, s);
     let colours = f
         .depth
-        .iter()
+        .par_iter()
         .enumerate()
-        .map(|(k, &t)| {
-            if !t.is_finite() {
-                return DVec3::ZERO;
-            }
-            let (o, d) = s
-                .camera
-                .ray(k as u32 % f.width, k as u32 / f.width, f.width, f.height);
-            ev.eval(&(o + d * t).to_array());
-            let a = ev.attributes();
-            let c = |i: usize| a.get(i).copied().filter(|v| !v.is_nan()).unwrap_or(0.0);
-            DVec3::new(c(0), c(1), c(2)).clamp(DVec3::ZERO, DVec3::ONE)
-        })
+        .map_init(
+            || evaluator(tape, s),
+            |ev, (k, &t)| {
+                if !t.is_finite() {
+                    return DVec3::ZERO;
+                }
+                let (o, d) =
+                    s.camera
+                        .ray(k as u32 % f.width, k as u32 / f.width, f.width, f.height);
+                ev.eval(&(o + d * t).to_array());
+                let a = ev.attributes();
+                let c = |i: usize| a.get(i).copied().filter(|v| !v.is_nan()).unwrap_or(0.0);
+                DVec3::new(c(0), c(1), c(2)).clamp(DVec3::ZERO, DVec3::ONE)
+            },
+        )
         .collect();
     Some(colours)
 }

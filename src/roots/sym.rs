@@ -92,6 +92,15 @@ impl Sym {
         }
     }
 
+    /// A function of two constants; of anything else, not polynomial (or the operand's reason).
+    fn binary(self, o: Sym, f: fn(f64, f64) -> f64) -> Sym {
+        match (self, o) {
+            (Sym::Const(a), Sym::Const(b)) => Sym::Const(f(a, b)),
+            (Sym::Bad(w), _) | (_, Sym::Bad(w)) => Sym::Bad(w),
+            _ => Sym::Bad(Why::NotPolynomial),
+        }
+    }
+
     fn compare(self, o: Sym, f: fn(f64, f64) -> bool) -> Option<bool> {
         match (self, o) {
             (Sym::Const(a), Sym::Const(b)) => Some(f(a, b)),
@@ -196,11 +205,7 @@ impl Num for Sym {
         self.unary(f64::atan)
     }
     fn powf(self, e: Sym) -> Sym {
-        match (self, e) {
-            (Sym::Const(b), Sym::Const(e)) => Sym::Const(b.powf(e)),
-            (Sym::Bad(w), _) | (_, Sym::Bad(w)) => Sym::Bad(w),
-            _ => Sym::Bad(Why::NotPolynomial),
-        }
+        self.binary(e, f64::powf)
     }
     fn floor(self) -> Sym {
         self.unary(f64::floor)
@@ -209,11 +214,7 @@ impl Num for Sym {
         self.unary(<f64 as Num>::cint)
     }
     fn fmod(self, o: Sym) -> Sym {
-        match (self, o) {
-            (Sym::Const(a), Sym::Const(b)) => Sym::Const(a % b),
-            (Sym::Bad(w), _) | (_, Sym::Bad(w)) => Sym::Bad(w),
-            _ => Sym::Bad(Why::NotPolynomial),
-        }
+        self.binary(o, |a, b| a % b)
     }
     fn lt(self, o: Sym) -> Option<bool> {
         self.compare(o, |a, b| a < b)

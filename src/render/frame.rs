@@ -674,18 +674,7 @@ impl Gpu {
         let Some(traced) = &frame.traced else {
             return Ok(None);
         };
-        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let bytes = self
-            .read_back(
-                &[(traced.surface.clone(), SURFACE)],
-                frame.width,
-                frame.height,
-            )?
-            .pop()
-            .unwrap_or_default();
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Gpu(e.to_string()));
-        }
+        let bytes = self.read_one(&traced.surface, SURFACE, frame)?;
         let word = |c: &[u8]| f32::from_le_bytes([c[0], c[1], c[2], c[3]]);
         Ok(Some(
             bytes
@@ -698,23 +687,34 @@ impl Gpu {
     /// The colours the attribute pass found (`s[1..3]` at each hit, RGBA with alpha 255 at a hit, row
     /// by row from the top); `None` for a model without attributes or a frame that kept no trace.
     pub fn attributes(&self, frame: &Frame) -> Result<Option<Vec<[u8; 4]>>, RenderError> {
-        let Some(texture) = frame.traced.as_ref().and_then(|t| t.attributes.clone()) else {
+        let Some(texture) = frame.traced.as_ref().and_then(|t| t.attributes.as_ref()) else {
             return Ok(None);
         };
-        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let bytes = self
-            .read_back(&[(texture, ATTRIBUTES)], frame.width, frame.height)?
-            .pop()
-            .unwrap_or_default();
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Gpu(e.to_string()));
-        }
+        let bytes = self.read_one(texture, ATTRIBUTES, frame)?;
         Ok(Some(
             bytes
                 .chunks_exact(4)
                 .map(|c| [c[0], c[1], c[2], c[3]])
                 .collect(),
         ))
+    }
+
+    /// One of a frame's kept targets read back, with the GPU's errors captured.
+    fn read_one(
+        &self,
+        texture: &wgpu::Texture,
+        t: Target,
+        frame: &Frame,
+    ) -> Result<Vec<u8>, RenderError> {
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let bytes = self
+            .read_back(&[(texture.clone(), t)], frame.width, frame.height)?
+            .pop()
+            .unwrap_or_default();
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(e.to_string()));
+        }
+        Ok(bytes)
     }
 
     /// Records the shading pass: `inputs` (surface, statistics, attributes) in, `colour` out.

@@ -307,7 +307,7 @@ pub fn bench_textures(files: &[std::path::PathBuf], size: u32, frames: u32) -> R
         let mut plain_ms = None;
         for kind in TextureKind::ALL {
             let mut t = s.clone();
-            t.material.texture = crate::texture::Texture::of(kind);
+            t.material.texture = Texture::of(kind);
             let frame = gpu
                 .render(&pipeline, &t, frames.max(1))
                 .map_err(|e| anyhow!("{name}: {e}"))?;

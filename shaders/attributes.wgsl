@@ -18,8 +18,9 @@ fn fs_attributes(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     // The rows of culled folds that matter at the hit.
     hf_cull(r.o, r.d, t, t, 2.0 * P.light0_pos.w);
     _ = hf_model(r.o + r.d * t);
-    // Colours are meant to lie in [0, 1]; a NaN attribute shows black.
+    // Colours are meant to lie in [0, 1]; a NaN attribute shows black. Alpha is their weight against
+    // the material's colour: 1 but in a morph to a model without attributes.
     let s = hf_attributes();
-    let c = select(s, vec3<f32>(0.0), s != s);
-    return vec4<f32>(clamp(c, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
+    let c = select(s, vec4<f32>(0.0), s != s);
+    return clamp(c, vec4<f32>(0.0), vec4<f32>(1.0));
 }

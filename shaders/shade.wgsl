@@ -169,7 +169,9 @@ fn fs_shade(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
         let last = vec2<i32>(textureDimensions(attributes_t)) - vec2<i32>(1);
         let attr = textureLoad(attributes_t, min(at, last), 0);
         let p = r.o + r.d * bitcast<f32>(stats.z);
-        var base = select(P.color.xyz, attr.xyz, attr.w > 0.5);
+        // Alpha 0 keeps the material's colour, 1 takes the attributes', and a morph's weight between
+        // mixes them.
+        var base = select(mix(P.color.xyz, attr.xyz, attr.w), attr.xyz, attr.w >= 1.0);
         if view {
             color = vec4<f32>(tx_view(pos, stats, n), 1.0);
         } else {

@@ -188,7 +188,19 @@ pub fn attributes(tape: &Tape, s: &Settings, f: &CpuFrame) -> Option<Vec<DVec3>>
                 ev.eval(&(o + d * t).to_array());
                 let a = ev.attributes();
                 let c = |i: usize| a.get(i).copied().filter(|v| !v.is_nan()).unwrap_or(0.0);
-                DVec3::new(c(0), c(1), c(2)).clamp(DVec3::ZERO, DVec3::ONE)
+                let colour = DVec3::new(c(0), c(1), c(2)).clamp(DVec3::ZERO, DVec3::ONE);
+                match tape.attribute_alpha() {
+                    // As the shading pass mixes, at the 8 bits the attribute target keeps the weight in.
+                    Some(k) => {
+                        let w = (c(k).clamp(0.0, 1.0) * 255.0).round() / 255.0;
+                        if w >= 1.0 {
+                            colour
+                        } else {
+                            s.material.color.lerp(colour, w)
+                        }
+                    }
+                    None => colour,
+                }
             },
         )
         .collect();

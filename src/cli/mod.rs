@@ -309,6 +309,13 @@ pub struct RenderArgs {
     /// (rrggbb), max (the evals view's top), e.g. `scale=2,turbulence=0.6`.
     #[arg(long, value_name = "K=V,...", requires = "texture")]
     pub texture_param: Option<String>,
+    /// Metamorphosis: blend the model into this one, F = (1 − t)·F_A + t·F_B, both compiled into one
+    /// shader (general and robust mode). The box is both models' unless --bbox is given.
+    #[arg(long, value_name = "B.hf")]
+    pub morph: Option<PathBuf>,
+    /// The morph's time t in [0, 1]: 0 is the model alone, 1 the --morph target alone (default 0.5).
+    #[arg(long, value_name = "T", requires = "morph")]
+    pub time: Option<f64>,
 }
 
 pub fn main() -> ExitCode {

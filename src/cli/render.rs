@@ -5,6 +5,7 @@ use super::{load_program, parse_list, read_model, RenderArgs};
 use crate::codegen::wgsl;
 use crate::cpu_render;
 use crate::eval::{bounds, EvalOptions, Tape};
+use crate::ir::morph::{self, Morph};
 use crate::ir::Program;
 use crate::render::{self, Gpu, RenderError};
 use crate::roots;
@@ -410,10 +411,85 @@ pub fn bench(
     Ok(ExitCode::SUCCESS)
 }
 
-pub fn render(args: &RenderArgs) -> Result<ExitCode> {
+/// What a render draws: the model's text, the program (the model, or its blend with the `--morph`
+/// target), the settings, and the morph, whose `t` is an entry of `settings.params`.
+pub struct Prepared {
+    pub text: String,
+    pub program: Program,
+    pub settings: Settings,
+    pub morph: Option<Morph>,
+}
+
+/// Reads, compiles and sets up what `args` ask for, the `--morph` target too. A morph's box is both
+/// models' boxes (each as `render` would take it alone) unless `--bbox` is given, so that neither
+/// leaves the frame at any time.
+pub fn prepare(args: &RenderArgs) -> Result<Prepared> {
     let text = read_model(&args.file)?;
     let program = load_program(&args.file, args.object.clone())?;
-    let s = settings(args, &text, Some(&program))?;
+    let Some(target) = &args.morph else {
+        let settings = settings(args, &text, Some(&program))?;
+        return Ok(Prepared {
+            text,
+            program,
+            settings,
+            morph: None,
+        });
+    };
+    let t = args.time.unwrap_or(0.5);
+    if !(0.0..=1.0).contains(&t) {
+        bail!("--time must be in [0, 1] (0 is the model, 1 the --morph target), not {t}");
+    }
+    let target_text = read_model(target)?;
+    let target_program = load_program(target, None)?;
+    let morph = morph::merge(&program, &target_program);
+    let mut both = args.clone();
+    let own = settings(args, &text, Some(&program))?;
+    let other = RenderArgs {
+        file: target.clone(),
+        ..args.clone()
+    };
+    let theirs = settings(&other, &target_text, Some(&target_program))?;
+    if args.bbox.is_none() {
+        let (lo, hi) = (
+            own.bbox.min.min(theirs.bbox.min),
+            own.bbox.max.max(theirs.bbox.max),
+        );
+        both.bbox = Some(format!(
+            "{},{},{},{},{},{}",
+            lo.x, lo.y, lo.z, hi.x, hi.y, hi.z
+        ));
+        // The model's `-- @camera orbit` angles, from as far as the farther of the two views, so that
+        // the larger model fits too.
+        let d = scene::directives(&text).unwrap_or_default();
+        if let (Some((az, el, _)), None, None) = (d.orbit, &args.orbit, &args.eye) {
+            let dist = |s: &Settings| (s.camera.eye - s.camera.target).length();
+            both.orbit = Some(format!("{az},{el},{}", dist(&own).max(dist(&theirs))));
+        }
+    }
+    let mut s = settings(&both, &text, Some(&morph.program))?;
+    if morph.t_slot >= render::MAX_PARAMS {
+        bail!(
+            "--morph: the models read {} parameters, and a morph adds one; at most {} fit",
+            morph.t_slot,
+            render::MAX_PARAMS
+        );
+    }
+    s.params = morph.params(&s.params, t);
+    Ok(Prepared {
+        text,
+        program: morph.program.clone(),
+        settings: s,
+        morph: Some(morph),
+    })
+}
+
+pub fn render(args: &RenderArgs) -> Result<ExitCode> {
+    let Prepared {
+        text,
+        program,
+        settings: s,
+        morph,
+    } = prepare(args)?;
     let name = args.file.display().to_string();
     if args.cpu {
         if s.material.texture.kind.is_view() {
@@ -471,6 +547,14 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
         }
         e => e.into(),
     };
+    if morph.is_some() {
+        if let Some(m) = modes.iter().find(|m| m.needs_roots()) {
+            bail!(
+                "--morph: {} mode solves a CSG of polynomials, and a blend of two models is none; use general or robust mode",
+                m.name()
+            );
+        }
+    }
     // A model that does not qualify for exact mode is reported before any GPU work.
     for m in &modes {
         if m.needs_roots() {

@@ -1273,10 +1273,15 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
     e.line(&format!("return hf_obj{}();", program.root.0));
     e.indent -= 1;
     e.line("}");
-    // The attribute pass's read of the root's s[1..3] after `hf_model` (NaN past the array's end).
-    e.line("fn hf_attributes() -> vec3<f32> {");
+    // The attribute pass's read of the root's s[1..3] after `hf_model` (NaN past the array's end), and
+    // their weight against the material's colour: 1, or a morph's element for it.
+    let weight = match program.attribute_alpha {
+        Some(k) => format!("hf_at({}u, {}u, {k}u)", frame.s, root.s_dim),
+        None => "1.0".into(),
+    };
+    e.line("fn hf_attributes() -> vec4<f32> {");
     e.line(&format!(
-        "    return vec3<f32>(hf_at({s}u, {n}u, 0u), hf_at({s}u, {n}u, 1u), hf_at({s}u, {n}u, 2u));",
+        "    return vec4<f32>(hf_at({s}u, {n}u, 0u), hf_at({s}u, {n}u, 1u), hf_at({s}u, {n}u, 2u), {weight});",
         s = frame.s,
         n = root.s_dim
     ));

@@ -354,6 +354,7 @@ mod tests {
                 result: ExprId(1),
             }],
             root: ObjectId(0),
+            attribute_alpha: None,
         }
     }
 

@@ -239,6 +239,8 @@ pub struct Tape {
     loop_cap: u32,
     /// Whether the root assigns its attributes ([`crate::ir::Program::root_assigns_s`]).
     attributes: bool,
+    /// The element of the root's `s` that weighs its colours ([`Program::attribute_alpha`]).
+    attribute_alpha: Option<u32>,
 }
 
 struct Builder {
@@ -302,12 +304,19 @@ impl Tape {
             lib_args: b.lib_args,
             loop_cap: options.loop_cap,
             attributes: program.root_assigns_s(),
+            attribute_alpha: program.attribute_alpha,
         }
     }
 
     /// Whether the rendered object assigns its `s` array, whose `s[1..3]` then colour its surface.
     pub fn has_attributes(&self) -> bool {
         self.attributes
+    }
+
+    /// The element of the rendered object's `s` that weighs its colours against the material's
+    /// (a morph's, [`crate::ir::morph`]); `None`: weight 1.
+    pub fn attribute_alpha(&self) -> Option<usize> {
+        self.attribute_alpha.map(|k| k as usize)
     }
 
     /// The rendered object's x dimension.

@@ -39,6 +39,7 @@ pub fn lower(file: &ast::File, root: usize) -> Program {
     Program {
         objects,
         root: ObjectId(root as u32),
+        attribute_alpha: None,
     }
 }
 

@@ -16,6 +16,7 @@
 
 pub mod fold;
 pub mod lang;
+pub mod morph;
 
 use crate::builtins::Func;
 use crate::span::Span;
@@ -34,6 +35,9 @@ pub struct ObjectId(pub u32);
 pub struct Program {
     pub objects: Vec<Object>,
     pub root: ObjectId,
+    /// The 0-based element of the root's `s` that weighs its colours against the material's, where a
+    /// morph blends a model that has attributes with one that has none ([`morph`]); `None`: weight 1.
+    pub attribute_alpha: Option<u32>,
 }
 
 #[derive(Clone, Debug, PartialEq)]

@@ -29,6 +29,9 @@ pub use pipelines::ModelPipeline;
 
 use std::sync::OnceLock;
 
+/// The `a` values the uniform block holds (`params` in `common.wgsl`); later ones read 0.
+pub const MAX_PARAMS: usize = 64;
+
 const COMMON: &str = include_str!("../../shaders/common.wgsl");
 
 /// What follows a model's WGSL in its shader: the shared declarations, the general ray caster, then the

@@ -57,7 +57,7 @@ pub(super) fn params(s: &Settings) -> Params {
         Projection::Perspective(fov) => (0.0, (fov.to_radians() * 0.5).tan()),
     };
     let mut a = [[0.0f32; 4]; 16];
-    for (i, v) in s.params.iter().take(64).enumerate() {
+    for (i, v) in s.params.iter().take(super::MAX_PARAMS).enumerate() {
         a[i / 4][i % 4] = *v as f32;
     }
     let m = &s.material;

@@ -20,6 +20,7 @@ mod ir_snapshots;
 mod library_edges;
 mod mesh;
 mod modes;
+mod morph;
 mod reference_values;
 mod robustness;
 mod stress;

@@ -3,6 +3,7 @@
 //! `hypercast check`, `eval` and `bench` are thin shells over the library. Every failure becomes a message
 //! with the file and, where there is one, the line and column; nothing here panics on bad input.
 
+mod animate;
 mod mesh;
 mod mesh_bench;
 mod render;
@@ -92,6 +93,9 @@ enum Command {
     },
     /// Ray cast a model to a PNG (on the GPU, or with --cpu on the CPU reference renderer).
     Render(Box<RenderArgs>),
+    /// Render frames of a morph (`--morph B.hf`) or of a[] entries swept over ranges, to numbered
+    /// PNGs, a GIF or an animated PNG, from one compiled shader.
+    Animate(Box<animate::AnimateArgs>),
     /// Mesh a model's solid (dual contouring) to STL, OBJ, PLY or VRML, by the output's extension.
     Mesh(Box<mesh::MeshArgs>),
     /// Measure speed against accuracy: every method through its settings, timed and compared with a
@@ -460,6 +464,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Render(args)) => render::render(&args),
+        Some(Command::Animate(args)) => animate::run(&args),
         Some(Command::Mesh(args)) => mesh::run(&args),
         Some(Command::Generate {
             spheres,

@@ -483,6 +483,85 @@ pub fn prepare(args: &RenderArgs) -> Result<Prepared> {
     })
 }
 
+/// A mode's refusal at its place in the model's text.
+fn located(name: &str, text: &str, e: shot::ShotError) -> anyhow::Error {
+    match e {
+        shot::ShotError::Unavailable { span, .. } => {
+            let lc = crate::diag::LineIndex::new(text).line_col(text, span.start);
+            anyhow!("{name}:{lc}: {e}")
+        }
+        e => e.into(),
+    }
+}
+
+/// The panes `args` ask for (`--panes`, else `--mode`), each with its settings: its own texture, else
+/// the command's. A mode the program can't be drawn in is refused here, before any GPU work.
+pub fn panes(
+    args: &RenderArgs,
+    s: &Settings,
+    program: &Program,
+    morph: bool,
+    name: &str,
+    text: &str,
+) -> Result<Vec<(Mode, Settings)>> {
+    let spec = match &args.panes {
+        Some(list) => parse_panes(list)?,
+        None => vec![(Mode::parse(&args.mode).expect("clap checks the mode"), None)],
+    };
+    if s.prune && !spec.iter().any(|p| p.0 == Mode::General) {
+        bail!("--prune on: only general mode has the tile pass, and nothing here is drawn in it");
+    }
+    for (m, _) in &spec {
+        if !m.needs_roots() {
+            continue;
+        }
+        if morph {
+            bail!(
+                "--morph: {} mode solves a CSG of polynomials, and a blend of two models is none; use general or robust mode",
+                m.name()
+            );
+        }
+        roots::analyze(program, &s.params).map_err(|e| {
+            located(
+                name,
+                text,
+                shot::ShotError::Unavailable {
+                    mode: *m,
+                    span: e.span,
+                    reason: e.reason,
+                },
+            )
+        })?;
+    }
+    Ok(spec
+        .into_iter()
+        .map(|(m, t)| {
+            let mut ps = s.clone();
+            if let Some(t) = t {
+                ps.material.texture = t;
+            }
+            (m, ps)
+        })
+        .collect())
+}
+
+/// The program's pipeline, or its WGSL's error at its place in the model.
+pub fn model_pipeline(
+    gpu: &Gpu,
+    program: &Program,
+    name: &str,
+    text: &str,
+) -> Result<render::ModelPipeline> {
+    match gpu.pipeline(&wgsl::generate(program)) {
+        Ok(p) => Ok(p),
+        Err(RenderError::Shader(d)) => {
+            eprint!("{}", crate::diag::render(name, text, &[*d]));
+            bail!("`{name}` could not be compiled for the GPU");
+        }
+        Err(e) => Err(e.into()),
+    }
+}
+
 pub fn render(args: &RenderArgs) -> Result<ExitCode> {
     let Prepared {
         text,
@@ -521,63 +600,14 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
         );
         return Ok(ExitCode::SUCCESS);
     }
-    let panes_spec = match &args.panes {
-        Some(list) => parse_panes(list)?,
-        None => vec![(Mode::parse(&args.mode).expect("clap checks the mode"), None)],
-    };
-    let modes: Vec<Mode> = panes_spec.iter().map(|p| p.0).collect();
-    // Each pane's settings: its own texture, else the command's.
-    let pane_settings: Vec<Settings> = panes_spec
-        .iter()
-        .map(|(_, t)| {
-            let mut ps = s.clone();
-            if let Some(t) = t {
-                ps.material.texture = *t;
-            }
-            ps
-        })
-        .collect();
-    if s.prune && !modes.contains(&Mode::General) {
-        bail!("--prune on: only general mode has the tile pass, and nothing here is drawn in it");
-    }
-    let unavailable = |e: shot::ShotError| match e {
-        shot::ShotError::Unavailable { span, .. } => {
-            let lc = crate::diag::LineIndex::new(&text).line_col(&text, span.start);
-            anyhow!("{name}:{lc}: {e}")
-        }
-        e => e.into(),
-    };
-    if morph.is_some() {
-        if let Some(m) = modes.iter().find(|m| m.needs_roots()) {
-            bail!(
-                "--morph: {} mode solves a CSG of polynomials, and a blend of two models is none; use general or robust mode",
-                m.name()
-            );
-        }
-    }
-    // A model that does not qualify for exact mode is reported before any GPU work.
-    for m in &modes {
-        if m.needs_roots() {
-            roots::analyze(&program, &s.params).map_err(|e| {
-                unavailable(shot::ShotError::Unavailable {
-                    mode: *m,
-                    span: e.span,
-                    reason: e.reason,
-                })
-            })?;
-        }
-    }
-    let model = wgsl::generate(&program);
+    let (modes, pane_settings): (Vec<Mode>, Vec<Settings>) =
+        panes(args, &s, &program, morph.is_some(), &name, &text)?
+            .into_iter()
+            .unzip();
+    let unavailable = |e| located(&name, &text, e);
     let gpu = Gpu::new()?;
     let start = Instant::now();
-    let pipeline = match gpu.pipeline(&model) {
-        Ok(p) => p,
-        Err(RenderError::Shader(d)) => {
-            eprint!("{}", crate::diag::render(&name, &text, &[*d]));
-            bail!("`{name}` could not be compiled for the GPU");
-        }
-        Err(e) => return Err(e.into()),
-    };
+    let pipeline = model_pipeline(&gpu, &program, &name, &text)?;
     let mut panes = Vec::new();
     let mut compile_ms = Vec::new();
     for (&m, ps) in modes.iter().zip(&pane_settings) {

@@ -433,3 +433,143 @@ fn textures_on_the_command_line_and_in_panes() {
     assert_eq!(table.lines().count(), 2 + 11, "{table}");
     assert!(table.contains("| marble |"), "{table}");
 }
+
+#[test]
+fn morphs_and_animations_on_the_command_line() {
+    if !gpu_available() {
+        eprintln!("skipped: no GPU adapter");
+        return;
+    }
+    let (a, b) = (tmp("morph-a.hf"), tmp("morph-b.hf"));
+    std::fs::write(&a, SPHERE).unwrap();
+    // The target reads a[1], its half side.
+    std::fs::write(
+        &b,
+        "cube(x[3], a[1]) { array c[3]; c = [0, 1.2, 0]; cube = hfBlock(x, c, a[1], a[1], a[1]); }",
+    )
+    .unwrap();
+    let (a, b) = (a.to_str().unwrap(), b.to_str().unwrap());
+    let view = ["--size", "40x40", "--bbox=-1,0,-1,1,2.4,1", "-a", "0.6"];
+    let render = |model: &str, extra: &[&str], name: &str| {
+        let out = tmp(name);
+        let mut args = vec!["render", model, "-o", out.to_str().unwrap()];
+        args.extend_from_slice(&view);
+        args.extend_from_slice(extra);
+        let o = hypercast(&args);
+        assert!(
+            o.status.success(),
+            "{extra:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        image::open(out).unwrap().to_rgba8().into_raw()
+    };
+    let ball = render(a, &[], "ball.png");
+    let cube = render(b, &[], "cube.png");
+    assert_eq!(render(a, &["--morph", b, "--time", "0"], "t0.png"), ball);
+    assert_eq!(render(a, &["--morph", b, "--time", "1"], "t1.png"), cube);
+    let half = render(a, &["--morph", b, "--time", "0.5"], "t5.png");
+    assert!(half != ball && half != cube);
+    // An animation's frames are the renders at their times.
+    let dir = tmp("frames");
+    let _ = std::fs::remove_dir_all(&dir);
+    let pattern = dir.join("%02d.png");
+    let mut args = vec!["animate", a, "--morph", b, "--count", "3"];
+    args.extend_from_slice(&["-o", pattern.to_str().unwrap()]);
+    args.extend_from_slice(&view);
+    let o = hypercast(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let frame = |k: u32| {
+        image::open(dir.join(format!("{k:02}.png")))
+            .unwrap()
+            .to_rgba8()
+            .into_raw()
+    };
+    assert_eq!((frame(0), frame(1), frame(2)), (ball.clone(), half, cube));
+    // A GIF and an APNG hold every frame; a sweep of a[1] without a morph grows the cube.
+    for (out, extra) in [
+        ("anim.gif", vec!["--morph", b]),
+        ("anim.png", vec!["--sweep", "a1=0.3..0.7"]),
+    ] {
+        let path = tmp(out);
+        let model = if extra[0] == "--morph" { a } else { b };
+        let mut args = vec![
+            "animate",
+            model,
+            "--count",
+            "4",
+            "-o",
+            path.to_str().unwrap(),
+        ];
+        args.extend_from_slice(&view);
+        args.extend_from_slice(&extra);
+        let o = hypercast(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let frames: Vec<Vec<u8>> = if out.ends_with(".gif") {
+            use image::AnimationDecoder;
+            let file = std::io::BufReader::new(std::fs::File::open(&path).unwrap());
+            image::codecs::gif::GifDecoder::new(file)
+                .unwrap()
+                .into_frames()
+                .map(|f| f.unwrap().into_buffer().into_raw())
+                .collect()
+        } else {
+            let file = std::io::BufReader::new(std::fs::File::open(&path).unwrap());
+            let mut reader = png::Decoder::new(file).read_info().unwrap();
+            let n = reader.info().animation_control().unwrap().num_frames;
+            let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+            (0..n)
+                .map(|_| {
+                    reader.next_frame(&mut buf).unwrap();
+                    buf.clone()
+                })
+                .collect()
+        };
+        assert_eq!(frames.len(), 4, "{out}");
+        assert_ne!(frames[0], frames[3], "{out}: the frames move");
+        if out.ends_with(".png") {
+            // Lossless: the first frame is the cube at a[1] = 0.3.
+            let mut args = view.to_vec();
+            args[4] = "0.3";
+            let small = tmp("small.png");
+            let mut r = vec!["render", b, "-o", small.to_str().unwrap()];
+            r.extend_from_slice(&args);
+            assert!(hypercast(&r).status.success());
+            assert_eq!(frames[0], image::open(small).unwrap().to_rgba8().into_raw());
+        }
+    }
+    // Bad requests: a message, exit 1.
+    for (args, why) in [
+        (
+            vec!["render", a, "--morph", b, "--time", "2"],
+            "--time must be in [0, 1]",
+        ),
+        (
+            vec!["render", a, "--morph", b, "--mode", "exact"],
+            "--morph: exact mode solves a CSG of polynomials",
+        ),
+        (
+            vec!["render", a, "--morph", "/nonexistent.hf"],
+            "can't read `/nonexistent.hf`",
+        ),
+        (vec!["animate", a], "nothing to animate"),
+        (
+            vec!["animate", a, "--sweep", "t=0..1"],
+            "only a morph has a time",
+        ),
+        (vec!["animate", a, "--sweep", "a2=0..1"], "has a[1] only"),
+        (
+            vec!["animate", a, "--sweep", "a1=0..x"],
+            "`x` is not a number",
+        ),
+    ] {
+        let out = tmp("bad-anim.png");
+        let _ = std::fs::remove_file(&out);
+        let mut all = args.clone();
+        all.extend_from_slice(&["--size", "16x16", "-o", out.to_str().unwrap()]);
+        let o = hypercast(&all);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
+        assert!(err.contains(why), "{args:?}: {err}");
+        assert!(!out.exists(), "{args:?}");
+    }
+}

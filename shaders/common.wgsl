@@ -71,3 +71,25 @@ const RC_HIT: u32 = 1u;
 const RC_LOOP_CAP: u32 = 4u;
 // Bit 3: robust mode's walk ran out of segments (P.flags.y) and took the first unproven one as the hit.
 const RC_ROBUST_CAP: u32 = 8u;
+// Bits 8 to 23 of y: the intervals the root finder walked or split (to 65,535); bits 24 to 31: its
+// refining iterations (to 255). The `work` and `iterations` views show them.
+const RC_STEPS_SHIFT: u32 = 8u;
+const RC_ITERS_SHIFT: u32 = 24u;
+
+// Solid textures and diagnostic views, drawn by shade.wgsl (src/texture.rs holds their parameters and
+// the CPU twin of the patterns, in the same f32 operations). TX_* are TextureKind's codes; they are here
+// because the model's pass computes the curvature view's curvature.
+const TX_CHECKER: u32 = 1u;
+const TX_STRIPES: u32 = 2u;
+const TX_RINGS: u32 = 3u;
+const TX_MARBLE: u32 = 4u;
+const TX_WOOD: u32 = 5u;
+const TX_GRANITE: u32 = 6u;
+const TX_RAMP: u32 = 7u;
+const TX_NORMAL: u32 = 8u;
+const TX_DEPTH: u32 = 9u;
+const TX_EVALS: u32 = 10u;
+const TX_WORK: u32 = 11u;
+const TX_ITERATIONS: u32 = 12u;
+const TX_CURVATURE: u32 = 13u;
+

@@ -67,6 +67,9 @@ fn rc_segment_next(level: ptr<function, u32>, index: ptr<function, u32>) -> bool
 // Per-pixel counters: F evaluations, and flags (bit 1: a non-finite F was seen, bit 2: a loop hit its cap).
 var<private> rc_evals: u32;
 var<private> rc_flags: u32;
+// The root finder's work: the intervals it walked or split, and its refining iterations (RC_STEPS_SHIFT).
+var<private> rc_steps: u32;
+var<private> rc_iters: u32;
 
 fn rc_f(p: vec3<f32>) -> f32 {
     rc_evals = rc_evals + 1u;
@@ -157,6 +160,7 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>, pos: vec4<f32>) -> Traced {
             wb = rc_window(o, d, wa, min(wa + 2.0 * span, t1), t1, step);
         }
         fb = rc_f(o + d * tb);
+        rc_steps = rc_steps + 1u;
         if rc_inside(fb) {
             found = true;
             break;
@@ -179,7 +183,8 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>, pos: vec4<f32>) -> Traced {
     let iterations = P.counts.x;
     // Safeguarded Newton on [a, b], F(a) outside, F(b) inside: each iteration takes F(t), F(t + h) and
     // F(t - h) (phases 0, 1, 2), at most 3 samples per iteration and one more. Then the normal's central
-    // differences, in the order x+, x-, y+, y-, z+, z- (k), the samples of `rc_normal`.
+    // differences, in the order x+, x-, y+, y-, z+, z- (k), the samples of `rc_normal`, and the curvature
+    // view's while it is on (rc_sample_offset).
     var a = ta;
     var b = tb;
     var t = rc_start(ta, fa, tb, fb);
@@ -192,7 +197,7 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>, pos: vec4<f32>) -> Traced {
     var p = vec3<f32>(0.0);
     var g = vec3<f32>(0.0);
     k = 0u;
-    for (var turn = 0u; turn < 3u * iterations + 7u; turn++) {
+    for (var turn = 0u; turn < 3u * iterations + 1u + rc_sample_count(); turn++) {
         var q = p;
         if newton {
             var s = t;
@@ -203,21 +208,23 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>, pos: vec4<f32>) -> Traced {
             }
             q = o + d * s;
         } else {
-            var off = vec3<f32>(0.0);
-            off[k >> 1u] = select(-h, h, (k & 1u) == 0u);
-            q = p + off;
+            q = p + rc_sample_offset(k, h);
         }
         let v = rc_f(q);
         if !newton {
-            g[k >> 1u] += select(-v, v, (k & 1u) == 0u);
+            rc_keep_sample(k, v);
+            if k < 6u {
+                g[k >> 1u] += select(-v, v, (k & 1u) == 0u);
+            }
             k++;
-            if k == 6u {
+            if k == rc_sample_count() {
                 break;
             }
             continue;
         }
         var done = false;
         if phase == 0u {
+            rc_iters = rc_iters + 1u;
             ft = v;
             if i >= iterations || abs(ft) < P.box_max.w {
                 done = true;
@@ -301,12 +308,12 @@ fn rc_normal(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     let e = P.light0_pos.w;
     // Central differences, in the order x+, x-, y+, y-, z+, z-.
     var g = vec3<f32>(0.0);
-    for (var k = 0u; k < 6u; k++) {
-        let plus = (k & 1u) == 0u;
-        var off = vec3<f32>(0.0);
-        off[k >> 1u] = select(-e, e, plus);
-        let v = rc_f(p + off);
-        g[k >> 1u] += select(-v, v, plus);
+    for (var k = 0u; k < rc_sample_count(); k++) {
+        let v = rc_f(p + rc_sample_offset(k, e));
+        rc_keep_sample(k, v);
+        if k < 6u {
+            g[k >> 1u] += select(-v, v, (k & 1u) == 0u);
+        }
     }
     return rc_gradient_normal(g, d);
 }
@@ -358,8 +365,65 @@ fn rc_finish(hit: Hit, n: vec3<f32>) -> FsOut {
         rc_flags = rc_flags | RC_HIT;
         out.surface = vec4<u32>(bitcast<vec3<u32>>(n), 0u);
     }
-    out.stats = vec4<u32>(rc_evals, rc_flags, bitcast<u32>(depth), 0u);
+    if hit.found && P.texture.x == TX_CURVATURE {
+        out.surface.w = bitcast<u32>(rc_curvature(P.light0_pos.w));
+    }
+    let work = (min(rc_steps, 0xffffu) << RC_STEPS_SHIFT) | (min(rc_iters, 0xffu) << RC_ITERS_SHIFT);
+    out.stats = vec4<u32>(rc_evals, rc_flags | work, bitcast<u32>(depth), 0u);
     return out;
+}
+
+// The samples around a hit that the normal takes (k < 6: x+, x-, y+, y-, z+, z-) and, while the
+// curvature view is on, the Hessian's too (k = 6: the hit; 7 to 18: the mixed pairs xy, xz, yz, each at
+// ++, +-, -+, --). They are taken in the loops that take the normal's, so that F's code is not inlined
+// at one more site, which a software driver's compile time grows with.
+var<private> rc_samples: array<f32, 19>;
+
+fn rc_sample_count() -> u32 {
+    return select(6u, 19u, P.texture.x == TX_CURVATURE);
+}
+
+fn rc_sample_offset(k: u32, h: f32) -> vec3<f32> {
+    var off = vec3<f32>(0.0);
+    if k < 6u {
+        off[k >> 1u] = select(-h, h, (k & 1u) == 0u);
+    } else if k > 6u {
+        let m = (k - 7u) >> 2u;
+        let i = select(0u, 1u, m == 2u);
+        let j = select(2u, 1u, m == 0u);
+        off[i] = select(h, -h, ((k - 7u) & 2u) != 0u);
+        off[j] = select(h, -h, ((k - 7u) & 1u) != 0u);
+    }
+    return off;
+}
+
+// Keeps sample k's value; the Hessian's samples are the view's, not the method's, and are not counted.
+fn rc_keep_sample(k: u32, v: f32) {
+    rc_samples[k] = v;
+    if k >= 6u {
+        rc_evals = rc_evals - 1u;
+    }
+}
+
+// Mean curvature from the samples at step h: (g·H·g − |g|² tr H) / (2|g|³), positive where the solid
+// is convex (F grows inwards); 0 where the gradient vanishes or no samples were taken (a box face).
+fn rc_curvature(h: f32) -> f32 {
+    let f = rc_samples;
+    let g = vec3<f32>(f[0] - f[1], f[2] - f[3], f[4] - f[5]) / (2.0 * h);
+    let d = vec3<f32>(f[0] + f[1], f[2] + f[3], f[4] + f[5]) - 2.0 * f[6];
+    let hd = d / (h * h);
+    let q = 1.0 / (4.0 * h * h);
+    let hxy = (f[7] - f[8] - f[9] + f[10]) * q;
+    let hxz = (f[11] - f[12] - f[13] + f[14]) * q;
+    let hyz = (f[15] - f[16] - f[17] + f[18]) * q;
+    let hg = vec3<f32>(
+        hd.x * g.x + hxy * g.y + hxz * g.z,
+        hxy * g.x + hd.y * g.y + hyz * g.z,
+        hxz * g.x + hyz * g.y + hd.z * g.z,
+    );
+    let l = length(g);
+    let k = (dot(g, hg) - l * l * (hd.x + hd.y + hd.z)) / (2.0 * l * l * l);
+    return select(0.0, k, l > 0.0 && k == k);
 }
 
 // What every entry point does first: the per-invocation state, and the pixel's ray.
@@ -367,6 +431,8 @@ fn rc_begin(pos: vec4<f32>) -> Ray {
     hf_nan_v = bitcast<f32>(P.counts.z);
     rc_evals = 0u;
     rc_flags = 0u;
+    rc_steps = 0u;
+    rc_iters = 0u;
     return rc_ray(pos);
 }
 

@@ -27,18 +27,6 @@ fn rc_shade(p: vec3<f32>, n_in: vec3<f32>, d: vec3<f32>, base: vec3<f32>) -> vec
     return clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
 }
 
-// Solid textures and diagnostic views (src/texture.rs holds their parameters and the CPU twin of the
-// patterns, in the same f32 operations). TX_* are TextureKind's codes.
-const TX_CHECKER: u32 = 1u;
-const TX_STRIPES: u32 = 2u;
-const TX_RINGS: u32 = 3u;
-const TX_MARBLE: u32 = 4u;
-const TX_WOOD: u32 = 5u;
-const TX_GRANITE: u32 = 6u;
-const TX_RAMP: u32 = 7u;
-const TX_NORMAL: u32 = 8u;
-const TX_DEPTH: u32 = 9u;
-const TX_EVALS: u32 = 10u;
 const TX_PI: f32 = 3.14159265358979;
 
 // A 32-bit hash of a lattice point.
@@ -143,6 +131,21 @@ fn tx_view(pos: vec4<f32>, stats: vec4<u32>, n: vec3<f32>) -> vec3<f32> {
             let t = (bitcast<f32>(stats.z) - (mid - half)) / (2.0 * half);
             return vec3<f32>(1.0 - 0.85 * clamp(t, 0.0, 1.0));
         }
+        case TX_WORK: {
+            return tx_heat(f32((stats.y >> RC_STEPS_SHIFT) & 0xffffu) / P.texture_f.z);
+        }
+        case TX_ITERATIONS: {
+            return tx_heat(f32(stats.y >> RC_ITERS_SHIFT) / P.texture_f.z);
+        }
+        case TX_CURVATURE: {
+            // Mean curvature against that of a sphere a tenth of the box's diagonal across, times the
+            // scale: convex red, flat white, concave blue.
+            let k = bitcast<f32>(textureLoad(surface_t, vec2<i32>(pos.xy), 0).w);
+            let unit = 20.0 / length(P.box_max.xyz - P.box_min.xyz);
+            let c = clamp(k / unit * P.texture_f.x, -1.0, 1.0);
+            let toward = select(vec3<f32>(0.2, 0.35, 0.9), vec3<f32>(0.9, 0.2, 0.15), c > 0.0);
+            return mix(vec3<f32>(0.96), toward, abs(c));
+        }
         default: {
             return tx_heat(f32(stats.x) / P.texture_f.z);
         }
@@ -155,7 +158,8 @@ fn fs_shade(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     let stats = textureLoad(stats_t, at, 0);
     var color = P.background;
     let view = P.texture.w != 0u;
-    if view && P.texture.x == TX_EVALS && pos.y > P.fwd.w - 6.0 {
+    let heat = P.texture.x == TX_EVALS || P.texture.x == TX_WORK || P.texture.x == TX_ITERATIONS;
+    if view && heat && pos.y > P.fwd.w - 6.0 {
         // The heat map's legend along the bottom: 0 at the left, the scale's top at the right.
         return vec4<f32>(tx_heat(pos.x / P.up.w), 1.0);
     }

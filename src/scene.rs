@@ -7,6 +7,7 @@
 //! `eye + half_height·(u·r + v·u')` and go along `f`; perspective rays start at `eye` and go along
 //! `normalize(f + tan(fov/2)·(u·r + v·u'))`. Depth is the distance along the unit direction.
 
+use crate::texture::TextureKind;
 use glam::DVec3;
 
 /// An axis-aligned box, hfp's `[-10,10]³` by default.
@@ -410,7 +411,9 @@ impl Settings {
             transparent: other.transparent,
             ..self.clone()
         };
-        shaded_as_other == *other
+        // The model pass computes the curvature view's curvatures only while it is on.
+        let curvature = |s: &Settings| s.material.texture.kind == TextureKind::Curvature;
+        shaded_as_other == *other && curvature(self) == curvature(other)
     }
 
     pub fn new(width: u32, height: u32, bbox: Aabb, camera: Camera) -> Settings {

@@ -10,7 +10,17 @@ use glam::{DVec3, Vec3};
 
 /// What a texture draws.
 #[derive(
-    Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    PartialOrd,
+    Ord,
+    Hash,
+    Default,
+    serde::Serialize,
+    serde::Deserialize,
 )]
 #[serde(rename_all = "lowercase")]
 pub enum TextureKind {
@@ -31,10 +41,19 @@ pub enum TextureKind {
     Depth,
     /// Diagnostic view: F evaluations per pixel as a heat map, with its legend along the bottom.
     Evals,
+    /// Diagnostic view: the root finder's work per pixel, the intervals it walked or split (robust
+    /// mode's segments, the procedural solver's brackets), as a heat map with its legend.
+    Work,
+    /// Diagnostic view: the root finder's refining iterations per pixel (Newton's or bisection's
+    /// turns), as a heat map with its legend.
+    Iterations,
+    /// Diagnostic view: mean curvature from F's second derivatives, convex red, flat white, concave
+    /// blue. The model pass computes it only while this view is on, so turning it on traces again.
+    Curvature,
 }
 
 impl TextureKind {
-    pub const ALL: [TextureKind; 11] = [
+    pub const ALL: [TextureKind; 14] = [
         TextureKind::None,
         TextureKind::Checker,
         TextureKind::Stripes,
@@ -46,6 +65,9 @@ impl TextureKind {
         TextureKind::Normal,
         TextureKind::Depth,
         TextureKind::Evals,
+        TextureKind::Work,
+        TextureKind::Iterations,
+        TextureKind::Curvature,
     ];
 
     pub fn name(self) -> &'static str {
@@ -61,6 +83,9 @@ impl TextureKind {
             TextureKind::Normal => "normal",
             TextureKind::Depth => "depth",
             TextureKind::Evals => "evals",
+            TextureKind::Work => "work",
+            TextureKind::Iterations => "iterations",
+            TextureKind::Curvature => "curvature",
         }
     }
 
@@ -75,9 +100,14 @@ impl TextureKind {
 
     /// Whether this is a diagnostic view, drawn unlit, rather than a colour the lights shade.
     pub fn is_view(self) -> bool {
+        self >= TextureKind::Normal
+    }
+
+    /// Whether the view is a heat map of a count, with its legend along the bottom edge.
+    pub fn is_heat_map(self) -> bool {
         matches!(
             self,
-            TextureKind::Normal | TextureKind::Depth | TextureKind::Evals
+            TextureKind::Evals | TextureKind::Work | TextureKind::Iterations
         )
     }
 }
@@ -95,7 +125,7 @@ pub struct Texture {
     /// The pattern's axis: 0 x, 1 y, 2 z.
     pub axis: u32,
     pub colors: [DVec3; 2],
-    /// The evaluations at the top of the `evals` view's scale.
+    /// The count at the top of a heat map's scale (`evals`, `work`, `iterations`).
     pub max_evals: u32,
 }
 
@@ -119,6 +149,12 @@ impl Texture {
             TextureKind::Ramp => ([rgb(0.15, 0.3, 0.85), rgb(0.9, 0.25, 0.1)], 0.0, 2),
             _ => ([DVec3::ONE, DVec3::ZERO], 0.0, 2),
         };
+        // Newton takes a few turns where the walk takes tens of intervals.
+        let max_evals = if kind == TextureKind::Iterations {
+            16
+        } else {
+            64
+        };
         Texture {
             kind,
             scale: 1.0,
@@ -126,7 +162,7 @@ impl Texture {
             octaves: 4,
             axis,
             colors,
-            max_evals: 64,
+            max_evals,
         }
     }
 
@@ -143,7 +179,7 @@ impl Texture {
     }
 
     /// Applies `key=value,...`: scale, turbulence, octaves, axis (x, y, z), color1 and color2 (hex
-    /// `rrggbb`), max (the evals view's top).
+    /// `rrggbb`), max (a heat map's top).
     pub fn set_params(&mut self, params: &str) -> Result<(), String> {
         for item in params.split(',').map(str::trim).filter(|i| !i.is_empty()) {
             let (key, value) = item
@@ -296,6 +332,19 @@ fn smoothstep(e0: f32, e1: f32, v: f32) -> f32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_shaders_codes_are_the_kinds_codes() {
+        let common = include_str!("../shaders/common.wgsl");
+        for kind in TextureKind::ALL.into_iter().skip(1) {
+            let line = format!(
+                "const TX_{}: u32 = {}u;",
+                kind.name().to_uppercase(),
+                kind.code()
+            );
+            assert!(common.contains(&line), "common.wgsl lacks `{line}`");
+        }
+    }
 
     #[test]
     fn noise_is_zero_on_the_lattice_bounded_and_not_constant() {

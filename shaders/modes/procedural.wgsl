@@ -107,6 +107,7 @@ fn pr_roots(c: array<f32, 9>, n: u32) -> PrRoots {
             var a = -1.0;
             var fa = pr_horner(q, m, a);
             for (var k = 0u; k <= nc; k++) {
+                rc_steps = rc_steps + 1u;
                 let b = select(1.0, crit[min(k, 8u)], k < nc);
                 let fb = pr_horner(q, m, b);
                 if fa == 0.0 {
@@ -116,6 +117,7 @@ fn pr_roots(c: array<f32, 9>, n: u32) -> PrRoots {
                     var lo = a;
                     var hi = b;
                     for (var it = 0u; it < 40u; it++) {
+                        rc_iters = rc_iters + 1u;
                         let mid = 0.5 * (lo + hi);
                         if (pr_horner(q, m, mid) < 0.0) == (fa < 0.0) {
                             lo = mid;

@@ -43,6 +43,7 @@ fn rb_walk(o: vec3<f32>, d: vec3<f32>, t0: f32, t1: f32) -> Segment {
     var level = 0u;
     var index = 0u;
     for (var step = 0u; step < P.flags.y; step++) {
+        rc_steps = rc_steps + 1u;
         let seg = rc_segment(t0, t1, level, index);
         let ta = seg.x;
         let tb = seg.y;
@@ -93,6 +94,7 @@ fn fs_robust(@builtin(position) pos: vec4<f32>) -> FsOut {
                 var b = s.tb;
                 var inside = false;
                 for (var k = 0u; k <= 8u; k++) {
+                    rc_iters = rc_iters + 1u;
                     let t = s.ta + (s.tb - s.ta) * f32(k) / 8.0;
                     if rc_inside(rc_f(r.o + r.d * t)) {
                         b = t;
@@ -103,6 +105,7 @@ fn fs_robust(@builtin(position) pos: vec4<f32>) -> FsOut {
                 }
                 if inside {
                     for (var k = 0u; k < P.counts.x; k++) {
+                        rc_iters = rc_iters + 1u;
                         let m = 0.5 * (a + b);
                         if rc_inside(rc_f(r.o + r.d * m)) {
                             b = m;

@@ -14,6 +14,7 @@ use super::session::{ExportChoice, MeshChoice, PaneState, Prefs, Session};
 use super::view::{Look, View};
 use super::watch::{FileEvent, Seen, Watcher};
 use crate::diag::LineIndex;
+use crate::ir::Program;
 use crate::render::Gpu;
 use crate::scene::{self, Aabb, Camera, Material, Mode, Settings};
 use crate::shot::ShotError;
@@ -108,6 +109,14 @@ pub enum Command {
     RemovePane(usize),
     Focus(usize),
     SetParam(usize, f64),
+    /// Pick the morph target with the system's dialog.
+    MorphDialog,
+    /// Blend the model into this one (`None`: stop morphing), compiled with it into one shader.
+    SetMorphTarget(Option<PathBuf>),
+    /// The morph's time, from the timeline: 0 is the model, 1 the target.
+    SetMorphTime(f64),
+    /// Play or pause the timeline.
+    Play(bool),
     SetPreview(u32),
     SetOnSaveOnly(bool),
     ShowSettings(bool),
@@ -222,6 +231,26 @@ pub enum Pending {
 }
 
 /// The IDE's runtime state.
+/// The model the panes morph into ([`crate::ir::morph`]), compiled when it is picked.
+#[derive(Clone, Debug)]
+pub struct MorphTarget {
+    pub path: PathBuf,
+    pub program: Arc<Program>,
+}
+
+/// The morph's time and whether it plays (it loops from 0 to 1 over [`Timeline::PERIOD`]).
+#[derive(Clone, Debug, Default)]
+pub struct Timeline {
+    pub t: f64,
+    pub playing: bool,
+    /// When a playing timeline last moved.
+    last: Option<Instant>,
+}
+
+impl Timeline {
+    pub const PERIOD: Duration = Duration::from_secs(4);
+}
+
 pub struct IdeApp {
     /// The model being edited, its file and what waits to be opened.
     pub work: Workspace,
@@ -243,6 +272,9 @@ pub struct IdeApp {
     pub show_diff: bool,
     /// The model's a[] values, kept across reloads.
     pub params: Vec<f64>,
+    /// The model that the panes morph into, and the timeline that moves between them.
+    pub morph: Option<MorphTarget>,
+    pub timeline: Timeline,
     bounds: Bounds,
     /// The bounds that frame a model without `-- @bbox` (or override), set when it is opened and on F,
     /// never after an edit.
@@ -372,6 +404,8 @@ impl IdeApp {
             status: session_message.unwrap_or_default(),
             show_diff: false,
             params: Vec::new(),
+            morph: None,
+            timeline: Timeline::default(),
             bounds,
             framed: None,
             frame_pending: true,
@@ -496,8 +530,69 @@ impl IdeApp {
                 let [w, h] = scaled(self.full_size(0), self.reduced_side());
                 self.pane_settings(0, w, h)
             });
+        let target = self.morph.as_ref().map(|m| m.program.clone());
         self.compiler
-            .submit(self.work.doc.text(), None, since, warm)
+            .submit(self.work.doc.text(), None, since, warm, target)
+    }
+
+    /// The shown program's entry of `a` that holds the morph's time, when it is a morph.
+    pub fn morph_slot(&self) -> Option<usize> {
+        self.shown.good.as_ref().and_then(|g| g.morph_slot)
+    }
+
+    /// Reads and compiles a morph target; its errors are the status line's, and the target stays as
+    /// it was.
+    fn set_morph_target(&mut self, path: Option<PathBuf>) {
+        let Some(path) = path else {
+            self.morph = None;
+            self.timeline.playing = false;
+            self.submit(Instant::now());
+            return;
+        };
+        let name = path.display().to_string();
+        let text = match std::fs::read_to_string(&path) {
+            Ok(t) => t,
+            Err(e) => {
+                self.status = format!("morph: can't read `{name}`: {e}");
+                return;
+            }
+        };
+        let compiled = crate::hyperfun::compile(&text, &Default::default());
+        match compiled.program {
+            Some(p) if !compiled.has_errors() => {
+                self.status = format!("morphing into `{name}`");
+                self.morph = Some(MorphTarget {
+                    path,
+                    program: Arc::new(p),
+                });
+                self.submit(Instant::now());
+            }
+            _ => {
+                let first = crate::diag::render_short(&name, &text, &compiled.diagnostics);
+                self.status = format!(
+                    "morph: `{name}` has errors: {}",
+                    first.lines().next().unwrap_or("")
+                );
+            }
+        }
+    }
+
+    /// Moves a playing timeline on by the time since the last frame, and redraws at its new time.
+    fn play(&mut self, ctx: &egui::Context) {
+        if !self.timeline.playing || self.morph_slot().is_none() {
+            self.timeline.last = None;
+            return;
+        }
+        let now = Instant::now();
+        if let Some(last) = self.timeline.last {
+            let dt = (now - last).as_secs_f64() / Timeline::PERIOD.as_secs_f64();
+            self.timeline.t = (self.timeline.t + dt) % 1.0;
+            // Reduced while it moves, as while dragging: the animation keeps up on a software adapter.
+            self.interacting_until = Some(now + INTERACTION_PAUSE);
+            self.redraw_all();
+        }
+        self.timeline.last = Some(now);
+        ctx.request_repaint();
     }
 
     /// The box of the current model (the settings' override, its `-- @bbox`, the bounds it was framed
@@ -580,6 +675,9 @@ impl IdeApp {
             .look
             .settings(width, height, bbox, camera, material, &self.params);
         s.material.texture = self.pane_texture(pane);
+        if let Some(slot) = self.morph_slot() {
+            s.params = crate::ir::morph::params_at(&self.params, slot, self.timeline.t);
+        }
         s
     }
 
@@ -783,18 +881,21 @@ impl IdeApp {
                 if !follow_up {
                     self.latency.start(since, submitted, compile_ms);
                 }
-                let a_dim = self
-                    .shown
-                    .good
-                    .as_ref()
-                    .and_then(|g| g.program.as_ref())
-                    .map_or(0, |p| p.root().a_dim);
-                self.params.resize(a_dim as usize, 0.0);
+                // A morph's last entry is its time, which the timeline holds.
+                let a_dim = self.morph_slot().unwrap_or_else(|| {
+                    self.shown
+                        .good
+                        .as_ref()
+                        .and_then(|g| g.program.as_ref())
+                        .map_or(0, |p| p.root().a_dim as usize)
+                });
+                self.params.resize(a_dim, 0.0);
                 self.redraw_all();
             }
             ctx.request_repaint();
         }
         self.frame_by_bounds();
+        self.play(ctx);
         if self.poll_mesh_job() | self.poll_study_job() {
             // The progress bar moves; a tenth of a second is smooth enough and costs the software
             // adapter few frames.
@@ -1247,6 +1348,26 @@ impl IdeApp {
                         self.redraw_all();
                     }
                 }
+            }
+            Command::MorphDialog => {
+                let d = file_dialog("HyperFun", "hf", self.work.doc.path.as_deref(), false);
+                match d.pick_file() {
+                    Some(p) => self.set_morph_target(Some(p)),
+                    None => self.status = "no morph target chosen".into(),
+                }
+            }
+            Command::SetMorphTarget(p) => self.set_morph_target(p),
+            Command::SetMorphTime(t) => {
+                let t = t.clamp(0.0, 1.0);
+                if t != self.timeline.t {
+                    self.timeline.t = t;
+                    self.interacting_until = Some(Instant::now() + INTERACTION_PAUSE);
+                    self.redraw_all();
+                }
+            }
+            Command::Play(on) => {
+                self.timeline.playing = on && self.morph.is_some();
+                self.timeline.last = None;
             }
             Command::SetPreview(n) => {
                 self.prefs.preview = Some(n.clamp(64, 2048));

@@ -13,7 +13,7 @@
 use crate::codegen::wgsl;
 use crate::diag::Diagnostic;
 use crate::hyperfun::{self, Options};
-use crate::ir::Program;
+use crate::ir::{morph, Program};
 use crate::render::{Gpu, ModelPipeline, RenderError};
 use crate::scene::Settings;
 use std::sync::mpsc::{channel, Receiver, RecvTimeoutError, Sender};
@@ -42,6 +42,8 @@ pub struct Job {
     /// lavapipe specializes a shader on the values of some uniforms (those that steer its loops and
     /// branches), so a warm-up with other settings would leave the real first draw to compile again.
     pub warm: Option<Settings>,
+    /// The morph target's program: the text is compiled blended into it ([`morph::merge`]).
+    pub morph: Option<Arc<Program>>,
 }
 
 /// What compiling one job gave.
@@ -58,6 +60,8 @@ pub struct Outcome {
     pub compile_ms: f64,
     /// Drawn on the lifted pipeline of its shape, until the same generation comes again on its own.
     pub provisional: bool,
+    /// A morph's entry of `a` that holds its time ([`morph::Morph::t_slot`]).
+    pub morph_slot: Option<usize>,
 }
 
 impl Outcome {
@@ -148,6 +152,7 @@ impl Compiler {
         object: Option<String>,
         since: Instant,
         warm: Option<Settings>,
+        morph: Option<Arc<Program>>,
     ) -> u64 {
         self.next += 1;
         let _ = self.jobs.send(Job {
@@ -157,6 +162,7 @@ impl Compiler {
             since,
             submitted: Instant::now(),
             warm,
+            morph,
         });
         self.next
     }
@@ -190,7 +196,15 @@ fn compile(
         },
     );
     let mut diagnostics = compiled.diagnostics;
-    let program = compiled.program.map(Arc::new);
+    let mut morph_slot = None;
+    let program = compiled.program.map(|p| match &job.morph {
+        Some(target) => {
+            let m = morph::merge(&p, target);
+            morph_slot = Some(m.t_slot);
+            Arc::new(m.program)
+        }
+        None => Arc::new(p),
+    });
     let outcome = |diagnostics, pipeline, provisional| Outcome {
         generation: job.generation,
         since: job.since,
@@ -200,6 +214,7 @@ fn compile(
         pipeline,
         compile_ms: start.elapsed().as_secs_f64() * 1e3,
         provisional,
+        morph_slot,
     };
     let pipeline = match (&program, gpu) {
         (Some(p), Some(gpu)) => {
@@ -286,10 +301,10 @@ mod tests {
     fn a_failed_compile_keeps_the_last_good_program() {
         let mut c = Compiler::spawn(None, None).unwrap();
         let mut shown = LastGood::default();
-        let g1 = c.submit(GOOD, None, Instant::now(), None);
+        let g1 = c.submit(GOOD, None, Instant::now(), None, None);
         assert!(shown.accept(c.outcomes.recv().unwrap()));
         assert_eq!(shown.good.as_ref().unwrap().generation, g1);
-        c.submit("m(x[3], a[1]) { m = ; }", None, Instant::now(), None);
+        c.submit("m(x[3], a[1]) { m = ; }", None, Instant::now(), None, None);
         assert!(!shown.accept(c.outcomes.recv().unwrap()));
         assert_eq!(
             shown.good.as_ref().unwrap().generation,
@@ -297,7 +312,7 @@ mod tests {
             "the old program stays"
         );
         assert_eq!(shown.diagnostics.len(), 1);
-        let g3 = c.submit(GOOD, None, Instant::now(), None);
+        let g3 = c.submit(GOOD, None, Instant::now(), None, None);
         assert!(shown.accept(c.outcomes.recv().unwrap()));
         assert_eq!(shown.good.as_ref().unwrap().generation, g3);
         assert!(shown.diagnostics.is_empty());
@@ -312,6 +327,7 @@ mod tests {
                 &GOOD.replace("1 -", &format!("{i} -")),
                 None,
                 Instant::now(),
+                None,
                 None,
             );
         }

@@ -32,11 +32,16 @@ impl Morph {
     /// The `a` values of a frame at time `t`: the models' own values (missing ones 0, as unset
     /// uniforms are, extra ones dropped), then `t`.
     pub fn params(&self, params: &[f64], t: f64) -> Vec<f64> {
-        let mut p: Vec<f64> = params.iter().copied().take(self.t_slot).collect();
-        p.resize(self.t_slot, 0.0);
-        p.push(t);
-        p
+        params_at(params, self.t_slot, t)
     }
+}
+
+/// [`Morph::params`] for a morph whose time is entry `t_slot`.
+pub fn params_at(params: &[f64], t_slot: usize, t: f64) -> Vec<f64> {
+    let mut p: Vec<f64> = params.iter().copied().take(t_slot).collect();
+    p.resize(t_slot, 0.0);
+    p.push(t);
+    p
 }
 
 /// `a` at `t = 0` and `b` at `t = 1`, blended between.

@@ -684,6 +684,28 @@ impl Gpu {
         ))
     }
 
+    /// The mean curvatures the curvature view's model pass found ([`TextureKind::Curvature`]), row by
+    /// row from the top (0 where a ray missed); `None` for a frame that kept no trace, or was traced
+    /// without that view.
+    ///
+    /// [`TextureKind::Curvature`]: crate::texture::TextureKind::Curvature
+    pub fn curvatures(&self, frame: &Frame) -> Result<Option<Vec<f32>>, RenderError> {
+        let Some(traced) = frame
+            .traced
+            .as_ref()
+            .filter(|t| t.settings.material.texture.kind == crate::texture::TextureKind::Curvature)
+        else {
+            return Ok(None);
+        };
+        let bytes = self.read_one(&traced.surface, SURFACE, frame)?;
+        Ok(Some(
+            bytes
+                .chunks_exact(16)
+                .map(|p| f32::from_le_bytes([p[12], p[13], p[14], p[15]]))
+                .collect(),
+        ))
+    }
+
     /// The colours the attribute pass found (`s[1..3]` at each hit, RGBA with alpha 255 at a hit, row
     /// by row from the top); `None` for a model without attributes or a frame that kept no trace.
     pub fn attributes(&self, frame: &Frame) -> Result<Option<Vec<[u8; 4]>>, RenderError> {

@@ -430,7 +430,7 @@ fn textures_on_the_command_line_and_in_panes() {
     let o = hypercast(&["bench", "--textures", m, "--size", "32", "--frames", "1"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let table = String::from_utf8_lossy(&o.stdout);
-    assert_eq!(table.lines().count(), 2 + 11, "{table}");
+    assert_eq!(table.lines().count(), 2 + 14, "{table}");
     assert!(table.contains("| marble |"), "{table}");
 }
 

@@ -451,12 +451,18 @@ fn a_number_edit_is_drawn_at_once_on_the_lifted_pipeline_of_its_shape() {
     let gpu = std::sync::Arc::new(hypercast::render::Gpu::new().unwrap());
     let mut c = Compiler::spawn(Some(gpu), None).unwrap();
     let wait = Duration::from_secs(60);
-    c.submit(MODEL, None, Instant::now(), None);
+    c.submit(MODEL, None, Instant::now(), None, None);
     let first = c.outcomes.recv_timeout(wait).unwrap();
     assert!(!first.provisional);
     // Once the thread has been idle, it builds this shape's lifted pipeline (the next job waits for it).
     std::thread::sleep(IDLE + Duration::from_millis(200));
-    let g = c.submit(&MODEL.replace("1.5", "1.25"), None, Instant::now(), None);
+    let g = c.submit(
+        &MODEL.replace("1.5", "1.25"),
+        None,
+        Instant::now(),
+        None,
+        None,
+    );
     let quick = c.outcomes.recv_timeout(wait).unwrap();
     assert_eq!(quick.generation, g);
     assert!(
@@ -473,6 +479,7 @@ fn a_number_edit_is_drawn_at_once_on_the_lifted_pipeline_of_its_shape() {
         &MODEL.replace("1.5);", "1.5) + x[1];"),
         None,
         Instant::now(),
+        None,
         None,
     );
     let next = c.outcomes.recv_timeout(wait).unwrap();
@@ -803,4 +810,89 @@ fn gap_to_a_fresh_trace(app: &IdeApp, i: usize) -> u8 {
         .map(|(a, b)| a.abs_diff(*b))
         .max()
         .unwrap_or(0)
+}
+
+/// Pane `i`'s frame against a fresh general-mode render of `text` alone, with the pane's settings but
+/// `params` for a[]: the largest channel difference.
+fn gap_to(app: &IdeApp, i: usize, text: &str, params: &[f64]) -> u8 {
+    let program = hypercast::hyperfun::compile(text, &Default::default())
+        .program
+        .unwrap();
+    let gpu = hypercast::render::Gpu::new().unwrap();
+    let pipeline = gpu
+        .pipeline(&hypercast::codegen::wgsl::generate(&program))
+        .unwrap();
+    let got = app.panes[i].frame.as_ref().unwrap();
+    let mut s = app.pane_settings(i, got.width, got.height);
+    s.params = params.to_vec();
+    let want = gpu.render(&pipeline, &s, 1).unwrap();
+    got.rgba
+        .iter()
+        .zip(&want.rgba)
+        .map(|(a, b)| a.abs_diff(*b))
+        .max()
+        .unwrap_or(0)
+}
+
+#[test]
+fn a_morph_target_blends_in_one_shader_and_the_timeline_plays_and_scrubs() {
+    if !gpu_or_skip() {
+        return;
+    }
+    let dir = temp_dir("morph");
+    let (ball, cube) = (dir.join("ball.hf"), dir.join("cube.hf"));
+    std::fs::write(&ball, MODEL).unwrap();
+    let cube_text =
+        "cube(x[3], a[1]) { array c[3]; c = [0, 0, 0]; cube = hfBlock(x, c, 1, 1, 1); }\n";
+    std::fs::write(&cube, cube_text).unwrap();
+    // Whether pane 0 shows a frame traced with what its settings say now (the time among them).
+    let current = |a: &IdeApp| {
+        all_drawn(a)
+            && a.idle()
+            && a.panes[0]
+                .frame
+                .as_ref()
+                .is_some_and(|f| f.can_reshade(&a.pane_settings(0, f.width, f.height)))
+    };
+    let mut app = IdeApp::new(Some(ball), None);
+    app.prefs.preview = Some(64);
+    tick_until(&mut app, "the panes", all_drawn);
+    let alone = app.panes[0].frame.as_ref().unwrap().rgba.clone();
+    // A target with errors is refused with its place, and nothing changes.
+    let broken = dir.join("broken.hf");
+    std::fs::write(&broken, "b(x[3], a[1]) { b = ; }").unwrap();
+    app.apply(Command::SetMorphTarget(Some(broken)));
+    assert!(app.morph.is_none());
+    assert!(app.status.contains("broken.hf:1:"), "{}", app.status);
+    app.apply(Command::SetMorphTarget(Some(cube)));
+    assert!(app.morph.is_some(), "{}", app.status);
+    tick_until(&mut app, "the morph", |a| {
+        a.morph_slot().is_some() && current(a)
+    });
+    // At t = 0 the pane is the ball alone, pixel for pixel, and at t = 1 the cube alone.
+    assert_eq!(app.timeline.t, 0.0);
+    assert_eq!(app.panes[0].frame.as_ref().unwrap().rgba, alone);
+    app.apply(Command::SetMorphTime(1.0));
+    tick_until(&mut app, "t = 1", current);
+    assert_eq!(gap_to(&app, 0, cube_text, &[0.0]), 0);
+    app.apply(Command::SetMorphTime(0.5));
+    tick_until(&mut app, "t = 0.5", current);
+    let half = app.panes[0].frame.as_ref().unwrap().rgba.clone();
+    assert_ne!(half, alone);
+    // Playing moves the time on, with the frames; pausing holds it.
+    app.apply(Command::Play(true));
+    let start = app.timeline.t;
+    tick_until(&mut app, "the timeline to move", |a| {
+        (a.timeline.t - start).abs() > 0.05
+    });
+    app.apply(Command::Play(false));
+    let held = app.timeline.t;
+    tick_until(&mut app, "the last frame", current);
+    assert_eq!(app.timeline.t, held);
+    // Without the target, the model alone again.
+    app.apply(Command::SetMorphTarget(None));
+    tick_until(&mut app, "the model alone", |a| {
+        a.morph_slot().is_none() && current(a)
+    });
+    assert_eq!(app.panes[0].frame.as_ref().unwrap().rgba, alone);
 }

@@ -61,14 +61,14 @@ fn every_texture_and_view_matches_its_golden_image_on_both_backends() {
                 "{backend}: {} looks untextured",
                 kind.name()
             );
-            // Goldens come from Vulkan, and GL must match them; but the evals view shows each
-            // backend's own walk, whose f32 steps differ, so it has one golden per backend.
-            let name = match kind {
-                TextureKind::Evals => format!("evals-{backend}"),
-                _ => kind.name().to_string(),
+            // Goldens come from Vulkan, and GL must match them; but the heat maps show each
+            // backend's own walk, whose f32 steps differ, so they have one golden per backend.
+            let name = match kind.is_heat_map() {
+                true => format!("{}-{backend}", kind.name()),
+                false => kind.name().to_string(),
             };
             if *backend != "vulkan"
-                && kind != TextureKind::Evals
+                && !kind.is_heat_map()
                 && std::env::var_os("UPDATE_GOLDEN").is_some()
             {
                 continue;
@@ -140,13 +140,16 @@ fn patterns_are_their_cpu_twin_at_the_gpus_hit_points_and_the_backends_agree() {
         by_backend.push(images);
     }
     // Deterministic: lavapipe and llvmpipe draw the same pixels within 1/255, but for a few on edges.
-    // (Not the evals view: the backends' walks may take a different number of steps.)
+    // (Not the heat maps: the backends' walks may take a different number of steps.)
     if let [a, b] = &by_backend[..] {
         for (kind, (x, y)) in TextureKind::ALL.into_iter().skip(1).zip(a.iter().zip(b)) {
-            if kind == TextureKind::Evals {
+            if kind.is_heat_map() {
                 continue;
             }
-            let off = differing(x, y, 1);
+            // Curvature's f32 second differences amplify the backends' last-bit differences in the
+            // hit points: within 4/255.
+            let tol = if kind == TextureKind::Curvature { 4 } else { 1 };
+            let off = differing(x, y, tol);
             assert!(
                 off * 100 <= (size * size) as usize,
                 "{}: {off} pixels differ between the backends",
@@ -168,8 +171,60 @@ fn a_texture_change_is_drawn_by_the_shading_pass_alone() {
             first.can_reshade(&marble),
             "{backend}: a texture is shading only"
         );
+        // The curvature view is the model pass's: turning it on or off traces again.
+        let curvature = with(&s, TextureKind::Curvature);
+        assert!(!first.can_reshade(&curvature), "{backend}");
         let again = gpu.reshade(first, &marble).unwrap();
         let traced = gpu.render(&pipeline, &marble, 1).unwrap();
         assert_eq!(differing(&again.rgba, &traced.rgba, 1), 0, "{backend}");
+        let curved = gpu.render(&pipeline, &curvature, 1).unwrap();
+        assert!(!curved.can_reshade(&marble), "{backend}");
+        // Its extra samples are the view's: the method's evaluations and depths are unchanged.
+        assert_eq!(curved.evals, traced.evals, "{backend}");
+        assert_eq!(curved.depth, traced.depth, "{backend}");
+    }
+}
+
+/// The curvature view's values, read back from the surface target's fourth word, against the mean
+/// curvature of a sphere (1/r) and of a bowl's inside (-1/r).
+#[test]
+fn the_curvature_view_measures_mean_curvature() {
+    let text = "-- @camera orbit 30,60,6
+bowl(x[3], a[1]) { array c[3]; c = [0, 0, 0]; bowl = (hfSphere(x, c, 1) \\ hfSphere(x, c, 0.8)) & (0.2 - x[3]); }
+";
+    let program = compile(text, &Options::default()).program.unwrap();
+    let bbox = Aabb {
+        min: DVec3::splat(-1.5),
+        max: DVec3::splat(1.5),
+    };
+    let s = with(&common::view(text, bbox, 64), TextureKind::Curvature);
+    for (backend, gpu) in common::gpus() {
+        let pipeline = gpu.pipeline(&wgsl::generate(&program)).unwrap();
+        let frame = gpu.render(&pipeline, &s, 1).unwrap();
+        let k = gpu.curvatures(&frame).unwrap().expect("kept on the GPU");
+        let (mut outer, mut inner) = (0, 0);
+        for (j, row) in k.chunks(64).enumerate() {
+            for (i, &c) in row.iter().enumerate() {
+                let t = frame.depth[j * 64 + i];
+                if !t.is_finite() {
+                    continue;
+                }
+                let (o, d) = s.camera.ray(i as u32, j as u32, 64, 64);
+                let p = o + d * f64::from(t);
+                let r = p.length();
+                // Away from the rim, where the surface is a sphere of radius 1 or 0.8.
+                if p.z < 0.0 && (r - 1.0).abs() < 0.01 {
+                    assert!((c - 1.0).abs() < 0.1, "{backend}: {c} on the outside");
+                    outer += 1;
+                } else if p.z < 0.0 && (r - 0.8).abs() < 0.01 {
+                    assert!((c + 1.25).abs() < 0.12, "{backend}: {c} on the inside");
+                    inner += 1;
+                }
+            }
+        }
+        assert!(
+            outer > 20 && inner > 200,
+            "{backend}: {outer} outside, {inner} inside"
+        );
     }
 }

@@ -102,6 +102,16 @@ pub(super) fn menu_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Comman
             {
                 out.push(Command::StudyWindow(true));
             }
+            if ui
+                .button("Morph to…")
+                .on_hover_text("blend the model into another, with a timeline to play or scrub")
+                .clicked()
+            {
+                out.push(Command::MorphDialog);
+            }
+            if app.morph.is_some() && ui.button("Stop morphing").clicked() {
+                out.push(Command::SetMorphTarget(None));
+            }
             let mut s = app.prefs.settings_open;
             if ui.checkbox(&mut s, "Settings panel").changed() {
                 out.push(Command::ShowSettings(s));

@@ -10,6 +10,7 @@ mod menu;
 mod panes;
 mod settings;
 mod status;
+mod timeline;
 
 /// One keyboard shortcut: what `shortcuts` binds, what a menu shows beside its entry, and what Help lists.
 struct Binding {
@@ -136,6 +137,11 @@ pub fn panels(app: &mut IdeApp, ui: &mut egui::Ui) -> Vec<Command> {
     egui::Panel::bottom("status")
         .frame(side)
         .show(ui, |ui| status::status_bar(app, ui));
+    if app.morph.is_some() {
+        egui::Panel::bottom("timeline")
+            .frame(side)
+            .show(ui, |ui| timeline::timeline(app, ui, &mut out));
+    }
     egui::Panel::bottom("diagnostics")
         .frame(side)
         .resizable(true)
@@ -216,6 +222,7 @@ mod tests {
             ("ui/settings.rs", include_str!("settings.rs")),
             ("ui/editor.rs", include_str!("editor.rs")),
             ("ui/panes.rs", include_str!("panes.rs")),
+            ("ui/timeline.rs", include_str!("timeline.rs")),
             ("app.rs", include_str!("../app.rs")),
             ("export.rs", include_str!("../export.rs")),
             ("probe.rs", include_str!("../probe.rs")),

@@ -27,7 +27,9 @@ const WIREFRAME_EDGES: usize = 300_000;
 /// The height under a pane's image for its statistics line.
 const STATS_HEIGHT: f32 = 22.0;
 
-/// A pane's texture or view, and its two main parameters; every change only shades the frame again.
+/// A pane's texture or view and its parameters: scale, turbulence, octaves, axis and two colours for a
+/// pattern, the top of a heat map, the curvature view's scale. Every change but to or from the curvature
+/// view only shades the frame again.
 fn texture_menu(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command>) {
     use crate::texture::{Texture, TextureKind};
     let shown = app.pane_texture(i);
@@ -52,23 +54,68 @@ fn texture_menu(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command
         out.push(Command::SetPaneTexture(i, Some(Texture::of(kind))));
         return;
     }
-    if kind == TextureKind::None || kind.is_view() {
-        return;
-    }
     let mut t = shown;
-    let scale = ui.add(
-        egui::DragValue::new(&mut t.scale)
-            .range(0.01..=100.0)
-            .speed(0.02)
-            .prefix("scale "),
-    );
-    let turbulence = ui.add(
-        egui::DragValue::new(&mut t.turbulence)
-            .range(0.0..=10.0)
-            .speed(0.02)
-            .prefix("turbulence "),
-    );
-    if (scale.changed() || turbulence.changed()) && t != shown {
+    let mut changed = false;
+    if kind.is_heat_map() {
+        changed |= ui
+            .add(
+                egui::DragValue::new(&mut t.max_evals)
+                    .range(1..=100_000)
+                    .prefix("max "),
+            )
+            .on_hover_text("the count at the top of the scale")
+            .changed();
+    } else if kind == TextureKind::Curvature {
+        changed |= ui
+            .add(
+                egui::DragValue::new(&mut t.scale)
+                    .range(0.01..=100.0)
+                    .speed(0.02)
+                    .prefix("scale "),
+            )
+            .on_hover_text("full colour at this many times the curvature of a sphere a tenth of the box across")
+            .changed();
+    } else if kind != TextureKind::None && !kind.is_view() {
+        changed |= ui
+            .add(
+                egui::DragValue::new(&mut t.scale)
+                    .range(0.01..=100.0)
+                    .speed(0.02)
+                    .prefix("scale "),
+            )
+            .changed();
+        changed |= ui
+            .add(
+                egui::DragValue::new(&mut t.turbulence)
+                    .range(0.0..=10.0)
+                    .speed(0.02)
+                    .prefix("turbulence "),
+            )
+            .changed();
+        changed |= ui
+            .add(
+                egui::DragValue::new(&mut t.octaves)
+                    .range(1..=8)
+                    .prefix("octaves "),
+            )
+            .changed();
+        egui::ComboBox::from_id_salt(("axis", i))
+            .selected_text(["x", "y", "z"][t.axis.min(2) as usize])
+            .width(36.0)
+            .show_ui(ui, |ui| {
+                for (a, name) in ["x", "y", "z"].into_iter().enumerate() {
+                    changed |= ui.selectable_value(&mut t.axis, a as u32, name).changed();
+                }
+            });
+        for c in &mut t.colors {
+            let mut rgb = c.as_vec3().to_array();
+            if ui.color_edit_button_rgb(&mut rgb).changed() {
+                *c = glam::Vec3::from(rgb).as_dvec3();
+                changed = true;
+            }
+        }
+    }
+    if changed && t != shown {
         out.push(Command::SetPaneTexture(i, Some(t)));
     }
 }

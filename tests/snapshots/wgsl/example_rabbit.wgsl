@@ -268,8 +268,8 @@ fn hf_model(p: vec3<f32>) -> f32 {
     hf_mem[4u] = 0.0;
     return hf_obj0();
 }
-fn hf_attributes() -> vec3<f32> {
-    return vec3<f32>(hf_at(4u, 1u, 0u), hf_at(4u, 1u, 1u), hf_at(4u, 1u, 2u));
+fn hf_attributes() -> vec4<f32> {
+    return vec4<f32>(hf_at(4u, 1u, 0u), hf_at(4u, 1u, 1u), hf_at(4u, 1u, 2u), 1.0);
 }
 var<private> hf_tmask0_0: u32;
 var<private> hf_tall0: bool = true;

@@ -23,6 +23,10 @@ struct Params {
     texture_f: vec4<f32>,    // x: scale, y: turbulence, z: evaluations at the top of the evals view
     texture_c0: vec4<f32>,
     texture_c1: vec4<f32>,
+    target_texture: vec4<u32>,   // a morph target's pattern (x: TX_*, 0 none; y: octaves, z: axis)
+    target_texture_f: vec4<f32>, // x: scale, y: turbulence, z: its weight, the morph's time
+    target_c0: vec4<f32>,
+    target_c1: vec4<f32>,
     params: array<vec4<f32>, 16>,
 }
 

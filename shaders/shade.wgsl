@@ -70,17 +70,46 @@ fn tx_turbulence(p: vec3<f32>, octaves: u32) -> f32 {
 }
 
 // The pattern's blend from colour 1 (0) to colour 2 (1) at p.
-fn tx_pattern(p: vec3<f32>) -> f32 {
-    let kind = P.texture.x;
-    let s = P.texture_f.x;
-    let axis = P.texture.z;
+// A pattern's parameters: the model's texture or a morph target's (tx_model, tx_target).
+struct Tx {
+    kind: u32,
+    octaves: u32,
+    axis: u32,
+    scale: f32,
+    turbulence: f32,
+    c0: vec3<f32>,
+    c1: vec3<f32>,
+}
+
+fn tx_model() -> Tx {
+    return Tx(P.texture.x, P.texture.y, P.texture.z, P.texture_f.x, P.texture_f.y, P.texture_c0.xyz, P.texture_c1.xyz);
+}
+
+fn tx_target() -> Tx {
+    let u = P.target_texture;
+    let f = P.target_texture_f;
+    return Tx(u.x, u.y, u.z, f.x, f.y, P.target_c0.xyz, P.target_c1.xyz);
+}
+
+// A pattern's colour at p, or `base` where the texture is none.
+fn tx_colour(t: Tx, p: vec3<f32>, base: vec3<f32>) -> vec3<f32> {
+    if t.kind == 0u {
+        return base;
+    }
+    return mix(t.c0, t.c1, tx_pattern(t, p));
+}
+
+fn tx_pattern(t: Tx, p: vec3<f32>) -> f32 {
+    let kind = t.kind;
+    let s = t.scale;
+    let axis = t.axis;
     let along = p[axis];
     var q = p;
     q[axis] = 0.0;
     let across = length(q);
     var turb = 0.0;
-    if P.texture_f.y != 0.0 {
-        turb = P.texture_f.y * tx_turbulence(p * s, P.texture.y);
+    if t.turbulence != 0.0 {
+        turb = t.turbulence * tx_turbulence(p * s, t.octaves);
     }
     switch kind {
         case TX_CHECKER: {
@@ -101,7 +130,7 @@ fn tx_pattern(p: vec3<f32>) -> f32 {
             return g * g;
         }
         case TX_GRANITE: {
-            return smoothstep(0.35, 0.65, 2.5 * tx_turbulence(p * (4.0 * s), P.texture.y));
+            return smoothstep(0.35, 0.65, 2.5 * tx_turbulence(p * (4.0 * s), t.octaves));
         }
         default: {
             let lo = P.box_min[axis];
@@ -179,8 +208,12 @@ fn fs_shade(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
         if view {
             color = vec4<f32>(tx_view(pos, stats, n), 1.0);
         } else {
-            if P.texture.x != 0u {
-                base = mix(P.texture_c0.xyz, P.texture_c1.xyz, tx_pattern(p));
+            let own = tx_colour(tx_model(), p, base);
+            // A morph target's texture blends in by the morph's time; at 0 the model's alone.
+            let w = P.target_texture_f.z;
+            base = own;
+            if P.target_texture.x != 0u && w > 0.0 {
+                base = select(mix(own, tx_colour(tx_target(), p, base), w), tx_colour(tx_target(), p, base), w >= 1.0);
             }
             color = vec4<f32>(rc_shade(p, n, r.d, base), 1.0);
         }

@@ -220,11 +220,14 @@ pub fn shade(s: &Settings, f: &CpuFrame, colours: Option<&[DVec3]>) -> Vec<u8> {
         let (c, alpha) = if t.is_finite() {
             let p = o + d * t;
             // A solid texture's colour, from the shading pass's CPU twin.
-            if let Some(c) =
-                m.texture
-                    .colour(p.as_vec3(), s.bbox.min.as_vec3(), s.bbox.max.as_vec3())
-            {
+            let (lo, hi) = (s.bbox.min.as_vec3(), s.bbox.max.as_vec3());
+            if let Some(c) = m.texture.colour(p.as_vec3(), lo, hi) {
                 base = c.as_dvec3();
+            }
+            // A morph target's texture, blended in by the morph's time.
+            let w = m.target_weight.clamp(0.0, 1.0);
+            if let (Some(c), true) = (m.target_texture.colour(p.as_vec3(), lo, hi), w > 0.0) {
+                base = base.lerp(c.as_dvec3(), w);
             }
             let n = if n.dot(d) > 0.0 { -n } else { n };
             let mut c = base * m.ambient;

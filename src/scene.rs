@@ -305,6 +305,12 @@ pub struct Material {
     /// shading pass reads it, so a change shades the frame again without a trace.
     #[serde(default)]
     pub texture: crate::texture::Texture,
+    /// A morph target's own texture, which the shading pass blends with `texture` (or with the
+    /// colour, where that is none) by `target_weight`, the morph's time. A view never blends.
+    #[serde(default)]
+    pub target_texture: crate::texture::Texture,
+    #[serde(default)]
+    pub target_weight: f64,
 }
 
 impl Default for Material {
@@ -316,6 +322,8 @@ impl Default for Material {
             specular: 0.35,
             shininess: 32.0,
             texture: crate::texture::Texture::default(),
+            target_texture: crate::texture::Texture::default(),
+            target_weight: 0.0,
         }
     }
 }

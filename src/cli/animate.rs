@@ -259,10 +259,14 @@ pub fn run(args: &AnimateArgs) -> Result<ExitCode> {
         }
         let mut drawn = Vec::new();
         for (m, ps) in &panes {
-            let ps = crate::scene::Settings {
+            let mut ps = crate::scene::Settings {
                 params: params.clone(),
                 ..ps.clone()
             };
+            // The target's texture blends in with the time.
+            if let Some(m) = &morph {
+                ps.material.target_weight = params[m.t_slot];
+            }
             let pane = shot::render_mode(&gpu, &pipeline, &program, &ps, *m, 1)
                 .map_err(|e| anyhow!("{name}: frame {k}: {e}"))?;
             drawn.push(pane.frame);

@@ -320,6 +320,10 @@ pub struct RenderArgs {
     /// The morph's time t in [0, 1]: 0 is the model alone, 1 the --morph target alone (default 0.5).
     #[arg(long, value_name = "T", requires = "morph")]
     pub time: Option<f64>,
+    /// The --morph target's own solid texture, `NAME[:K=V,...]`, blended with the model's (--texture,
+    /// else its colour) by the time.
+    #[arg(long, value_name = "NAME[:K=V,...]", requires = "morph")]
+    pub morph_texture: Option<String>,
 }
 
 pub fn main() -> ExitCode {

@@ -475,6 +475,17 @@ pub fn prepare(args: &RenderArgs) -> Result<Prepared> {
         );
     }
     s.params = morph.params(&s.params, t);
+    if let Some(spec) = &args.morph_texture {
+        let g = Texture::parse(spec).map_err(|e| anyhow!("--morph-texture: {e}"))?;
+        if g.kind.is_view() {
+            bail!(
+                "--morph-texture {}: a diagnostic view shows the frame as it is, and does not blend; give it with --texture",
+                g.kind.name()
+            );
+        }
+        s.material.target_texture = g;
+    }
+    s.material.target_weight = t;
     Ok(Prepared {
         text,
         program: morph.program.clone(),

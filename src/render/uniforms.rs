@@ -43,6 +43,10 @@ pub(super) struct Params {
     texture_f: [f32; 4],
     texture_c0: [f32; 4],
     texture_c1: [f32; 4],
+    target_texture: [u32; 4],
+    target_texture_f: [f32; 4],
+    target_c0: [f32; 4],
+    target_c1: [f32; 4],
     params: [[f32; 4]; 16],
 }
 
@@ -62,6 +66,7 @@ pub(super) fn params(s: &Settings) -> Params {
     }
     let m = &s.material;
     let t = &m.texture;
+    let g = &m.target_texture;
     Params {
         eye: v4(s.camera.eye, ortho),
         right: v4(b.r, tan),
@@ -96,6 +101,21 @@ pub(super) fn params(s: &Settings) -> Params {
         texture_f: [t.scale as f32, t.turbulence as f32, t.max_evals as f32, 0.0],
         texture_c0: v4(t.colors[0], 0.0),
         texture_c1: v4(t.colors[1], 0.0),
+        // A morph target's own pattern, and its weight (a view never blends).
+        target_texture: [
+            if g.kind.is_view() { 0 } else { g.kind.code() },
+            g.octaves.clamp(1, 8),
+            g.axis.min(2),
+            0,
+        ],
+        target_texture_f: [
+            g.scale as f32,
+            g.turbulence as f32,
+            m.target_weight.clamp(0.0, 1.0) as f32,
+            0.0,
+        ],
+        target_c0: v4(g.colors[0], 0.0),
+        target_c1: v4(g.colors[1], 0.0),
         params: a,
     }
 }
@@ -254,6 +274,26 @@ mod tests {
             (
                 "texture_c1",
                 std::ptr::addr_of!(p.texture_c1) as usize - base,
+                16,
+            ),
+            (
+                "target_texture",
+                std::ptr::addr_of!(p.target_texture) as usize - base,
+                16,
+            ),
+            (
+                "target_texture_f",
+                std::ptr::addr_of!(p.target_texture_f) as usize - base,
+                16,
+            ),
+            (
+                "target_c0",
+                std::ptr::addr_of!(p.target_c0) as usize - base,
+                16,
+            ),
+            (
+                "target_c1",
+                std::ptr::addr_of!(p.target_c1) as usize - base,
                 16,
             ),
             ("params", std::ptr::addr_of!(p.params) as usize - base, 256),

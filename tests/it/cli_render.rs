@@ -469,6 +469,21 @@ fn morphs_and_animations_on_the_command_line() {
     assert_eq!(render(a, &["--morph", b, "--time", "1"], "t1.png"), cube);
     let half = render(a, &["--morph", b, "--time", "0.5"], "t5.png");
     assert!(half != ball && half != cube);
+    // Each model's own texture blends with the time: the ends are each alone with its texture.
+    let textures = ["--texture", "marble", "--morph-texture", "checker:scale=3"];
+    let with = |t: &'static str| {
+        let mut extra = vec!["--morph", b, "--time", t];
+        extra.extend_from_slice(&textures);
+        extra
+    };
+    assert_eq!(
+        render(a, &with("0"), "tx0.png"),
+        render(a, &["--texture", "marble"], "marble.png")
+    );
+    assert_eq!(
+        render(a, &with("1"), "tx1.png"),
+        render(b, &["--texture", "checker:scale=3"], "checker.png")
+    );
     // An animation's frames are the renders at their times.
     let dir = tmp("frames");
     let _ = std::fs::remove_dir_all(&dir);
@@ -550,6 +565,10 @@ fn morphs_and_animations_on_the_command_line() {
         (
             vec!["render", a, "--morph", "/nonexistent.hf"],
             "can't read `/nonexistent.hf`",
+        ),
+        (
+            vec!["render", a, "--morph", b, "--morph-texture", "evals"],
+            "does not blend",
         ),
         (vec!["animate", a], "nothing to animate"),
         (

@@ -225,79 +225,13 @@ mod tests {
         // Rust's side: the same members, in the same order, each a 16-byte vec4 or array of them.
         let p: Params = bytemuck::Zeroable::zeroed();
         let base = std::ptr::addr_of!(p) as usize;
-        let rust: Vec<(&str, usize, usize)> = vec![
-            ("eye", std::ptr::addr_of!(p.eye) as usize - base, 16),
-            ("right", std::ptr::addr_of!(p.right) as usize - base, 16),
-            ("up", std::ptr::addr_of!(p.up) as usize - base, 16),
-            ("fwd", std::ptr::addr_of!(p.fwd) as usize - base, 16),
-            ("box_min", std::ptr::addr_of!(p.box_min) as usize - base, 16),
-            ("box_max", std::ptr::addr_of!(p.box_max) as usize - base, 16),
-            (
-                "light0_pos",
-                std::ptr::addr_of!(p.light0_pos) as usize - base,
-                16,
-            ),
-            (
-                "light0_color",
-                std::ptr::addr_of!(p.light0_color) as usize - base,
-                16,
-            ),
-            (
-                "light1_pos",
-                std::ptr::addr_of!(p.light1_pos) as usize - base,
-                16,
-            ),
-            (
-                "light1_color",
-                std::ptr::addr_of!(p.light1_color) as usize - base,
-                16,
-            ),
-            ("color", std::ptr::addr_of!(p.color) as usize - base, 16),
-            (
-                "background",
-                std::ptr::addr_of!(p.background) as usize - base,
-                16,
-            ),
-            ("counts", std::ptr::addr_of!(p.counts) as usize - base, 16),
-            ("flags", std::ptr::addr_of!(p.flags) as usize - base, 16),
-            ("texture", std::ptr::addr_of!(p.texture) as usize - base, 16),
-            (
-                "texture_f",
-                std::ptr::addr_of!(p.texture_f) as usize - base,
-                16,
-            ),
-            (
-                "texture_c0",
-                std::ptr::addr_of!(p.texture_c0) as usize - base,
-                16,
-            ),
-            (
-                "texture_c1",
-                std::ptr::addr_of!(p.texture_c1) as usize - base,
-                16,
-            ),
-            (
-                "target_texture",
-                std::ptr::addr_of!(p.target_texture) as usize - base,
-                16,
-            ),
-            (
-                "target_texture_f",
-                std::ptr::addr_of!(p.target_texture_f) as usize - base,
-                16,
-            ),
-            (
-                "target_c0",
-                std::ptr::addr_of!(p.target_c0) as usize - base,
-                16,
-            ),
-            (
-                "target_c1",
-                std::ptr::addr_of!(p.target_c1) as usize - base,
-                16,
-            ),
-            ("params", std::ptr::addr_of!(p.params) as usize - base, 256),
-        ];
+        // Each member's name, offset and size.
+        macro_rules! members {
+            ($($m:ident: $size:expr),* $(,)?) => {
+                vec![$((stringify!($m), std::ptr::addr_of!(p.$m) as usize - base, $size)),*]
+            };
+        }
+        let rust: Vec<(&str, usize, usize)> = members![eye: 16, right: 16, up: 16, fwd: 16, box_min: 16, box_max: 16, light0_pos: 16, light0_color: 16, light1_pos: 16, light1_color: 16, color: 16, background: 16, counts: 16, flags: 16, texture: 16, texture_f: 16, texture_c0: 16, texture_c1: 16, target_texture: 16, target_texture_f: 16, target_c0: 16, target_c1: 16, params: 256];
         let wgsl = wgsl_layout();
         assert_eq!(wgsl.len(), rust.len() + 1, "{wgsl:?}");
         for ((name, off, size), (wn, woff, wsize)) in rust.iter().zip(&wgsl) {

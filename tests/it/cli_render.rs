@@ -25,6 +25,17 @@ fn gpu_available() -> bool {
     ok
 }
 
+/// Runs hypercast with `args`, which must succeed, and reads the PNG it wrote to `out`.
+fn rendered(args: &[&str], out: &std::path::Path) -> image::RgbaImage {
+    let o = hypercast(args);
+    assert!(
+        o.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    image::open(out).unwrap().to_rgba8()
+}
+
 const SPHERE: &str =
     "ball(x[3], a[1]) { array c[3]; c = [0, 1.2, 0]; ball = hfSphere(x, c, 0.7); }";
 
@@ -370,13 +381,7 @@ fn textures_on_the_command_line_and_in_panes() {
     let run = |extra: &[&str], out: &std::path::Path| {
         let mut args = vec!["render", m, "--size", "48x48", "-o", out.to_str().unwrap()];
         args.extend_from_slice(extra);
-        let o = hypercast(&args);
-        assert!(
-            o.status.success(),
-            "{extra:?}: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        image::open(out).unwrap().to_rgba8()
+        rendered(&args, out)
     };
     let a = run(&[], &plain);
     let b = run(
@@ -455,13 +460,7 @@ fn morphs_and_animations_on_the_command_line() {
         let mut args = vec!["render", model, "-o", out.to_str().unwrap()];
         args.extend_from_slice(&view);
         args.extend_from_slice(extra);
-        let o = hypercast(&args);
-        assert!(
-            o.status.success(),
-            "{extra:?}: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        image::open(out).unwrap().to_rgba8().into_raw()
+        rendered(&args, &out).into_raw()
     };
     let ball = render(a, &[], "ball.png");
     let cube = render(b, &[], "cube.png");

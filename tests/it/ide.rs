@@ -791,7 +791,13 @@ fn a_textured_exact_pane_beside_a_general_one_reshades_on_a_texture_change() {
 /// The largest channel difference between pane `i`'s frame and a fresh render of MODEL with the
 /// pane's settings and mode.
 fn gap_to_a_fresh_trace(app: &IdeApp, i: usize) -> u8 {
-    let program = hypercast::hyperfun::compile(MODEL, &Default::default())
+    gap_to(app, i, MODEL, None)
+}
+
+/// The largest channel difference between pane `i`'s frame and a fresh render of `text` alone in the
+/// pane's mode, with the pane's settings, but `params` for a[] where given.
+fn gap_to(app: &IdeApp, i: usize, text: &str, params: Option<&[f64]>) -> u8 {
+    let program = hypercast::hyperfun::compile(text, &Default::default())
         .program
         .unwrap();
     let gpu = hypercast::render::Gpu::new().unwrap();
@@ -800,32 +806,13 @@ fn gap_to_a_fresh_trace(app: &IdeApp, i: usize) -> u8 {
         .unwrap();
     let p = &app.panes[i];
     let got = p.frame.as_ref().unwrap();
-    let s = app.pane_settings(i, got.width, got.height);
+    let mut s = app.pane_settings(i, got.width, got.height);
+    if let Some(a) = params {
+        s.params = a.to_vec();
+    }
     let want = hypercast::shot::render_mode(&gpu, &pipeline, &program, &s, p.state.mode, 1)
         .unwrap()
         .frame;
-    got.rgba
-        .iter()
-        .zip(&want.rgba)
-        .map(|(a, b)| a.abs_diff(*b))
-        .max()
-        .unwrap_or(0)
-}
-
-/// Pane `i`'s frame against a fresh general-mode render of `text` alone, with the pane's settings but
-/// `params` for a[]: the largest channel difference.
-fn gap_to(app: &IdeApp, i: usize, text: &str, params: &[f64]) -> u8 {
-    let program = hypercast::hyperfun::compile(text, &Default::default())
-        .program
-        .unwrap();
-    let gpu = hypercast::render::Gpu::new().unwrap();
-    let pipeline = gpu
-        .pipeline(&hypercast::codegen::wgsl::generate(&program))
-        .unwrap();
-    let got = app.panes[i].frame.as_ref().unwrap();
-    let mut s = app.pane_settings(i, got.width, got.height);
-    s.params = params.to_vec();
-    let want = gpu.render(&pipeline, &s, 1).unwrap();
     got.rgba
         .iter()
         .zip(&want.rgba)
@@ -874,7 +861,7 @@ fn a_morph_target_blends_in_one_shader_and_the_timeline_plays_and_scrubs() {
     assert_eq!(app.panes[0].frame.as_ref().unwrap().rgba, alone);
     app.apply(Command::SetMorphTime(1.0));
     tick_until(&mut app, "t = 1", current);
-    assert_eq!(gap_to(&app, 0, cube_text, &[0.0]), 0);
+    assert_eq!(gap_to(&app, 0, cube_text, Some(&[0.0])), 0);
     app.apply(Command::SetMorphTime(0.5));
     tick_until(&mut app, "t = 0.5", current);
     let half = app.panes[0].frame.as_ref().unwrap().rgba.clone();

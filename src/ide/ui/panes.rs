@@ -66,32 +66,12 @@ fn texture_menu(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command
             .on_hover_text("the count at the top of the scale")
             .changed();
     } else if kind == TextureKind::Curvature {
-        changed |= ui
-            .add(
-                egui::DragValue::new(&mut t.scale)
-                    .range(0.01..=100.0)
-                    .speed(0.02)
-                    .prefix("scale "),
-            )
+        changed |= number(ui, &mut t.scale, 0.01..=100.0, "scale ")
             .on_hover_text("full colour at this many times the curvature of a sphere a tenth of the box across")
             .changed();
     } else if kind != TextureKind::None && !kind.is_view() {
-        changed |= ui
-            .add(
-                egui::DragValue::new(&mut t.scale)
-                    .range(0.01..=100.0)
-                    .speed(0.02)
-                    .prefix("scale "),
-            )
-            .changed();
-        changed |= ui
-            .add(
-                egui::DragValue::new(&mut t.turbulence)
-                    .range(0.0..=10.0)
-                    .speed(0.02)
-                    .prefix("turbulence "),
-            )
-            .changed();
+        changed |= number(ui, &mut t.scale, 0.01..=100.0, "scale ").changed();
+        changed |= number(ui, &mut t.turbulence, 0.0..=10.0, "turbulence ").changed();
         changed |= ui
             .add(
                 egui::DragValue::new(&mut t.octaves)
@@ -118,6 +98,21 @@ fn texture_menu(app: &IdeApp, i: usize, ui: &mut egui::Ui, out: &mut Vec<Command
     if changed && t != shown {
         out.push(Command::SetPaneTexture(i, Some(t)));
     }
+}
+
+/// A texture parameter's drag field.
+fn number(
+    ui: &mut egui::Ui,
+    v: &mut f64,
+    range: std::ops::RangeInclusive<f64>,
+    prefix: &str,
+) -> egui::Response {
+    ui.add(
+        egui::DragValue::new(v)
+            .range(range)
+            .speed(0.02)
+            .prefix(prefix),
+    )
 }
 
 /// Draws one pane; returns where its image is, and the area (in points) the image may fill.

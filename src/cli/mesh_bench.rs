@@ -102,13 +102,32 @@ fn peer(_: &str, _: &Grid) -> Option<(f64, usize)> {
     None
 }
 
-/// Fidget's mesher on the same function (negated: Fidget's inside is negative), over the same grid:
-/// its [-1, 1]³ is mapped onto hypercast's grid cube, so that its cells are hypercast's.
+/// Fidget's mesher on the same function, over the same grid: its [-1, 1]³ is mapped onto hypercast's
+/// grid cube, so that its cells are hypercast's.
 #[cfg(feature = "fidget")]
 fn peer(name: &str, grid: &Grid) -> Option<(f64, usize)> {
-    use fidget::context::Tree;
     let half = 0.5 * f64::from(1u32 << grid.depth) * grid.cell;
     let centre = grid.origin + DVec3::splat(half);
+    let shape = fidget::jit::JitShape::from(fidget_tree(name, centre, half));
+    let bound = shape.try_into().ok()?;
+    let settings = fidget::mesh::Settings {
+        depth: grid.depth as u8,
+        ..Default::default()
+    };
+    let (secs, n) = best(|| {
+        fidget::mesh::Octree::build(&bound, &settings)
+            .map(|o| o.walk_dual().triangles.len())
+            .unwrap_or(0)
+    });
+    Some((secs, n))
+}
+
+/// A benchmark shape as Fidget's tree over its unit cube [-1, 1]³, mapped onto the cube of half side
+/// `half` around `centre`, negated: Fidget's inside is negative. The same functions as the HyperFun of
+/// [`shapes`], R-functions included.
+#[cfg(feature = "fidget")]
+pub(crate) fn fidget_tree(name: &str, centre: DVec3, half: f64) -> fidget::context::Tree {
+    use fidget::context::Tree;
     // Model coordinates from Fidget's unit cube.
     let at = |v: Tree, c: f64| v * (half as f32) + (c as f32);
     let (x, y, z) = (
@@ -138,16 +157,5 @@ fn peer(name: &str, grid: &Grid) -> Option<(f64, usize)> {
             and(and(block, ball), -holes)
         }
     };
-    let shape = fidget::jit::JitShape::from(-f);
-    let bound = shape.try_into().ok()?;
-    let settings = fidget::mesh::Settings {
-        depth: grid.depth as u8,
-        ..Default::default()
-    };
-    let (secs, n) = best(|| {
-        fidget::mesh::Octree::build(&bound, &settings)
-            .map(|o| o.walk_dual().triangles.len())
-            .unwrap_or(0)
-    });
-    Some((secs, n))
+    -f
 }

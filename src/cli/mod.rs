@@ -6,6 +6,7 @@
 mod animate;
 mod mesh;
 mod mesh_bench;
+mod peers;
 mod render;
 mod study;
 
@@ -124,7 +125,7 @@ enum Command {
 #[derive(clap::Args, Debug)]
 struct BenchArgs {
     /// The models (.hf) to measure.
-    #[arg(required_unless_present_any = ["mesh", "stability"])]
+    #[arg(required_unless_present_any = ["mesh", "stability", "peers"])]
     files: Vec<PathBuf>,
     /// The folder the results go to: results.csv and .json, table.md, a chart per model and size
     /// (PNG and SVG), stability.md, and the references' cache.
@@ -179,6 +180,11 @@ struct BenchArgs {
     /// Fidget's mesher in a build with `--features fidget`), instead of the models.
     #[arg(long, value_name = "DEPTHS", num_args = 0..=1, default_missing_value = "6,7,8")]
     mesh: Option<String>,
+    /// Render the mesh benchmark's torus and CSG part at these sides in general mode, plain and
+    /// pruned, beside Fidget's JIT rasteriser in a build with `--features fidget`, with each one's
+    /// error against the CPU reference, instead of the models.
+    #[arg(long, value_name = "SIZES", num_args = 0..=1, default_missing_value = "256,1024")]
+    peers: Option<String>,
 }
 
 #[derive(clap::Args, Debug, Clone)]
@@ -505,6 +511,19 @@ fn run(cli: Cli) -> Result<ExitCode> {
                     })
                     .collect::<Result<Vec<u32>>>()?;
                 return mesh_bench::run(&depths);
+            }
+            if let Some(sizes) = &b.peers {
+                let sizes = sizes
+                    .split(',')
+                    .map(|n| match n.trim().parse::<u32>() {
+                        Ok(n) if (16..=crate::render::MAX_SIZE).contains(&n) => Ok(n),
+                        _ => Err(anyhow!(
+                            "--peers: `{n}` is not an image side from 16 to {}",
+                            crate::render::MAX_SIZE
+                        )),
+                    })
+                    .collect::<Result<Vec<u32>>>()?;
+                return peers::run(&sizes);
             }
             if let Some(modes) = &b.modes {
                 return render::bench(&b.files, modes, b.size, b.frames);

@@ -591,3 +591,30 @@ fn morphs_and_animations_on_the_command_line() {
         assert!(!out.exists(), "{args:?}");
     }
 }
+
+#[test]
+fn bench_peers_measures_general_mode_against_the_cpu_reference() {
+    if !gpu_available() {
+        eprintln!("skipped: no GPU adapter");
+        return;
+    }
+    let o = hypercast(&["bench", "--peers", "32"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let table = String::from_utf8_lossy(&o.stdout);
+    let rows: Vec<&str> = table.lines().filter(|l| l.contains("| 32² |")).collect();
+    // Two shapes, each plain and pruned, and Fidget's row in a build with it.
+    let per_shape = if cfg!(feature = "fidget") { 3 } else { 2 };
+    assert_eq!(rows.len(), 2 * per_shape, "{table}");
+    for row in rows.iter().filter(|r| r.contains("hypercast")) {
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        // Against the f64 reference, at 32² a few pixels at most are classified otherwise, and the
+        // depth is off by far less than the cube's side.
+        let wrong: usize = cells[7].parse().unwrap();
+        let mean: f64 = cells[8].parse().unwrap();
+        assert!(wrong <= 20, "{row}");
+        assert!(mean < 0.05, "{row}");
+    }
+    let o = hypercast(&["bench", "--peers", "7"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("is not an image side"));
+}

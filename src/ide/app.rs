@@ -113,8 +113,13 @@ pub enum Command {
     MorphDialog,
     /// Blend the model into this one (`None`: stop morphing), compiled with it into one shader.
     SetMorphTarget(Option<PathBuf>),
-    /// The morph's time, from the timeline: 0 is the model, 1 the target.
-    SetMorphTime(f64),
+    /// The timeline's position, from 0 to 1: the morph's time, or where an animated a[] entry is
+    /// between its two values.
+    SetTimeline(f64),
+    /// What the timeline moves.
+    SetAnimated(Animated),
+    /// Show or hide the timeline (it shows while morphing whatever this says).
+    ShowTimeline(bool),
     /// Play or pause the timeline.
     Play(bool),
     SetPreview(u32),
@@ -238,17 +243,68 @@ pub struct MorphTarget {
     pub program: Arc<Program>,
 }
 
-/// The morph's time and whether it plays (it loops from 0 to 1 over [`Timeline::PERIOD`]).
-#[derive(Clone, Debug, Default)]
+/// What the timeline moves.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Animated {
+    /// The morph's time.
+    Time,
+    /// Entry `index` (0-based) of a[], from one value to another.
+    Param { index: usize, from: f64, to: f64 },
+}
+
+/// The timeline: its position from 0 to 1, and whether it plays (it loops over
+/// [`Timeline::PERIOD`]).
+#[derive(Clone, Debug)]
 pub struct Timeline {
     pub t: f64,
     pub playing: bool,
+    pub animated: Animated,
+    /// The morph's time while the timeline moves an a[] entry instead.
+    pub morph_t: f64,
+    pub open: bool,
     /// When a playing timeline last moved.
     last: Option<Instant>,
 }
 
+impl Default for Timeline {
+    fn default() -> Self {
+        Timeline {
+            t: 0.0,
+            playing: false,
+            animated: Animated::Time,
+            morph_t: 0.0,
+            open: false,
+            last: None,
+        }
+    }
+}
+
 impl Timeline {
     pub const PERIOD: Duration = Duration::from_secs(4);
+
+    /// The morph's time now.
+    pub fn morph_time(&self) -> f64 {
+        match self.animated {
+            Animated::Time => self.t,
+            Animated::Param { .. } => self.morph_t,
+        }
+    }
+
+    /// The model's a[] values with the animated entry at the timeline's position.
+    pub fn params(&self, params: &[f64]) -> Vec<f64> {
+        let mut p = params.to_vec();
+        if let Animated::Param { index, from, to } = self.animated {
+            if let Some(v) = p.get_mut(index) {
+                *v = from + (to - from) * self.t;
+            }
+        }
+        p
+    }
+
+    /// Whether there is something to move: a morph's time, or an a[] entry.
+    fn moves(&self, morphing: bool) -> bool {
+        morphing || matches!(self.animated, Animated::Param { .. })
+    }
 }
 
 pub struct IdeApp {
@@ -579,7 +635,7 @@ impl IdeApp {
 
     /// Moves a playing timeline on by the time since the last frame, and redraws at its new time.
     fn play(&mut self, ctx: &egui::Context) {
-        if !self.timeline.playing || self.morph_slot().is_none() {
+        if !self.timeline.playing || !self.timeline.moves(self.morph_slot().is_some()) {
             self.timeline.last = None;
             return;
         }
@@ -675,8 +731,9 @@ impl IdeApp {
             .look
             .settings(width, height, bbox, camera, material, &self.params);
         s.material.texture = self.pane_texture(pane);
+        s.params = self.timeline.params(&self.params);
         if let Some(slot) = self.morph_slot() {
-            s.params = crate::ir::morph::params_at(&self.params, slot, self.timeline.t);
+            s.params = crate::ir::morph::params_at(&s.params, slot, self.timeline.morph_time());
         }
         s
     }
@@ -1357,7 +1414,7 @@ impl IdeApp {
                 }
             }
             Command::SetMorphTarget(p) => self.set_morph_target(p),
-            Command::SetMorphTime(t) => {
+            Command::SetTimeline(t) => {
                 let t = t.clamp(0.0, 1.0);
                 if t != self.timeline.t {
                     self.timeline.t = t;
@@ -1365,8 +1422,30 @@ impl IdeApp {
                     self.redraw_all();
                 }
             }
+            Command::SetAnimated(a) => {
+                let tl = &mut self.timeline;
+                if a != tl.animated {
+                    // The morph keeps the time it was at; a new entry starts at its first value.
+                    match (tl.animated, a) {
+                        (Animated::Time, Animated::Param { .. }) => {
+                            tl.morph_t = tl.t;
+                            tl.t = 0.0;
+                        }
+                        (Animated::Param { .. }, Animated::Time) => tl.t = tl.morph_t,
+                        _ => {}
+                    }
+                    tl.animated = a;
+                    self.redraw_all();
+                }
+            }
+            Command::ShowTimeline(b) => {
+                self.timeline.open = b;
+                if !b {
+                    self.timeline.playing = false;
+                }
+            }
             Command::Play(on) => {
-                self.timeline.playing = on && self.morph.is_some();
+                self.timeline.playing = on && self.timeline.moves(self.morph.is_some());
                 self.timeline.last = None;
             }
             Command::SetPreview(n) => {

@@ -832,15 +832,6 @@ fn a_morph_target_blends_in_one_shader_and_the_timeline_plays_and_scrubs() {
     let cube_text =
         "cube(x[3], a[1]) { array c[3]; c = [0, 0, 0]; cube = hfBlock(x, c, 1, 1, 1); }\n";
     std::fs::write(&cube, cube_text).unwrap();
-    // Whether pane 0 shows a frame traced with what its settings say now (the time among them).
-    let current = |a: &IdeApp| {
-        all_drawn(a)
-            && a.idle()
-            && a.panes[0]
-                .frame
-                .as_ref()
-                .is_some_and(|f| f.can_reshade(&a.pane_settings(0, f.width, f.height)))
-    };
     let mut app = IdeApp::new(Some(ball), None);
     app.prefs.preview = Some(64);
     tick_until(&mut app, "the panes", all_drawn);
@@ -854,16 +845,16 @@ fn a_morph_target_blends_in_one_shader_and_the_timeline_plays_and_scrubs() {
     app.apply(Command::SetMorphTarget(Some(cube)));
     assert!(app.morph.is_some(), "{}", app.status);
     tick_until(&mut app, "the morph", |a| {
-        a.morph_slot().is_some() && current(a)
+        a.morph_slot().is_some() && shows_current(a)
     });
     // At t = 0 the pane is the ball alone, pixel for pixel, and at t = 1 the cube alone.
     assert_eq!(app.timeline.t, 0.0);
     assert_eq!(app.panes[0].frame.as_ref().unwrap().rgba, alone);
-    app.apply(Command::SetMorphTime(1.0));
-    tick_until(&mut app, "t = 1", current);
+    app.apply(Command::SetTimeline(1.0));
+    tick_until(&mut app, "t = 1", shows_current);
     assert_eq!(gap_to(&app, 0, cube_text, Some(&[0.0])), 0);
-    app.apply(Command::SetMorphTime(0.5));
-    tick_until(&mut app, "t = 0.5", current);
+    app.apply(Command::SetTimeline(0.5));
+    tick_until(&mut app, "t = 0.5", shows_current);
     let half = app.panes[0].frame.as_ref().unwrap().rgba.clone();
     assert_ne!(half, alone);
     // Playing moves the time on, with the frames; pausing holds it.
@@ -874,12 +865,54 @@ fn a_morph_target_blends_in_one_shader_and_the_timeline_plays_and_scrubs() {
     });
     app.apply(Command::Play(false));
     let held = app.timeline.t;
-    tick_until(&mut app, "the last frame", current);
+    tick_until(&mut app, "the last frame", shows_current);
     assert_eq!(app.timeline.t, held);
     // Without the target, the model alone again.
     app.apply(Command::SetMorphTarget(None));
     tick_until(&mut app, "the model alone", |a| {
-        a.morph_slot().is_none() && current(a)
+        a.morph_slot().is_none() && shows_current(a)
     });
     assert_eq!(app.panes[0].frame.as_ref().unwrap().rgba, alone);
+}
+
+/// Whether pane 0 shows a frame traced with what its settings say now (the timeline's among them).
+fn shows_current(a: &IdeApp) -> bool {
+    all_drawn(a)
+        && a.idle()
+        && a.panes[0]
+            .frame
+            .as_ref()
+            .is_some_and(|f| f.can_reshade(&a.pane_settings(0, f.width, f.height)))
+}
+
+#[test]
+fn the_timeline_moves_an_a_entry_between_two_values() {
+    use hypercast::ide::app::Animated;
+    if !gpu_or_skip() {
+        return;
+    }
+    let dir = temp_dir("timeline");
+    let path = dir.join("ball.hf");
+    let text = MODEL.replace("hfSphere(x, c, 1.5)", "hfSphere(x, c, 1 + a[1])");
+    std::fs::write(&path, &text).unwrap();
+    let mut app = IdeApp::new(Some(path), None);
+    app.prefs.preview = Some(64);
+    tick_until(&mut app, "the panes", all_drawn);
+    app.apply(Command::ShowTimeline(true));
+    app.apply(Command::SetAnimated(Animated::Param {
+        index: 0,
+        from: 0.0,
+        to: 0.5,
+    }));
+    for (t, a1) in [(1.0, 0.5), (0.5, 0.25), (0.0, 0.0)] {
+        app.apply(Command::SetTimeline(t));
+        tick_until(&mut app, "the frame at its time", shows_current);
+        assert_eq!(gap_to(&app, 0, &text, Some(&[a1])), 0, "t = {t}");
+    }
+    app.apply(Command::Play(true));
+    tick_until(&mut app, "the timeline to move", |a| a.timeline.t > 0.05);
+    app.apply(Command::Play(false));
+    let held = app.timeline.t;
+    tick_until(&mut app, "the last frame", shows_current);
+    assert_eq!(app.timeline.t, held);
 }

@@ -112,6 +112,14 @@ pub(super) fn menu_bar(app: &mut IdeApp, ui: &mut egui::Ui, out: &mut Vec<Comman
             if app.morph.is_some() && ui.button("Stop morphing").clicked() {
                 out.push(Command::SetMorphTarget(None));
             }
+            let mut open = app.timeline.open;
+            if ui
+                .checkbox(&mut open, "Timeline")
+                .on_hover_text("play or scrub an a[] entry between two values, or a morph's time")
+                .changed()
+            {
+                out.push(Command::ShowTimeline(open));
+            }
             let mut s = app.prefs.settings_open;
             if ui.checkbox(&mut s, "Settings panel").changed() {
                 out.push(Command::ShowSettings(s));

@@ -137,7 +137,7 @@ pub fn panels(app: &mut IdeApp, ui: &mut egui::Ui) -> Vec<Command> {
     egui::Panel::bottom("status")
         .frame(side)
         .show(ui, |ui| status::status_bar(app, ui));
-    if app.morph.is_some() {
+    if app.morph.is_some() || app.timeline.open {
         egui::Panel::bottom("timeline")
             .frame(side)
             .show(ui, |ui| timeline::timeline(app, ui, &mut out));

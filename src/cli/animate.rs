@@ -151,15 +151,13 @@ pub fn run(args: &AnimateArgs) -> Result<ExitCode> {
         text,
         program,
         settings: s,
-        morph,
+        morph_slot,
     } = prepare(r)?;
     let name = r.file.display().to_string();
-    let read = morph
-        .as_ref()
-        .map_or(program.root().a_dim as usize, |m| m.t_slot);
+    let read = morph_slot.unwrap_or(program.root().a_dim as usize);
     for w in &sweeps {
         match w.target {
-            Target::Time if morph.is_none() => {
+            Target::Time if morph_slot.is_none() => {
                 bail!("--sweep t=..: only a morph has a time; give --morph B.hf")
             }
             Target::Time if !(0.0..=1.0).contains(&w.from) || !(0.0..=1.0).contains(&w.to) => {
@@ -177,7 +175,8 @@ pub fn run(args: &AnimateArgs) -> Result<ExitCode> {
             _ => {}
         }
     }
-    if morph.is_some() && r.time.is_none() && !sweeps.iter().any(|w| w.target == Target::Time) {
+    if morph_slot.is_some() && r.time.is_none() && !sweeps.iter().any(|w| w.target == Target::Time)
+    {
         sweeps.push(Sweep {
             target: Target::Time,
             from: 0.0,
@@ -187,7 +186,7 @@ pub fn run(args: &AnimateArgs) -> Result<ExitCode> {
     if sweeps.is_empty() {
         bail!("nothing to animate: give --morph B.hf, or --sweep a1=FROM..TO");
     }
-    let panes = panes(r, &s, &program, morph.is_some(), &name, &text)?;
+    let panes = panes(r, &s, &program, morph_slot.is_some(), &name, &text)?;
     let gpu = Gpu::new()?;
     let pipeline = model_pipeline(&gpu, &program, &name, &text)?;
     // A pattern's folder is made, as a user who names `frames/%04d.png` means it to be.
@@ -245,8 +244,8 @@ pub fn run(args: &AnimateArgs) -> Result<ExitCode> {
         let mut params = base_params.clone();
         for w in &sweeps {
             let v = w.at(k, args.count);
-            match (w.target, &morph) {
-                (Target::Time, Some(m)) => params[m.t_slot] = v,
+            match (w.target, morph_slot) {
+                (Target::Time, Some(slot)) => params[slot] = v,
                 (Target::Param(i), _) => {
                     if params.len() <= i {
                         params.resize(i + 1, 0.0);
@@ -264,8 +263,8 @@ pub fn run(args: &AnimateArgs) -> Result<ExitCode> {
                 ..ps.clone()
             };
             // The target's texture blends in with the time.
-            if let Some(m) = &morph {
-                ps.material.target_weight = params[m.t_slot];
+            if let Some(slot) = morph_slot {
+                ps.material.target_weight = params[slot];
             }
             let pane = shot::render_mode(&gpu, &pipeline, &program, &ps, *m, 1)
                 .map_err(|e| anyhow!("{name}: frame {k}: {e}"))?;

@@ -17,6 +17,17 @@ pub(crate) struct Shape {
     pub bbox: Aabb,
 }
 
+impl Shape {
+    /// The shape's program; an error only if the benchmark's own text were broken.
+    pub fn program(&self) -> Result<crate::ir::Program> {
+        let c = compile(self.text, &Options::default());
+        let ok = !c.has_errors();
+        c.program
+            .filter(|_| ok)
+            .ok_or_else(|| anyhow!("{}: the benchmark's model does not compile", self.name))
+    }
+}
+
 pub(crate) fn shapes() -> [Shape; 2] {
     [
         Shape {
@@ -57,12 +68,7 @@ pub fn run(depths: &[u32]) -> Result<ExitCode> {
     println!("| shape | depth | cell | hypercast | triangles | closed, manifold | Fidget 0.5.1 | triangles | ratio |");
     println!("|---|---|---|---|---|---|---|---|---|");
     for s in shapes() {
-        let c = compile(s.text, &Options::default());
-        let ok = !c.has_errors();
-        let program = c
-            .program
-            .filter(|_| ok)
-            .ok_or_else(|| anyhow!("{}: the benchmark's model does not compile", s.name))?;
+        let program = s.program()?;
         for &depth in depths {
             let o = mesh::Options {
                 bbox: s.bbox,

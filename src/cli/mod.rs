@@ -500,29 +500,17 @@ fn run(cli: Cli) -> Result<ExitCode> {
         }
         Some(Command::Bench(b)) => {
             if let Some(depths) = &b.mesh {
-                let depths = depths
-                    .split(',')
-                    .map(|d| match d.trim().parse::<u32>() {
-                        Ok(d) if (2..=crate::mesh::MAX_DEPTH).contains(&d) => Ok(d),
-                        _ => Err(anyhow!(
-                            "--mesh: `{d}` is not a depth from 2 to {}",
-                            crate::mesh::MAX_DEPTH
-                        )),
-                    })
-                    .collect::<Result<Vec<u32>>>()?;
+                let depths = whole_numbers(depths, "--mesh", "a depth", 2, crate::mesh::MAX_DEPTH)?;
                 return mesh_bench::run(&depths);
             }
             if let Some(sizes) = &b.peers {
-                let sizes = sizes
-                    .split(',')
-                    .map(|n| match n.trim().parse::<u32>() {
-                        Ok(n) if (16..=crate::render::MAX_SIZE).contains(&n) => Ok(n),
-                        _ => Err(anyhow!(
-                            "--peers: `{n}` is not an image side from 16 to {}",
-                            crate::render::MAX_SIZE
-                        )),
-                    })
-                    .collect::<Result<Vec<u32>>>()?;
+                let sizes = whole_numbers(
+                    sizes,
+                    "--peers",
+                    "an image side",
+                    16,
+                    crate::render::MAX_SIZE,
+                )?;
                 return peers::run(&sizes);
             }
             if let Some(modes) = &b.modes {
@@ -670,6 +658,16 @@ pub(crate) fn load_program(path: &Path, object: Option<String>) -> Result<Progra
         Some(p) if ok => Ok(p),
         _ => bail!("`{name}` has errors"),
     }
+}
+
+/// Parses a comma-separated list of whole numbers from `lo` to `hi`, each `what` (`--mesh 6,7,8`).
+fn whole_numbers(list: &str, flag: &str, what: &str, lo: u32, hi: u32) -> Result<Vec<u32>> {
+    list.split(',')
+        .map(|v| match v.trim().parse::<u32>() {
+            Ok(n) if (lo..=hi).contains(&n) => Ok(n),
+            _ => Err(anyhow!("{flag}: `{v}` is not {what} from {lo} to {hi}")),
+        })
+        .collect()
 }
 
 /// Parses `1,2.5,-3` (the `-a` list). An empty string is an empty list.

@@ -11,10 +11,9 @@
 use super::mesh_bench::shapes;
 use crate::cpu_render;
 use crate::eval::{EvalOptions, Tape};
-use crate::hyperfun::{compile, Options};
 use crate::render::Gpu;
 use crate::scene::{Aabb, Camera, Projection, Settings};
-use anyhow::{anyhow, Result};
+use anyhow::Result;
 use glam::DVec3;
 use std::process::ExitCode;
 use std::time::Instant;
@@ -73,12 +72,7 @@ pub fn run(sizes: &[u32]) -> Result<ExitCode> {
     println!("| shape | size | method | compile + first frame ms | frame ms | / hypercast pruned | misclassified px | mean depth error | max depth error |");
     println!("|---|---|---|---|---|---|---|---|---|");
     for shape in shapes() {
-        let c = compile(shape.text, &Options::default());
-        let ok = !c.has_errors();
-        let program = c
-            .program
-            .filter(|_| ok)
-            .ok_or_else(|| anyhow!("{}: the benchmark's model does not compile", shape.name))?;
+        let program = shape.program()?;
         let tape = Tape::new(&program, &EvalOptions::default());
         for &n in sizes {
             let (centre, half, s) = view(&shape.bbox, n);

@@ -5,7 +5,7 @@ use super::{load_program, parse_list, read_model, RenderArgs};
 use crate::codegen::wgsl;
 use crate::cpu_render;
 use crate::eval::{bounds, EvalOptions, Tape};
-use crate::ir::morph::{self, Morph};
+use crate::ir::morph;
 use crate::ir::Program;
 use crate::render::{self, Gpu, RenderError};
 use crate::roots;
@@ -412,12 +412,12 @@ pub fn bench(
 }
 
 /// What a render draws: the model's text, the program (the model, or its blend with the `--morph`
-/// target), the settings, and the morph, whose `t` is an entry of `settings.params`.
+/// target), the settings, and for a morph the entry of `settings.params` that holds its `t`.
 pub struct Prepared {
     pub text: String,
     pub program: Program,
     pub settings: Settings,
-    pub morph: Option<Morph>,
+    pub morph_slot: Option<usize>,
 }
 
 /// Reads, compiles and sets up what `args` ask for, the `--morph` target too. A morph's box is both
@@ -432,7 +432,7 @@ pub fn prepare(args: &RenderArgs) -> Result<Prepared> {
             text,
             program,
             settings,
-            morph: None,
+            morph_slot: None,
         });
     };
     let t = args.time.unwrap_or(0.5);
@@ -443,13 +443,15 @@ pub fn prepare(args: &RenderArgs) -> Result<Prepared> {
     let target_program = load_program(target, None)?;
     let morph = morph::merge(&program, &target_program);
     let mut both = args.clone();
-    let own = settings(args, &text, Some(&program))?;
-    let other = RenderArgs {
-        file: target.clone(),
-        ..args.clone()
-    };
-    let theirs = settings(&other, &target_text, Some(&target_program))?;
+    // Each model's own view, which only a morph without --bbox needs (it may cost each model's
+    // bounds).
     if args.bbox.is_none() {
+        let own = settings(args, &text, Some(&program))?;
+        let other = RenderArgs {
+            file: target.clone(),
+            ..args.clone()
+        };
+        let theirs = settings(&other, &target_text, Some(&target_program))?;
         let (lo, hi) = (
             own.bbox.min.min(theirs.bbox.min),
             own.bbox.max.max(theirs.bbox.max),
@@ -488,9 +490,9 @@ pub fn prepare(args: &RenderArgs) -> Result<Prepared> {
     s.material.target_weight = t;
     Ok(Prepared {
         text,
-        program: morph.program.clone(),
         settings: s,
-        morph: Some(morph),
+        morph_slot: Some(morph.t_slot),
+        program: morph.program,
     })
 }
 
@@ -578,7 +580,7 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
         text,
         program,
         settings: s,
-        morph,
+        morph_slot,
     } = prepare(args)?;
     let name = args.file.display().to_string();
     if args.cpu {
@@ -612,7 +614,7 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
         return Ok(ExitCode::SUCCESS);
     }
     let (modes, pane_settings): (Vec<Mode>, Vec<Settings>) =
-        panes(args, &s, &program, morph.is_some(), &name, &text)?
+        panes(args, &s, &program, morph_slot.is_some(), &name, &text)?
             .into_iter()
             .unzip();
     let unavailable = |e| located(&name, &text, e);

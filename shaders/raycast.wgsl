@@ -182,11 +182,17 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>, pos: vec4<f32>) -> Traced {
     let h = P.light0_pos.w;
     let iterations = P.counts.x;
     // Safeguarded Newton on [a, b], F(a) outside, F(b) inside: each iteration takes F(t), F(t + h) and
-    // F(t - h) (phases 0, 1, 2), at most 3 samples per iteration and one more. Then the normal's central
-    // differences, in the order x+, x-, y+, y-, z+, z- (k), the samples of `rc_normal`, and the curvature
-    // view's while it is on (rc_sample_offset).
+    // F(t - h) (phases 0, 1, 2), at most 3 samples per iteration and one more; at a kink, secants of one
+    // sample each. Then the normal's central differences, and the curvature view's samples while it is
+    // on (rc_sample_offset): once Newton has converged, in the ray's frame, where Newton's last three
+    // samples are three of them; else along the axes, those of `rc_normal`.
     var a = ta;
     var b = tb;
+    // F at the bracket's ends (unknown at a while fa is NaN) and, for the Illinois rule, which end the
+    // last turn moved (1: a, 2: b).
+    var f_lo = fa;
+    var f_hi = fb;
+    var moved = 0u;
     var t = rc_start(ta, fa, tb, fb);
     var ft = 0.0;
     var fp = 0.0;
@@ -194,6 +200,15 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>, pos: vec4<f32>) -> Traced {
     var i = 0u;
     var guard = 0u;
     var newton = true;
+    // Whether secants have taken over from Newton (see below).
+    var bracketing = false;
+    // Whether the normal shares Newton's last samples along the ray, and the frame its samples are
+    // taken in: the axes, or then d and two directions across it (`rc_ray_frame`).
+    var sharing = false;
+    var frame = rc_axes();
+    // The sample before at phase 0.
+    var tq = 0.0;
+    var fq = 0.0;
     var p = vec3<f32>(0.0);
     var g = vec3<f32>(0.0);
     k = 0u;
@@ -208,16 +223,17 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>, pos: vec4<f32>) -> Traced {
             }
             q = o + d * s;
         } else {
-            q = p + rc_sample_offset(k, h);
+            q = p + rc_sample_offset(rc_shared_index(k, sharing), h, frame);
         }
         let v = rc_f(q);
         if !newton {
-            rc_keep_sample(k, v);
-            if k < 6u {
-                g[k >> 1u] += select(-v, v, (k & 1u) == 0u);
+            let j = rc_shared_index(k, sharing);
+            rc_keep_sample(j, v);
+            if j < 6u {
+                g[j >> 1u] += select(-v, v, (j & 1u) == 0u);
             }
             k++;
-            if k == rc_sample_count() {
+            if k == rc_shared_count(sharing) {
                 break;
             }
             continue;
@@ -229,22 +245,82 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>, pos: vec4<f32>) -> Traced {
             if i >= iterations || abs(ft) < P.box_max.w {
                 done = true;
             } else {
+                // The Illinois rule: an end kept twice in a row has its F halved, so that the next
+                // secant moves it too.
                 if rc_inside(ft) {
                     b = t;
+                    f_hi = ft;
+                    if moved == 2u {
+                        f_lo *= 0.5;
+                    }
+                    moved = 2u;
                 } else {
                     a = t;
+                    f_lo = ft;
+                    if moved == 1u {
+                        f_hi *= 0.5;
+                    }
+                    moved = 1u;
                 }
-                phase = 1u;
+                if bracketing {
+                    // The secant through this sample and the one before where it falls inside the
+                    // bracket (exact on a kink's straight sides, when both lie on one), else the
+                    // Illinois secant through the bracket's ends.
+                    var next = rc_start(a, f_lo, b, f_hi);
+                    let secant = t - ft * (t - tq) / (ft - fq);
+                    if secant > a && secant < b {
+                        next = secant;
+                    }
+                    // Only a secant through two samples within h tells how far the root is: one
+                    // through far samples averages F's slope over them, and near a tangent its
+                    // short step stopped short of the root.
+                    done = abs(next - t) < rc_newton_tol(t, h) && abs(t - tq) <= h;
+                    tq = t;
+                    fq = ft;
+                    t = next;
+                    i++;
+                } else {
+                    tq = t;
+                    fq = ft;
+                    phase = 1u;
+                }
             }
         } else if phase == 1u {
             fp = v;
             phase = 2u;
         } else {
-            let step = rc_newton_step(t, ft, fp, v, h, a, b);
-            // Converged: a Newton step (not a bisection) that moved t by under a thousandth of the
-            // normal's step, a millionth of the box's diagonal by default. |F| rarely falls below the
-            // tolerance in f32, and without this every hit took all its iterations, three samples each.
-            done = step.newton && abs(step.t - t) < 1e-3 * h;
+            var step = rc_newton_step(t, ft, fp, v, h, a, b);
+            // Where F has a kink at the root, as where one solid is subtracted twice (R-functions of
+            // two zeros), central differences average the slopes of its sides, and Newton converges
+            // only linearly, three samples a turn: then secants take over, one sample a turn (below,
+            // at phase 0). A kink within h of t shows as one-sided slopes that disagree: the line
+            // through t and its neighbour on the same side of the root is that side's own, and its
+            // root is near.
+            let s_plus = fp - ft;
+            let s_minus = ft - v;
+            if !step.done && abs(s_plus - s_minus) > 0.25 * max(abs(s_plus), abs(s_minus)) {
+                let inside = rc_inside(ft);
+                let tn = select(t - h, t + h, rc_inside(fp) == inside);
+                let fn_ = select(v, fp, rc_inside(fp) == inside);
+                let kink = t - ft * (tn - t) / (fn_ - ft);
+                if kink > a && kink < b {
+                    step = NewtonStep(kink, true, false);
+                    bracketing = true;
+                }
+            }
+            done = step.done;
+            if done {
+                // Converged: the normal is taken around this t, in the ray's frame, where F(t) and
+                // F(t ± h·d) are its samples 6, 0 and 1 already (t moves by under a thousandth of h,
+                // far less than the differences' own error), so only those across the ray are taken.
+                sharing = true;
+                p = o + d * t;
+                frame = rc_ray_frame(d);
+                g.x = fp - v;
+                rc_samples[0] = fp;
+                rc_samples[1] = v;
+                rc_samples[6] = ft;
+            }
             t = step.t;
             i++;
             phase = 0u;
@@ -252,12 +328,58 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>, pos: vec4<f32>) -> Traced {
         guard++;
         if done || guard > 3u * iterations {
             out.hit.t = t;
-            p = o + d * t;
+            if !sharing {
+                p = o + d * t;
+            }
             newton = false;
         }
     }
-    out.n = rc_gradient_normal(g, d);
+    out.n = rc_gradient_normal(frame.e0 * g.x + frame.e1 * g.y + frame.e2 * g.z, d);
     return out;
+}
+
+// An orthonormal frame the normal's and curvature's samples are taken in (rc_sample_offset).
+struct Frame3 {
+    e0: vec3<f32>,
+    e1: vec3<f32>,
+    e2: vec3<f32>,
+}
+
+fn rc_axes() -> Frame3 {
+    return Frame3(vec3<f32>(1.0, 0.0, 0.0), vec3<f32>(0.0, 1.0, 0.0), vec3<f32>(0.0, 0.0, 1.0));
+}
+
+// The unit vector d and two across it (Duff et al., "Building an Orthonormal Basis, Revisited", 2017:
+// no division by a vanishing component). Central differences in it are as exact, to second order, as
+// along the axes, and the mean curvature does not depend on the frame.
+fn rc_ray_frame(d: vec3<f32>) -> Frame3 {
+    let sign = select(-1.0, 1.0, d.z >= 0.0);
+    let a = -1.0 / (sign + d.z);
+    let b = d.x * d.y * a;
+    return Frame3(
+        d,
+        vec3<f32>(1.0 + sign * d.x * d.x * a, sign * b, -sign * d.x),
+        vec3<f32>(b, sign + d.y * d.y * a, -d.y),
+    );
+}
+
+fn rc_frame_axis(f: Frame3, i: u32) -> vec3<f32> {
+    return select(select(f.e2, f.e1, i == 1u), f.e0, i == 0u);
+}
+
+// The k-th sample the normal's loop takes: all of `rc_sample_offset`'s in turn, or, sharing Newton's
+// samples 0, 1 and 6, the others (2 to 5, then 7 on).
+fn rc_shared_index(k: u32, sharing: bool) -> u32 {
+    if !sharing {
+        return k;
+    }
+    return select(k + 3u, k + 2u, k < 4u);
+}
+
+// How many samples the normal's loop takes: 4 or 16 of the 6 or 19 when it shares Newton's 3.
+fn rc_shared_count(sharing: bool) -> u32 {
+    let all = rc_sample_count();
+    return select(all, all - select(2u, 3u, all > 6u), sharing);
 }
 
 // Culls the model's folds for the stretch [a, b] of the ray, halving it (down to two steps) while a
@@ -285,21 +407,36 @@ fn rc_start(ta: f32, fa: f32, tb: f32, fb: f32) -> f32 {
     return t;
 }
 
-// The next iterate, and whether Newton's step gave it (else the bracket's middle).
+// The next iterate, whether Newton's step gave it (else the bracket's middle), and whether the
+// iteration has converged.
 struct NewtonStep {
     t: f32,
     newton: bool,
+    done: bool,
 }
 
-// One safeguarded Newton step from t with F(t), F(t + h) and F(t - h): a step that leaves the bracket
-// (a, b), or a vanishing derivative, bisects instead.
+// A step short enough to stop after: under a thousandth of the normal's step (a millionth of the box's
+// diagonal by default) or about 8 ulps of t. |F| rarely falls below the tolerance in f32, and without
+// this every hit took all its iterations.
+fn rc_newton_tol(t: f32, h: f32) -> f32 {
+    return max(1e-3 * h, 1e-6 * abs(t));
+}
+
+// One safeguarded Newton step from t with F(t), F(t + h) and F(t - h) in the bracket [a, b]. A converged
+// step may land just past an end of the bracket, where t itself was a turn ago: rounding, so it is
+// clamped into it (bisecting there instead sent t back to the bracket's middle, and took 43% of the
+// cup's hits through all their iterations). A longer step that leaves the bracket, or a vanishing
+// derivative, bisects.
 fn rc_newton_step(t: f32, ft: f32, fp: f32, fm: f32, h: f32, a: f32, b: f32) -> NewtonStep {
     let df = (fp - fm) / (2.0 * h);
     let tn = t - ft / df;
-    if !(df != 0.0) || !(tn > a && tn < b) {
-        return NewtonStep(0.5 * (a + b), false);
+    if df != 0.0 && abs(tn - t) < rc_newton_tol(t, h) {
+        return NewtonStep(clamp(tn, a, b), true, true);
     }
-    return NewtonStep(tn, true);
+    if !(df != 0.0) || !(tn > a && tn < b) {
+        return NewtonStep(0.5 * (a + b), false, false);
+    }
+    return NewtonStep(tn, true, false);
 }
 
 // The outward normal at p from central differences, for the modes whose hit comes from elsewhere (general
@@ -309,7 +446,7 @@ fn rc_normal(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     // Central differences, in the order x+, x-, y+, y-, z+, z-.
     var g = vec3<f32>(0.0);
     for (var k = 0u; k < rc_sample_count(); k++) {
-        let v = rc_f(p + rc_sample_offset(k, e));
+        let v = rc_f(p + rc_sample_offset(k, e, rc_axes()));
         rc_keep_sample(k, v);
         if k < 6u {
             g[k >> 1u] += select(-v, v, (k & 1u) == 0u);
@@ -373,9 +510,9 @@ fn rc_finish(hit: Hit, n: vec3<f32>) -> FsOut {
     return out;
 }
 
-// The samples around a hit that the normal takes (k < 6: x+, x-, y+, y-, z+, z-) and, while the
-// curvature view is on, the Hessian's too (k = 6: the hit; 7 to 18: the mixed pairs xy, xz, yz, each at
-// ++, +-, -+, --). They are taken in the loops that take the normal's, so that F's code is not inlined
+// The samples around a hit that the normal takes (k < 6: +e0, -e0, +e1, -e1, +e2, -e2 of its frame,
+// the axes x, y, z or the ray's) and, while the curvature view is on, the Hessian's too (k = 6: the hit;
+// 7 to 18: the mixed pairs e0e1, e0e2, e1e2, each at ++, +-, -+, --). They are taken in the loops that take the normal's, so that F's code is not inlined
 // at one more site, which a software driver's compile time grows with.
 var<private> rc_samples: array<f32, 19>;
 
@@ -383,18 +520,18 @@ fn rc_sample_count() -> u32 {
     return select(6u, 19u, P.texture.x == TX_CURVATURE);
 }
 
-fn rc_sample_offset(k: u32, h: f32) -> vec3<f32> {
-    var off = vec3<f32>(0.0);
+fn rc_sample_offset(k: u32, h: f32, f: Frame3) -> vec3<f32> {
     if k < 6u {
-        off[k >> 1u] = select(-h, h, (k & 1u) == 0u);
-    } else if k > 6u {
-        let m = (k - 7u) >> 2u;
-        let i = select(0u, 1u, m == 2u);
-        let j = select(2u, 1u, m == 0u);
-        off[i] = select(h, -h, ((k - 7u) & 2u) != 0u);
-        off[j] = select(h, -h, ((k - 7u) & 1u) != 0u);
+        return select(-h, h, (k & 1u) == 0u) * rc_frame_axis(f, k >> 1u);
     }
-    return off;
+    if k == 6u {
+        return vec3<f32>(0.0);
+    }
+    let m = (k - 7u) >> 2u;
+    let i = select(0u, 1u, m == 2u);
+    let j = select(2u, 1u, m == 0u);
+    return select(h, -h, ((k - 7u) & 2u) != 0u) * rc_frame_axis(f, i)
+        + select(h, -h, ((k - 7u) & 1u) != 0u) * rc_frame_axis(f, j);
 }
 
 // Keeps sample k's value; the Hessian's samples are the view's, not the method's, and are not counted.

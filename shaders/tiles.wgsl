@@ -9,11 +9,11 @@
 // the first slab left is the tile's start: every ray of the tile is outside before it, so general
 // mode's walk begins there, at the same samples it would have taken, and draws the same image.
 
-const RC_TILE: u32 = 8u;
+const RC_TILE: u32 = 4u;
 // The last level's slabs: the span over 2^RC_TILE_LEVELS.
-const RC_TILE_LEVELS: u32 = 6u;
+const RC_TILE_LEVELS: u32 = 10u;
 // A bound on the slabs one tile tests.
-const RC_TILE_STEPS: u32 = 192u;
+const RC_TILE_STEPS: u32 = 384u;
 
 // The point of the camera ray through the image point (u, v) (rc_ray's coordinates) at depth s.
 fn rc_tile_point(u: f32, v: f32, s: f32) -> vec3<f32> {

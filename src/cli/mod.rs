@@ -279,7 +279,7 @@ pub struct RenderArgs {
     /// this long is missed.
     #[arg(long)]
     pub final_length: Option<f64>,
-    /// `on`: general mode starts each ray where a pass over 8×8-pixel tiles proved it empty up to,
+    /// `on`: general mode starts each ray where a pass over 4×4-pixel tiles proved it empty up to,
     /// with interval arithmetic (the same image, for fewer evaluations and one more shader compile);
     /// `off`: every ray walks from the box, as in the paper.
     #[arg(long, default_value = "off", value_parser = ["on", "off"])]

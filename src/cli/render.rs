@@ -366,6 +366,7 @@ pub fn bench(
     for (i, (m, prune, label)) in methods.iter().enumerate() {
         head.push(format!("{label} ms"));
         head.push(format!("{label} evals/px"));
+        head.push("at hits".into());
         if intervals(*m, *prune) {
             head.push("of them interval".into());
         }
@@ -389,6 +390,7 @@ pub fn bench(
                     let ms = p.frame.median_frame_ms() + p.cpu_roots_ms.unwrap_or(0.0);
                     row.push(format!("{ms:.1}"));
                     row.push(format!("{:.1}", p.frame.mean_evals()));
+                    row.push(format!("{:.1}", p.frame.mean_hit_evals()));
                     if intervals(*m, *prune) {
                         row.push(format!("{:.1}", p.frame.mean_interval_evals()));
                     }
@@ -400,7 +402,7 @@ pub fn bench(
                 Err(e) => {
                     eprintln!("{name}: {} mode: {e}", m.name());
                     let cells =
-                        2 + usize::from(intervals(*m, *prune)) + usize::from(first_ms.is_some());
+                        3 + usize::from(intervals(*m, *prune)) + usize::from(first_ms.is_some());
                     row.extend(std::iter::repeat_n("–".to_string(), cells));
                     first_ms.get_or_insert(f64::NAN);
                 }
@@ -680,7 +682,7 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
             format!("  \"cpu_roots_ms\": {ms:.3},\n")
         });
         json.push(format!(
-            "{{\n  \"mode\": {},\n{roots}  \"adapter\": {},\n  \"backend\": {},\n  \"wgsl_bytes\": {},\n  \"compile_ms\": {compile:.3},\n  \"frame_ms\": {:.3},\n  \"pixels\": {},\n  \"hits\": {hits},\n  \"nan_pixels\": {nan},\n  \"loop_cap_pixels\": {capped},\n  \"robust_cap_pixels\": {robust_capped},\n  \"evals_per_pixel\": {:.3},\n  \"interval_evals_per_pixel\": {:.3}\n}}",
+            "{{\n  \"mode\": {},\n{roots}  \"adapter\": {},\n  \"backend\": {},\n  \"wgsl_bytes\": {},\n  \"compile_ms\": {compile:.3},\n  \"frame_ms\": {:.3},\n  \"pixels\": {},\n  \"hits\": {hits},\n  \"nan_pixels\": {nan},\n  \"loop_cap_pixels\": {capped},\n  \"robust_cap_pixels\": {robust_capped},\n  \"evals_per_pixel\": {:.3},\n  \"hit_evals_per_pixel\": {:.3},\n  \"interval_evals_per_pixel\": {:.3}\n}}",
             json_string(p.mode.name()),
             json_string(&gpu.info.name),
             json_string(&gpu.backend()),
@@ -688,6 +690,7 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode> {
             frame.median_frame_ms(),
             frame.rgba.len() / 4,
             frame.mean_evals(),
+            frame.mean_hit_evals(),
             frame.mean_interval_evals(),
         ));
     }

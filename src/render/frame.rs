@@ -78,6 +78,15 @@ impl Frame {
     pub fn mean_interval_evals(&self) -> f64 {
         mean(&self.interval_evals)
     }
+
+    /// The mean F evaluations of the pixels that hit (0 when none does).
+    pub fn mean_hit_evals(&self) -> f64 {
+        let hits: Vec<u32> = (self.evals.iter().zip(&self.flags))
+            .filter(|(_, f)| *f & HIT != 0)
+            .map(|(e, _)| *e)
+            .collect();
+        mean(&hits)
+    }
 }
 
 fn mean(v: &[u32]) -> f64 {
@@ -124,7 +133,7 @@ pub(super) const TILE_STARTS: Target = Target {
     bytes_per_pixel: 16,
 };
 /// The side of a tile in pixels (`RC_TILE` in tiles.wgsl).
-pub const TILE: u32 = 8;
+pub const TILE: u32 = 4;
 
 /// The attribute pass's output: `s[1..3]` at the hit, alpha 1 where there is one
 /// (`shaders/attributes.wgsl`); for a model without attributes, one transparent texel.
@@ -921,5 +930,34 @@ impl Clock {
         };
         self.read.unmap();
         Ok(ticks as f64 * self.period_ns / 1e6)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_hit_mean_counts_only_the_pixels_that_hit() {
+        let frame = Frame {
+            width: 4,
+            height: 1,
+            rgba: vec![0; 16],
+            depth: vec![1.0, f32::INFINITY, 2.0, f32::INFINITY],
+            evals: vec![10, 3, 30, 5],
+            interval_evals: vec![0; 4],
+            flags: vec![HIT, 0, HIT | NON_FINITE, LOOP_CAP],
+            frame_ms: vec![],
+            gpu_ms: vec![],
+            reshaded_ms: None,
+            traced: None,
+        };
+        assert_eq!(frame.mean_evals(), 12.0);
+        assert_eq!(frame.mean_hit_evals(), 20.0);
+        let none = Frame {
+            flags: vec![0; 4],
+            ..frame
+        };
+        assert_eq!(none.mean_hit_evals(), 0.0);
     }
 }

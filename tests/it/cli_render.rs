@@ -335,8 +335,9 @@ fn bench_compares_modes_in_a_table() {
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
         lines[0],
-        "| model | general ms | general evals/px | robust ms | robust evals/px | of them interval | robust / general \
-         | general:prune=on ms | general:prune=on evals/px | of them interval | general:prune=on / general |"
+        "| model | general ms | general evals/px | at hits | robust ms | robust evals/px | at hits | of them interval \
+         | robust / general | general:prune=on ms | general:prune=on evals/px | at hits | of them interval \
+         | general:prune=on / general |"
     );
     let cells: Vec<&str> = lines[2]
         .trim_matches('|')
@@ -347,10 +348,10 @@ fn bench_compares_modes_in_a_table() {
     let numbers: Vec<f64> = cells[1..].iter().map(|c| c.parse().unwrap()).collect();
     assert!(numbers.iter().all(|v| *v > 0.0), "{text}");
     // Robust mode's interval evaluations are among its evaluations, and so are the tile pass's.
-    assert!(numbers[4] <= numbers[3], "{text}");
-    assert!(numbers[8] <= numbers[7], "{text}");
+    assert!(numbers[6] <= numbers[4], "{text}");
+    assert!(numbers[11] <= numbers[9], "{text}");
     // Pruned, the torus's rays take fewer samples.
-    assert!(numbers[7] < numbers[1], "{text}");
+    assert!(numbers[9] < numbers[1], "{text}");
     // A mode that is not one is an error.
     let bad = hypercast(&["bench", "--modes", "fast", torus.to_str().unwrap()]);
     assert!(!bad.status.success());
@@ -455,8 +456,9 @@ fn morphs_and_animations_on_the_command_line() {
     .unwrap();
     let (a, b) = (a.to_str().unwrap(), b.to_str().unwrap());
     let view = ["--size", "40x40", "--bbox=-1,0,-1,1,2.4,1", "-a", "0.6"];
+    // Its own names: the tests share one folder, and another writes a `marble.png` of its own.
     let render = |model: &str, extra: &[&str], name: &str| {
-        let out = tmp(name);
+        let out = tmp(&format!("morph-{name}"));
         let mut args = vec!["render", model, "-o", out.to_str().unwrap()];
         args.extend_from_slice(&view);
         args.extend_from_slice(extra);

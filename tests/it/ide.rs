@@ -593,8 +593,14 @@ fn a_click_on_a_pane_gives_the_models_values_at_that_point() {
     assert!((p.point.length() - 1.5).abs() < 1e-3, "{:?}", p.point);
     assert!(p.f.abs() < 1e-3, "on the surface F is 0: {}", p.f);
     assert!(p.describe("R").unwrap().starts_with("r = 1.500000\n"));
+    // d = |p|² at a point on the sphere of radius 1.5, to the f32 depth's rounding.
     let d = p.describe("d").unwrap();
-    assert!(d.starts_with("d = 2.25"), "{d}");
+    let value: f64 = d
+        .strip_prefix("d = ")
+        .and_then(|rest| rest.lines().next())
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("{d}"));
+    assert!((value - 2.25).abs() < 1e-5, "{d}");
     assert!(app.status.contains("hover a variable"), "{}", app.status);
     // A corner of the view misses the ball: the last point stays.
     app.apply(Command::Probe(0, 0.01, 0.01));

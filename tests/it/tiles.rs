@@ -1,4 +1,4 @@
-//! The tile pass (`shaders/tiles.wgsl`): general mode's rays start where intervals over 8×8-pixel tiles
+//! The tile pass (`shaders/tiles.wgsl`): general mode's rays start where intervals over 4×4-pixel tiles
 //! proved them outside, and the image stays the image of the paper's plain walk.
 
 use crate::common;

@@ -394,7 +394,7 @@ pub fn roots_in(c: &[f64], lo: f64, hi: f64) -> Vec<f64> {
                 if fa == 0.0 {
                     r.push(a);
                 } else if fa.signum() != fb.signum() && fb != 0.0 {
-                    r.push(bisect_poly(&c, a, b, fa));
+                    r.push(root_in_piece(&c, a, b, fa));
                 }
             }
             if horner(&c, hi) == 0.0 {
@@ -416,20 +416,42 @@ pub fn roots_in(c: &[f64], lo: f64, hi: f64) -> Vec<f64> {
     out
 }
 
-fn bisect_poly(c: &[f64], mut a: f64, mut b: f64, fa: f64) -> f64 {
+/// The root of `c` in the monotone piece [a, b], where it changes sign (`fa` its value at a): Newton's
+/// iteration kept inside the shrinking bracket, bisecting where a step would leave it. Plain bisection
+/// took some 52 halvings to reach f64's precision, and most of exact mode's CPU time.
+fn root_in_piece(c: &[f64], mut a: f64, mut b: f64, fa: f64) -> f64 {
     let sa = fa.signum();
+    let mut x = 0.5 * (a + b);
     for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if m <= a || m >= b {
-            break;
+        let (f, df) = horner_with_derivative(c, x);
+        if f == 0.0 {
+            return x;
         }
-        if horner(c, m).signum() == sa {
-            a = m;
+        if f.signum() == sa {
+            a = x;
         } else {
-            b = m;
+            b = x;
         }
+        let newton = x - f / df;
+        let next = if newton > a && newton < b {
+            newton
+        } else {
+            0.5 * (a + b)
+        };
+        // Converged: a step within rounding of x, or a bracket that can't be split any more.
+        if (next - x).abs() <= 4.0 * f64::EPSILON * x.abs() || next <= a || next >= b {
+            return next.clamp(a, b);
+        }
+        x = next;
     }
-    0.5 * (a + b)
+    x
+}
+
+/// `c` and its derivative at s, by Horner's rule.
+pub fn horner_with_derivative(c: &[f64], s: f64) -> (f64, f64) {
+    c.iter()
+        .rev()
+        .fold((0.0, 0.0), |(f, df), &k| (f * s + k, df * s + f))
 }
 
 /// Roots of `a s² + b s + c`, without cancellation; a double root once.
@@ -498,6 +520,26 @@ mod tests {
         assert!((got[0] - 0.3).abs() < 1e-7);
         assert_eq!(quadratic(1.0, 0.0, 0.0), vec![0.0]);
         assert!(quadratic(1.0, 0.0, 1.0).is_empty());
+    }
+
+    #[test]
+    fn roots_reach_f64_precision_however_close_or_near_the_ends() {
+        // s (s - 1e-4) (s + 0.5) (s - 0.999999) (s² + 1): two roots close together, one by the end.
+        let mut c = vec![1.0, 0.0, 1.0];
+        for x in [0.0, 1e-4, -0.5, 0.999999] {
+            let mut n = vec![0.0; c.len() + 1];
+            for (i, v) in c.iter().enumerate() {
+                n[i + 1] += v;
+                n[i] -= v * x;
+            }
+            c = n;
+        }
+        let got = roots_in(&c, -1.0, 1.0);
+        let want = [-0.5, 0.0, 1e-4, 0.999999];
+        assert_eq!(got.len(), 4, "{got:?}");
+        for (g, w) in got.iter().zip(want) {
+            assert!((g - w).abs() < 1e-15, "{got:?}");
+        }
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! interval, the inside intervals, combined by the set operations.
 
 use super::analysis::{Csg, SoftLeaf};
-use super::poly::{reach, roots_in, Flat, Interpolator, Poly, Reach};
+use super::poly::{horner_with_derivative, reach, roots_in, Flat, Interpolator, Poly, Reach};
 use crate::scene::Aabb;
 use glam::DVec3;
 use rayon::prelude::*;
@@ -475,7 +475,7 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
     let coeffs = l.interp.coefficients(&values);
     let roots: Vec<f64> = roots_in(&coeffs, -1.0, 1.0)
         .into_iter()
-        .map(|s| polish(&at, (tm + s * hw).clamp(t0, t1), hw))
+        .map(|s| polish(&at, &coeffs, tm, hw, (tm + s * hw).clamp(t0, t1)))
         .collect();
     // Classify the pieces between roots by their middles, and keep roots the model touches.
     let mut cuts = vec![t0];
@@ -536,10 +536,11 @@ fn soft_spans(s: &Soft, interp: &Interpolator, o: DVec3, d: DVec3, t0: f64, t1: 
         let piece = |t: f64| s.eval(o + d * t, Some(&active));
         let values: Vec<f64> = interp.nodes.iter().map(|&x| piece(tm + x * hw)).collect();
         let mut pts = vec![a];
+        let coeffs = interp.coefficients(&values);
         pts.extend(
-            roots_in(&interp.coefficients(&values), -1.0, 1.0)
+            roots_in(&coeffs, -1.0, 1.0)
                 .into_iter()
-                .map(|x| polish(&piece, (tm + x * hw).clamp(a, b), hw)),
+                .map(|x| polish(&piece, &coeffs, tm, hw, (tm + x * hw).clamp(a, b))),
         );
         pts.push(b);
         for q in pts.windows(2) {
@@ -554,23 +555,22 @@ fn soft_spans(s: &Soft, interp: &Interpolator, o: DVec3, d: DVec3, t0: f64, t1: 
     out
 }
 
-/// A few Newton steps on the true polynomial from an interpolated root, kept only if they improve |P|.
-fn polish(at: &impl Fn(f64) -> f64, t: f64, hw: f64) -> f64 {
+/// A few Newton steps on the true polynomial from an interpolated root, kept only if they improve |P|. The
+/// slope is the interpolant's (`c`, in s = (t - tm) / hw), which is the polynomial's to rounding: one
+/// evaluation a step, where central differences took three.
+fn polish(at: &impl Fn(f64) -> f64, c: &[f64], tm: f64, hw: f64, t: f64) -> f64 {
     let mut best = t;
-    let mut fb = at(t).abs();
-    let mut x = t;
+    let mut fx = at(t);
     for _ in 0..4 {
-        let h = hw * 1e-7;
-        let fx = at(x);
-        let df = (at(x + h) - at(x - h)) / (2.0 * h);
+        let df = horner_with_derivative(c, (best - tm) / hw).1 / hw;
         if df == 0.0 || !df.is_finite() {
             break;
         }
-        x -= fx / df;
-        let fx = at(x).abs();
-        if fx < fb {
+        let x = best - fx / df;
+        let fnew = at(x);
+        if fnew.abs() < fx.abs() {
             best = x;
-            fb = fx;
+            fx = fnew;
         } else {
             break;
         }

@@ -360,59 +360,94 @@ fn horner(c: &[f64], s: f64) -> f64 {
     c.iter().rev().fold(0.0, |acc, &k| acc * s + k)
 }
 
-fn derivative(c: &[f64]) -> Vec<f64> {
-    c.iter()
-        .enumerate()
-        .skip(1)
-        .map(|(k, &v)| v * k as f64)
-        .collect()
+/// A few values on the stack: the solver runs once per ray and leaf, and the small vectors of its
+/// recursion (quartic, cubic, quadratic) took a good part of its time. 24 holds what one level can find:
+/// a root per monotone piece, the end, and a double root at each critical point.
+#[derive(Clone, Copy)]
+struct Few {
+    v: [f64; 24],
+    n: usize,
+}
+
+impl Few {
+    fn new() -> Few {
+        Few { v: [0.0; 24], n: 0 }
+    }
+
+    fn push(&mut self, x: f64) {
+        self.v[self.n] = x;
+        self.n += 1;
+    }
+
+    fn as_slice(&self) -> &[f64] {
+        &self.v[..self.n]
+    }
 }
 
 /// The real roots of the polynomial `c` in `[lo, hi]`, sorted, double roots included once. Degree ≤ 2 in
 /// closed form; higher degrees split at the roots of the derivative (found the same way), so that each
-/// piece is monotone and holds at most one root, found by safeguarded bisection.
+/// piece is monotone and holds at most one root, found by safeguarded Newton.
 pub fn roots_in(c: &[f64], lo: f64, hi: f64) -> Vec<f64> {
-    let mut c = c.to_vec();
+    few_roots_in(c, lo, hi).as_slice().to_vec()
+}
+
+fn few_roots_in(c: &[f64], lo: f64, hi: f64) -> Few {
     // Leading coefficients that are zero relative to the rest lower the degree.
     let scale = c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    while c.len() > 1 && c.last().is_some_and(|v| v.abs() <= scale * 1e-14) {
-        c.pop();
+    let mut n = c.len();
+    while n > 1 && c[n - 1].abs() <= scale * 1e-14 {
+        n -= 1;
     }
-    let mut out = match c.len() {
-        0 | 1 => Vec::new(),
-        2 => vec![-c[0] / c[1]],
-        3 => quadratic(c[2], c[1], c[0]),
+    let c = &c[..n];
+    let mut found = Few::new();
+    match n {
+        0 | 1 => {}
+        2 => found.push(-c[0] / c[1]),
+        3 => quadratic(c[2], c[1], c[0], &mut found),
         _ => {
-            let crit = roots_in(&derivative(&c), lo, hi);
-            let mut pts = vec![lo];
-            pts.extend(crit.iter().copied());
-            pts.push(hi);
-            let mut r = Vec::new();
-            for w in pts.windows(2) {
-                let (a, b) = (w[0], w[1]);
-                let (fa, fb) = (horner(&c, a), horner(&c, b));
-                if fa == 0.0 {
-                    r.push(a);
-                } else if fa.signum() != fb.signum() && fb != 0.0 {
-                    r.push(root_in_piece(&c, a, b, fa));
-                }
+            let mut dc = [0.0; MAX_DEGREE as usize + 1];
+            for k in 1..n {
+                dc[k - 1] = c[k] * k as f64;
             }
-            if horner(&c, hi) == 0.0 {
-                r.push(hi);
+            let crit = few_roots_in(&dc[..n - 1], lo, hi);
+            let mut a = lo;
+            for k in 0..=crit.n {
+                let b = if k < crit.n { crit.v[k] } else { hi };
+                let (fa, fb) = (horner(c, a), horner(c, b));
+                if fa == 0.0 {
+                    found.push(a);
+                } else if fa.signum() != fb.signum() && fb != 0.0 {
+                    found.push(root_in_piece(c, a, b, fa));
+                }
+                a = b;
+            }
+            if horner(c, hi) == 0.0 {
+                found.push(hi);
             }
             // A critical point where the polynomial touches zero is a double root.
-            for &x in &crit {
-                let v = horner(&c, x);
-                if v.abs() <= scale * 1e-15 {
-                    r.push(x);
+            for &x in crit.as_slice() {
+                if horner(c, x).abs() <= scale * 1e-15 {
+                    found.push(x);
                 }
             }
-            r
         }
-    };
-    out.retain(|&x| x >= lo && x <= hi && x.is_finite());
-    out.sort_by(f64::total_cmp);
-    out.dedup_by(|a, b| (*a - *b).abs() <= 1e-15 * (hi - lo));
+    }
+    let mut out = Few::new();
+    for &x in found.as_slice() {
+        if x >= lo && x <= hi && x.is_finite() {
+            out.push(x);
+        }
+    }
+    out.v[..out.n].sort_by(f64::total_cmp);
+    // Roots within rounding of each other are one.
+    let mut kept = 0;
+    for k in 0..out.n {
+        if kept == 0 || (out.v[k] - out.v[kept - 1]).abs() > 1e-15 * (hi - lo) {
+            out.v[kept] = out.v[k];
+            kept += 1;
+        }
+    }
+    out.n = kept;
     out
 }
 
@@ -455,23 +490,26 @@ pub fn horner_with_derivative(c: &[f64], s: f64) -> (f64, f64) {
 }
 
 /// Roots of `a s² + b s + c`, without cancellation; a double root once.
-fn quadratic(a: f64, b: f64, c: f64) -> Vec<f64> {
+fn quadratic(a: f64, b: f64, c: f64, out: &mut Few) {
     let disc = b * b - 4.0 * a * c;
     if disc < 0.0 {
         // A ray that only grazes: keep the touching point when the discriminant is zero to rounding.
         if disc > -1e-14 * (b * b + (4.0 * a * c).abs()) {
-            return vec![-b / (2.0 * a)];
+            out.push(-b / (2.0 * a));
         }
-        return Vec::new();
+        return;
     }
     if disc == 0.0 {
-        return vec![-b / (2.0 * a)];
+        out.push(-b / (2.0 * a));
+        return;
     }
     let q = -0.5 * (b + b.signum() * disc.sqrt());
     if q == 0.0 {
-        return vec![0.0];
+        out.push(0.0);
+        return;
     }
-    vec![q / a, c / q]
+    out.push(q / a);
+    out.push(c / q);
 }
 
 #[cfg(test)]
@@ -518,8 +556,12 @@ mod tests {
         let got = roots_in(&c, -1.0, 1.0);
         assert_eq!(got.len(), 1, "{got:?}");
         assert!((got[0] - 0.3).abs() < 1e-7);
-        assert_eq!(quadratic(1.0, 0.0, 0.0), vec![0.0]);
-        assert!(quadratic(1.0, 0.0, 1.0).is_empty());
+        let mut few = Few::new();
+        quadratic(1.0, 0.0, 0.0, &mut few);
+        assert_eq!(few.as_slice(), [0.0]);
+        let mut none = Few::new();
+        quadratic(1.0, 0.0, 1.0, &mut none);
+        assert!(none.as_slice().is_empty());
     }
 
     #[test]

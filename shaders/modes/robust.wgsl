@@ -104,7 +104,9 @@ fn fs_robust(@builtin(position) pos: vec4<f32>) -> FsOut {
                     a = t;
                 }
                 if inside {
-                    for (var k = 0u; k < P.counts.x; k++) {
+                    // Down to Newton's tolerance in general mode (a thousandth of the normal's step, or
+                    // about 8 ulps of t): halving further moved t by less than f32 can show.
+                    for (var k = 0u; k < P.counts.x && b - a >= rc_newton_tol(b, P.light0_pos.w); k++) {
                         rc_iters = rc_iters + 1u;
                         let m = 0.5 * (a + b);
                         if rc_inside(rc_f(r.o + r.d * m)) {

@@ -119,9 +119,22 @@ fn png_depth_and_stats() {
         "\"nan_pixels\": 0",
         "\"loop_cap_pixels\": 0",
         "\"evals_per_pixel\"",
+        "\"hit_evals_per_pixel\"",
     ] {
         assert!(stats.contains(key), "{key} missing from {stats}");
     }
+    // A hit takes at least a sample of the walk, a Newton turn (3) and the normal (4 or 6).
+    let number = |key: &str| -> f64 {
+        let at = stats.find(&format!("\"{key}\": ")).unwrap() + key.len() + 4;
+        stats[at..]
+            .split([',', '\n'])
+            .next()
+            .unwrap()
+            .trim()
+            .parse()
+            .unwrap()
+    };
+    assert!(number("hit_evals_per_pixel") >= 6.0, "{stats}");
 }
 
 /// A render that succeeds prints nothing on stderr, even without `XDG_RUNTIME_DIR` (where Mesa's

@@ -134,7 +134,8 @@ pub static SPECS: [ModeSpec; 4] = [
         eager: false,
         title: "robust",
         // Its dyadic walk skips empty space already: the tile pass took 10% of its evaluations away
-        // and made its frames 5–10% slower (the paper's five models at 256² and 512²).
+        // and made its frames 5–10% slower (8×8 tiles; the paper's five models at 256² and 512²), and
+        // with 4×4 tiles 13–19% and 7–27% slower (256²).
         tiled: false,
     },
 ];

@@ -531,12 +531,9 @@ mod tests {
         }
     }
 
-    #[test]
-    fn roots_of_known_polynomials() {
-        // (s - 0.5)(s + 0.25)(s - 0.75)(s + 0.9)
-        let r = [0.5, -0.25, 0.75, -0.9];
-        let mut c = vec![1.0];
-        for x in r {
+    /// The polynomial `c` (lowest power first) times (s - r) for each r in `roots`.
+    fn times_roots(mut c: Vec<f64>, roots: &[f64]) -> Vec<f64> {
+        for x in roots {
             let mut n = vec![0.0; c.len() + 1];
             for (i, v) in c.iter().enumerate() {
                 n[i + 1] += v;
@@ -544,6 +541,14 @@ mod tests {
             }
             c = n;
         }
+        c
+    }
+
+    #[test]
+    fn roots_of_known_polynomials() {
+        // (s - 0.5)(s + 0.25)(s - 0.75)(s + 0.9)
+        let r = [0.5, -0.25, 0.75, -0.9];
+        let c = times_roots(vec![1.0], &r);
         let got = roots_in(&c, -1.0, 1.0);
         let mut want = r.to_vec();
         want.sort_by(f64::total_cmp);
@@ -567,15 +572,7 @@ mod tests {
     #[test]
     fn roots_reach_f64_precision_however_close_or_near_the_ends() {
         // s (s - 1e-4) (s + 0.5) (s - 0.999999) (s² + 1): two roots close together, one by the end.
-        let mut c = vec![1.0, 0.0, 1.0];
-        for x in [0.0, 1e-4, -0.5, 0.999999] {
-            let mut n = vec![0.0; c.len() + 1];
-            for (i, v) in c.iter().enumerate() {
-                n[i + 1] += v;
-                n[i] -= v * x;
-            }
-            c = n;
-        }
+        let c = times_roots(vec![1.0, 0.0, 1.0], &[0.0, 1e-4, -0.5, 0.999999]);
         let got = roots_in(&c, -1.0, 1.0);
         let want = [-0.5, 0.0, 1e-4, 0.999999];
         assert_eq!(got.len(), 4, "{got:?}");

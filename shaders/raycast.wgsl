@@ -267,7 +267,7 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>, pos: vec4<f32>) -> Traced {
                     // bracket (exact on a kink's straight sides, when both lie on one), else the
                     // Illinois secant through the bracket's ends.
                     var next = rc_start(a, f_lo, b, f_hi);
-                    let secant = t - ft * (t - tq) / (ft - fq);
+                    let secant = rc_line_root(t, ft, tq, fq);
                     if secant > a && secant < b {
                         next = secant;
                     }
@@ -302,9 +302,9 @@ fn rc_trace(o: vec3<f32>, d: vec3<f32>, pos: vec4<f32>) -> Traced {
                 let inside = rc_inside(ft);
                 let tn = select(t - h, t + h, rc_inside(fp) == inside);
                 let fn_ = select(v, fp, rc_inside(fp) == inside);
-                let kink = t - ft * (tn - t) / (fn_ - ft);
+                let kink = rc_line_root(t, ft, tn, fn_);
                 if kink > a && kink < b {
-                    step = NewtonStep(kink, true, false);
+                    step = NewtonStep(kink, false);
                     bracketing = true;
                 }
             }
@@ -402,16 +402,19 @@ fn rc_window(o: vec3<f32>, d: vec3<f32>, a: f32, b: f32, t1: f32, step: f32) -> 
 fn rc_start(ta: f32, fa: f32, tb: f32, fb: f32) -> f32 {
     var t = 0.5 * (ta + tb);
     if rc_inside(fb) && (bitcast<u32>(fa) & 0x7f800000u) != 0x7f800000u && fb != fa {
-        t = clamp(ta - fa * (tb - ta) / (fb - fa), ta, tb);
+        t = clamp(rc_line_root(ta, fa, tb, fb), ta, tb);
     }
     return t;
 }
 
-// The next iterate, whether Newton's step gave it (else the bracket's middle), and whether the
-// iteration has converged.
+// Where the line through (ta, fa) and (tb, fb) crosses zero.
+fn rc_line_root(ta: f32, fa: f32, tb: f32, fb: f32) -> f32 {
+    return ta - fa * (tb - ta) / (fb - fa);
+}
+
+// The next iterate, and whether the iteration has converged.
 struct NewtonStep {
     t: f32,
-    newton: bool,
     done: bool,
 }
 
@@ -431,12 +434,12 @@ fn rc_newton_step(t: f32, ft: f32, fp: f32, fm: f32, h: f32, a: f32, b: f32) -> 
     let df = (fp - fm) / (2.0 * h);
     let tn = t - ft / df;
     if df != 0.0 && abs(tn - t) < rc_newton_tol(t, h) {
-        return NewtonStep(clamp(tn, a, b), true, true);
+        return NewtonStep(clamp(tn, a, b), true);
     }
     if !(df != 0.0) || !(tn > a && tn < b) {
-        return NewtonStep(0.5 * (a + b), false, false);
+        return NewtonStep(0.5 * (a + b), false);
     }
-    return NewtonStep(tn, true, false);
+    return NewtonStep(tn, false);
 }
 
 // The outward normal at p from central differences, for the modes whose hit comes from elsewhere (general
@@ -511,9 +514,10 @@ fn rc_finish(hit: Hit, n: vec3<f32>) -> FsOut {
 }
 
 // The samples around a hit that the normal takes (k < 6: +e0, -e0, +e1, -e1, +e2, -e2 of its frame,
-// the axes x, y, z or the ray's) and, while the curvature view is on, the Hessian's too (k = 6: the hit;
-// 7 to 18: the mixed pairs e0e1, e0e2, e1e2, each at ++, +-, -+, --). They are taken in the loops that take the normal's, so that F's code is not inlined
-// at one more site, which a software driver's compile time grows with.
+// the axes x, y, z or the ray's) and, while the curvature view is on, the Hessian's too (k = 6: the
+// hit; 7 to 18: the mixed pairs e0e1, e0e2, e1e2, each at ++, +-, -+, --). They are taken in the loops
+// that take the normal's, so that F's code is not inlined at one more site, which a software driver's
+// compile time grows with.
 var<private> rc_samples: array<f32, 19>;
 
 fn rc_sample_count() -> u32 {

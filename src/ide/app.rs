@@ -46,6 +46,14 @@ const UPGRADE_PAUSE: Duration = Duration::from_millis(300);
 /// The largest side a pane is drawn at.
 const MAX_SIDE: u32 = 4096;
 
+/// Asks for one more frame soon. egui answers a request without a delay with two frames, to let
+/// things settle; the IDE's requests only say that its state changed (a compile, a frame, a pane to
+/// send), which the next frame shows. On a software adapter each frame costs both cores 40 to 100 ms
+/// here, and a keystroke waits behind the frame in progress, so the second frame is not free.
+fn next_frame(ctx: &egui::Context) {
+    ctx.request_repaint_after(Duration::from_millis(1));
+}
+
 /// `size` scaled down, at its shape, to at most `side`² pixels.
 fn scaled(size: [u32; 2], side: u32) -> [u32; 2] {
     let pixels = f64::from(size[0]) * f64::from(size[1]);
@@ -322,6 +330,9 @@ pub struct IdeApp {
     pub(super) typed: Option<Instant>,
     /// The hot swaps' latency.
     pub latency: Latency,
+    /// The generation of the newest compile of a reload from disk: its hot swap is the only one the UI
+    /// waits for.
+    reloaded: Option<u64>,
     /// Until when the user counts as interacting (dragging, zooming): panes render at reduced size.
     interacting_until: Option<Instant>,
     pub status: String,
@@ -409,6 +420,7 @@ impl IdeApp {
             )),
             None => Gpu::new(),
         };
+        super::theme::apply(&cc.egui_ctx);
         IdeApp::start(path, Some(&cc.egui_ctx), session_path, gpu)
     }
 
@@ -420,7 +432,7 @@ impl IdeApp {
     ) -> IdeApp {
         let wake: Option<Waker> = ctx.map(|c| {
             let c = c.clone();
-            Arc::new(move || c.request_repaint()) as Waker
+            Arc::new(move || next_frame(&c)) as Waker
         });
         let (session, session_message) = match &session_path {
             Some(p) => Session::load(p),
@@ -456,6 +468,7 @@ impl IdeApp {
             prefs: session.prefs.clone(),
             typed: None,
             latency: Latency::default(),
+            reloaded: None,
             interacting_until: None,
             status: session_message.unwrap_or_default(),
             show_diff: false,
@@ -648,7 +661,7 @@ impl IdeApp {
             self.redraw_all();
         }
         self.timeline.last = Some(now);
-        ctx.request_repaint();
+        next_frame(ctx);
     }
 
     /// The box of the current model (the settings' override, its `-- @bbox`, the bounds it was framed
@@ -894,7 +907,9 @@ impl IdeApp {
                 FileEvent::Changed(text) => match self.work.doc.external(&text) {
                     External::Reloaded => {
                         self.status = "reloaded from disk".into();
-                        reload = Some(self.submit(at));
+                        let g = self.submit(at);
+                        reload = Some(g);
+                        self.reloaded = Some(g);
                     }
                     External::Conflict => {
                         self.status =
@@ -926,6 +941,9 @@ impl IdeApp {
         for o in outcomes {
             let since = o.since;
             let (submitted, compile_ms) = (o.submitted, o.compile_ms);
+            // Its first frame is waited for only after another editor saved: in this one the user may
+            // be typing, and a keystroke must not wait behind a render.
+            let wait = self.reloaded == Some(o.generation);
             // The same change again on its own pipeline, after it was drawn on the lifted one: the panes
             // are drawn again, but the hot swap was the first, provisional frame.
             let follow_up = !o.provisional
@@ -936,7 +954,7 @@ impl IdeApp {
                     .is_some_and(|g| g.provisional && g.generation == o.generation);
             if self.shown.accept(o) {
                 if !follow_up {
-                    self.latency.start(since, submitted, compile_ms);
+                    self.latency.start(since, submitted, compile_ms, wait);
                 }
                 // A morph's last entry is its time, which the timeline holds.
                 let a_dim = self.morph_slot().unwrap_or_else(|| {
@@ -949,7 +967,7 @@ impl IdeApp {
                 self.params.resize(a_dim, 0.0);
                 self.redraw_all();
             }
-            ctx.request_repaint();
+            next_frame(ctx);
         }
         self.frame_by_bounds();
         self.play(ctx);
@@ -1073,9 +1091,9 @@ impl IdeApp {
             pane.drawn = d.id;
             self.last_frame_at = Some(Instant::now());
             // The next waiting pane goes out on the next tick, after this frame is painted.
-            ctx.request_repaint();
+            next_frame(ctx);
             if self.latency.drawn(d.id, d.ms, d.pane) {
-                ctx.request_repaint();
+                next_frame(ctx);
             }
             match d.result {
                 Ok(shot) => {

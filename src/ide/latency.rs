@@ -22,7 +22,7 @@ struct Swap {
     compile_ms: f64,
     /// The first render request that draws the new program.
     first: Option<u64>,
-    /// Whether the UI already waited for that request's frame.
+    /// Whether the UI already waited for that request's frame, or is not to wait for it.
     waited: bool,
     /// When that frame came back, how long it took to draw, and its pane.
     drawn: Option<(Instant, f64, usize)>,
@@ -54,14 +54,14 @@ impl Swap {
 }
 
 impl Latency {
-    /// A new program was accepted: its swap starts.
-    pub fn start(&mut self, change: Instant, submitted: Instant, compile_ms: f64) {
+    /// A new program was accepted: its swap starts. With `wait`, the UI waits once for its first frame.
+    pub fn start(&mut self, change: Instant, submitted: Instant, compile_ms: f64, wait: bool) {
         self.swap = Some(Swap {
             change,
             submitted,
             compile_ms,
             first: None,
-            waited: false,
+            waited: !wait,
             drawn: None,
         });
     }

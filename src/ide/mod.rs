@@ -32,6 +32,7 @@ pub mod probe;
 pub mod renderer;
 pub mod session;
 pub mod study;
+pub mod theme;
 pub mod ui;
 pub mod view;
 pub mod watch;

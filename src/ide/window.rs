@@ -25,7 +25,8 @@ impl eframe::App for IdeApp {
     }
 
     fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
-        // The panels' colour: they leave their backgrounds to the clear (see `ui::panels`).
+        // The panels' colour: they leave their backgrounds to the clear (see `ui::panels` and
+        // `theme`).
         visuals.panel_fill.to_normalized_gamma_f32()
     }
 }
@@ -57,12 +58,6 @@ pub fn run(path: Option<PathBuf>) -> eframe::Result {
     eframe::run_native(
         "hypercast",
         options,
-        Box::new(move |cc| {
-            // A blinking cursor repaints the whole window twice a second, which on a software
-            // renderer costs a core; the IDE should cost nothing while idle.
-            cc.egui_ctx
-                .all_styles_mut(|s| s.visuals.text_cursor.blink = false);
-            Ok(Box::new(IdeApp::for_window(path, cc, session)))
-        }),
+        Box::new(move |cc| Ok(Box::new(IdeApp::for_window(path, cc, session)))),
     )
 }

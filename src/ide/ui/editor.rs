@@ -3,6 +3,7 @@
 use super::super::app::{Command, EditorLayout, IdeApp};
 use super::super::complete::{self, Candidate};
 use super::super::probe::Probe;
+use super::super::theme::palette;
 use super::{char_index, severity_color};
 use crate::builtins;
 use crate::hyperfun::lexer::{lex, TokenKind};
@@ -383,30 +384,17 @@ fn squiggles(app: &IdeApp, ui: &egui::Ui, output: &egui::text_edit::TextEditOutp
     }
 }
 
-/// The editor's colours, dark whatever the window's theme (a palette after gruvbox's).
-mod palette {
-    use eframe::egui::Color32;
-    pub const BG: Color32 = Color32::from_rgb(0x28, 0x28, 0x28);
-    pub const TEXT: Color32 = Color32::from_rgb(0xeb, 0xdb, 0xb2);
-    pub const GUTTER: Color32 = Color32::from_rgb(0x7c, 0x6f, 0x64);
-    pub const COMMENT: Color32 = Color32::from_rgb(0x92, 0x83, 0x74);
-    pub const KEYWORD: Color32 = Color32::from_rgb(0xfb, 0x49, 0x34);
-    pub const NUMBER: Color32 = Color32::from_rgb(0xd3, 0x86, 0x9b);
-    pub const STRING: Color32 = Color32::from_rgb(0x8e, 0xc0, 0x7c);
-    pub const ARRAY: Color32 = Color32::from_rgb(0xfa, 0xbd, 0x2f);
-    pub const LIBRARY: Color32 = Color32::from_rgb(0x83, 0xa5, 0x98);
-    pub const PUNCT: Color32 = Color32::from_rgb(0xfe, 0x80, 0x19);
-    pub const SELECTION: Color32 = Color32::from_rgb(0x50, 0x49, 0x45);
-}
-
-/// The text edit with HyperFun colours and line numbers, one dark background for the whole column
-/// (on a software renderer every layer of the column's size costs paint time), no wrapping, scrolled
-/// both ways. The colours are laid out once per text (egui's frame cache), not at every frame; past
+/// The text edit with HyperFun colours and line numbers on the editor's dark background, no wrapping,
+/// scrolled both ways. The colours are laid out once per text (egui's frame cache), not at every frame; past
 /// [`PLAIN_BYTES`] the text is shown in one colour.
 fn code_edit(ui: &mut egui::Ui, text: &mut String, rows: usize) -> egui::text_edit::TextEditOutput {
     let font = egui::FontId::monospace(FONT_SIZE);
-    let full = ui.available_rect_before_wrap();
-    ui.painter().rect_filled(full, 2.0, palette::BG);
+    // In a dark window every panel has the editor's colour and the window's clear paints it (see
+    // `theme`); in a light one the column gets one dark layer of its own.
+    if ui.visuals().panel_fill != palette::BG {
+        let full = ui.available_rect_before_wrap();
+        ui.painter().rect_filled(full, 2.0, palette::BG);
+    }
     let lines = text.matches('\n').count() + 1;
     let digits = lines.max(rows).to_string().len();
     let char_w = ui.fonts_mut(|f| f.glyph_width(&font, '0'));

@@ -25,8 +25,9 @@ use std::time::{Duration, Instant};
 
 /// How long typing must pause before the buffer is recompiled.
 const TYPING_PAUSE: Duration = Duration::from_millis(300);
-/// How long one submission of a pane's ray cast may take ([`Gpu::in_pieces`]): a keystroke's frame
-/// waits for at most about this much GPU work before its own.
+/// How long one submission of a pane's ray cast may take ([`Gpu::in_pieces`]). The panes' device is not
+/// the window's, but bands still pay on lavapipe: typing during the 3,300-sphere model's renders took a
+/// median 31–39 ms with them and 40–61 ms without (alternating runs of `.ci/keystroke`).
 const PIECE: Duration = Duration::from_millis(40);
 /// How long after the last drag or wheel step the panes are drawn at full resolution again.
 const INTERACTION_PAUSE: Duration = Duration::from_millis(250);
@@ -405,22 +406,28 @@ impl IdeApp {
         IdeApp::start(path, ctx, session_path, Gpu::new())
     }
 
-    /// The IDE in eframe's window: the panes render on the window's own wgpu device (one device for egui
-    /// and the ray caster), or on a device of their own when eframe runs without wgpu.
+    /// The IDE in eframe's window. The panes render on a wgpu device of their own, opened on a thread
+    /// of lower priority ([`super::renderer::in_background`]), so that the driver's threads for it yield
+    /// to the window's paint, and with a queue of its own, so that the paint never waits behind a ray
+    /// cast. Their frames come back to the CPU anyway (for the probe, the export and egui's textures).
+    /// On lavapipe a queue shared with the window held a keystroke's frame for up to half a second
+    /// while a new shader's first band ran.
     pub fn for_window(
         path: Option<PathBuf>,
         cc: &eframe::CreationContext<'_>,
         session_path: Option<PathBuf>,
     ) -> IdeApp {
-        let gpu = match &cc.wgpu_render_state {
-            Some(rs) => Ok(Gpu::shared(
-                rs.device.clone(),
-                rs.queue.clone(),
-                rs.adapter.get_info(),
-            )),
-            None => Gpu::new(),
-        };
         super::theme::apply(&cc.egui_ctx);
+        let gpu = std::thread::spawn(|| {
+            super::renderer::in_background();
+            Gpu::new()
+        })
+        .join()
+        .unwrap_or_else(|_| {
+            Err(crate::render::RenderError::Gpu(
+                "opening the GPU failed".into(),
+            ))
+        });
         IdeApp::start(path, Some(&cc.egui_ctx), session_path, gpu)
     }
 
@@ -439,8 +446,6 @@ impl IdeApp {
             None => (Session::default(), None),
         };
         let (gpu, gpu_error) = match gpu {
-            // The panes' ray casts share the device's queue with the UI's paint: in bands of about
-            // PIECE, a keystroke's frame waits for one band, not for a frame of seconds.
             Ok(g) => (Some(Arc::new(g.in_pieces(PIECE))), None),
             Err(e) => (None, Some(e.to_string())),
         };

@@ -91,6 +91,7 @@ impl Compiler {
         std::thread::Builder::new()
             .name("hypercast-compile".into())
             .spawn(move || {
+                super::renderer::in_background();
                 let mut shapes = Shapes::default();
                 let send = |o: Outcome| {
                     let sent = out_tx.send(o).is_ok();

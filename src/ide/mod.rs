@@ -8,8 +8,8 @@
 //!   when both changed;
 //! - compiler ([`compile::Compiler`], the `hypercast-compile` thread): text → program, WGSL and GPU
 //!   pipeline; the newest good one is shown ([`compile::LastGood`]) and a failed one never replaces it;
-//! - renderer ([`renderer::Renderer`], the `hypercast-render` thread): pane requests → frames, on the
-//!   window's own wgpu device; each pane's newest request wins, one is in flight at a time, and a result
+//! - renderer ([`renderer::Renderer`], the `hypercast-render` thread): pane requests → frames, on a
+//!   wgpu device of its own at a lower CPU priority than the window's; each pane's newest request wins, one is in flight at a time, and a result
 //!   older than the frame shown is dropped. The UI thread never renders;
 //! - bounds ([`bounds::Bounds`], the `hypercast-bounds` thread): the shown program → its bounds, which
 //!   frame a model without `-- @bbox` when it is opened and on F;

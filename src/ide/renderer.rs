@@ -57,6 +57,20 @@ fn guarded(
     })
 }
 
+/// The nice value of the IDE's workers: on a software adapter they share two cores with the window's
+/// paint, and a keystroke's frame must not wait for a render's or a compile's time slice.
+#[cfg(target_os = "linux")]
+const BACKGROUND_NICE: i32 = 10;
+
+/// Gives the calling thread a lower CPU priority than the UI's. Linux keeps the nice value per thread and
+/// passes it on to the threads a thread starts, so a device opened afterwards renders on driver threads
+/// (lavapipe's queue and its shader compiles, llvmpipe's rasterizers) that yield to the window's. Where
+/// the nice value is per process (other systems) or the call is refused, nothing changes.
+pub fn in_background() {
+    #[cfg(target_os = "linux")]
+    let _ = rustix::process::setpriority_process(Some(rustix::thread::gettid()), BACKGROUND_NICE);
+}
+
 /// The handle to the render thread. Dropping it ends the thread.
 #[derive(Debug)]
 pub struct Renderer {
@@ -72,6 +86,7 @@ impl Renderer {
         std::thread::Builder::new()
             .name("hypercast-render".into())
             .spawn(move || {
+                in_background();
                 while let Ok(first) = rx.recv() {
                     // Keep each pane's newest request, in the order the panes were asked for.
                     let mut batch = vec![first];

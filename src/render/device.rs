@@ -118,11 +118,11 @@ impl Gpu {
             ..Default::default()
         }))
         .map_err(|e| RenderError::Device(e.to_string()))?;
-        Ok(Gpu::shared(device, queue, info))
+        Ok(Gpu::with_device(device, queue, info))
     }
 
-    /// A device someone else opened (the IDE's window, so that the panes and egui share one device).
-    pub fn shared(device: wgpu::Device, queue: wgpu::Queue, info: wgpu::AdapterInfo) -> Gpu {
+    /// The renderer over an opened device.
+    fn with_device(device: wgpu::Device, queue: wgpu::Queue, info: wgpu::AdapterInfo) -> Gpu {
         // The default handler panics; a GPU error must never take the process down.
         device.on_uncaptured_error(Arc::new(|e: wgpu::Error| {
             eprintln!("hypercast: uncaptured GPU error: {e}");
@@ -140,8 +140,9 @@ impl Gpu {
     }
 
     /// Draws each frame's model pass in bands of rows, one submission each, sized to take about
-    /// `piece`. A device that also paints a UI (the IDE shares eframe's queue) then runs the UI's
-    /// frames between the bands, instead of behind a ray cast of seconds. The image is the same.
+    /// `piece`. A device that also paints a UI runs the UI's frames between the bands instead of behind
+    /// a ray cast of seconds, and on a software adapter the bands also leave room for another device's
+    /// work (the IDE's window). The image is the same.
     pub fn in_pieces(mut self, piece: std::time::Duration) -> Gpu {
         self.piece = Some(piece);
         self

@@ -7,7 +7,7 @@ use super::compile::{Compiler, LastGood, Waker};
 use super::document::{Document, External, Resolution};
 use super::examples;
 use super::latency::Latency;
-use super::pane::{Pane, Panes};
+use super::pane::{Pane, Panes, Picture};
 use super::probe::{self, Probe};
 use super::renderer::{Done, Renderer};
 use super::session::{ExportChoice, MeshChoice, PaneState, Prefs, Session};
@@ -372,6 +372,9 @@ pub struct IdeApp {
     pub study_axis: super::study::Axis,
     /// The last exported mesh, drawn over the panes while [`MeshChoice::wireframe`] is on.
     pub wireframe: Option<Arc<crate::mesh::Mesh>>,
+    /// Whether the window draws the panes' frames with its own wgpu pipeline (`ui::frame_paint`, set up
+    /// by the window), rather than as egui images.
+    pub frames_by_wgpu: bool,
     /// Where the session is saved; `None` keeps nothing (tests).
     session_path: Option<PathBuf>,
     session_saved: Option<Session>,
@@ -498,6 +501,7 @@ impl IdeApp {
             study: None,
             study_axis: Default::default(),
             wireframe: None,
+            frames_by_wgpu: false,
             session_path,
             session_saved: Some(session.clone()),
             session_checked: Instant::now(),
@@ -574,7 +578,7 @@ impl IdeApp {
         self.panes.queue.clear();
         for p in self.panes.iter_mut() {
             p.frame = None;
-            p.texture = None;
+            p.picture = None;
             p.unavailable = None;
         }
         if !keep_view {
@@ -1115,18 +1119,26 @@ impl IdeApp {
                             shot.frame.median_frame_ms() + shot.cpu_roots_ms.unwrap_or(0.0);
                     }
                     let f = shot.frame;
-                    let image = egui::ColorImage::from_rgba_unmultiplied(
-                        [f.width as usize, f.height as usize],
-                        &f.rgba,
-                    );
-                    match &mut pane.texture {
-                        Some(t) => t.set(image, egui::TextureOptions::LINEAR),
-                        None => {
-                            pane.texture = Some(ctx.load_texture(
-                                format!("pane-{}", d.pane),
-                                image,
-                                egui::TextureOptions::LINEAR,
-                            ))
+                    if self.frames_by_wgpu {
+                        pane.picture = Some(Picture::Bytes {
+                            id: d.id,
+                            size: [f.width, f.height],
+                            rgba: Arc::from(&f.rgba[..]),
+                        });
+                    } else {
+                        let image = egui::ColorImage::from_rgba_unmultiplied(
+                            [f.width as usize, f.height as usize],
+                            &f.rgba,
+                        );
+                        match &mut pane.picture {
+                            Some(Picture::Texture(t)) => t.set(image, egui::TextureOptions::LINEAR),
+                            _ => {
+                                pane.picture = Some(Picture::Texture(ctx.load_texture(
+                                    format!("pane-{}", d.pane),
+                                    image,
+                                    egui::TextureOptions::LINEAR,
+                                )))
+                            }
                         }
                     }
                     pane.frame = Some(f);

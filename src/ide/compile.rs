@@ -80,6 +80,18 @@ pub struct Compiler {
     jobs: Sender<Job>,
     pub outcomes: Receiver<Outcome>,
     next: u64,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+/// Ends the thread and waits for it: a driver still compiling for it when the process exits crashes in
+/// its exit handlers (lavapipe's LLVM, seen in the test binary).
+impl Drop for Compiler {
+    fn drop(&mut self) {
+        self.jobs = channel().0;
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
 }
 
 impl Compiler {
@@ -88,7 +100,7 @@ impl Compiler {
     pub fn spawn(gpu: Option<Arc<Gpu>>, wake: Option<Waker>) -> std::io::Result<Compiler> {
         let (jobs, job_rx) = channel::<Job>();
         let (out_tx, outcomes) = channel();
-        std::thread::Builder::new()
+        let thread = std::thread::Builder::new()
             .name("hypercast-compile".into())
             .spawn(move || {
                 super::renderer::in_background();
@@ -143,6 +155,7 @@ impl Compiler {
             jobs,
             outcomes,
             next: 0,
+            thread: Some(thread),
         })
     }
 

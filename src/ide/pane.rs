@@ -9,10 +9,44 @@ use eframe::egui;
 use std::collections::VecDeque;
 use std::sync::Arc;
 
+/// How a pane's frame is on the GPU for the window.
+pub enum Picture {
+    /// An egui texture, drawn as an image (where the window has no wgpu state of its own).
+    Texture(egui::TextureHandle),
+    /// The frame's bytes for the window's own pipeline (`ui::frame_paint`), uploaded once per `id`.
+    Bytes {
+        id: u64,
+        size: [u32; 2],
+        rgba: Arc<[u8]>,
+    },
+}
+
+impl std::fmt::Debug for Picture {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Picture::Texture(t) => f.debug_tuple("Texture").field(&t.id()).finish(),
+            Picture::Bytes { id, size, .. } => f
+                .debug_struct("Bytes")
+                .field("id", id)
+                .field("size", size)
+                .finish_non_exhaustive(),
+        }
+    }
+}
+
+impl Picture {
+    pub fn aspect_ratio(&self) -> f32 {
+        match self {
+            Picture::Texture(t) => t.aspect_ratio(),
+            Picture::Bytes { size, .. } => size[0] as f32 / size[1].max(1) as f32,
+        }
+    }
+}
+
 /// One viewport.
 pub struct Pane {
     pub state: PaneState,
-    pub texture: Option<egui::TextureHandle>,
+    pub picture: Option<Picture>,
     /// The last frame shown, kept while a newer compile fails.
     pub frame: Option<Frame>,
     /// The pipeline and mode that drew it, so that a new look is shaded again only on a frame of the
@@ -38,7 +72,7 @@ impl Pane {
     pub(super) fn new(state: PaneState) -> Pane {
         Pane {
             state,
-            texture: None,
+            picture: None,
             frame: None,
             traced_by: None,
             unavailable: None,

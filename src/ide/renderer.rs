@@ -77,13 +77,25 @@ pub struct Renderer {
     requests: Sender<Request>,
     pub done: Receiver<Done>,
     next: u64,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+/// Ends the thread after its current request and waits for it: a driver still compiling for it when
+/// the process exits crashes in its exit handlers (lavapipe's LLVM, seen in the test binary).
+impl Drop for Renderer {
+    fn drop(&mut self) {
+        self.requests = channel().0;
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
 }
 
 impl Renderer {
     pub fn spawn(gpu: Arc<Gpu>, wake: Option<Waker>) -> std::io::Result<Renderer> {
         let (requests, rx) = channel::<Request>();
         let (tx, done) = channel();
-        std::thread::Builder::new()
+        let thread = std::thread::Builder::new()
             .name("hypercast-render".into())
             .spawn(move || {
                 in_background();
@@ -136,6 +148,7 @@ impl Renderer {
             requests,
             done,
             next: 0,
+            thread: Some(thread),
         })
     }
 

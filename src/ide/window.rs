@@ -8,8 +8,14 @@ use eframe::egui;
 use std::path::PathBuf;
 
 impl eframe::App for IdeApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        if !self.frames_by_wgpu {
+            if let Some(rs) = frame.wgpu_render_state() {
+                super::ui::frame_paint::install(rs);
+                self.frames_by_wgpu = true;
+            }
+        }
         self.tick(&ctx);
         for c in super::ui::panels(self, ui) {
             self.apply(c);

@@ -6,6 +6,7 @@
 
 mod dialogs;
 mod editor;
+pub mod frame_paint;
 mod menu;
 mod panes;
 mod settings;

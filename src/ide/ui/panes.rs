@@ -1,6 +1,8 @@
 //! The viewports: the panes side by side, each with its mode, camera and frame statistics.
 
 use super::super::app::{Command, IdeApp};
+use super::super::pane::Picture;
+use super::frame_paint;
 use super::mode_title;
 use crate::scene::Mode;
 use eframe::egui;
@@ -185,7 +187,7 @@ fn pane(
         );
         return (None, area);
     }
-    let Some(t) = &p.texture else {
+    let Some(t) = &p.picture else {
         let why = match &app.gpu_error {
             Some(e) => format!("nothing can be drawn: {e}"),
             None if app.shown.good.is_none() && !app.shown.diagnostics.is_empty() => {
@@ -203,11 +205,24 @@ fn pane(
     } else {
         egui::vec2(area.x, area.x / shape)
     };
-    let r = ui.add(
-        egui::Image::new(t)
-            .fit_to_exact_size(size)
-            .sense(egui::Sense::click_and_drag()),
-    );
+    let r = match t {
+        Picture::Texture(t) => ui.add(
+            egui::Image::new(t)
+                .fit_to_exact_size(size)
+                .sense(egui::Sense::click_and_drag()),
+        ),
+        Picture::Bytes { id, size: px, rgba } => {
+            let (rect, r) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
+            let frame = frame_paint::PaneFrame {
+                pane: i,
+                id: *id,
+                size: *px,
+                rgba: rgba.clone(),
+            };
+            ui.painter().add(frame.shape(rect));
+            r
+        }
+    };
     if app.panes.focused == i && app.panes.len() > 1 {
         ui.painter().rect_stroke(
             r.rect,

@@ -80,18 +80,8 @@ pub struct Compiler {
     jobs: Sender<Job>,
     pub outcomes: Receiver<Outcome>,
     next: u64,
-    thread: Option<std::thread::JoinHandle<()>>,
-}
-
-/// Ends the thread and waits for it: a driver still compiling for it when the process exits crashes in
-/// its exit handlers (lavapipe's LLVM, seen in the test binary).
-impl Drop for Compiler {
-    fn drop(&mut self) {
-        self.jobs = channel().0;
-        if let Some(t) = self.thread.take() {
-            let _ = t.join();
-        }
-    }
+    /// Last, so that the job sender drops first and the thread ends.
+    _thread: super::renderer::Joined,
 }
 
 impl Compiler {
@@ -155,7 +145,7 @@ impl Compiler {
             jobs,
             outcomes,
             next: 0,
-            thread: Some(thread),
+            _thread: super::renderer::Joined(Some(thread)),
         })
     }
 

@@ -77,15 +77,19 @@ pub struct Renderer {
     requests: Sender<Request>,
     pub done: Receiver<Done>,
     next: u64,
-    thread: Option<std::thread::JoinHandle<()>>,
+    /// Last, so that the request sender drops first and the thread ends after its current request.
+    _thread: Joined,
 }
 
-/// Ends the thread after its current request and waits for it: a driver still compiling for it when
-/// the process exits crashes in its exit handlers (lavapipe's LLVM, seen in the test binary).
-impl Drop for Renderer {
+/// A worker thread that is waited for when its handle drops (the last field of the handle, after the
+/// channel that ends it): a driver still compiling for the thread when the process exits crashes in its
+/// exit handlers (lavapipe's LLVM, one run in three of the IDE tests).
+#[derive(Debug)]
+pub struct Joined(pub Option<std::thread::JoinHandle<()>>);
+
+impl Drop for Joined {
     fn drop(&mut self) {
-        self.requests = channel().0;
-        if let Some(t) = self.thread.take() {
+        if let Some(t) = self.0.take() {
             let _ = t.join();
         }
     }
@@ -148,7 +152,7 @@ impl Renderer {
             requests,
             done,
             next: 0,
-            thread: Some(thread),
+            _thread: Joined(Some(thread)),
         })
     }
 

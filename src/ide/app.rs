@@ -1099,11 +1099,10 @@ impl IdeApp {
             }
             pane.drawn = d.id;
             self.last_frame_at = Some(Instant::now());
-            // The next waiting pane goes out on the next tick, after this frame is painted.
+            // The next waiting pane goes out on the next tick, after this frame is painted; that tick
+            // also reports a hot swap's latency once its first frame is on screen.
+            self.latency.drawn(d.id, d.ms, d.pane);
             next_frame(ctx);
-            if self.latency.drawn(d.id, d.ms, d.pane) {
-                next_frame(ctx);
-            }
             match d.result {
                 Ok(shot) => {
                     pane.unavailable = None;

@@ -81,14 +81,12 @@ impl Latency {
         s.first
     }
 
-    /// A frame came back; returns whether it is the swap's first new one.
-    pub fn drawn(&mut self, id: u64, draw_ms: f64, pane: usize) -> bool {
-        match &mut self.swap {
-            Some(s) if s.drawn.is_none() && s.first.is_some_and(|first| id >= first) => {
+    /// A frame came back; the swap's first new one is kept for the report.
+    pub fn drawn(&mut self, id: u64, draw_ms: f64, pane: usize) {
+        if let Some(s) = &mut self.swap {
+            if s.drawn.is_none() && s.first.is_some_and(|first| id >= first) {
                 s.drawn = Some((Instant::now(), draw_ms, pane));
-                true
             }
-            _ => false,
         }
     }
 

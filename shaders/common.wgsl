@@ -30,7 +30,9 @@ struct Params {
     params: array<vec4<f32>, 16>,
 }
 
-@group(0) @binding(0) var<uniform> P: Params;
+// Bound as a read-only storage buffer, not `var<uniform>`: lavapipe re-optimises a shader at every draw
+// for the uniform values that steer its loops (render::uniforms::storage_entry).
+@group(0) @binding(0) var<storage, read> P: Params;
 
 struct Ray {
     o: vec3<f32>,

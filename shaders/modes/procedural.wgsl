@@ -8,7 +8,7 @@ struct ProcData {
     v: array<vec4<f32>, 1000>,
 }
 
-@group(0) @binding(2) var<uniform> PR: ProcData;
+@group(0) @binding(2) var<storage, read> PR: ProcData;
 
 fn pr_leaf(i: u32, p: vec3<f32>) -> f32 {
     let q = p - PR.v[1].xyz;

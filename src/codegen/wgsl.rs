@@ -2,7 +2,7 @@
 //!
 //! The output is spliced into a host shader (the ray caster in `shaders/raycast.wgsl`), which provides three
 //! functions the model calls: `hf_param(i: u32) -> f32` (the `a` array), `hf_loop_cap() -> u32` and
-//! `hf_zero() -> u32` (0, from a uniform: the bound of the chain barriers, see [`CHAIN_LIMIT`]). The
+//! `hf_zero() -> u32` (0, from the parameter block: the bound of the chain barriers, see [`CHAIN_LIMIT`]). The
 //! model's entry point is `fn hf_model(p: vec3<f32>) -> f32`; after it returns, `hf_status` bit 0 says
 //! whether a `while` loop hit its cap.
 //!
@@ -46,7 +46,7 @@ pub struct ModelWgsl {
     pub line_spans: Vec<Option<Span>>,
     /// The library functions this model calls.
     pub used: Vec<Func>,
-    /// With [`generate_lifted`], the model's numbers, read through `hf_k(i)` from the uniform block at
+    /// With [`generate_lifted`], the model's numbers, read through `hf_k(i)` from the storage block at
     /// `@group(0) @binding(4)`; empty when the numbers are in the text.
     pub constants: Vec<f32>,
     /// The folded runs' tables (`ir::fold`), read from the storage buffer `hf_tables` at
@@ -1179,7 +1179,7 @@ fn library_text(used: &[Func]) -> String {
     sections + &out
 }
 
-/// The most numbers [`generate_lifted`] lifts (a 16 KiB uniform block).
+/// The most numbers [`generate_lifted`] lifts (a 16 KiB storage block).
 pub const MAX_CONSTANTS: usize = 4096;
 
 /// Generates the model's WGSL. The program must come from sema (`hyperfun::compile`), which is what makes
@@ -1188,7 +1188,7 @@ pub fn generate(program: &Program) -> ModelWgsl {
     emit(program, false)
 }
 
-/// Generates the model's WGSL with its numbers lifted into a uniform block ([`ModelWgsl::constants`]), so
+/// Generates the model's WGSL with its numbers lifted into a storage block ([`ModelWgsl::constants`]), so
 /// that every program of the same shape shares one shader: an edit that changes only numbers then needs
 /// no driver compile, only new constants. The driver can't fold the numbers, so its frames are slower
 /// than [`generate`]'s (1.5 to 4 times on lavapipe). `None` when the model has no numbers or more than
@@ -1228,7 +1228,7 @@ fn emit(program: &Program, lift: bool) -> ModelWgsl {
             &format!("    k: array<vec4<f32>, {}>,", MAX_CONSTANTS / 4),
             "}",
             // `render::modes::CONSTANTS` names this binding; a test reads it back with naga.
-            "@group(0) @binding(4) var<uniform> hf_constants: HfConstants;",
+            "@group(0) @binding(4) var<storage, read> hf_constants: HfConstants;",
             "fn hf_k(i: u32) -> f32 {",
             "    return hf_constants.k[i / 4u][i % 4u];",
             "}",

@@ -38,9 +38,8 @@ pub struct Job {
     pub since: Instant,
     /// When the job was queued.
     pub submitted: Instant,
-    /// The settings the first pane draws with, to draw the lifted pipeline of a new shape once with:
-    /// lavapipe specializes a shader on the values of some uniforms (those that steer its loops and
-    /// branches), so a warm-up with other settings would leave the real first draw to compile again.
+    /// The settings the first pane draws with, to draw the lifted pipeline of a new shape once with, as
+    /// the pane's next frame will (lavapipe compiles a shader at its first draw).
     pub warm: Option<Settings>,
     /// The morph target's program: the text is compiled blended into it ([`morph::merge`]).
     pub morph: Option<Arc<Program>>,

@@ -114,7 +114,13 @@ impl Gpu {
             label: Some("hypercast"),
             // Timestamps where the adapter has them: the benchmark's frame times are then the GPU's.
             required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
-            required_limits: wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits()),
+            required_limits: wgpu::Limits {
+                // A pass reads up to five storage blocks (uniforms::storage_entry); the downlevel
+                // default is four.
+                max_storage_buffers_per_shader_stage:
+                    adapter.limits().max_storage_buffers_per_shader_stage.min(8),
+                ..wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits())
+            },
             ..Default::default()
         }))
         .map_err(|e| RenderError::Device(e.to_string()))?;

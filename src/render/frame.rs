@@ -616,7 +616,7 @@ impl Gpu {
                     &wgpu::util::BufferInitDescriptor {
                         label: Some(b.name),
                         contents: bytemuck::cast_slice(&block),
-                        usage: wgpu::BufferUsages::UNIFORM,
+                        usage: wgpu::BufferUsages::STORAGE,
                     },
                 );
                 Some((b, Owned::Buffer(buf)))

@@ -58,7 +58,7 @@ pub const ATTRIBUTES_ENTRY: &str = "fs_attributes";
 pub enum Input {
     /// One f32 per pixel, as a texture.
     PixelDepths(Binding),
-    /// At most this many vec4 words, as a uniform block.
+    /// At most this many vec4 words, as a read-only storage block.
     Words(Binding, usize),
 }
 

@@ -7,7 +7,7 @@ use super::modes::{
     Input, ModeSpec, ATTRIBUTES_ENTRY, ATTR_STATS, BOXES, CONSTANTS, PARAMS, SPECS, TABLES, TILES,
     TILES_ENTRY,
 };
-use super::uniforms::{float_texture_entry, uint_texture_entry, uniform_entry};
+use super::uniforms::{float_texture_entry, storage_entry, uint_texture_entry};
 use crate::codegen::{self, trace::interval_ends, wgsl::ModelWgsl};
 use crate::scene::Mode;
 use std::sync::{Arc, Mutex, OnceLock};
@@ -30,7 +30,7 @@ type RowBoxes = (Vec<u64>, wgpu::Buffer);
 /// or two modes only.
 ///
 /// A model generated with its numbers lifted ([`codegen::wgsl::generate_lifted`]) reads them from a
-/// uniform buffer; [`Gpu::with_constants`] gives the same shader another model's numbers, sharing the
+/// storage buffer; [`Gpu::with_constants`] gives the same shader another model's numbers, sharing the
 /// module and the lazily built pipelines.
 #[derive(Clone, Debug)]
 pub struct ModelPipeline {
@@ -79,7 +79,7 @@ impl ModelPipeline {
         self.model_source == model.source && self.table_values == model.tables
     }
 
-    /// Whether this pipeline reads the model's numbers from a uniform buffer.
+    /// Whether this pipeline reads the model's numbers from a storage buffer.
     pub fn lifted(&self) -> bool {
         self.constants.is_some()
     }
@@ -164,23 +164,23 @@ impl Gpu {
         tabled: bool,
         culled: bool,
     ) -> wgpu::BindGroupLayout {
-        let mut entries = vec![uniform_entry(PARAMS)];
+        let mut entries = vec![storage_entry(PARAMS)];
         match input {
             Some(Input::PixelDepths(b)) => entries.push(float_texture_entry(b)),
-            Some(Input::Words(b, _)) => entries.push(uniform_entry(b)),
+            Some(Input::Words(b, _)) => entries.push(storage_entry(b)),
             None => {}
         }
         if tiled {
             entries.push(uint_texture_entry(TILES));
         }
         if lifted {
-            entries.push(uniform_entry(CONSTANTS));
+            entries.push(storage_entry(CONSTANTS));
         }
         if tabled {
-            entries.push(super::uniforms::storage_entry(TABLES));
+            entries.push(storage_entry(TABLES));
         }
         if culled {
-            entries.push(super::uniforms::storage_entry(BOXES));
+            entries.push(storage_entry(BOXES));
         }
         if label == ATTRIBUTES_ENTRY {
             entries.push(uint_texture_entry(ATTR_STATS));
@@ -224,7 +224,7 @@ impl Gpu {
             &wgpu::util::BufferInitDescriptor {
                 label: Some("hypercast constants"),
                 contents: bytemuck::cast_slice(&block),
-                usage: wgpu::BufferUsages::UNIFORM,
+                usage: wgpu::BufferUsages::STORAGE,
             },
         )
     }
@@ -383,7 +383,7 @@ impl Gpu {
                 .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                     label: Some("hypercast shade"),
                     entries: &[
-                        uniform_entry(PARAMS),
+                        storage_entry(PARAMS),
                         uint_texture_entry(SHADE_INPUTS[0].1),
                         uint_texture_entry(SHADE_INPUTS[1].1),
                         float_texture_entry(SHADE_INPUTS[2].1),

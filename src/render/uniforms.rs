@@ -1,5 +1,6 @@
 //! The uniform block every pass reads: [`Params`], the Rust twin of `struct Params` in
 //! `shaders/common.wgsl` (a test checks the two layouts against naga's), and the point evaluator's.
+//! The passes bind it, like their other blocks, as a read-only storage buffer ([`storage_entry`] says why).
 
 use super::device::Gpu;
 use super::modes::Binding;
@@ -120,21 +121,13 @@ pub(super) fn params(s: &Settings) -> Params {
     }
 }
 
-/// The uniform block's entry in a bind group layout.
-pub(super) fn uniform_entry(binding: Binding) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding: binding.index,
-        visibility: wgpu::ShaderStages::FRAGMENT,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Uniform,
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
-    }
-}
-
-/// A read-only storage buffer's entry in a bind group layout (the model's tables).
+/// A read-only storage buffer's entry in a bind group layout: the parameter block, a mode's input, a lifted
+/// model's numbers, the model's tables and boxes. The blocks are storage rather than uniform buffers
+/// because lavapipe (Mesa 22.3) inlines the values of uniform-buffer loads that steer loops and branches
+/// into the shader at every draw whose buffers were bound: it cloned and re-optimised the model's shader
+/// and fetched it from the shader cache at every frame, about 11 ms of fixed cost per frame (the torus at
+/// 8x8: 11 ms a frame, 0.24 ms with storage buffers) and more for bigger shaders. Storage loads are not
+/// inlined, and drivers read a small read-only block at the same speed either way.
 pub(super) fn storage_entry(binding: Binding) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding: binding.index,
@@ -186,7 +179,7 @@ impl Gpu {
             &wgpu::util::BufferInitDescriptor {
                 label: Some("hypercast params"),
                 contents: bytemuck::bytes_of(&params(s)),
-                usage: wgpu::BufferUsages::UNIFORM,
+                usage: wgpu::BufferUsages::STORAGE,
             },
         )
     }

@@ -51,6 +51,41 @@ pub(crate) fn shapes() -> [Shape; 2] {
     ]
 }
 
+/// The peers benchmark's shapes (`bench --peers`): the torus, and the CSG part with four balls on the top
+/// corners the ball cut from its cube, in view from above.
+pub(crate) fn peer_shapes() -> [Shape; 2] {
+    let [torus, _] = shapes();
+    [
+        torus,
+        Shape {
+            name: BALLED,
+            text: "m(x[3], a[1]) { array v[3], c[3], b1[3], b2[3], b3[3], b4[3];
+                v = [-1, -1, -1]; c = [0, 0, 0];
+                b1 = [0.8, 0.8, 0.8]; b2 = [-0.8, 0.8, 0.8]; b3 = [-0.8, -0.8, 0.8]; b4 = [0.8, -0.8, 0.8];
+                m = ((hfBlock(x, v, 2, 2, 2) & hfSphere(x, c, 1.35))
+                    \\ (hfCylinderX(x, c, 0.5) | hfCylinderY(x, c, 0.5) | hfCylinderZ(x, c, 0.5)))
+                    | hfSphere(x, b1, 0.25) | hfSphere(x, b2, 0.25) | hfSphere(x, b3, 0.25)
+                    | hfSphere(x, b4, 0.25); }",
+            bbox: Aabb {
+                min: DVec3::splat(-1.1),
+                max: DVec3::splat(1.1),
+            },
+        },
+    ]
+}
+
+/// The name of the CSG part with balls.
+pub(crate) const BALLED: &str = "CSG part + 4 balls";
+
+/// Centres of the balls of [`BALLED`], radius 0.25.
+#[cfg(feature = "fidget")]
+const BALLS: [[f32; 3]; 4] = [
+    [0.8, 0.8, 0.8],
+    [-0.8, 0.8, 0.8],
+    [-0.8, -0.8, 0.8],
+    [0.8, -0.8, 0.8],
+];
+
 /// The best of three runs, in seconds, and what the last one returned.
 fn best<T>(mut run: impl FnMut() -> T) -> (f64, T) {
     let mut out = None;
@@ -160,7 +195,19 @@ pub(crate) fn fidget_tree(name: &str, centre: DVec3, half: f64) -> fidget::conte
             let ball = Tree::constant(1.35f32 * 1.35) - x.square() - y.square() - z.square();
             let cyl = |a: &Tree, b: &Tree| Tree::constant(0.25) - a.square() - b.square();
             let holes = or(or(cyl(&y, &z), cyl(&x, &z)), cyl(&x, &y));
-            and(and(block, ball), -holes)
+            let part = and(and(block, ball), -holes);
+            if name != BALLED {
+                part
+            } else {
+                // The same left-to-right order of unions as the HyperFun text.
+                BALLS.iter().fold(part, |u, b| {
+                    let ball = Tree::constant(0.25f32 * 0.25)
+                        - (x.clone() - Tree::constant(b[0])).square()
+                        - (y.clone() - Tree::constant(b[1])).square()
+                        - (z.clone() - Tree::constant(b[2])).square();
+                    or(u, ball)
+                })
+            }
         }
     };
     -f

@@ -173,9 +173,10 @@ struct BenchArgs {
     /// each one's cost: the frame time with it beside the plain frame, and its shading pass alone.
     #[arg(long, conflicts_with = "modes")]
     textures: bool,
-    /// The rendered image's side, with `--modes` or `--textures`.
-    #[arg(long, default_value_t = 256)]
-    size: u32,
+    /// The rendered image's side, with `--modes` (a list, e.g. `256,512,1024`, for a row per model and
+    /// side) or `--textures`.
+    #[arg(long, value_name = "N[,N...]", default_value = "256")]
+    size: String,
     /// Time the mesher on its benchmark torus and CSG part at these octree depths (beside
     /// Fidget's mesher in a build with `--features fidget`), instead of the models.
     #[arg(long, value_name = "DEPTHS", num_args = 0..=1, default_missing_value = "6,7,8")]
@@ -513,11 +514,23 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 )?;
                 return peers::run(&sizes);
             }
+            let sides = || {
+                whole_numbers(
+                    &b.size,
+                    "--size",
+                    "an image side",
+                    1,
+                    crate::render::MAX_SIZE,
+                )
+            };
             if let Some(modes) = &b.modes {
-                return render::bench(&b.files, modes, b.size, b.frames);
+                return render::bench(&b.files, modes, &sides()?, b.frames);
             }
             if b.textures {
-                return render::bench_textures(&b.files, b.size, b.frames);
+                let [side] = sides()?[..] else {
+                    bail!("--size: --textures takes one side");
+                };
+                return render::bench_textures(&b.files, side, b.frames);
             }
             if !b.eval {
                 return study::run(&study::Args {

@@ -1,5 +1,5 @@
 //! `hypercast bench --peers`: general mode (plain and after the tile pass) on the mesh benchmark's torus
-//! and CSG part, beside Fidget 0.5.1's 3-D rasteriser on its JIT when hypercast is built with
+//! and its CSG part with four balls added, beside Fidget 0.5.1's 3-D rasteriser on its JIT when hypercast is built with
 //! `--features fidget`, at the same sizes in one run.
 //!
 //! The same work on both sides: an orthographic view down -z of the shape's cube, whose every pixel
@@ -8,7 +8,7 @@
 //! moved by half a pixel: both then cast the same rays, and one CPU reference (f64, `render --cpu`'s
 //! renderer) measures both: the pixels each classifies otherwise, and its depth error.
 
-use super::mesh_bench::shapes;
+use super::mesh_bench::peer_shapes;
 use crate::cpu_render;
 use crate::eval::{EvalOptions, Tape};
 use crate::render::Gpu;
@@ -71,7 +71,7 @@ pub fn run(sizes: &[u32]) -> Result<ExitCode> {
     let gpu = Gpu::new()?;
     println!("| shape | size | method | compile + first frame ms | frame ms | / hypercast pruned | misclassified px | mean depth error | max depth error |");
     println!("|---|---|---|---|---|---|---|---|---|");
-    for shape in shapes() {
+    for shape in peer_shapes() {
         let program = shape.program()?;
         let tape = Tape::new(&program, &EvalOptions::default());
         for &n in sizes {

@@ -332,10 +332,15 @@ pub fn bench_textures(files: &[std::path::PathBuf], size: u32, frames: u32) -> R
     Ok(ExitCode::SUCCESS)
 }
 
+/// `bench --modes`: each model rendered in each mode at each side, one Markdown row per model and side:
+/// each mode's time, its evaluations per pixel and its ratio to the first mode. A mode with CPU work
+/// (exact mode's roots) is timed in total, GPU frame plus CPU, and its GPU frame and GPU-only ratio are
+/// given too: on a software adapter the two share the CPU, so only the GPU-only ratio says what a real GPU
+/// would show.
 pub fn bench(
     files: &[std::path::PathBuf],
     modes: &str,
-    size: u32,
+    sides: &[u32],
     frames: u32,
 ) -> Result<ExitCode> {
     // Each a mode, with `:prune=on` or `:prune=off` after it (the tile pass; off by default).
@@ -361,8 +366,13 @@ pub fn bench(
         .collect::<Result<Vec<_>>>()?;
     let gpu = Gpu::new()?;
     let mut head = vec!["model".to_string()];
+    if sides.len() > 1 {
+        head.push("side".into());
+    }
     // Interval evaluations are robust mode's, and the tile pass's.
     let intervals = |m: Mode, prune: bool| m == Mode::Robust || prune;
+    let cpu_work = |m: Mode| m == Mode::Exact;
+    let first = &methods[0].2;
     for (i, (m, prune, label)) in methods.iter().enumerate() {
         head.push(format!("{label} ms"));
         head.push(format!("{label} evals/px"));
@@ -370,45 +380,68 @@ pub fn bench(
         if intervals(*m, *prune) {
             head.push("of them interval".into());
         }
+        if cpu_work(*m) {
+            head.push(format!("{label} GPU ms"));
+        }
         if i > 0 {
-            head.push(format!("{label} / {}", methods[0].2));
+            head.push(format!("{label} / {first}"));
+            if cpu_work(*m) {
+                head.push(format!("{label} GPU / {first} GPU"));
+            }
         }
     }
     println!("| {} |", head.join(" | "));
     println!("|{}", "---|".repeat(head.len()));
-    for file in files {
-        let (name, short, program, s, pipeline) = bench_model(&gpu, file, size)?;
-        let mut row = vec![short];
-        let mut first_ms = None;
-        for (m, prune, _) in &methods {
-            let s = Settings {
-                prune: *prune,
-                ..s.clone()
-            };
-            match shot::render_mode(&gpu, &pipeline, &program, &s, *m, frames.max(1)) {
-                Ok(p) => {
-                    let ms = p.frame.median_frame_ms() + p.cpu_roots_ms.unwrap_or(0.0);
-                    row.push(format!("{ms:.1}"));
-                    row.push(format!("{:.1}", p.frame.mean_evals()));
-                    row.push(format!("{:.1}", p.frame.mean_hit_evals()));
-                    if intervals(*m, *prune) {
-                        row.push(format!("{:.1}", p.frame.mean_interval_evals()));
+    for &side in sides {
+        for file in files {
+            let (name, short, program, s, pipeline) = bench_model(&gpu, file, side)?;
+            let mut row = vec![short];
+            if sides.len() > 1 {
+                row.push(format!("{side}²"));
+            }
+            // The first mode's total and GPU times, the ratios' denominators.
+            let mut base: Option<(f64, f64)> = None;
+            for (m, prune, _) in &methods {
+                let s = Settings {
+                    prune: *prune,
+                    ..s.clone()
+                };
+                let cells = 3
+                    + usize::from(intervals(*m, *prune))
+                    + usize::from(cpu_work(*m)) * (1 + usize::from(base.is_some()))
+                    + usize::from(base.is_some());
+                match shot::render_mode(&gpu, &pipeline, &program, &s, *m, frames.max(1)) {
+                    Ok(p) => {
+                        let gpu_ms = p.frame.median_frame_ms();
+                        let ms = gpu_ms + p.cpu_roots_ms.unwrap_or(0.0);
+                        row.push(format!("{ms:.1}"));
+                        row.push(format!("{:.1}", p.frame.mean_evals()));
+                        row.push(format!("{:.1}", p.frame.mean_hit_evals()));
+                        if intervals(*m, *prune) {
+                            row.push(format!("{:.1}", p.frame.mean_interval_evals()));
+                        }
+                        if cpu_work(*m) {
+                            row.push(format!("{gpu_ms:.1}"));
+                        }
+                        match base {
+                            None => base = Some((ms, gpu_ms)),
+                            Some((f, g)) => {
+                                row.push(format!("{:.2}", ms / f));
+                                if cpu_work(*m) {
+                                    row.push(format!("{:.2}", gpu_ms / g));
+                                }
+                            }
+                        }
                     }
-                    match first_ms {
-                        None => first_ms = Some(ms),
-                        Some(f) => row.push(format!("{:.2}", ms / f)),
+                    Err(e) => {
+                        eprintln!("{name}: {} mode at {side}²: {e}", m.name());
+                        row.extend(std::iter::repeat_n("–".to_string(), cells));
+                        base.get_or_insert((f64::NAN, f64::NAN));
                     }
-                }
-                Err(e) => {
-                    eprintln!("{name}: {} mode: {e}", m.name());
-                    let cells =
-                        3 + usize::from(intervals(*m, *prune)) + usize::from(first_ms.is_some());
-                    row.extend(std::iter::repeat_n("–".to_string(), cells));
-                    first_ms.get_or_insert(f64::NAN);
                 }
             }
+            println!("| {} |", row.join(" | "));
         }
-        println!("| {} |", row.join(" | "));
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -365,6 +365,54 @@ fn bench_compares_modes_in_a_table() {
     assert!(numbers[11] <= numbers[9], "{text}");
     // Pruned, the torus's rays take fewer samples.
     assert!(numbers[9] < numbers[1], "{text}");
+    // Several sides give a row each; exact mode's GPU frame is shown beside its total (GPU plus CPU
+    // roots), with both ratios.
+    let out = hypercast(&[
+        "bench",
+        "--modes",
+        "general,exact",
+        "--size",
+        "32,48",
+        "--frames",
+        "1",
+        torus.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(
+        lines[0],
+        "| model | side | general ms | general evals/px | at hits | exact ms | exact evals/px | at hits \
+         | exact GPU ms | exact / general | exact GPU / general GPU |"
+    );
+    assert_eq!(lines.len(), 4, "{text}");
+    for (line, side) in lines[2..].iter().zip(["32²", "48²"]) {
+        let cells: Vec<&str> = line.trim_matches('|').split('|').map(str::trim).collect();
+        assert_eq!(cells[..2], ["torus.hf", side], "{text}");
+        let v: Vec<f64> = cells[2..].iter().map(|c| c.parse().unwrap()).collect();
+        // The GPU frame is part of the total, and each ratio is its own quotient, to the rounding of
+        // times to 0.1 ms and of ratios to 0.01.
+        assert!(v[6] > 0.0 && v[6] <= v[3], "{text}");
+        let quotient = |r: f64, a: f64, b: f64| {
+            (a - 0.05) / (b + 0.05) - 0.005 <= r
+                && (b <= 0.05 || r <= (a + 0.05) / (b - 0.05) + 0.005)
+        };
+        assert!(quotient(v[7], v[3], v[0]), "{text}");
+        assert!(quotient(v[8], v[6], v[0]), "{text}");
+    }
+    let bad = hypercast(&[
+        "bench",
+        "--textures",
+        "--size",
+        "32,48",
+        torus.to_str().unwrap(),
+    ]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--textures takes one side"));
     // A mode that is not one is an error.
     let bad = hypercast(&["bench", "--modes", "fast", torus.to_str().unwrap()]);
     assert!(!bad.status.success());

@@ -15,7 +15,7 @@ use crate::render::Gpu;
 use crate::scene::{Aabb, Camera, Projection, Settings};
 use anyhow::Result;
 use glam::DVec3;
-use std::process::ExitCode;
+use std::process::{Command, ExitCode, Stdio};
 use std::time::Instant;
 
 /// Frames (or Fidget renders) timed after a warm one.
@@ -80,6 +80,7 @@ pub fn run(sizes: &[u32]) -> Result<ExitCode> {
             let begin = Instant::now();
             let pipeline = gpu.pipeline(&crate::codegen::wgsl::generate(&program))?;
             let mut rows = Vec::new();
+            let mut pov_rows = Vec::new();
             let mut pruned_ms = f64::NAN;
             for prune in [true, false] {
                 let s = Settings { prune, ..s.clone() };
@@ -109,6 +110,19 @@ pub fn run(sizes: &[u32]) -> Result<ExitCode> {
                     errors(&depth, &reference),
                 ));
             }
+            match povray(shape.name, &s, &tape) {
+                Some(Ok((parse_ms, ms, hits))) => {
+                    // Its image has no depths: only its silhouette is compared.
+                    let wrong = hits
+                        .iter()
+                        .zip(&reference)
+                        .filter(|(h, r)| **h != r.is_finite())
+                        .count();
+                    pov_rows.push((parse_ms, ms, wrong));
+                }
+                Some(Err(e)) => eprintln!("{}, {n}²: POV-Ray: {e:#}", shape.name),
+                None => {}
+            }
             if let Some((jit_ms, ms, depth)) = peer(shape.name, centre, half, &s) {
                 let eye_z = s.camera.eye.z;
                 // Fidget's heights as distances from hypercast's eye, the reference's measure.
@@ -130,10 +144,20 @@ pub fn run(sizes: &[u32]) -> Result<ExitCode> {
                     ms / pruned_ms
                 );
             }
+            for (parse_ms, ms, wrong) in pov_rows.drain(..) {
+                println!(
+                    "| {} | {n}² | POV-Ray isosurface | {parse_ms:.1} | {ms:.1} | {:.2} | {wrong} | – | – |",
+                    shape.name,
+                    ms / pruned_ms
+                );
+            }
         }
     }
     if cfg!(not(feature = "fidget")) {
         println!("\n(Fidget's rows need a build with `--features fidget`.)");
+    }
+    if !povray_installed() {
+        println!("\n(POV-Ray's rows need `povray` on the PATH.)");
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -175,4 +199,156 @@ fn peer(
         .map(|p| (p.depth > 0).then(|| centre.z + half * (f64::from(p.depth) * voxel - 1.0)))
         .collect();
     Some((jit_ms, median(times), depth))
+}
+
+/// POV-Ray's renders: each is a process of its own with nothing to warm, and the CSG part takes minutes
+/// at 1024², so fewer than the others' frames.
+const POV_RUNS: usize = 3;
+
+/// Whether `povray` runs.
+fn povray_installed() -> bool {
+    Command::new("povray")
+        .arg("--version")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .is_ok()
+}
+
+/// The shape's function in POV-Ray's function language, in model coordinates: the same formulas as the
+/// HyperFun text (the library's hfTorusZ, hfBlock as three R-intersected slabs, hfSphere, hfCylinder*,
+/// the R-functions), written once more by hand, as for Fidget.
+fn pov_function(name: &str) -> String {
+    let r_functions = "#declare RAnd = function(P1, P2) { P1 + P2 - sqrt(P1 * P1 + P2 * P2) }\n\
+                       #declare ROr = function(P1, P2) { P1 + P2 + sqrt(P1 * P1 + P2 * P2) }\n";
+    let body = match name {
+        "torus" => "#declare F = function(x, y, z) { 0.64 - x*x - y*y - z*z - 4.84 + 4.4 * sqrt(x*x + y*y) }\n"
+            .to_string(),
+        _ => {
+            let mut f = String::from(
+                "#declare Slab = function(P1) { (P1 + 1) * (1 - P1) }\n\
+                 #declare Cyl = function(P1, P2) { 0.25 - P1 * P1 - P2 * P2 }\n\
+                 #declare Part = function(x, y, z) { RAnd(RAnd(RAnd(RAnd(Slab(x), Slab(y)), Slab(z)), \
+                 1.8225 - x*x - y*y - z*z), -ROr(ROr(Cyl(y, z), Cyl(x, z)), Cyl(x, y))) }\n",
+            );
+            if name == super::mesh_bench::BALLED {
+                f.push_str(
+                    "#declare Ball = function(x, y, z, P1, P2) \
+                     { 0.0625 - (x - P1) * (x - P1) - (y - P2) * (y - P2) - (z - 0.8) * (z - 0.8) }\n\
+                     #declare F = function(x, y, z) { ROr(ROr(ROr(ROr(Part(x, y, z), Ball(x, y, z, 0.8, 0.8)), \
+                     Ball(x, y, z, -0.8, 0.8)), Ball(x, y, z, -0.8, -0.8)), Ball(x, y, z, 0.8, -0.8)) }\n",
+                );
+            } else {
+                f.push_str("#declare F = function(x, y, z) { Part(x, y, z) }\n");
+            }
+            f
+        }
+    };
+    format!("{r_functions}{body}")
+}
+
+/// The largest |∇F| over a 24³ grid of the box, by central differences, padded by a quarter: POV-Ray's
+/// isosurface steps by it (`max_gradient`) and misses surface where it is too small.
+fn max_gradient(tape: &Tape, b: &Aabb) -> f64 {
+    let mut e = crate::eval::Evaluator::new(tape);
+    let n = 24;
+    let h = (b.max - b.min).max_element() * 1e-4;
+    let mut worst = 0.0f64;
+    for i in 0..=n {
+        for j in 0..=n {
+            for k in 0..=n {
+                let f = DVec3::new(f64::from(i), f64::from(j), f64::from(k)) / f64::from(n);
+                let p = b.min + (b.max - b.min) * f;
+                let mut g = DVec3::ZERO;
+                for axis in 0..3 {
+                    let mut d = DVec3::ZERO;
+                    d[axis] = h;
+                    let (a, z) = ((p + d).to_array(), (p - d).to_array());
+                    g[axis] = (e.eval(&a) - e.eval(&z)) / (2.0 * h);
+                }
+                if g.is_finite() {
+                    worst = worst.max(g.length());
+                }
+            }
+        }
+    }
+    1.25 * worst
+}
+
+/// POV-Ray 3.7's isosurface of the same function in the same view, on all cores, when `povray` is
+/// installed (`None` otherwise): the medians of its parse and trace times (its own counts, over
+/// [`POV_RUNS`] renders), and which pixels hit, read from its image (no depth: POV-Ray writes none). It
+/// lights the hits, so it computes their normals, as the others do.
+fn povray(name: &str, s: &Settings, tape: &Tape) -> Option<Result<(f64, f64, Vec<bool>)>> {
+    if !povray_installed() {
+        return None;
+    }
+    Some(povray_run(name, s, tape))
+}
+
+fn povray_run(name: &str, s: &Settings, tape: &Tape) -> Result<(f64, f64, Vec<bool>)> {
+    let Projection::Ortho(half) = s.camera.projection else {
+        anyhow::bail!("the peers' view is orthographic");
+    };
+    let (e, b, n) = (s.camera.eye, s.bbox, s.width);
+    let scene = format!(
+        "#version 3.7;\nglobal_settings {{ assumed_gamma 1 }}\n{}\
+         camera {{ orthographic location <{ex}, {ey}, {ez}> direction <0, 0, -1> \
+         right <{w}, 0, 0> up <0, {w}, 0> }}\n\
+         light_source {{ <{ex}, {ey}, {ez}> rgb 1 }}\nbackground {{ rgb 0 }}\n\
+         isosurface {{ function {{ -F(x, y, z) }} threshold 0 \
+         contained_by {{ box {{ <{}, {}, {}>, <{}, {}, {}> }} }} max_gradient {g} accuracy {acc} \
+         pigment {{ rgb 1 }} finish {{ ambient 0.2 diffuse 0.8 }} }}\n",
+        pov_function(name),
+        b.min.x,
+        b.min.y,
+        b.min.z,
+        b.max.x,
+        b.max.y,
+        b.max.z,
+        ex = e.x,
+        ey = e.y,
+        ez = e.z,
+        w = 2.0 * half,
+        g = max_gradient(tape, &b),
+        acc = 1e-4 * half,
+    );
+    let dir = std::env::temp_dir().join(format!("hypercast-povray-{}", std::process::id()));
+    std::fs::create_dir_all(&dir)?;
+    let (pov, png) = (dir.join("peer.pov"), dir.join("peer.png"));
+    std::fs::write(&pov, scene)?;
+    let mut parse = Vec::new();
+    let mut trace = Vec::new();
+    for _ in 0..POV_RUNS {
+        let out = Command::new("povray")
+            .arg(format!("+I{}", pov.display()))
+            .arg(format!("+O{}", png.display()))
+            .args([format!("+W{n}"), format!("+H{n}")])
+            .args(["-D", "-A", "+FN", "-P", "-V"])
+            .output()?;
+        let log = String::from_utf8_lossy(&out.stderr);
+        if !out.status.success() {
+            anyhow::bail!("povray failed: {}", log.trim());
+        }
+        let seconds = |label: &str| -> Result<f64> {
+            // "Trace Time:  0 hours  0 minutes  1 seconds (1.234 seconds)"
+            let line = log
+                .lines()
+                .find(|l| l.trim_start().starts_with(label))
+                .ok_or_else(|| anyhow::anyhow!("povray printed no `{label}`"))?;
+            let inner = line.rsplit_once('(').map(|(_, r)| r).unwrap_or_default();
+            let value = inner.split_whitespace().next().unwrap_or_default();
+            value
+                .parse::<f64>()
+                .map_err(|_| anyhow::anyhow!("povray's `{}`", line.trim()))
+        };
+        parse.push(seconds("Parse Time:")? * 1e3);
+        trace.push(seconds("Trace Time:")? * 1e3);
+    }
+    let image = image::open(&png)?.to_luma8();
+    let hits = image.pixels().map(|p| p.0[0] > 0).collect();
+    std::fs::remove_dir_all(&dir)?;
+    trace.sort_by(f64::total_cmp);
+    parse.sort_by(f64::total_cmp);
+    Ok((parse[POV_RUNS / 2], trace[POV_RUNS / 2], hits))
 }

@@ -6,6 +6,9 @@ use std::collections::BTreeMap;
 
 pub const MAX_DEGREE: u32 = 8;
 
+/// The most coefficients a polynomial in one variable of degree at most [`MAX_DEGREE`] has.
+pub const MAX_COEFFICIENTS: usize = MAX_DEGREE as usize + 1;
+
 /// A polynomial in x, y, z: exponent triple → coefficient (no zero coefficients stored).
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Poly {
@@ -348,11 +351,13 @@ impl Interpolator {
         }
     }
 
-    pub fn coefficients(&self, values: &[f64]) -> Vec<f64> {
-        self.matrix
-            .iter()
-            .map(|row| row.iter().zip(values).map(|(m, v)| m * v).sum())
-            .collect()
+    /// The monomial coefficients (as many as there are nodes; the rest 0), on the stack.
+    pub fn coefficients(&self, values: &[f64]) -> [f64; MAX_COEFFICIENTS] {
+        let mut out = [0.0; MAX_COEFFICIENTS];
+        for (o, row) in out.iter_mut().zip(&self.matrix) {
+            *o = row.iter().zip(values).map(|(m, v)| m * v).sum();
+        }
+        out
     }
 }
 
@@ -364,31 +369,51 @@ fn horner(c: &[f64], s: f64) -> f64 {
 /// recursion (quartic, cubic, quadratic) took a good part of its time. 24 holds what one level can find:
 /// a root per monotone piece, the end, and a double root at each critical point.
 #[derive(Clone, Copy)]
-struct Few {
+pub struct Few {
     v: [f64; 24],
     n: usize,
 }
 
 impl Few {
-    fn new() -> Few {
+    pub fn new() -> Few {
         Few { v: [0.0; 24], n: 0 }
     }
 
-    fn push(&mut self, x: f64) {
+    pub fn push(&mut self, x: f64) {
         self.v[self.n] = x;
         self.n += 1;
     }
 
-    fn as_slice(&self) -> &[f64] {
+    pub fn as_slice(&self) -> &[f64] {
         &self.v[..self.n]
+    }
+}
+
+impl Default for Few {
+    fn default() -> Few {
+        Few::new()
+    }
+}
+
+impl std::ops::Deref for Few {
+    type Target = [f64];
+    fn deref(&self) -> &[f64] {
+        self.as_slice()
+    }
+}
+
+impl std::fmt::Debug for Few {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.as_slice().fmt(f)
     }
 }
 
 /// The real roots of the polynomial `c` in `[lo, hi]`, sorted, double roots included once. Degree ≤ 2 in
 /// closed form; higher degrees split at the roots of the derivative (found the same way), so that each
-/// piece is monotone and holds at most one root, found by safeguarded Newton.
-pub fn roots_in(c: &[f64], lo: f64, hi: f64) -> Vec<f64> {
-    few_roots_in(c, lo, hi).as_slice().to_vec()
+/// piece is monotone and holds at most one root, found by safeguarded Newton. On the stack: the solver
+/// calls this once per ray and leaf.
+pub fn roots_in(c: &[f64], lo: f64, hi: f64) -> Few {
+    few_roots_in(c, lo, hi)
 }
 
 fn few_roots_in(c: &[f64], lo: f64, hi: f64) -> Few {

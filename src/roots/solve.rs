@@ -2,7 +2,9 @@
 //! interval, the inside intervals, combined by the set operations.
 
 use super::analysis::{Csg, SoftLeaf};
-use super::poly::{horner_with_derivative, reach, roots_in, Flat, Interpolator, Poly, Reach};
+use super::poly::{
+    horner_with_derivative, reach, roots_in, Few, Flat, Interpolator, Poly, Reach, MAX_COEFFICIENTS,
+};
 use crate::scene::Aabb;
 use glam::DVec3;
 use rayon::prelude::*;
@@ -167,6 +169,12 @@ impl Solver {
     /// are).
     fn first(&self, n: &Node, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Option<f64> {
         let Node::Union(v, grid) = n else {
+            if let Node::Leaf(i) = n {
+                let leaf = &self.leaves[*i];
+                return reaches(leaf, o, d, t0, t1)
+                    .then(|| leaf_first(leaf, o, d, t0, t1))
+                    .flatten();
+            }
             return self.spans(n, o, d, t0, t1).first().map(|s| s.0);
         };
         let candidates: Vec<u32> = match grid {
@@ -210,10 +218,10 @@ impl Solver {
         match n {
             Node::Leaf(i) => {
                 let leaf = &self.leaves[*i];
-                match leaf.reach {
-                    Reach::Nowhere => Vec::new(),
-                    Reach::Within(b) if !meets(&b, o, d, t0, t1) => Vec::new(),
-                    _ => leaf_spans(leaf, o, d, t0, t1),
+                if reaches(leaf, o, d, t0, t1) {
+                    leaf_spans(leaf, o, d, t0, t1)
+                } else {
+                    Vec::new()
                 }
             }
             Node::Soft(i) => soft_spans(&self.softs[*i], &self.soft_interp, o, d, t0, t1),
@@ -420,6 +428,15 @@ impl Grid {
     }
 }
 
+/// Whether the ray `o + t d`, t in [t0, t1], may meet the leaf's inside (its box, once culled).
+fn reaches(leaf: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> bool {
+    match leaf.reach {
+        Reach::Nowhere => false,
+        Reach::Within(b) => meets(&b, o, d, t0, t1),
+        Reach::Anywhere => true,
+    }
+}
+
 /// Whether the ray `o + t d`, t in [t0, t1], meets the box.
 fn meets(b: &Aabb, o: DVec3, d: DVec3, t0: f64, t1: f64) -> bool {
     b.clip(o, d).is_some_and(|(s, e)| s <= t1 && e >= t0)
@@ -471,15 +488,16 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
             Vec::new()
         };
     }
-    let values: Vec<f64> = l.interp.nodes.iter().map(|&s| at(tm + s * hw)).collect();
-    let coeffs = l.interp.coefficients(&values);
-    let roots: Vec<f64> = roots_in(&coeffs, -1.0, 1.0)
-        .into_iter()
-        .map(|s| polish(&at, &coeffs, tm, hw, (tm + s * hw).clamp(t0, t1)))
-        .collect();
+    let (coeffs, n) = restricted(l, &at, tm, hw);
+    let coeffs = &coeffs[..n];
+    let mut roots = Few::new();
+    for &s in roots_in(coeffs, -1.0, 1.0).iter() {
+        roots.push(polish(&at, coeffs, tm, hw, (tm + s * hw).clamp(t0, t1)));
+    }
     // Classify the pieces between roots by their middles, and keep roots the model touches.
-    let mut cuts = vec![t0];
-    cuts.extend(roots.iter().copied());
+    let mut cuts = Few::new();
+    cuts.push(t0);
+    roots.iter().for_each(|&r| cuts.push(r));
     cuts.push(t1);
     let mut out: Spans = Vec::new();
     for w in cuts.windows(2) {
@@ -491,7 +509,7 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
             }
         }
     }
-    for &r in &roots {
+    for &r in roots.iter() {
         let covered = out.iter().any(|&(a, b)| a <= r && r <= b);
         if !covered && at(r) >= -1e-12 * l.flat.eval(o).abs().max(1.0) {
             out.push((r, r));
@@ -499,6 +517,63 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
     }
     out.sort_by(|x, y| x.0.total_cmp(&y.0));
     out
+}
+
+/// The leaf's polynomial along the ray in s ∈ [-1, 1], t = tm + s·hw, interpolated at Chebyshev points
+/// (exact to rounding): its coefficients, and how many there are.
+fn restricted(
+    l: &Leaf,
+    at: &impl Fn(f64) -> f64,
+    tm: f64,
+    hw: f64,
+) -> ([f64; MAX_COEFFICIENTS], usize) {
+    let mut values = [0.0; MAX_COEFFICIENTS];
+    let n = l.interp.nodes.len();
+    for (v, &s) in values.iter_mut().zip(&l.interp.nodes) {
+        *v = at(tm + s * hw);
+    }
+    (l.interp.coefficients(&values[..n]), n)
+}
+
+/// Where the leaf is first inside on [t0, t1]: the start of the first of [`leaf_spans`], without
+/// building them. The roots are polished and the pieces between them classified from the left, only
+/// until the first inside piece: a ray that hits a torus needs the first two of its four roots.
+fn leaf_first(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Option<f64> {
+    let at = |t: f64| l.flat.eval(o + d * t);
+    let (tm, hw) = (0.5 * (t0 + t1), 0.5 * (t1 - t0));
+    if l.degree == 0 || hw <= 0.0 {
+        return inside(at(t0)).then_some(t0);
+    }
+    let (coeffs, n) = restricted(l, &at, tm, hw);
+    let coeffs = &coeffs[..n];
+    let raw = roots_in(coeffs, -1.0, 1.0);
+    // As in `leaf_spans`: a root the model touches (a double root) counts as a span of its own.
+    let touches = |r: f64| at(r) >= -1e-12 * l.flat.eval(o).abs().max(1.0);
+    let mut roots = Few::new();
+    let mut start = t0;
+    for k in 0..=raw.len() {
+        let end = match raw.get(k) {
+            Some(&s) => {
+                let r = polish(&at, coeffs, tm, hw, (tm + s * hw).clamp(t0, t1));
+                roots.push(r);
+                r
+            }
+            None => t1,
+        };
+        if inside(at(0.5 * (start + end))) {
+            // The roots before this piece's start end pieces outside: the first it touches comes first.
+            let before = &roots[..k.saturating_sub(1)];
+            return Some(
+                before
+                    .iter()
+                    .copied()
+                    .find(|&r| touches(r))
+                    .unwrap_or(start),
+            );
+        }
+        start = end;
+    }
+    roots.iter().copied().find(|&r| touches(r))
 }
 
 /// Where the soft object is inside on [t0, t1]: the ray is cut where it enters and leaves each sphere of
@@ -511,11 +586,7 @@ fn soft_spans(s: &Soft, interp: &Interpolator, o: DVec3, d: DVec3, t0: f64, t1: 
         let (tm, hw) = (0.5 * (t0 + t1), 0.5 * (t1 - t0).max(1e-300));
         let (m1, z, p1) = (q(tm - hw), q(tm), q(tm + hw));
         let coeffs = [z, 0.5 * (p1 - m1), 0.5 * (p1 + m1) - z];
-        cuts.extend(
-            roots_in(&coeffs, -1.0, 1.0)
-                .into_iter()
-                .map(|x| tm + x * hw),
-        );
+        cuts.extend(roots_in(&coeffs, -1.0, 1.0).iter().map(|x| tm + x * hw));
     }
     cuts.retain(|t| *t >= t0 && *t <= t1);
     cuts.sort_by(f64::total_cmp);
@@ -537,10 +608,11 @@ fn soft_spans(s: &Soft, interp: &Interpolator, o: DVec3, d: DVec3, t0: f64, t1: 
         let values: Vec<f64> = interp.nodes.iter().map(|&x| piece(tm + x * hw)).collect();
         let mut pts = vec![a];
         let coeffs = interp.coefficients(&values);
+        let coeffs = &coeffs[..values.len()];
         pts.extend(
-            roots_in(&coeffs, -1.0, 1.0)
-                .into_iter()
-                .map(|x| polish(&piece, &coeffs, tm, hw, (tm + x * hw).clamp(a, b))),
+            roots_in(coeffs, -1.0, 1.0)
+                .iter()
+                .map(|x| polish(&piece, coeffs, tm, hw, (tm + x * hw).clamp(a, b))),
         );
         pts.push(b);
         for q in pts.windows(2) {

@@ -665,9 +665,21 @@ fn bench_peers_measures_general_mode_against_the_cpu_reference() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let table = String::from_utf8_lossy(&o.stdout);
     let rows: Vec<&str> = table.lines().filter(|l| l.contains("| 32² |")).collect();
-    // Two shapes, each plain and pruned, and Fidget's row in a build with it.
-    let per_shape = if cfg!(feature = "fidget") { 3 } else { 2 };
+    // Two shapes, each plain and pruned, Fidget's row in a build with it, and POV-Ray's where it is
+    // installed.
+    let povray = std::process::Command::new("povray")
+        .arg("--version")
+        .output()
+        .is_ok();
+    let per_shape = 2 + usize::from(cfg!(feature = "fidget")) + usize::from(povray);
     assert_eq!(rows.len(), 2 * per_shape, "{table}");
+    for row in rows.iter().filter(|r| r.contains("POV-Ray")) {
+        // The same rays, so the same silhouette to a few pixels; it has no depth to compare.
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        let wrong: usize = cells[7].parse().unwrap();
+        assert!(wrong <= 20, "{row}");
+        assert_eq!(cells[8], "–", "{row}");
+    }
     for row in rows.iter().filter(|r| r.contains("hypercast")) {
         let cells: Vec<&str> = row.split('|').map(str::trim).collect();
         // Against the f64 reference, at 32² a few pixels at most are classified otherwise, and the

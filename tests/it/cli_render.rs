@@ -329,22 +329,26 @@ fn bench_compares_modes_in_a_table() {
         return;
     }
     let torus = common::examples_dir().join("torus.hf");
-    let out = hypercast(&[
-        "bench",
-        "--modes",
-        "general,robust,general:prune=on",
-        "--size",
-        "32",
-        "--frames",
-        "1",
-        torus.to_str().unwrap(),
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout).unwrap();
+    // The table `bench --modes MODES --size SIDES` prints for the torus, one frame each.
+    let table = |modes: &str, sides: &str| {
+        let out = hypercast(&[
+            "bench",
+            "--modes",
+            modes,
+            "--size",
+            sides,
+            "--frames",
+            "1",
+            torus.to_str().unwrap(),
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let text = table("general,robust,general:prune=on", "32");
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
         lines[0],
@@ -367,22 +371,7 @@ fn bench_compares_modes_in_a_table() {
     assert!(numbers[9] < numbers[1], "{text}");
     // Several sides give a row each; exact mode's GPU frame is shown beside its total (GPU plus CPU
     // roots), with both ratios.
-    let out = hypercast(&[
-        "bench",
-        "--modes",
-        "general,exact",
-        "--size",
-        "32,48",
-        "--frames",
-        "1",
-        torus.to_str().unwrap(),
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = table("general,exact", "32,48");
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
         lines[0],

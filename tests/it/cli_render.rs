@@ -393,30 +393,30 @@ fn bench_compares_modes_in_a_table() {
         assert!(quotient(v[7], v[3], v[0]), "{text}");
         assert!(quotient(v[8], v[6], v[0]), "{text}");
     }
-    let bad = hypercast(&[
-        "bench",
-        "--textures",
-        "--size",
-        "32,48",
-        torus.to_str().unwrap(),
-    ]);
-    assert!(!bad.status.success());
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("--textures takes one side"));
-    // A mode that is not one is an error.
-    let bad = hypercast(&["bench", "--modes", "fast", torus.to_str().unwrap()]);
-    assert!(!bad.status.success());
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("`fast` is not a mode"));
-    let bad = hypercast(&["bench", "--modes", "general:fast", torus.to_str().unwrap()]);
-    assert!(!bad.status.success());
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("`fast` is not a setting"));
-    let bad = hypercast(&[
-        "bench",
-        "--modes",
-        "robust:prune=on",
-        torus.to_str().unwrap(),
-    ]);
-    assert!(!bad.status.success());
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("only general mode has the tile pass"));
+    // Options that are not ones are errors that say what is wrong.
+    let bad: [(&[&str], &str); 4] = [
+        (
+            &["--textures", "--size", "32,48"],
+            "--textures takes one side",
+        ),
+        (&["--modes", "fast"], "`fast` is not a mode"),
+        (&["--modes", "general:fast"], "`fast` is not a setting"),
+        (
+            &["--modes", "robust:prune=on"],
+            "only general mode has the tile pass",
+        ),
+    ];
+    for (args, message) in bad {
+        let mut all = vec!["bench"];
+        all.extend_from_slice(args);
+        all.push(torus.to_str().unwrap());
+        let o = hypercast(&all);
+        assert!(!o.status.success(), "{args:?}");
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains(message),
+            "{args:?}"
+        );
+    }
 }
 
 #[test]

@@ -413,10 +413,6 @@ impl std::fmt::Debug for Few {
 /// piece is monotone and holds at most one root, found by safeguarded Newton. On the stack: the solver
 /// calls this once per ray and leaf.
 pub fn roots_in(c: &[f64], lo: f64, hi: f64) -> Few {
-    few_roots_in(c, lo, hi)
-}
-
-fn few_roots_in(c: &[f64], lo: f64, hi: f64) -> Few {
     // Leading coefficients that are zero relative to the rest lower the degree.
     let scale = c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let mut n = c.len();
@@ -434,7 +430,7 @@ fn few_roots_in(c: &[f64], lo: f64, hi: f64) -> Few {
             for k in 1..n {
                 dc[k - 1] = c[k] * k as f64;
             }
-            let crit = few_roots_in(&dc[..n - 1], lo, hi);
+            let crit = roots_in(&dc[..n - 1], lo, hi);
             let mut a = lo;
             for k in 0..=crit.n {
                 let b = if k < crit.n { crit.v[k] } else { hi };

@@ -1,6 +1,7 @@
 //! `hypercast bench --peers`: general mode (plain and after the tile pass) on the mesh benchmark's torus
-//! and its CSG part with four balls added, beside Fidget 0.5.1's 3-D rasteriser on its JIT when hypercast is built with
-//! `--features fidget`, at the same sizes in one run.
+//! and its CSG part with four balls added, beside Fidget 0.5.1's 3-D rasteriser on its JIT when hypercast
+//! is built with `--features fidget`, and POV-Ray's isosurface where `povray` is installed, at the same
+//! sizes in one run.
 //!
 //! The same work on both sides: an orthographic view down -z of the shape's cube, whose every pixel
 //! gets a depth and a normal; warm frames timed (the median), compile and JIT time apart. Fidget's
@@ -69,6 +70,8 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 pub fn run(sizes: &[u32]) -> Result<ExitCode> {
     let gpu = Gpu::new()?;
+    // Asked once: each ask starts a process.
+    let has_povray = povray_installed();
     println!("| shape | size | method | compile + first frame ms | frame ms | / hypercast pruned | misclassified px | mean depth error | max depth error |");
     println!("|---|---|---|---|---|---|---|---|---|");
     for shape in peer_shapes() {
@@ -80,7 +83,6 @@ pub fn run(sizes: &[u32]) -> Result<ExitCode> {
             let begin = Instant::now();
             let pipeline = gpu.pipeline(&crate::codegen::wgsl::generate(&program))?;
             let mut rows = Vec::new();
-            let mut pov_rows = Vec::new();
             let mut pruned_ms = f64::NAN;
             for prune in [true, false] {
                 let s = Settings { prune, ..s.clone() };
@@ -110,7 +112,7 @@ pub fn run(sizes: &[u32]) -> Result<ExitCode> {
                     errors(&depth, &reference),
                 ));
             }
-            match povray(shape.name, &s, &tape) {
+            let pov = match has_povray.then(|| povray(shape.name, &s, &tape)) {
                 Some(Ok((parse_ms, ms, hits))) => {
                     // Its image has no depths: only its silhouette is compared.
                     let wrong = hits
@@ -118,11 +120,14 @@ pub fn run(sizes: &[u32]) -> Result<ExitCode> {
                         .zip(&reference)
                         .filter(|(h, r)| **h != r.is_finite())
                         .count();
-                    pov_rows.push((parse_ms, ms, wrong));
+                    Some((parse_ms, ms, wrong))
                 }
-                Some(Err(e)) => eprintln!("{}, {n}²: POV-Ray: {e:#}", shape.name),
-                None => {}
-            }
+                Some(Err(e)) => {
+                    eprintln!("{}, {n}²: POV-Ray: {e:#}", shape.name);
+                    None
+                }
+                None => None,
+            };
             if let Some((jit_ms, ms, depth)) = peer(shape.name, centre, half, &s) {
                 let eye_z = s.camera.eye.z;
                 // Fidget's heights as distances from hypercast's eye, the reference's measure.
@@ -144,7 +149,7 @@ pub fn run(sizes: &[u32]) -> Result<ExitCode> {
                     ms / pruned_ms
                 );
             }
-            for (parse_ms, ms, wrong) in pov_rows.drain(..) {
+            if let Some((parse_ms, ms, wrong)) = pov {
                 println!(
                     "| {} | {n}² | POV-Ray isosurface | {parse_ms:.1} | {ms:.1} | {:.2} | {wrong} | – | – |",
                     shape.name,
@@ -156,7 +161,7 @@ pub fn run(sizes: &[u32]) -> Result<ExitCode> {
     if cfg!(not(feature = "fidget")) {
         println!("\n(Fidget's rows need a build with `--features fidget`.)");
     }
-    if !povray_installed() {
+    if !has_povray {
         println!("\n(POV-Ray's rows need `povray` on the PATH.)");
     }
     Ok(ExitCode::SUCCESS)
@@ -275,18 +280,11 @@ fn max_gradient(tape: &Tape, b: &Aabb) -> f64 {
     1.25 * worst
 }
 
-/// POV-Ray 3.7's isosurface of the same function in the same view, on all cores, when `povray` is
-/// installed (`None` otherwise): the medians of its parse and trace times (its own counts, over
-/// [`POV_RUNS`] renders), and which pixels hit, read from its image (no depth: POV-Ray writes none). It
-/// lights the hits, so it computes their normals, as the others do.
-fn povray(name: &str, s: &Settings, tape: &Tape) -> Option<Result<(f64, f64, Vec<bool>)>> {
-    if !povray_installed() {
-        return None;
-    }
-    Some(povray_run(name, s, tape))
-}
-
-fn povray_run(name: &str, s: &Settings, tape: &Tape) -> Result<(f64, f64, Vec<bool>)> {
+/// POV-Ray 3.7's isosurface of the same function in the same view, on all cores: the medians of its
+/// parse and trace times (its own counts, over [`POV_RUNS`] renders), and which pixels hit, read from its
+/// image (no depth: POV-Ray writes none). It lights the hits, so it computes their normals, as the others
+/// do.
+fn povray(name: &str, s: &Settings, tape: &Tape) -> Result<(f64, f64, Vec<bool>)> {
     let Projection::Ortho(half) = s.camera.projection else {
         anyhow::bail!("the peers' view is orthographic");
     };

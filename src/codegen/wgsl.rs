@@ -30,6 +30,8 @@ use std::sync::OnceLock;
 pub const PRELUDE: &str = include_str!("../../shaders/prelude.wgsl");
 /// The interval form's inclusion functions (`hfi_` names), after the prelude.
 pub const INTERVAL_PRELUDE: &str = include_str!("../../shaders/interval.wgsl");
+/// The slope form's dual intervals (`hfd_` names), after the interval prelude.
+pub const DUAL_PRELUDE: &str = include_str!("../../shaders/dual.wgsl");
 /// The hand-written WGSL library, in `// @fn`/`// @helper` sections: the twins and the helpers that
 /// printed functions call.
 pub const LIBRARY: &str = concat!(
@@ -1523,6 +1525,8 @@ fn interval_form(e: &mut Emitter, used: &[Func]) {
         .flat_map(|p| p.needs.iter().copied())
         .filter(|n| !point_needs.contains(n))
         .collect();
+    // From here to `hfi_model`, the interval form is printed again as the slope form.
+    let (from, from_line) = (e.out.len(), e.line_spans.len());
     for s in sections()
         .iter()
         .filter(|s| interval_needs.contains(s.name.as_str()))
@@ -1546,6 +1550,8 @@ fn interval_form(e: &mut Emitter, used: &[Func]) {
     let frame = e.layout.frames[program.root.0 as usize]
         .clone()
         .expect("the root is reachable");
+    let body = e.out[from..].to_string();
+    let spans = e.line_spans[from_line..].to_vec();
     e.span = Some(root.span);
     e.line("fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {");
     e.indent += 1;
@@ -1572,6 +1578,81 @@ fn interval_form(e: &mut Emitter, used: &[Func]) {
     e.indent -= 1;
     e.line("}");
     e.interval = None;
+    dual_form(e, &body, &spans, !interval_needs.is_empty());
+}
+
+/// The slope form of the model, after its interval form: the dual prelude, the interval form's library
+/// functions and objects printed again over dual intervals ([`dual_text`]), and `fn hfd_model(lo:
+/// vec3<f32>, hi: vec3<f32>, d: vec3<f32>) -> vec4<f32>`, which holds F over the box and its slope
+/// along d. Where the model calls a library helper of the interval form's own (the Perlin tables
+/// read at an interval), the slope is the whole line: those helpers don't track one.
+fn dual_form(e: &mut Emitter, body: &str, spans: &[Option<Span>], rough: bool) {
+    let program = e.program;
+    e.span = None;
+    for l in DUAL_PRELUDE.lines() {
+        e.line(l);
+    }
+    for (l, span) in body.lines().zip(spans) {
+        e.out.push_str(&dual_text(l));
+        e.out.push('\n');
+        e.line_spans.push(*span);
+    }
+    let root = program.root();
+    let frame = e.layout.frames[program.root.0 as usize]
+        .clone()
+        .expect("the root is reachable");
+    e.span = Some(root.span);
+    e.line("fn hfd_model(lo: vec3<f32>, hi: vec3<f32>, d: vec3<f32>) -> vec4<f32> {");
+    e.indent += 1;
+    e.line("hfd_whole = false;");
+    for i in 0..root.x_dim {
+        let v = if i < 3 {
+            format!("vec4<f32>(min(lo[{i}], hi[{i}]), max(lo[{i}], hi[{i}]), d[{i}], 0.0)")
+        } else {
+            "hfd_c(0.0)".to_string()
+        };
+        e.line(&format!("hfd_mem[{}u] = {v};", frame.x + i));
+    }
+    for i in 0..root.a_dim {
+        e.line(&format!(
+            "hfd_mem[{}u] = hfd_c(hf_param({i}u));",
+            frame.a + i
+        ));
+    }
+    for i in 0..root.s_dim {
+        e.line(&format!("hfd_mem[{}u] = hfd_c(0.0);", frame.s + i));
+    }
+    e.line(&format!("let r = hfd_obj{}();", program.root.0));
+    if rough {
+        e.line("return select(hfd_rough(r.xy), hfd_entire(), hfd_whole);");
+    } else {
+        e.line("return select(r, hfd_entire(), hfd_whole);");
+    }
+    e.indent -= 1;
+    e.line("}");
+}
+
+/// One line of the interval form as the slope form: every `hfi_` name (ours only: a HyperFun name
+/// reaches the text only after a `v{n}_` prefix) becomes its `hfd_` twin in `shaders/dual.wgsl`, the
+/// interval type `vec2<f32>` becomes the dual `vec4<f32>`, and an interval literal `vec2<f32>(lo, hi)`
+/// a number's dual, `hfd_lit(lo, hi)`.
+fn dual_text(line: &str) -> String {
+    let line = line
+        .replace("vec2<f32>(", "hfd_lit(")
+        .replace("vec2<f32>", "vec4<f32>");
+    let mut out = String::with_capacity(line.len());
+    let mut rest = line.as_str();
+    while let Some(k) = rest.find("hfi_") {
+        let starts = rest[..k]
+            .chars()
+            .next_back()
+            .is_none_or(|c| !(c.is_ascii_alphanumeric() || c == '_'));
+        out.push_str(&rest[..k]);
+        out.push_str(if starts { "hfd_" } else { "hfi_" });
+        rest = &rest[k + 4..];
+    }
+    out.push_str(rest);
+    out
 }
 
 #[cfg(test)]
@@ -1587,6 +1668,20 @@ mod tests {
         assert_eq!(s[0].name, "hfA");
         assert_eq!(s[0].needs, vec!["h1", "h2"]);
         assert_eq!(s[0].text, "fn a() {}\n");
+    }
+
+    #[test]
+    fn the_slope_form_renames_only_our_interval_names() {
+        assert_eq!(
+            dual_text(
+                "let t3 = hfi_add(v2_hfi_x, vec2<f32>(1.0, 2.0)); var v: vec2<f32> = hfi_nan();"
+            ),
+            "let t3 = hfd_add(v2_hfi_x, hfd_lit(1.0, 2.0)); var v: vec4<f32> = hfd_nan();"
+        );
+        assert_eq!(
+            dual_text("hfi_mem[3u] = hfi_mem[4u];"),
+            "hfd_mem[3u] = hfd_mem[4u];"
+        );
     }
 
     #[test]

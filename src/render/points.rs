@@ -19,7 +19,7 @@ impl Gpu {
             .iter()
             .map(|p| [p[0] as f32, p[1] as f32, p[2] as f32, 0.0])
             .collect();
-        self.dispatch(model, params, loop_cap, "eval_points", &pts, 1)
+        self.dispatch(model, params, loop_cap, "eval_points", &pts, (1, 1))
     }
 
     /// An interval (lo, hi) that holds F over each box `(lo, hi)`, from the model's interval form on
@@ -41,12 +41,39 @@ impl Gpu {
                 ]
             })
             .collect();
-        let v = self.dispatch(model, params, loop_cap, "eval_boxes", &words, 2)?;
+        let v = self.dispatch(model, params, loop_cap, "eval_boxes", &words, (2, 2))?;
         Ok(v.chunks_exact(2).map(|c| (c[0], c[1])).collect())
     }
 
-    /// Runs `entry` of `points.wgsl` over `input` (two vec4 words per item for boxes, one for points),
-    /// `per_item` f32 results each.
+    /// From the model's slope form on the GPU, for each segment `(lo, hi, d)`: an interval `[0, 1]`
+    /// that holds F over the box `(lo, hi)` (rounded outward to f32), and a ball `[2] ± [3]` that holds
+    /// F's slope along `d` there (not finite where the form claims none).
+    pub fn eval_segments(
+        &self,
+        model: &ModelWgsl,
+        params: &[f64],
+        loop_cap: u32,
+        segments: &[([f64; 3], [f64; 3], [f32; 3])],
+    ) -> Result<Vec<[f32; 4]>, RenderError> {
+        let (down, up) = (|v| interval_ends(v).0, |v| interval_ends(v).1);
+        let words: Vec<[f32; 4]> = segments
+            .iter()
+            .flat_map(|(lo, hi, d)| {
+                [
+                    [down(lo[0]), down(lo[1]), down(lo[2]), 0.0],
+                    [up(hi[0]), up(hi[1]), up(hi[2]), 0.0],
+                    [d[0], d[1], d[2], 0.0],
+                ]
+            })
+            .collect();
+        let v = self.dispatch(model, params, loop_cap, "eval_segments", &words, (3, 4))?;
+        Ok(v.chunks_exact(4)
+            .map(|c| [c[0], c[1], c[2], c[3]])
+            .collect())
+    }
+
+    /// Runs `entry` of `points.wgsl` over `input`; `(words, per_item)`: the vec4 words each item takes
+    /// (one for a point, two for a box, three for a segment) and the f32 results it gives.
     fn dispatch(
         &self,
         model: &ModelWgsl,
@@ -54,13 +81,13 @@ impl Gpu {
         loop_cap: u32,
         entry: &str,
         input: &[[f32; 4]],
-        per_item: usize,
+        (words, per_item): (usize, usize),
     ) -> Result<Vec<f32>, RenderError> {
         use wgpu::util::DeviceExt;
         if input.is_empty() {
             return Ok(Vec::new());
         }
-        let items = input.len() / per_item;
+        let items = input.len() / words;
         let source = format!("{}{POINTS}", model.source);
         if let Err(e) = codegen::validate(&source) {
             return Err(RenderError::Shader(Box::new(codegen::diagnostic(

@@ -1,6 +1,7 @@
 //! The interval evaluator against the point evaluator: on random boxes of every corpus, tour and
 //! example object, F at random points inside a box lies in the box's interval (NaN only in the whole
-//! line). 1,000 boxes per object; `HYPERCAST_LONG=1` runs 100,000.
+//! line), and along segments through them the slope form holds F's difference quotients. 1,000 boxes
+//! per object; `HYPERCAST_LONG=1` runs 100,000.
 
 use crate::common;
 use hypercast::eval::interval::IntervalEval;
@@ -212,6 +213,115 @@ fn point_values_lie_in_the_gpu_interval_of_their_box() {
             }
         }
         assert_useful(backend, decided, total);
+        assert!(failures.is_empty(), "{}", failures.join("\n"));
+    }
+}
+
+/// Segments through the boxes of a case, for the slope form: from a random point of each box along a
+/// random direction (f32, as the GPU takes it) for as long as the box's diagonal, with F in f64 at 8
+/// points along it, sorted by t.
+struct Segments {
+    segments: Vec<([f64; 3], [f64; 3], [f32; 3])>,
+    /// Per segment: (t, F) at the points, which lie inside the segment's box.
+    samples: Vec<Vec<(f64, f64)>>,
+}
+
+fn segments(c: &Case) -> Segments {
+    let tape = Tape::new(&c.program, &EvalOptions::default());
+    let mut ev = Evaluator::new(&tape);
+    let mut rng = Rng(0x2545_f491_4f6c_dd1d ^ c.name.len() as u64);
+    let mut out = Segments {
+        segments: Vec::new(),
+        samples: Vec::new(),
+    };
+    for &(lo, hi) in &c.boxes {
+        let a: [f64; 3] = std::array::from_fn(|k| lo[k] + (hi[k] - lo[k]) * rng.unit());
+        let d = glam::DVec3::from_array(std::array::from_fn(|_| rng.unit() - 0.5)).normalize();
+        let d = d.as_vec3().to_array();
+        let dir = glam::DVec3::from_array(d.map(f64::from));
+        let len = (0..3).map(|k| (hi[k] - lo[k]).powi(2)).sum::<f64>().sqrt();
+        let at = |t: f64| glam::DVec3::from_array(a) + dir * t;
+        let (p, q) = (at(0.0), at(len));
+        let mut ts: Vec<f64> = (0..8).map(|_| len * (0.001 + 0.998 * rng.unit())).collect();
+        ts.sort_by(f64::total_cmp);
+        out.samples.push(
+            ts.iter()
+                .map(|&t| (t, ev.eval(&at(t).to_array())))
+                .collect(),
+        );
+        out.segments
+            .push((p.min(q).to_array(), p.max(q).to_array(), d));
+    }
+    out
+}
+
+/// The slope form on the GPU: along every segment, F's values lie in its interval and every difference
+/// quotient of two of them in its slope's ball (by the mean value theorem, a quotient is a slope F takes
+/// between them, or, across a kink, between the slopes it takes), up to f64's own rounding of F. Every
+/// object on Vulkan, our examples on GL too.
+#[test]
+fn difference_quotients_lie_in_the_gpu_slope_of_their_segment() {
+    let gpus = common::gpus();
+    if gpus.is_empty() {
+        return;
+    }
+    let cases = cases(box_count());
+    let segs: Vec<Segments> = cases.iter().map(segments).collect();
+    for (backend, gpu) in &gpus {
+        let mut failures = Vec::new();
+        let (mut total, mut monotone) = (0, 0);
+        let examples = common::hf_files(&common::examples_dir()).len();
+        let shown = if *backend == "gl" {
+            examples
+        } else {
+            cases.len()
+        };
+        for (c, s) in cases[..shown].iter().zip(&segs) {
+            let model = hypercast::codegen::wgsl::generate(&c.program);
+            let got = gpu
+                .eval_segments(&model, &[], EvalOptions::default().loop_cap, &s.segments)
+                .unwrap_or_else(|e| panic!("{} on {backend}: {e}", c.name));
+            for ((seg, samples), r) in s.segments.iter().zip(&s.samples).zip(&got) {
+                total += 1;
+                for &(t, v) in samples {
+                    if !holds(r[0], r[1], v) && failures.len() < 8 {
+                        failures.push(format!(
+                            "{} on {backend}: F at t = {t} = {v} outside [{:e}, {:e}] of {seg:?}",
+                            c.name, r[0], r[1]
+                        ));
+                    }
+                }
+                let (m, rad) = (f64::from(r[2]), f64::from(r[3]));
+                if !(m.is_finite() && rad.is_finite()) {
+                    continue;
+                }
+                monotone += usize::from(m.abs() > rad);
+                for w in samples.windows(2) {
+                    let ((ta, fa), (tb, fb)) = (w[0], w[1]);
+                    if !(fa.is_finite() && fb.is_finite()) || tb <= ta {
+                        continue;
+                    }
+                    let q = (fb - fa) / (tb - ta);
+                    let slack = 1e-6 * (m.abs() + rad) + 1e-14 * (fa.abs() + fb.abs()) / (tb - ta);
+                    if (q - m).abs() > rad + slack && failures.len() < 8 {
+                        failures.push(format!(
+                            "{} on {backend}: the quotient {q:e} over t in [{ta}, {tb}] outside the slope {m:e} ± {rad:e} of {seg:?}",
+                            c.name
+                        ));
+                    }
+                }
+            }
+        }
+        // Not vacuous: a form that knew no slope would pass the containment above.
+        let share = monotone as f64 / total as f64;
+        eprintln!(
+            "{backend}: the slope proved F monotone on {:.0}% of the segments",
+            share * 100.0
+        );
+        assert!(
+            share > 0.2,
+            "{backend}: monotone on only {share:.3} of the segments"
+        );
         assert!(failures.is_empty(), "{}", failures.join("\n"));
     }
 }

@@ -202,7 +202,7 @@ fn the_shading_pass_validates_without_a_model() {
     codegen::validate(hypercast::render::SHADE).unwrap();
 }
 
-/// The WGSL of every example, point and interval forms, the preludes left out (they are files of their own), so that a change of
+/// The WGSL of every example, point, interval and slope forms, the preludes left out (they are files of their own), so that a change of
 /// codegen or of the library shows as a diff in `tests/snapshots/wgsl/`.
 #[test]
 fn wgsl_of_the_examples_is_as_reviewed() {
@@ -216,9 +216,11 @@ fn wgsl_of_the_examples_is_as_reviewed() {
             "the prelude is emitted whole"
         );
         assert!(source.contains(wgsl::INTERVAL_PRELUDE));
+        assert!(source.contains(wgsl::DUAL_PRELUDE));
         let shown = source
             .replacen(wgsl::PRELUDE, "// (shaders/prelude.wgsl)\n", 1)
-            .replacen(wgsl::INTERVAL_PRELUDE, "// (shaders/interval.wgsl)\n", 1);
+            .replacen(wgsl::INTERVAL_PRELUDE, "// (shaders/interval.wgsl)\n", 1)
+            .replacen(wgsl::DUAL_PRELUDE, "// (shaders/dual.wgsl)\n", 1);
         let name = path.file_stem().unwrap().to_string_lossy();
         errors.extend(common::snapshot(&format!("wgsl/example_{name}.wgsl"), &shown).err());
     }

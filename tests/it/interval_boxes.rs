@@ -42,6 +42,8 @@ fn objects(tsv: &Path) -> BTreeMap<(String, String), Vec<[f64; 3]>> {
 /// One object's random boxes, and F in f64 at random points inside each.
 struct Case {
     name: String,
+    /// Where the object comes from: `examples`, `models` (the corpus) or `tour`.
+    set: &'static str,
     program: Program,
     boxes: Vec<([f64; 3], [f64; 3])>,
     /// Per box: points inside it and F there.
@@ -49,12 +51,19 @@ struct Case {
 }
 
 /// `boxes` random boxes around the `centres`, sides from 1e-4 to 2 (log-uniform), 8 points in each.
-fn case(name: String, program: Program, centres: &[[f64; 3]], boxes: usize) -> Case {
+fn case(
+    name: String,
+    set: &'static str,
+    program: Program,
+    centres: &[[f64; 3]],
+    boxes: usize,
+) -> Case {
     let tape = Tape::new(&program, &EvalOptions::default());
     let mut ev = Evaluator::new(&tape);
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15 ^ name.len() as u64);
     let mut out = Case {
         name: name.clone(),
+        set,
         program: program.clone(),
         boxes: Vec::new(),
         samples: Vec::new(),
@@ -93,12 +102,16 @@ fn cases(boxes: usize) -> Vec<Case> {
             })
             .collect();
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
-        out.push(case(name, program, &centres, boxes));
+        out.push(case(name, "examples", program, &centres, boxes));
     }
     if let Some(shared) = common::shared_dir() {
-        for (tsv, dir) in [
-            ("hyperfun/reference-values.tsv", "hyperfun/models"),
-            ("hyperfun/tour/reference-values.tsv", "hyperfun/tour"),
+        for (tsv, dir, set) in [
+            ("hyperfun/reference-values.tsv", "hyperfun/models", "models"),
+            (
+                "hyperfun/tour/reference-values.tsv",
+                "hyperfun/tour",
+                "tour",
+            ),
         ] {
             for ((file, object), centres) in objects(&shared.join(tsv)) {
                 let text = std::fs::read_to_string(shared.join(dir).join(&file)).unwrap();
@@ -106,7 +119,13 @@ fn cases(boxes: usize) -> Vec<Case> {
                     object: Some(object.clone()),
                 };
                 let program = compile(&text, &options).program.unwrap();
-                out.push(case(format!("{file} {object}"), program, &centres, boxes));
+                out.push(case(
+                    format!("{file} {object}"),
+                    set,
+                    program,
+                    &centres,
+                    boxes,
+                ));
             }
         }
     }
@@ -257,8 +276,11 @@ fn segments(c: &Case) -> Segments {
 
 /// The slope form on the GPU: along every segment, F's values lie in its interval and every difference
 /// quotient of two of them in its slope's ball (by the mean value theorem, a quotient is a slope F takes
-/// between them, or, across a kink, between the slopes it takes), up to f64's own rounding of F. Every
-/// object on Vulkan, our examples on GL too.
+/// between them, or, across a kink, between the slopes it takes), up to f64's own rounding of F. Our
+/// examples and the tour's objects, each of which calls its own few library functions, on Vulkan, the
+/// examples on GL too. Left out: the corpus's models and each tour file's `my_model`, which combine the
+/// same functions, and each of which costs a cold driver compile of its slope form (tour_conv.hf's took
+/// 91 s, tour_ops_maps.hf's 66 s).
 #[test]
 fn difference_quotients_lie_in_the_gpu_slope_of_their_segment() {
     let gpus = common::gpus();
@@ -276,7 +298,9 @@ fn difference_quotients_lie_in_the_gpu_slope_of_their_segment() {
         } else {
             cases.len()
         };
-        for (c, s) in cases[..shown].iter().zip(&segs) {
+        for (c, s) in cases[..shown].iter().zip(&segs).filter(|(c, _)| {
+            c.set == "examples" || (c.set == "tour" && !c.name.ends_with(" my_model"))
+        }) {
             let model = hypercast::codegen::wgsl::generate(&c.program);
             let got = gpu
                 .eval_segments(&model, &[], EvalOptions::default().loop_cap, &s.segments)

@@ -314,4 +314,150 @@ fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
     let r = hfi_obj0();
     return select(r, hfi_entire(), hfi_whole);
 }
+// (shaders/dual.wgsl)
+// hfSphere (printed from src/library)
+fn hfd_sphere(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_at(p1, p1_len, 0u);
+    let v6 = hfd_at(p1, p1_len, 1u);
+    let v7 = hfd_at(p1, p1_len, 2u);
+    let v8 = hfd_sub(v2, v5);
+    let v9 = hfd_sub(v3, v6);
+    let v10 = hfd_sub(v4, v7);
+    let v11 = hfd_sqr(p2);
+    let v12 = hfd_sqr(v8);
+    let v13 = hfd_sub(v11, v12);
+    let v14 = hfd_sqr(v9);
+    let v15 = hfd_sub(v13, v14);
+    let v16 = hfd_sqr(v10);
+    let v17 = hfd_sub(v15, v16);
+    let v18 = hfd_select(v1, v17, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v18;
+}
+// hfCylinderX (printed from src/library)
+fn hfd_cylinder_x(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_at(p1, p1_len, 0u);
+    let v6 = hfd_at(p1, p1_len, 1u);
+    let v7 = hfd_at(p1, p1_len, 2u);
+    let v8 = hfd_sub(v2, v5);
+    let v9 = hfd_sub(v3, v6);
+    let v10 = hfd_sub(v4, v7);
+    let v11 = hfd_sqr(p2);
+    let v12 = hfd_sqr(v9);
+    let v13 = hfd_sub(v11, v12);
+    let v14 = hfd_sqr(v10);
+    let v15 = hfd_sub(v13, v14);
+    let v16 = hfd_select(v1, v15, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v16;
+}
+// hfCylinderY (printed from src/library)
+fn hfd_cylinder_y(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_at(p1, p1_len, 0u);
+    let v6 = hfd_at(p1, p1_len, 1u);
+    let v7 = hfd_at(p1, p1_len, 2u);
+    let v8 = hfd_sub(v2, v5);
+    let v9 = hfd_sub(v3, v6);
+    let v10 = hfd_sub(v4, v7);
+    let v11 = hfd_sqr(p2);
+    let v12 = hfd_sqr(v8);
+    let v13 = hfd_sub(v11, v12);
+    let v14 = hfd_sqr(v10);
+    let v15 = hfd_sub(v13, v14);
+    let v16 = hfd_select(v1, v15, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v16;
+}
+// hfCylinderZ (printed from src/library)
+fn hfd_cylinder_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_at(p1, p1_len, 0u);
+    let v6 = hfd_at(p1, p1_len, 1u);
+    let v7 = hfd_at(p1, p1_len, 2u);
+    let v8 = hfd_sub(v2, v5);
+    let v9 = hfd_sub(v3, v6);
+    let v10 = hfd_sub(v4, v7);
+    let v11 = hfd_sqr(p2);
+    let v12 = hfd_sqr(v8);
+    let v13 = hfd_sub(v11, v12);
+    let v14 = hfd_sqr(v9);
+    let v15 = hfd_sub(v13, v14);
+    let v16 = hfd_select(v1, v15, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v16;
+}
+// hfBlendUni (printed from src/library)
+fn hfd_blend_uni(p0: vec4<f32>, p1: vec4<f32>, p2: vec4<f32>, p3: vec4<f32>, p4: vec4<f32>) -> vec4<f32> {
+    let v1 = hfd_div(p0, p3);
+    let v2 = hfd_sqr(v1);
+    let v3 = hfd_add(hfd_lit(1.0, 1.0), v2);
+    let v4 = hfd_div(p1, p4);
+    let v5 = hfd_sqr(v4);
+    let v6 = hfd_add(v3, v5);
+    let v7 = hfd_div(p2, v6);
+    let v8 = hfd_neg(p1);
+    let v9 = hfd_neg(p0);
+    let v10 = hfd_inter(v8, v9);
+    let v11 = hfd_neg(v10);
+    let v12 = hfd_add(v11, v7);
+    return v12;
+}
+// object blend
+fn hfd_obj0() -> vec4<f32> {
+    var v3_cross: vec4<f32> = hfd_nan();
+    hfd_mem[5u] = hfd_lit(0.0, 0.0);
+    hfd_mem[6u] = hfd_lit(0.0, 0.0);
+    hfd_mem[7u] = hfd_lit(0.0, 0.0);
+    let t0: vec4<f32> = hfd_mem[0u];
+    let t1: vec4<f32> = hfd_mem[0u];
+    let t2: vec4<f32> = hfd_mul(t1, t0);
+    let t3: vec4<f32> = hfd_sub(hfd_lit(6.25, 6.25), t2);
+    let t4: vec4<f32> = hfd_cylinder_x(0u, 3u, 5u, 3u, hfd_lit(0.5, 0.5));
+    let t5: vec4<f32> = hfd_inter(t4, t3);
+    let v0_px: vec4<f32> = t5;
+    let t6: vec4<f32> = hfd_mem[1u];
+    let t7: vec4<f32> = hfd_mem[1u];
+    let t8: vec4<f32> = hfd_mul(t7, t6);
+    let t9: vec4<f32> = hfd_sub(hfd_lit(6.25, 6.25), t8);
+    let t10: vec4<f32> = hfd_cylinder_y(0u, 3u, 5u, 3u, hfd_lit(0.5, 0.5));
+    let t11: vec4<f32> = hfd_inter(t10, t9);
+    let v1_py: vec4<f32> = t11;
+    let t12: vec4<f32> = hfd_mem[2u];
+    let t13: vec4<f32> = hfd_mem[2u];
+    let t14: vec4<f32> = hfd_mul(t13, t12);
+    let t15: vec4<f32> = hfd_sub(hfd_lit(6.25, 6.25), t14);
+    let t16: vec4<f32> = hfd_cylinder_z(0u, 3u, 5u, 3u, hfd_lit(0.5, 0.5));
+    let t17: vec4<f32> = hfd_inter(t16, t15);
+    let v2_pz: vec4<f32> = t17;
+    let t18: vec4<f32> = hfd_blend_uni(v0_px, v1_py, hfd_lit(0.59999996, 0.6), hfd_lit(0.79999995, 0.8), hfd_lit(0.79999995, 0.8));
+    v3_cross = t18;
+    let t19: vec4<f32> = hfd_blend_uni(v3_cross, v2_pz, hfd_lit(0.59999996, 0.6), hfd_lit(0.79999995, 0.8), hfd_lit(0.79999995, 0.8));
+    v3_cross = t19;
+    let t20: vec4<f32> = hfd_sphere(0u, 3u, 5u, 3u, hfd_lit(1.0999999, 1.1));
+    let v4_ball: vec4<f32> = t20;
+    let t21: vec4<f32> = hfd_blend_uni(v3_cross, v4_ball, hfd_lit(1.0, 1.0), hfd_lit(1.1999999, 1.2), hfd_lit(1.1999999, 1.2));
+    return t21;
+}
+
+fn hfd_model(lo: vec3<f32>, hi: vec3<f32>, d: vec3<f32>) -> vec4<f32> {
+    hfd_whole = false;
+    hfd_mem[0u] = vec4<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]), d[0], 0.0);
+    hfd_mem[1u] = vec4<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]), d[1], 0.0);
+    hfd_mem[2u] = vec4<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]), d[2], 0.0);
+    hfd_mem[3u] = hfd_c(hf_param(0u));
+    hfd_mem[4u] = hfd_c(0.0);
+    let r = hfd_obj0();
+    return select(r, hfd_entire(), hfd_whole);
+}
 

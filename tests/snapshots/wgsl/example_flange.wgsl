@@ -284,4 +284,136 @@ fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
     let r = hfi_obj0();
     return select(r, hfi_entire(), hfi_whole);
 }
+// (shaders/dual.wgsl)
+// hfCylinderZ (printed from src/library)
+fn hfd_cylinder_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_at(p1, p1_len, 0u);
+    let v6 = hfd_at(p1, p1_len, 1u);
+    let v7 = hfd_at(p1, p1_len, 2u);
+    let v8 = hfd_sub(v2, v5);
+    let v9 = hfd_sub(v3, v6);
+    let v10 = hfd_sub(v4, v7);
+    let v11 = hfd_sqr(p2);
+    let v12 = hfd_sqr(v8);
+    let v13 = hfd_sub(v11, v12);
+    let v14 = hfd_sqr(v9);
+    let v15 = hfd_sub(v13, v14);
+    let v16 = hfd_select(v1, v15, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v16;
+}
+// hfBlock (printed from src/library)
+fn hfd_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>, p3: vec4<f32>, p4: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_lt(p2, hfd_lit(0.0, 0.0));
+    let v6 = hfd_lt(p3, hfd_lit(0.0, 0.0));
+    let v7 = hfd_or(v5, v6);
+    let v8 = hfd_lt(p4, hfd_lit(0.0, 0.0));
+    let v9 = hfd_or(v7, v8);
+    let v10 = hfd_not(v9);
+    let v11 = hfd_and(v1, v10);
+    let v12 = hfd_at(p1, p1_len, 0u);
+    let v13 = hfd_at(p1, p1_len, 1u);
+    let v14 = hfd_at(p1, p1_len, 2u);
+    let v15 = hfd_sub(v2, v12);
+    let v16 = hfd_add(v12, p2);
+    let v17 = hfd_sub(v16, v2);
+    let v18 = hfd_mul(v15, v17);
+    let v19 = hfd_sub(v3, v13);
+    let v20 = hfd_add(v13, p3);
+    let v21 = hfd_sub(v20, v3);
+    let v22 = hfd_mul(v19, v21);
+    let v23 = hfd_sub(v4, v14);
+    let v24 = hfd_add(v14, p4);
+    let v25 = hfd_sub(v24, v4);
+    let v26 = hfd_mul(v23, v25);
+    let v27 = hfd_inter(v18, v22);
+    let v28 = hfd_inter(v27, v26);
+    let v29 = hfd_select(v11, v28, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v29;
+}
+// object flange
+fn hfd_obj0() -> vec4<f32> {
+    for (var i = 8u; i < 14u; i++) { hfd_mem[i] = hfd_nan(); }
+    var v5_holes: vec4<f32> = hfd_nan();
+    var v6_i: vec4<f32> = hfd_nan();
+    var v7_t: vec4<f32> = hfd_nan();
+    hfd_mem[5u] = hfd_lit(0.0, 0.0);
+    hfd_mem[6u] = hfd_lit(0.0, 0.0);
+    hfd_mem[7u] = hfd_lit(0.0, 0.0);
+    let t0: vec4<f32> = hfd_mem[2u];
+    let t1: vec4<f32> = hfd_sub(hfd_lit(0.5, 0.5), t0);
+    let t2: vec4<f32> = hfd_mem[2u];
+    let t3: vec4<f32> = hfd_cylinder_z(0u, 3u, 5u, 3u, hfd_lit(3.1999998, 3.2));
+    let t4: vec4<f32> = hfd_inter(t3, t2);
+    let t5: vec4<f32> = hfd_inter(t4, t1);
+    let v0_disc: vec4<f32> = t5;
+    let t6: vec4<f32> = hfd_mem[2u];
+    let t7: vec4<f32> = hfd_sub(hfd_lit(1.5999999, 1.6), t6);
+    let t8: vec4<f32> = hfd_mem[2u];
+    let t9: vec4<f32> = hfd_cylinder_z(0u, 3u, 5u, 3u, hfd_lit(1.4, 1.4000001));
+    let t10: vec4<f32> = hfd_inter(t9, t8);
+    let t11: vec4<f32> = hfd_inter(t10, t7);
+    let v1_hub: vec4<f32> = t11;
+    let t12: vec4<f32> = hfd_cylinder_z(0u, 3u, 5u, 3u, hfd_lit(0.7, 0.70000005));
+    let v2_bore: vec4<f32> = t12;
+    hfd_mem[11u] = hfd_lit(0.5, 0.5);
+    hfd_mem[12u] = hfd_lit((-0.18), (-0.17999999));
+    hfd_mem[13u] = hfd_lit((-1.0), (-1.0));
+    let t13: vec4<f32> = hfd_block(0u, 3u, 11u, 3u, hfd_lit(0.39999998, 0.4), hfd_lit(0.35999998, 0.36), hfd_lit(4.0, 4.0));
+    let v3_key: vec4<f32> = t13;
+    let v4_n: vec4<f32> = hfd_lit(8.0, 8.0);
+    hfd_mem[8u] = hfd_lit(2.35, 2.3500001);
+    hfd_mem[9u] = hfd_lit(0.0, 0.0);
+    hfd_mem[10u] = hfd_lit(0.0, 0.0);
+    let t14: vec4<f32> = hfd_cylinder_z(0u, 3u, 8u, 3u, hfd_lit(0.27999997, 0.28));
+    v5_holes = t14;
+    v6_i = hfd_lit(1.0, 1.0);
+    var hf_iter0 = 0u;
+    loop {
+        let t15: vec4<f32> = hfd_value(hfd_cmp(hfd_lt(v6_i, v4_n), v6_i, v4_n));
+        let hf_exit0 = hfd_truth(t15);
+        if hf_exit0 == 0u { break; }
+        if hf_exit0 == 2u { return hfd_give_up(); }
+        hf_iter0 = hf_iter0 + 1u;
+        if hf_iter0 > hf_loop_cap() { return hfd_give_up(); }
+        let t16: vec4<f32> = hfd_mul(hfd_lit(2.0, 2.0), hfd_lit(3.1415925, 3.1415927));
+        let t17: vec4<f32> = hfd_mul(t16, v6_i);
+        let t18: vec4<f32> = hfd_div(t17, v4_n);
+        v7_t = t18;
+        let t19: vec4<f32> = hfd_cos(v7_t);
+        let t20: vec4<f32> = hfd_mul(hfd_lit(2.35, 2.3500001), t19);
+        hfd_mem[8u] = t20;
+        let t21: vec4<f32> = hfd_sin(v7_t);
+        let t22: vec4<f32> = hfd_mul(hfd_lit(2.35, 2.3500001), t21);
+        hfd_mem[9u] = t22;
+        let t23: vec4<f32> = hfd_cylinder_z(0u, 3u, 8u, 3u, hfd_lit(0.27999997, 0.28));
+        let t24: vec4<f32> = hfd_union(v5_holes, t23);
+        v5_holes = t24;
+        let t25: vec4<f32> = hfd_add(v6_i, hfd_lit(1.0, 1.0));
+        v6_i = t25;
+    }
+    let t26: vec4<f32> = hfd_union(v0_disc, v1_hub);
+    let t27: vec4<f32> = hfd_diff(t26, v2_bore);
+    let t28: vec4<f32> = hfd_diff(t27, v3_key);
+    let t29: vec4<f32> = hfd_diff(t28, v5_holes);
+    return t29;
+}
+
+fn hfd_model(lo: vec3<f32>, hi: vec3<f32>, d: vec3<f32>) -> vec4<f32> {
+    hfd_whole = false;
+    hfd_mem[0u] = vec4<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]), d[0], 0.0);
+    hfd_mem[1u] = vec4<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]), d[1], 0.0);
+    hfd_mem[2u] = vec4<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]), d[2], 0.0);
+    hfd_mem[3u] = hfd_c(hf_param(0u));
+    hfd_mem[4u] = hfd_c(0.0);
+    let r = hfd_obj0();
+    return select(r, hfd_entire(), hfd_whole);
+}
 

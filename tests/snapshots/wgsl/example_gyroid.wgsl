@@ -146,4 +146,75 @@ fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
     let r = hfi_obj0();
     return select(r, hfi_entire(), hfi_whole);
 }
+// (shaders/dual.wgsl)
+// hfSphere (printed from src/library)
+fn hfd_sphere(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_at(p1, p1_len, 0u);
+    let v6 = hfd_at(p1, p1_len, 1u);
+    let v7 = hfd_at(p1, p1_len, 2u);
+    let v8 = hfd_sub(v2, v5);
+    let v9 = hfd_sub(v3, v6);
+    let v10 = hfd_sub(v4, v7);
+    let v11 = hfd_sqr(p2);
+    let v12 = hfd_sqr(v8);
+    let v13 = hfd_sub(v11, v12);
+    let v14 = hfd_sqr(v9);
+    let v15 = hfd_sub(v13, v14);
+    let v16 = hfd_sqr(v10);
+    let v17 = hfd_sub(v15, v16);
+    let v18 = hfd_select(v1, v17, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v18;
+}
+// object gyroid
+fn hfd_obj0() -> vec4<f32> {
+    hfd_mem[5u] = hfd_lit(0.0, 0.0);
+    hfd_mem[6u] = hfd_lit(0.0, 0.0);
+    hfd_mem[7u] = hfd_lit(0.0, 0.0);
+    let t0: vec4<f32> = hfd_mul(hfd_lit(2.0, 2.0), hfd_lit(3.1415925, 3.1415927));
+    let t1: vec4<f32> = hfd_div(t0, hfd_lit(2.5, 2.5));
+    let v0_k: vec4<f32> = t1;
+    let t2: vec4<f32> = hfd_mem[0u];
+    let t3: vec4<f32> = hfd_mul(v0_k, t2);
+    let v1_gx: vec4<f32> = t3;
+    let t4: vec4<f32> = hfd_mem[1u];
+    let t5: vec4<f32> = hfd_mul(v0_k, t4);
+    let v2_gy: vec4<f32> = t5;
+    let t6: vec4<f32> = hfd_mem[2u];
+    let t7: vec4<f32> = hfd_mul(v0_k, t6);
+    let v3_gz: vec4<f32> = t7;
+    let t8: vec4<f32> = hfd_cos(v1_gx);
+    let t9: vec4<f32> = hfd_sin(v3_gz);
+    let t10: vec4<f32> = hfd_mul(t9, t8);
+    let t11: vec4<f32> = hfd_cos(v3_gz);
+    let t12: vec4<f32> = hfd_sin(v2_gy);
+    let t13: vec4<f32> = hfd_mul(t12, t11);
+    let t14: vec4<f32> = hfd_cos(v2_gy);
+    let t15: vec4<f32> = hfd_sin(v1_gx);
+    let t16: vec4<f32> = hfd_mul(t15, t14);
+    let t17: vec4<f32> = hfd_add(t16, t13);
+    let t18: vec4<f32> = hfd_add(t17, t10);
+    let v4_g: vec4<f32> = t18;
+    let t19: vec4<f32> = hfd_abs(v4_g);
+    let t20: vec4<f32> = hfd_sub(hfd_lit(0.59999996, 0.6), t19);
+    let v5_sheet: vec4<f32> = t20;
+    let t21: vec4<f32> = hfd_sphere(0u, 3u, 5u, 3u, hfd_lit(3.0, 3.0));
+    let t22: vec4<f32> = hfd_div(t21, hfd_lit(6.0, 6.0));
+    let t23: vec4<f32> = hfd_inter(v5_sheet, t22);
+    return t23;
+}
+
+fn hfd_model(lo: vec3<f32>, hi: vec3<f32>, d: vec3<f32>) -> vec4<f32> {
+    hfd_whole = false;
+    hfd_mem[0u] = vec4<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]), d[0], 0.0);
+    hfd_mem[1u] = vec4<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]), d[1], 0.0);
+    hfd_mem[2u] = vec4<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]), d[2], 0.0);
+    hfd_mem[3u] = hfd_c(hf_param(0u));
+    hfd_mem[4u] = hfd_c(0.0);
+    let r = hfd_obj0();
+    return select(r, hfd_entire(), hfd_whole);
+}
 

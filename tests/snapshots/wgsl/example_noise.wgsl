@@ -180,4 +180,92 @@ fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
     let r = hfi_obj0();
     return select(r, hfi_entire(), hfi_whole);
 }
+// (shaders/dual.wgsl)
+// hfSphere (printed from src/library)
+fn hfd_sphere(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_at(p1, p1_len, 0u);
+    let v6 = hfd_at(p1, p1_len, 1u);
+    let v7 = hfd_at(p1, p1_len, 2u);
+    let v8 = hfd_sub(v2, v5);
+    let v9 = hfd_sub(v3, v6);
+    let v10 = hfd_sub(v4, v7);
+    let v11 = hfd_sqr(p2);
+    let v12 = hfd_sqr(v8);
+    let v13 = hfd_sub(v11, v12);
+    let v14 = hfd_sqr(v9);
+    let v15 = hfd_sub(v13, v14);
+    let v16 = hfd_sqr(v10);
+    let v17 = hfd_sub(v15, v16);
+    let v18 = hfd_select(v1, v17, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v18;
+}
+// hfNoiseG (printed from src/library)
+fn hfd_noise_g(p0: u32, p0_len: u32, p1: vec4<f32>, p2: vec4<f32>, p3: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_mul(p2, v2);
+    let v6 = hfd_mul(p2, v3);
+    let v7 = hfd_mul(p2, v4);
+    let v8 = hfd_sin(v5);
+    let v9 = hfd_sin(v6);
+    let v10 = hfd_sin(v7);
+    let v11 = hfd_div(p1, hfd_lit(1.17, 1.1700001));
+    let v12 = hfd_mul(p1, v8);
+    let v13 = hfd_div(v5, hfd_lit(1.3499999, 1.35));
+    let v14 = hfd_mul(p3, v10);
+    let v15 = hfd_add(v13, v14);
+    let v16 = hfd_sin(v15);
+    let v17 = hfd_mul(v11, v16);
+    let v18 = hfd_add(v12, v17);
+    let v19 = hfd_mul(p1, v9);
+    let v20 = hfd_div(v6, hfd_lit(1.3499999, 1.35));
+    let v21 = hfd_mul(p3, v8);
+    let v22 = hfd_add(v20, v21);
+    let v23 = hfd_sin(v22);
+    let v24 = hfd_mul(v11, v23);
+    let v25 = hfd_add(v19, v24);
+    let v26 = hfd_mul(p1, v10);
+    let v27 = hfd_div(v7, hfd_lit(1.3499999, 1.35));
+    let v28 = hfd_mul(p3, v9);
+    let v29 = hfd_add(v27, v28);
+    let v30 = hfd_sin(v29);
+    let v31 = hfd_mul(v11, v30);
+    let v32 = hfd_add(v26, v31);
+    let v33 = hfd_mul(v18, v25);
+    let v34 = hfd_mul(v33, v32);
+    let v35 = hfd_select(v1, v34, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v35;
+}
+// object noise
+fn hfd_obj0() -> vec4<f32> {
+    hfd_mem[5u] = hfd_lit(0.0, 0.0);
+    hfd_mem[6u] = hfd_lit(0.0, 0.0);
+    hfd_mem[7u] = hfd_lit(0.0, 0.0);
+    let t0: vec4<f32> = hfd_sphere(0u, 3u, 5u, 3u, hfd_lit(2.0, 2.0));
+    let v0_ball: vec4<f32> = t0;
+    let t1: vec4<f32> = hfd_noise_g(0u, 3u, hfd_lit(0.59999996, 0.6), hfd_lit(2.1999998, 2.2), hfd_lit(0.79999995, 0.8));
+    let v1_bumps: vec4<f32> = t1;
+    let t2: vec4<f32> = hfd_noise_g(0u, 3u, hfd_lit(0.25, 0.25), hfd_lit(6.0, 6.0), hfd_lit(1.3, 1.3000001));
+    let v2_grain: vec4<f32> = t2;
+    let t3: vec4<f32> = hfd_add(v0_ball, v1_bumps);
+    let t4: vec4<f32> = hfd_add(t3, v2_grain);
+    return t4;
+}
+
+fn hfd_model(lo: vec3<f32>, hi: vec3<f32>, d: vec3<f32>) -> vec4<f32> {
+    hfd_whole = false;
+    hfd_mem[0u] = vec4<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]), d[0], 0.0);
+    hfd_mem[1u] = vec4<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]), d[1], 0.0);
+    hfd_mem[2u] = vec4<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]), d[2], 0.0);
+    hfd_mem[3u] = hfd_c(hf_param(0u));
+    hfd_mem[4u] = hfd_c(0.0);
+    let r = hfd_obj0();
+    return select(r, hfd_entire(), hfd_whole);
+}
 

@@ -326,4 +326,168 @@ fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
     let r = hfi_obj0();
     return select(r, hfi_entire(), hfi_whole);
 }
+// (shaders/dual.wgsl)
+// hfConeZ (printed from src/library)
+fn hfd_cone_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_at(p1, p1_len, 0u);
+    let v6 = hfd_at(p1, p1_len, 1u);
+    let v7 = hfd_at(p1, p1_len, 2u);
+    let v8 = hfd_sub(v2, v5);
+    let v9 = hfd_sub(v3, v6);
+    let v10 = hfd_sub(v4, v7);
+    let v11 = hfd_div(v8, p2);
+    let v12 = hfd_div(v9, p2);
+    let v13 = hfd_sqr(v10);
+    let v14 = hfd_sqr(v11);
+    let v15 = hfd_sub(v13, v14);
+    let v16 = hfd_sqr(v12);
+    let v17 = hfd_sub(v15, v16);
+    let v18 = hfd_select(v1, v17, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v18;
+}
+// object nut
+fn hfd_obj0() -> vec4<f32> {
+    for (var i = 5u; i < 14u; i++) { hfd_mem[i] = hfd_nan(); }
+    var v0_w: vec4<f32> = hfd_nan();
+    var v1_h: vec4<f32> = hfd_nan();
+    v0_w = hfd_lit(3.5, 3.5);
+    let t0: vec4<f32> = hfd_mem[3u];
+    let t1: vec4<f32> = hfd_value(hfd_cmp(hfd_lt(hfd_lit(0.0, 0.0), t0), t0, hfd_lit(0.0, 0.0)));
+    let hf_c0 = hfd_truth(t1);
+    let hf_s0_0 = v0_w;
+    if hf_c0 != 0u {
+        let t2: vec4<f32> = hfd_mem[3u];
+        v0_w = t2;
+    }
+    if hf_c0 == 2u { v0_w = hfd_hull(v0_w, hf_s0_0); }
+    let t3: vec4<f32> = hfd_mul(hfd_lit(0.45, 0.45000002), v0_w);
+    v1_h = t3;
+    let t4: vec4<f32> = hfd_nan();
+    let t5: vec4<f32> = hfd_value(hfd_cmp(hfd_lt(hfd_lit(0.0, 0.0), t4), t4, hfd_lit(0.0, 0.0)));
+    let hf_c1 = hfd_truth(t5);
+    let hf_s1_1 = v1_h;
+    if hf_c1 != 0u {
+        let t6: vec4<f32> = hfd_nan();
+        v1_h = t6;
+    }
+    if hf_c1 == 2u { v1_h = hfd_hull(v1_h, hf_s1_1); }
+    let t7: vec4<f32> = hfd_div(v0_w, hfd_lit(2.0, 2.0));
+    let v2_f: vec4<f32> = t7;
+    let t8: vec4<f32> = hfd_mem[0u];
+    let v3_u: vec4<f32> = t8;
+    let t9: vec4<f32> = hfd_mem[1u];
+    let t10: vec4<f32> = hfd_mul(hfd_lit(0.8660254, 0.86602545), t9);
+    let t11: vec4<f32> = hfd_mem[0u];
+    let t12: vec4<f32> = hfd_mul(hfd_lit(0.5, 0.5), t11);
+    let t13: vec4<f32> = hfd_add(t12, t10);
+    let v4_v: vec4<f32> = t13;
+    let t14: vec4<f32> = hfd_mem[1u];
+    let t15: vec4<f32> = hfd_mul(hfd_lit(0.8660254, 0.86602545), t14);
+    let t16: vec4<f32> = hfd_mem[0u];
+    let t17: vec4<f32> = hfd_mul(hfd_lit(0.5, 0.5), t16);
+    let t18: vec4<f32> = hfd_sub(t17, t15);
+    let v5_q: vec4<f32> = t18;
+    let t19: vec4<f32> = hfd_mem[2u];
+    let t20: vec4<f32> = hfd_sub(v1_h, t19);
+    let t21: vec4<f32> = hfd_mem[2u];
+    let t22: vec4<f32> = hfd_inter(t21, t20);
+    let t23: vec4<f32> = hfd_sqr(v5_q);
+    let t24: vec4<f32> = hfd_sqr(v2_f);
+    let t25: vec4<f32> = hfd_sub(t24, t23);
+    let t26: vec4<f32> = hfd_sqr(v4_v);
+    let t27: vec4<f32> = hfd_sqr(v2_f);
+    let t28: vec4<f32> = hfd_sub(t27, t26);
+    let t29: vec4<f32> = hfd_sqr(v3_u);
+    let t30: vec4<f32> = hfd_sqr(v2_f);
+    let t31: vec4<f32> = hfd_sub(t30, t29);
+    let t32: vec4<f32> = hfd_inter(t31, t28);
+    let t33: vec4<f32> = hfd_inter(t32, t25);
+    let t34: vec4<f32> = hfd_inter(t33, t22);
+    let v6_hex: vec4<f32> = t34;
+    hfd_mem[8u] = hfd_lit(0.0, 0.0);
+    hfd_mem[9u] = hfd_lit(0.0, 0.0);
+    hfd_mem[10u] = hfd_lit(0.0, 0.0);
+    let t35: vec4<f32> = hfd_add(v1_h, v2_f);
+    hfd_mem[10u] = t35;
+    hfd_mem[11u] = hfd_lit(0.0, 0.0);
+    hfd_mem[12u] = hfd_lit(0.0, 0.0);
+    hfd_mem[13u] = hfd_lit(0.0, 0.0);
+    let t36: vec4<f32> = hfd_sub(hfd_lit(0.0, 0.0), v2_f);
+    hfd_mem[13u] = t36;
+    let t37: vec4<f32> = hfd_mem[2u];
+    let t38: vec4<f32> = hfd_cone_z(0u, 3u, 11u, 3u, hfd_lit(1.0, 1.0));
+    let t39: vec4<f32> = hfd_inter(t38, t37);
+    let t40: vec4<f32> = hfd_mem[2u];
+    let t41: vec4<f32> = hfd_sub(v1_h, t40);
+    let t42: vec4<f32> = hfd_cone_z(0u, 3u, 8u, 3u, hfd_lit(1.0, 1.0));
+    let t43: vec4<f32> = hfd_inter(t42, t41);
+    let t44: vec4<f32> = hfd_inter(t43, t39);
+    let v7_cham: vec4<f32> = t44;
+    hfd_mem[5u] = hfd_lit(0.0, 0.0);
+    hfd_mem[6u] = hfd_lit(0.0, 0.0);
+    hfd_mem[7u] = hfd_lit(0.0, 0.0);
+    let t45: vec4<f32> = hfd_mul(hfd_lit(0.12, 0.120000005), v0_w);
+    let v8_p: vec4<f32> = t45;
+    let t46: vec4<f32> = hfd_mem[0u];
+    let t47: vec4<f32> = hfd_mem[1u];
+    let t48: vec4<f32> = hfd_atan2(t47, t46);
+    let t49: vec4<f32> = hfd_mem[2u];
+    let t50: vec4<f32> = hfd_mul(hfd_lit(2.0, 2.0), hfd_lit(3.1415925, 3.1415927));
+    let t51: vec4<f32> = hfd_mul(t50, t49);
+    let t52: vec4<f32> = hfd_div(t51, v8_p);
+    let t53: vec4<f32> = hfd_add(t52, t48);
+    let t54: vec4<f32> = hfd_sin(t53);
+    let t55: vec4<f32> = hfd_mul(hfd_lit(0.024999999, 0.025), v0_w);
+    let t56: vec4<f32> = hfd_mul(t55, t54);
+    let t57: vec4<f32> = hfd_mul(hfd_lit(0.29999998, 0.3), v0_w);
+    let t58: vec4<f32> = hfd_add(t57, t56);
+    let v9_r: vec4<f32> = t58;
+    let t59: vec4<f32> = hfd_mem[1u];
+    let t60: vec4<f32> = hfd_mem[1u];
+    let t61: vec4<f32> = hfd_mul(t60, t59);
+    let t62: vec4<f32> = hfd_mem[0u];
+    let t63: vec4<f32> = hfd_mem[0u];
+    let t64: vec4<f32> = hfd_mul(t63, t62);
+    let t65: vec4<f32> = hfd_sqr(v9_r);
+    let t66: vec4<f32> = hfd_sub(t65, t64);
+    let t67: vec4<f32> = hfd_sub(t66, t61);
+    let v10_hole: vec4<f32> = t67;
+    let t68: vec4<f32> = hfd_mul(hfd_lit(0.35, 0.35000002), v0_w);
+    let t69: vec4<f32> = hfd_sub(v1_h, t68);
+    hfd_mem[10u] = t69;
+    let t70: vec4<f32> = hfd_mul(hfd_lit(0.35, 0.35000002), v0_w);
+    hfd_mem[13u] = t70;
+    let t71: vec4<f32> = hfd_mem[2u];
+    let t72: vec4<f32> = hfd_mul(hfd_lit(0.35, 0.35000002), v0_w);
+    let t73: vec4<f32> = hfd_sub(t72, t71);
+    let t74: vec4<f32> = hfd_cone_z(0u, 3u, 11u, 3u, hfd_lit(1.0, 1.0));
+    let t75: vec4<f32> = hfd_inter(t74, t73);
+    let t76: vec4<f32> = hfd_mul(hfd_lit(0.35, 0.35000002), v0_w);
+    let t77: vec4<f32> = hfd_sub(v1_h, t76);
+    let t78: vec4<f32> = hfd_mem[2u];
+    let t79: vec4<f32> = hfd_sub(t78, t77);
+    let t80: vec4<f32> = hfd_cone_z(0u, 3u, 8u, 3u, hfd_lit(1.0, 1.0));
+    let t81: vec4<f32> = hfd_inter(t80, t79);
+    let t82: vec4<f32> = hfd_union(t81, t75);
+    let v11_sink: vec4<f32> = t82;
+    let t83: vec4<f32> = hfd_union(v10_hole, v11_sink);
+    let t84: vec4<f32> = hfd_inter(v6_hex, v7_cham);
+    let t85: vec4<f32> = hfd_diff(t84, t83);
+    return t85;
+}
+
+fn hfd_model(lo: vec3<f32>, hi: vec3<f32>, d: vec3<f32>) -> vec4<f32> {
+    hfd_whole = false;
+    hfd_mem[0u] = vec4<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]), d[0], 0.0);
+    hfd_mem[1u] = vec4<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]), d[1], 0.0);
+    hfd_mem[2u] = vec4<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]), d[2], 0.0);
+    hfd_mem[3u] = hfd_c(hf_param(0u));
+    hfd_mem[4u] = hfd_c(0.0);
+    let r = hfd_obj0();
+    return select(r, hfd_entire(), hfd_whole);
+}
 

@@ -752,4 +752,371 @@ fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
     let r = hfi_obj0();
     return select(r, hfi_entire(), hfi_whole);
 }
+// (shaders/dual.wgsl)
+// hfSphere (printed from src/library)
+fn hfd_sphere(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_at(p1, p1_len, 0u);
+    let v6 = hfd_at(p1, p1_len, 1u);
+    let v7 = hfd_at(p1, p1_len, 2u);
+    let v8 = hfd_sub(v2, v5);
+    let v9 = hfd_sub(v3, v6);
+    let v10 = hfd_sub(v4, v7);
+    let v11 = hfd_sqr(p2);
+    let v12 = hfd_sqr(v8);
+    let v13 = hfd_sub(v11, v12);
+    let v14 = hfd_sqr(v9);
+    let v15 = hfd_sub(v13, v14);
+    let v16 = hfd_sqr(v10);
+    let v17 = hfd_sub(v15, v16);
+    let v18 = hfd_select(v1, v17, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v18;
+}
+// hfEllipsoid (printed from src/library)
+fn hfd_ellipsoid(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>, p3: vec4<f32>, p4: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_abs(p2);
+    let v6 = hfd_lt(v5, hfd_lit(1e-6, 1.0000001e-6));
+    let v7 = hfd_abs(p3);
+    let v8 = hfd_lt(v7, hfd_lit(1e-6, 1.0000001e-6));
+    let v9 = hfd_or(v6, v8);
+    let v10 = hfd_abs(p4);
+    let v11 = hfd_lt(v10, hfd_lit(1e-6, 1.0000001e-6));
+    let v12 = hfd_or(v9, v11);
+    let v13 = hfd_not(v12);
+    let v14 = hfd_and(v1, v13);
+    let v15 = hfd_at(p1, p1_len, 0u);
+    let v16 = hfd_at(p1, p1_len, 1u);
+    let v17 = hfd_at(p1, p1_len, 2u);
+    let v18 = hfd_sub(v2, v15);
+    let v19 = hfd_sub(v3, v16);
+    let v20 = hfd_sub(v4, v17);
+    let v21 = hfd_div(v18, p2);
+    let v22 = hfd_div(v19, p3);
+    let v23 = hfd_div(v20, p4);
+    let v24 = hfd_sqr(v21);
+    let v25 = hfd_sub(hfd_lit(1.0, 1.0), v24);
+    let v26 = hfd_sqr(v22);
+    let v27 = hfd_sub(v25, v26);
+    let v28 = hfd_sqr(v23);
+    let v29 = hfd_sub(v27, v28);
+    let v30 = hfd_select(v14, v29, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v30;
+}
+// hfCylinderX (printed from src/library)
+fn hfd_cylinder_x(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_at(p1, p1_len, 0u);
+    let v6 = hfd_at(p1, p1_len, 1u);
+    let v7 = hfd_at(p1, p1_len, 2u);
+    let v8 = hfd_sub(v2, v5);
+    let v9 = hfd_sub(v3, v6);
+    let v10 = hfd_sub(v4, v7);
+    let v11 = hfd_sqr(p2);
+    let v12 = hfd_sqr(v9);
+    let v13 = hfd_sub(v11, v12);
+    let v14 = hfd_sqr(v10);
+    let v15 = hfd_sub(v13, v14);
+    let v16 = hfd_select(v1, v15, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v16;
+}
+// hfCylinderZ (printed from src/library)
+fn hfd_cylinder_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_at(p1, p1_len, 0u);
+    let v6 = hfd_at(p1, p1_len, 1u);
+    let v7 = hfd_at(p1, p1_len, 2u);
+    let v8 = hfd_sub(v2, v5);
+    let v9 = hfd_sub(v3, v6);
+    let v10 = hfd_sub(v4, v7);
+    let v11 = hfd_sqr(p2);
+    let v12 = hfd_sqr(v8);
+    let v13 = hfd_sub(v11, v12);
+    let v14 = hfd_sqr(v9);
+    let v15 = hfd_sub(v13, v14);
+    let v16 = hfd_select(v1, v15, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v16;
+}
+// hfTorusX (printed from src/library)
+fn hfd_torus_x(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>, p3: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_at(p1, p1_len, 0u);
+    let v6 = hfd_at(p1, p1_len, 1u);
+    let v7 = hfd_at(p1, p1_len, 2u);
+    let v8 = hfd_sub(v2, v5);
+    let v9 = hfd_sub(v3, v6);
+    let v10 = hfd_sub(v4, v7);
+    let v11 = hfd_sqr(p3);
+    let v12 = hfd_sqr(v8);
+    let v13 = hfd_sub(v11, v12);
+    let v14 = hfd_sqr(v9);
+    let v15 = hfd_sub(v13, v14);
+    let v16 = hfd_sqr(v10);
+    let v17 = hfd_sub(v15, v16);
+    let v18 = hfd_sqr(p2);
+    let v19 = hfd_sub(v17, v18);
+    let v20 = hfd_mul(hfd_lit(2.0, 2.0), p2);
+    let v21 = hfd_add(v16, v14);
+    let v22 = hfd_sqrt(v21);
+    let v23 = hfd_mul(v20, v22);
+    let v24 = hfd_add(v19, v23);
+    let v25 = hfd_sub(v22, p2);
+    let v26 = hfd_sqr(v25);
+    let v27 = hfd_sub(v13, v26);
+    let v28 = hfd_within(v24, v27, v27);
+    let v29 = hfd_select(v1, v28, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v29;
+}
+// hfConeZ (printed from src/library)
+fn hfd_cone_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_at(p1, p1_len, 0u);
+    let v6 = hfd_at(p1, p1_len, 1u);
+    let v7 = hfd_at(p1, p1_len, 2u);
+    let v8 = hfd_sub(v2, v5);
+    let v9 = hfd_sub(v3, v6);
+    let v10 = hfd_sub(v4, v7);
+    let v11 = hfd_div(v8, p2);
+    let v12 = hfd_div(v9, p2);
+    let v13 = hfd_sqr(v10);
+    let v14 = hfd_sqr(v11);
+    let v15 = hfd_sub(v13, v14);
+    let v16 = hfd_sqr(v12);
+    let v17 = hfd_sub(v15, v16);
+    let v18 = hfd_select(v1, v17, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v18;
+}
+// hfBlock (printed from src/library)
+fn hfd_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>, p3: vec4<f32>, p4: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_lt(p2, hfd_lit(0.0, 0.0));
+    let v6 = hfd_lt(p3, hfd_lit(0.0, 0.0));
+    let v7 = hfd_or(v5, v6);
+    let v8 = hfd_lt(p4, hfd_lit(0.0, 0.0));
+    let v9 = hfd_or(v7, v8);
+    let v10 = hfd_not(v9);
+    let v11 = hfd_and(v1, v10);
+    let v12 = hfd_at(p1, p1_len, 0u);
+    let v13 = hfd_at(p1, p1_len, 1u);
+    let v14 = hfd_at(p1, p1_len, 2u);
+    let v15 = hfd_sub(v2, v12);
+    let v16 = hfd_add(v12, p2);
+    let v17 = hfd_sub(v16, v2);
+    let v18 = hfd_mul(v15, v17);
+    let v19 = hfd_sub(v3, v13);
+    let v20 = hfd_add(v13, p3);
+    let v21 = hfd_sub(v20, v3);
+    let v22 = hfd_mul(v19, v21);
+    let v23 = hfd_sub(v4, v14);
+    let v24 = hfd_add(v14, p4);
+    let v25 = hfd_sub(v24, v4);
+    let v26 = hfd_mul(v23, v25);
+    let v27 = hfd_inter(v18, v22);
+    let v28 = hfd_inter(v27, v26);
+    let v29 = hfd_select(v11, v28, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v29;
+}
+// hfBlendUni (printed from src/library)
+fn hfd_blend_uni(p0: vec4<f32>, p1: vec4<f32>, p2: vec4<f32>, p3: vec4<f32>, p4: vec4<f32>) -> vec4<f32> {
+    let v1 = hfd_div(p0, p3);
+    let v2 = hfd_sqr(v1);
+    let v3 = hfd_add(hfd_lit(1.0, 1.0), v2);
+    let v4 = hfd_div(p1, p4);
+    let v5 = hfd_sqr(v4);
+    let v6 = hfd_add(v3, v5);
+    let v7 = hfd_div(p2, v6);
+    let v8 = hfd_neg(p1);
+    let v9 = hfd_neg(p0);
+    let v10 = hfd_inter(v8, v9);
+    let v11 = hfd_neg(v10);
+    let v12 = hfd_add(v11, v7);
+    return v12;
+}
+// hfShift3D (printed from src/library)
+fn hfd_shift3d(p0: u32, p0_len: u32, p1: vec4<f32>, p2: vec4<f32>, p3: vec4<f32>) -> vec4<f32> {
+    let v1 = hfd_at(p0, p0_len, 0u);
+    let v2 = hfd_at(p0, p0_len, 1u);
+    let v3 = hfd_at(p0, p0_len, 2u);
+    let v4 = hfd_sub(v1, p1);
+    let v5 = hfd_sub(v2, p2);
+    let v6 = hfd_sub(v3, p3);
+    hfd_set(p0, p0_len, 0u, v4);
+    hfd_set(p0, p0_len, 1u, v5);
+    hfd_set(p0, p0_len, 2u, v6);
+    return hfd_lit(1.0, 1.0);
+}
+// hfRotate3DY (printed from src/library)
+fn hfd_rotate3d_y(p0: u32, p0_len: u32, p1: vec4<f32>) -> vec4<f32> {
+    let v1 = hfd_at(p0, p0_len, 0u);
+    let v2 = hfd_at(p0, p0_len, 1u);
+    let v3 = hfd_at(p0, p0_len, 2u);
+    let v4 = hfd_cos(p1);
+    let v5 = hfd_sin(p1);
+    let v6 = hfd_mul(v3, v4);
+    let v7 = hfd_mul(v1, v5);
+    let v8 = hfd_add(v6, v7);
+    let v9 = hfd_neg(v3);
+    let v10 = hfd_mul(v9, v5);
+    let v11 = hfd_mul(v1, v4);
+    let v12 = hfd_add(v10, v11);
+    hfd_set(p0, p0_len, 0u, v12);
+    hfd_set(p0, p0_len, 1u, v2);
+    hfd_set(p0, p0_len, 2u, v8);
+    return hfd_lit(1.0, 1.0);
+}
+// object sandbox
+fn hfd_obj0() -> vec4<f32> {
+    for (var i = 11u; i < 41u; i++) { hfd_mem[i] = hfd_nan(); }
+    var v5_sand: vec4<f32> = hfd_nan();
+    var v7_bucket: vec4<f32> = hfd_nan();
+    var v9_q: vec4<f32> = hfd_nan();
+    hfd_mem[5u] = hfd_lit((-4.0), (-4.0));
+    hfd_mem[6u] = hfd_lit((-3.0), (-3.0));
+    hfd_mem[7u] = hfd_lit(0.0, 0.0);
+    hfd_mem[8u] = hfd_lit((-3.7), (-3.6999998));
+    hfd_mem[9u] = hfd_lit((-2.7), (-2.6999998));
+    hfd_mem[10u] = hfd_lit(0.29999998, 0.3);
+    let t0: vec4<f32> = hfd_block(0u, 3u, 8u, 3u, hfd_lit(7.3999996, 7.4), hfd_lit(5.3999996, 5.4), hfd_lit(2.0, 2.0));
+    let t1: vec4<f32> = hfd_block(0u, 3u, 5u, 3u, hfd_lit(8.0, 8.0), hfd_lit(6.0, 6.0), hfd_lit(1.4, 1.4000001));
+    let t2: vec4<f32> = hfd_diff(t1, t0);
+    let v0_box: vec4<f32> = t2;
+    hfd_mem[11u] = hfd_lit((-4.2000003), (-4.2));
+    hfd_mem[12u] = hfd_lit((-3.2), (-3.1999998));
+    hfd_mem[13u] = hfd_lit(1.4, 1.4000001);
+    let t3: vec4<f32> = hfd_block(0u, 3u, 8u, 3u, hfd_lit(7.3999996, 7.4), hfd_lit(5.3999996, 5.4), hfd_lit(2.0, 2.0));
+    let t4: vec4<f32> = hfd_block(0u, 3u, 11u, 3u, hfd_lit(8.4, 8.400001), hfd_lit(6.3999996, 6.4), hfd_lit(0.14999999, 0.15));
+    let t5: vec4<f32> = hfd_diff(t4, t3);
+    let v1_seat: vec4<f32> = t5;
+    let t6: vec4<f32> = hfd_union(v0_box, v1_seat);
+    let v2_tray: vec4<f32> = t6;
+    hfd_mem[14u] = hfd_lit(1.1999999, 1.2);
+    hfd_mem[15u] = hfd_lit(0.39999998, 0.4);
+    hfd_mem[16u] = hfd_lit(0.7, 0.70000005);
+    let t7: vec4<f32> = hfd_mem[2u];
+    let t8: vec4<f32> = hfd_sub(hfd_lit(0.7, 0.70000005), t7);
+    let v3_layer: vec4<f32> = t8;
+    let t9: vec4<f32> = hfd_ellipsoid(0u, 3u, 14u, 3u, hfd_lit(2.0, 2.0), hfd_lit(1.5999999, 1.6), hfd_lit(1.3, 1.3000001));
+    let t10: vec4<f32> = hfd_mul(hfd_lit(0.59999996, 0.6), t9);
+    let v4_heap: vec4<f32> = t10;
+    let t11: vec4<f32> = hfd_blend_uni(v3_layer, v4_heap, hfd_lit(0.39999998, 0.4), hfd_lit(0.5, 0.5), hfd_lit(0.5, 0.5));
+    v5_sand = t11;
+    hfd_mem[17u] = hfd_lit((-3.75), (-3.75));
+    hfd_mem[18u] = hfd_lit((-2.75), (-2.75));
+    hfd_mem[19u] = hfd_lit(0.25, 0.25);
+    let t12: vec4<f32> = hfd_block(0u, 3u, 17u, 3u, hfd_lit(7.5, 7.5), hfd_lit(5.5, 5.5), hfd_lit(3.0, 3.0));
+    let t13: vec4<f32> = hfd_inter(v5_sand, t12);
+    v5_sand = t13;
+    hfd_mem[20u] = hfd_lit((-2.3000002), (-2.3));
+    hfd_mem[21u] = hfd_lit((-1.4000001), (-1.4));
+    hfd_mem[22u] = hfd_lit(1.15, 1.1500001);
+    let t14: vec4<f32> = hfd_sphere(0u, 3u, 20u, 3u, hfd_lit(0.59999996, 0.6));
+    let v6_ball: vec4<f32> = t14;
+    hfd_mem[23u] = hfd_lit((-2.0), (-2.0));
+    hfd_mem[24u] = hfd_lit(1.4, 1.4000001);
+    hfd_mem[25u] = hfd_lit((-1.5500001), (-1.55));
+    hfd_mem[26u] = hfd_lit((-2.0), (-2.0));
+    hfd_mem[27u] = hfd_lit(1.4, 1.4000001);
+    hfd_mem[28u] = hfd_lit((-1.19), (-1.1899999));
+    let t15: vec4<f32> = hfd_mem[2u];
+    let t16: vec4<f32> = hfd_sub(t15, hfd_lit(0.79999995, 0.8));
+    let t17: vec4<f32> = hfd_cone_z(0u, 3u, 26u, 3u, hfd_lit(0.22219999, 0.2222));
+    let t18: vec4<f32> = hfd_inter(t17, t16);
+    let t19: vec4<f32> = hfd_mem[2u];
+    let t20: vec4<f32> = hfd_sub(t19, hfd_lit(0.59999996, 0.6));
+    let t21: vec4<f32> = hfd_mem[2u];
+    let t22: vec4<f32> = hfd_sub(hfd_lit(1.5999999, 1.6), t21);
+    let t23: vec4<f32> = hfd_cone_z(0u, 3u, 23u, 3u, hfd_lit(0.22219999, 0.2222));
+    let t24: vec4<f32> = hfd_inter(t23, t22);
+    let t25: vec4<f32> = hfd_inter(t24, t20);
+    let t26: vec4<f32> = hfd_diff(t25, t18);
+    v7_bucket = t26;
+    hfd_mem[29u] = hfd_lit((-2.0), (-2.0));
+    hfd_mem[30u] = hfd_lit(1.4, 1.4000001);
+    hfd_mem[31u] = hfd_lit(1.5999999, 1.6);
+    let t27: vec4<f32> = hfd_mem[2u];
+    let t28: vec4<f32> = hfd_sub(t27, hfd_lit(1.5999999, 1.6));
+    let t29: vec4<f32> = hfd_torus_x(0u, 3u, 29u, 3u, hfd_lit(0.7, 0.70000005), hfd_lit(0.04, 0.040000003));
+    let t30: vec4<f32> = hfd_inter(t29, t28);
+    let v8_handle: vec4<f32> = t30;
+    let t31: vec4<f32> = hfd_union(v7_bucket, v8_handle);
+    v7_bucket = t31;
+    let t32: vec4<f32> = hfd_mem[0u];
+    hfd_mem[32u] = t32;
+    let t33: vec4<f32> = hfd_mem[1u];
+    hfd_mem[33u] = t33;
+    let t34: vec4<f32> = hfd_mem[2u];
+    hfd_mem[34u] = t34;
+    let t35: vec4<f32> = hfd_neg(hfd_lit(0.5, 0.5));
+    let t36: vec4<f32> = hfd_shift3d(32u, 3u, hfd_lit(2.3, 2.3000002), t35, hfd_lit(1.4499999, 1.45));
+    v9_q = t36;
+    let t37: vec4<f32> = hfd_rotate3d_y(32u, 3u, hfd_lit(0.45, 0.45000002));
+    v9_q = t37;
+    hfd_mem[29u] = hfd_lit(0.0, 0.0);
+    hfd_mem[30u] = hfd_lit(0.0, 0.0);
+    hfd_mem[31u] = hfd_lit(0.0, 0.0);
+    let t38: vec4<f32> = hfd_mem[34u];
+    let t39: vec4<f32> = hfd_sub(hfd_lit(1.6999999, 1.7), t38);
+    let t40: vec4<f32> = hfd_mem[34u];
+    let t41: vec4<f32> = hfd_sub(t40, hfd_lit(0.45, 0.45000002));
+    let t42: vec4<f32> = hfd_cylinder_z(32u, 3u, 29u, 3u, hfd_lit(0.06999999, 0.07));
+    let t43: vec4<f32> = hfd_inter(t42, t41);
+    let t44: vec4<f32> = hfd_inter(t43, t39);
+    let v10_shaft: vec4<f32> = t44;
+    hfd_mem[38u] = hfd_lit(0.0, 0.0);
+    hfd_mem[39u] = hfd_lit(0.0, 0.0);
+    hfd_mem[40u] = hfd_lit(1.6999999, 1.7);
+    let t45: vec4<f32> = hfd_mem[32u];
+    let t46: vec4<f32> = hfd_add(t45, hfd_lit(0.25, 0.25));
+    let t47: vec4<f32> = hfd_mem[32u];
+    let t48: vec4<f32> = hfd_sub(hfd_lit(0.25, 0.25), t47);
+    let t49: vec4<f32> = hfd_cylinder_x(32u, 3u, 38u, 3u, hfd_lit(0.06999999, 0.07));
+    let t50: vec4<f32> = hfd_inter(t49, t48);
+    let t51: vec4<f32> = hfd_inter(t50, t46);
+    let v11_grip: vec4<f32> = t51;
+    hfd_mem[35u] = hfd_lit((-0.28), (-0.27999997));
+    hfd_mem[36u] = hfd_lit((-0.030000001), (-0.03));
+    hfd_mem[37u] = hfd_lit(0.0, 0.0);
+    let t52: vec4<f32> = hfd_block(32u, 3u, 35u, 3u, hfd_lit(0.55999994, 0.56), hfd_lit(0.06, 0.060000002), hfd_lit(0.5, 0.5));
+    let v12_blade: vec4<f32> = t52;
+    let t53: vec4<f32> = hfd_union(v10_shaft, v11_grip);
+    let t54: vec4<f32> = hfd_union(t53, v12_blade);
+    let v13_spade: vec4<f32> = t54;
+    let t55: vec4<f32> = hfd_union(v2_tray, v5_sand);
+    let t56: vec4<f32> = hfd_union(t55, v6_ball);
+    let t57: vec4<f32> = hfd_union(t56, v7_bucket);
+    let t58: vec4<f32> = hfd_union(t57, v13_spade);
+    return t58;
+}
+
+fn hfd_model(lo: vec3<f32>, hi: vec3<f32>, d: vec3<f32>) -> vec4<f32> {
+    hfd_whole = false;
+    hfd_mem[0u] = vec4<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]), d[0], 0.0);
+    hfd_mem[1u] = vec4<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]), d[1], 0.0);
+    hfd_mem[2u] = vec4<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]), d[2], 0.0);
+    hfd_mem[3u] = hfd_c(hf_param(0u));
+    hfd_mem[4u] = hfd_c(0.0);
+    let r = hfd_obj0();
+    return select(r, hfd_entire(), hfd_whole);
+}
 

@@ -322,4 +322,154 @@ fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
     let r = hfi_obj0();
     return select(r, hfi_entire(), hfi_whole);
 }
+// (shaders/dual.wgsl)
+// hfCylinderY (printed from src/library)
+fn hfd_cylinder_y(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_at(p1, p1_len, 0u);
+    let v6 = hfd_at(p1, p1_len, 1u);
+    let v7 = hfd_at(p1, p1_len, 2u);
+    let v8 = hfd_sub(v2, v5);
+    let v9 = hfd_sub(v3, v6);
+    let v10 = hfd_sub(v4, v7);
+    let v11 = hfd_sqr(p2);
+    let v12 = hfd_sqr(v8);
+    let v13 = hfd_sub(v11, v12);
+    let v14 = hfd_sqr(v10);
+    let v15 = hfd_sub(v13, v14);
+    let v16 = hfd_select(v1, v15, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v16;
+}
+// hfBlock (printed from src/library)
+fn hfd_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>, p3: vec4<f32>, p4: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_lt(p2, hfd_lit(0.0, 0.0));
+    let v6 = hfd_lt(p3, hfd_lit(0.0, 0.0));
+    let v7 = hfd_or(v5, v6);
+    let v8 = hfd_lt(p4, hfd_lit(0.0, 0.0));
+    let v9 = hfd_or(v7, v8);
+    let v10 = hfd_not(v9);
+    let v11 = hfd_and(v1, v10);
+    let v12 = hfd_at(p1, p1_len, 0u);
+    let v13 = hfd_at(p1, p1_len, 1u);
+    let v14 = hfd_at(p1, p1_len, 2u);
+    let v15 = hfd_sub(v2, v12);
+    let v16 = hfd_add(v12, p2);
+    let v17 = hfd_sub(v16, v2);
+    let v18 = hfd_mul(v15, v17);
+    let v19 = hfd_sub(v3, v13);
+    let v20 = hfd_add(v13, p3);
+    let v21 = hfd_sub(v20, v3);
+    let v22 = hfd_mul(v19, v21);
+    let v23 = hfd_sub(v4, v14);
+    let v24 = hfd_add(v14, p4);
+    let v25 = hfd_sub(v24, v4);
+    let v26 = hfd_mul(v23, v25);
+    let v27 = hfd_inter(v18, v22);
+    let v28 = hfd_inter(v27, v26);
+    let v29 = hfd_select(v11, v28, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v29;
+}
+// object stand
+fn hfd_obj0() -> vec4<f32> {
+    for (var i = 11u; i < 14u; i++) { hfd_mem[i] = hfd_nan(); }
+    var v3_shell: vec4<f32> = hfd_nan();
+    var v4_legs: vec4<f32> = hfd_nan();
+    hfd_mem[5u] = hfd_lit((-3.0), (-3.0));
+    hfd_mem[6u] = hfd_lit((-2.0), (-2.0));
+    hfd_mem[7u] = hfd_lit(2.75, 2.75);
+    hfd_mem[8u] = hfd_lit((-2.8500001), (-2.85));
+    hfd_mem[9u] = hfd_lit((-1.85), (-1.8499999));
+    hfd_mem[10u] = hfd_lit(3.0, 3.0);
+    let t0: vec4<f32> = hfd_block(0u, 3u, 8u, 3u, hfd_lit(5.7, 5.7000003), hfd_lit(3.6999998, 3.7), hfd_lit(1.0, 1.0));
+    let t1: vec4<f32> = hfd_block(0u, 3u, 5u, 3u, hfd_lit(6.0, 6.0), hfd_lit(4.0, 4.0), hfd_lit(0.54999995, 0.55));
+    let t2: vec4<f32> = hfd_diff(t1, t0);
+    let v0_tray: vec4<f32> = t2;
+    hfd_mem[5u] = hfd_lit((-3.0800002), (-3.08));
+    hfd_mem[6u] = hfd_lit((-2.0800002), (-2.08));
+    hfd_mem[7u] = hfd_lit(3.2199998, 3.22);
+    let t3: vec4<f32> = hfd_block(0u, 3u, 8u, 3u, hfd_lit(5.7, 5.7000003), hfd_lit(3.6999998, 3.7), hfd_lit(1.0, 1.0));
+    let t4: vec4<f32> = hfd_block(0u, 3u, 5u, 3u, hfd_lit(6.16, 6.1600003), hfd_lit(4.16, 4.1600003), hfd_lit(0.08, 0.080000006));
+    let t5: vec4<f32> = hfd_diff(t4, t3);
+    let v1_lip: vec4<f32> = t5;
+    hfd_mem[5u] = hfd_lit((-2.7), (-2.6999998));
+    hfd_mem[6u] = hfd_lit((-1.7), (-1.6999999));
+    hfd_mem[7u] = hfd_lit(2.4499998, 2.45);
+    hfd_mem[8u] = hfd_lit((-2.5500002), (-2.55));
+    hfd_mem[9u] = hfd_lit((-1.5500001), (-1.55));
+    hfd_mem[10u] = hfd_lit(2.3, 2.3000002);
+    let t6: vec4<f32> = hfd_block(0u, 3u, 8u, 3u, hfd_lit(5.1, 5.1000004), hfd_lit(3.1, 3.1000001), hfd_lit(0.5, 0.5));
+    let t7: vec4<f32> = hfd_block(0u, 3u, 5u, 3u, hfd_lit(5.3999996, 5.4), hfd_lit(3.3999999, 3.4), hfd_lit(0.30999997, 0.31));
+    let t8: vec4<f32> = hfd_diff(t7, t6);
+    let v2_apron: vec4<f32> = t8;
+    hfd_mem[11u] = hfd_lit(10.3029995, 10.303);
+    hfd_mem[12u] = hfd_lit(0.0, 0.0);
+    hfd_mem[13u] = hfd_lit(2.4499998, 2.45);
+    let t9: vec4<f32> = hfd_cylinder_y(0u, 3u, 11u, 3u, hfd_lit(7.6029997, 7.603));
+    let t10: vec4<f32> = hfd_cylinder_y(0u, 3u, 11u, 3u, hfd_lit(7.803, 7.8030005));
+    let t11: vec4<f32> = hfd_diff(t10, t9);
+    v3_shell = t11;
+    hfd_mem[5u] = hfd_lit(2.3, 2.3000002);
+    hfd_mem[6u] = hfd_lit(1.4, 1.4000001);
+    hfd_mem[7u] = hfd_lit(0.0, 0.0);
+    hfd_mem[8u] = hfd_lit(2.3, 2.3000002);
+    hfd_mem[9u] = hfd_lit((-1.7), (-1.6999999));
+    hfd_mem[10u] = hfd_lit(0.0, 0.0);
+    let t12: vec4<f32> = hfd_block(0u, 3u, 8u, 3u, hfd_lit(1.1999999, 1.2), hfd_lit(0.29999998, 0.3), hfd_lit(2.76, 2.7600002));
+    let t13: vec4<f32> = hfd_block(0u, 3u, 5u, 3u, hfd_lit(1.1999999, 1.2), hfd_lit(0.29999998, 0.3), hfd_lit(2.76, 2.7600002));
+    let t14: vec4<f32> = hfd_union(t13, t12);
+    let t15: vec4<f32> = hfd_inter(v3_shell, t14);
+    v4_legs = t15;
+    hfd_mem[11u] = hfd_lit((-10.303), (-10.3029995));
+    hfd_mem[12u] = hfd_lit(0.0, 0.0);
+    hfd_mem[13u] = hfd_lit(2.4499998, 2.45);
+    let t16: vec4<f32> = hfd_cylinder_y(0u, 3u, 11u, 3u, hfd_lit(7.6029997, 7.603));
+    let t17: vec4<f32> = hfd_cylinder_y(0u, 3u, 11u, 3u, hfd_lit(7.803, 7.8030005));
+    let t18: vec4<f32> = hfd_diff(t17, t16);
+    v3_shell = t18;
+    hfd_mem[5u] = hfd_lit((-3.5), (-3.5));
+    hfd_mem[6u] = hfd_lit(1.4, 1.4000001);
+    hfd_mem[7u] = hfd_lit(0.0, 0.0);
+    hfd_mem[8u] = hfd_lit((-3.5), (-3.5));
+    hfd_mem[9u] = hfd_lit((-1.7), (-1.6999999));
+    hfd_mem[10u] = hfd_lit(0.0, 0.0);
+    let t19: vec4<f32> = hfd_block(0u, 3u, 8u, 3u, hfd_lit(1.1999999, 1.2), hfd_lit(0.29999998, 0.3), hfd_lit(2.76, 2.7600002));
+    let t20: vec4<f32> = hfd_block(0u, 3u, 5u, 3u, hfd_lit(1.1999999, 1.2), hfd_lit(0.29999998, 0.3), hfd_lit(2.76, 2.7600002));
+    let t21: vec4<f32> = hfd_union(t20, t19);
+    let t22: vec4<f32> = hfd_inter(v3_shell, t21);
+    let t23: vec4<f32> = hfd_union(v4_legs, t22);
+    v4_legs = t23;
+    hfd_mem[5u] = hfd_lit(2.8, 2.8000002);
+    hfd_mem[6u] = hfd_lit((-1.8000001), (-1.8));
+    hfd_mem[7u] = hfd_lit(0.0, 0.0);
+    hfd_mem[8u] = hfd_lit((-3.2), (-3.1999998));
+    hfd_mem[9u] = hfd_lit((-1.8000001), (-1.8));
+    hfd_mem[10u] = hfd_lit(0.0, 0.0);
+    let t24: vec4<f32> = hfd_block(0u, 3u, 8u, 3u, hfd_lit(0.39999998, 0.4), hfd_lit(3.6, 3.6000001), hfd_lit(0.17999999, 0.18));
+    let t25: vec4<f32> = hfd_block(0u, 3u, 5u, 3u, hfd_lit(0.39999998, 0.4), hfd_lit(3.6, 3.6000001), hfd_lit(0.17999999, 0.18));
+    let t26: vec4<f32> = hfd_union(t25, t24);
+    let v5_runners: vec4<f32> = t26;
+    let t27: vec4<f32> = hfd_union(v0_tray, v1_lip);
+    let t28: vec4<f32> = hfd_union(t27, v2_apron);
+    let t29: vec4<f32> = hfd_union(t28, v4_legs);
+    let t30: vec4<f32> = hfd_union(t29, v5_runners);
+    return t30;
+}
+
+fn hfd_model(lo: vec3<f32>, hi: vec3<f32>, d: vec3<f32>) -> vec4<f32> {
+    hfd_whole = false;
+    hfd_mem[0u] = vec4<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]), d[0], 0.0);
+    hfd_mem[1u] = vec4<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]), d[1], 0.0);
+    hfd_mem[2u] = vec4<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]), d[2], 0.0);
+    hfd_mem[3u] = hfd_c(hf_param(0u));
+    hfd_mem[4u] = hfd_c(0.0);
+    let r = hfd_obj0();
+    return select(r, hfd_entire(), hfd_whole);
+}
 

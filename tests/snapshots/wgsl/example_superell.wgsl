@@ -206,4 +206,96 @@ fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
     let r = hfi_obj0();
     return select(r, hfi_entire(), hfi_whole);
 }
+// (shaders/dual.wgsl)
+// hfSuperell (printed from src/library)
+fn hfd_superell(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>, p3: vec4<f32>, p4: vec4<f32>, p5: vec4<f32>, p6: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_abs(p2);
+    let v6 = hfd_lt(v5, hfd_lit(1e-6, 1.0000001e-6));
+    let v7 = hfd_abs(p3);
+    let v8 = hfd_lt(v7, hfd_lit(1e-6, 1.0000001e-6));
+    let v9 = hfd_or(v6, v8);
+    let v10 = hfd_abs(p4);
+    let v11 = hfd_lt(v10, hfd_lit(1e-6, 1.0000001e-6));
+    let v12 = hfd_or(v9, v11);
+    let v13 = hfd_abs(p5);
+    let v14 = hfd_lt(v13, hfd_lit(1e-6, 1.0000001e-6));
+    let v15 = hfd_or(v12, v14);
+    let v16 = hfd_abs(p6);
+    let v17 = hfd_lt(v16, hfd_lit(1e-6, 1.0000001e-6));
+    let v18 = hfd_or(v15, v17);
+    let v19 = hfd_not(v18);
+    let v20 = hfd_and(v1, v19);
+    let v21 = hfd_at(p1, p1_len, 0u);
+    let v22 = hfd_at(p1, p1_len, 1u);
+    let v23 = hfd_at(p1, p1_len, 2u);
+    let v24 = hfd_sub(v2, v21);
+    let v25 = hfd_sub(v3, v22);
+    let v26 = hfd_sub(v4, v23);
+    let v27 = hfd_div(v24, p2);
+    let v28 = hfd_div(v25, p3);
+    let v29 = hfd_div(v26, p4);
+    let v30 = hfd_div(hfd_lit(2.0, 2.0), p6);
+    let v31 = hfd_abs(v27);
+    let v32 = hfd_powf(v31, v30);
+    let v33 = hfd_abs(v28);
+    let v34 = hfd_powf(v33, v30);
+    let v35 = hfd_add(v32, v34);
+    let v36 = hfd_div(p6, p5);
+    let v37 = hfd_powf(v35, v36);
+    let v38 = hfd_sub(hfd_lit(1.0, 1.0), v37);
+    let v39 = hfd_abs(v29);
+    let v40 = hfd_div(hfd_lit(2.0, 2.0), p5);
+    let v41 = hfd_powf(v39, v40);
+    let v42 = hfd_sub(v38, v41);
+    let v43 = hfd_select(v20, v42, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v43;
+}
+// object superell
+fn hfd_obj0() -> vec4<f32> {
+    hfd_mem[5u] = hfd_lit((-6.0), (-6.0));
+    hfd_mem[6u] = hfd_lit(0.0, 0.0);
+    hfd_mem[7u] = hfd_lit(0.0, 0.0);
+    let t0: vec4<f32> = hfd_superell(0u, 3u, 5u, 3u, hfd_lit(1.1999999, 1.2), hfd_lit(1.1999999, 1.2), hfd_lit(1.1999999, 1.2), hfd_lit(0.19999999, 0.2), hfd_lit(0.19999999, 0.2));
+    let v0_box: vec4<f32> = t0;
+    hfd_mem[5u] = hfd_lit((-3.0), (-3.0));
+    hfd_mem[6u] = hfd_lit(0.0, 0.0);
+    hfd_mem[7u] = hfd_lit(0.0, 0.0);
+    let t1: vec4<f32> = hfd_superell(0u, 3u, 5u, 3u, hfd_lit(1.1999999, 1.2), hfd_lit(1.1999999, 1.2), hfd_lit(0.79999995, 0.8), hfd_lit(1.0, 1.0), hfd_lit(0.19999999, 0.2));
+    let v1_cushion: vec4<f32> = t1;
+    hfd_mem[5u] = hfd_lit(0.0, 0.0);
+    hfd_mem[6u] = hfd_lit(0.0, 0.0);
+    hfd_mem[7u] = hfd_lit(0.0, 0.0);
+    let t2: vec4<f32> = hfd_superell(0u, 3u, 5u, 3u, hfd_lit(1.1999999, 1.2), hfd_lit(1.0, 1.0), hfd_lit(1.3, 1.3000001), hfd_lit(1.0, 1.0), hfd_lit(1.0, 1.0));
+    let v2_egg: vec4<f32> = t2;
+    hfd_mem[5u] = hfd_lit(3.0, 3.0);
+    hfd_mem[6u] = hfd_lit(0.0, 0.0);
+    hfd_mem[7u] = hfd_lit(0.0, 0.0);
+    let t3: vec4<f32> = hfd_superell(0u, 3u, 5u, 3u, hfd_lit(1.3, 1.3000001), hfd_lit(1.3, 1.3000001), hfd_lit(1.3, 1.3000001), hfd_lit(2.0, 2.0), hfd_lit(2.0, 2.0));
+    let v3_octa: vec4<f32> = t3;
+    hfd_mem[5u] = hfd_lit(6.0, 6.0);
+    hfd_mem[6u] = hfd_lit(0.0, 0.0);
+    hfd_mem[7u] = hfd_lit(0.0, 0.0);
+    let t4: vec4<f32> = hfd_superell(0u, 3u, 5u, 3u, hfd_lit(1.3, 1.3000001), hfd_lit(1.3, 1.3000001), hfd_lit(1.3, 1.3000001), hfd_lit(3.0, 3.0), hfd_lit(3.0, 3.0));
+    let v4_star: vec4<f32> = t4;
+    let t5: vec4<f32> = hfd_union(v0_box, v1_cushion);
+    let t6: vec4<f32> = hfd_union(t5, v2_egg);
+    let t7: vec4<f32> = hfd_union(t6, v3_octa);
+    let t8: vec4<f32> = hfd_union(t7, v4_star);
+    return t8;
+}
+
+fn hfd_model(lo: vec3<f32>, hi: vec3<f32>, d: vec3<f32>) -> vec4<f32> {
+    hfd_whole = false;
+    hfd_mem[0u] = vec4<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]), d[0], 0.0);
+    hfd_mem[1u] = vec4<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]), d[1], 0.0);
+    hfd_mem[2u] = vec4<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]), d[2], 0.0);
+    hfd_mem[3u] = hfd_c(hf_param(0u));
+    hfd_mem[4u] = hfd_c(0.0);
+    let r = hfd_obj0();
+    return select(r, hfd_entire(), hfd_whole);
+}
 

@@ -107,4 +107,58 @@ fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
     let r = hfi_obj0();
     return select(r, hfi_entire(), hfi_whole);
 }
+// (shaders/dual.wgsl)
+// hfTorusZ (printed from src/library)
+fn hfd_torus_z(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>, p3: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_at(p1, p1_len, 0u);
+    let v6 = hfd_at(p1, p1_len, 1u);
+    let v7 = hfd_at(p1, p1_len, 2u);
+    let v8 = hfd_sub(v2, v5);
+    let v9 = hfd_sub(v3, v6);
+    let v10 = hfd_sub(v4, v7);
+    let v11 = hfd_sqr(p3);
+    let v12 = hfd_sqr(v8);
+    let v13 = hfd_sub(v11, v12);
+    let v14 = hfd_sqr(v9);
+    let v15 = hfd_sub(v13, v14);
+    let v16 = hfd_sqr(v10);
+    let v17 = hfd_sub(v15, v16);
+    let v18 = hfd_sqr(p2);
+    let v19 = hfd_sub(v17, v18);
+    let v20 = hfd_mul(hfd_lit(2.0, 2.0), p2);
+    let v21 = hfd_add(v12, v14);
+    let v22 = hfd_sqrt(v21);
+    let v23 = hfd_mul(v20, v22);
+    let v24 = hfd_add(v19, v23);
+    let v25 = hfd_sub(v11, v16);
+    let v26 = hfd_sub(v22, p2);
+    let v27 = hfd_sqr(v26);
+    let v28 = hfd_sub(v25, v27);
+    let v29 = hfd_within(v24, v28, v28);
+    let v30 = hfd_select(v1, v29, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v30;
+}
+// object torus
+fn hfd_obj0() -> vec4<f32> {
+    hfd_mem[5u] = hfd_lit(0.0, 0.0);
+    hfd_mem[6u] = hfd_lit(0.0, 0.0);
+    hfd_mem[7u] = hfd_lit(0.0, 0.0);
+    let t0: vec4<f32> = hfd_torus_z(0u, 3u, 5u, 3u, hfd_lit(2.5, 2.5), hfd_lit(1.0, 1.0));
+    return t0;
+}
+
+fn hfd_model(lo: vec3<f32>, hi: vec3<f32>, d: vec3<f32>) -> vec4<f32> {
+    hfd_whole = false;
+    hfd_mem[0u] = vec4<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]), d[0], 0.0);
+    hfd_mem[1u] = vec4<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]), d[1], 0.0);
+    hfd_mem[2u] = vec4<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]), d[2], 0.0);
+    hfd_mem[3u] = hfd_c(hf_param(0u));
+    hfd_mem[4u] = hfd_c(0.0);
+    let r = hfd_obj0();
+    return select(r, hfd_entire(), hfd_whole);
+}
 

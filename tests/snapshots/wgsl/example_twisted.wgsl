@@ -284,4 +284,135 @@ fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
     let r = hfi_obj0();
     return select(r, hfi_entire(), hfi_whole);
 }
+// (shaders/dual.wgsl)
+// hfBlock (printed from src/library)
+fn hfd_block(p0: u32, p0_len: u32, p1: u32, p1_len: u32, p2: vec4<f32>, p3: vec4<f32>, p4: vec4<f32>) -> vec4<f32> {
+    let v1 = select(0u, 1u, p0_len == 3u);
+    let v2 = hfd_at(p0, p0_len, 0u);
+    let v3 = hfd_at(p0, p0_len, 1u);
+    let v4 = hfd_at(p0, p0_len, 2u);
+    let v5 = hfd_lt(p2, hfd_lit(0.0, 0.0));
+    let v6 = hfd_lt(p3, hfd_lit(0.0, 0.0));
+    let v7 = hfd_or(v5, v6);
+    let v8 = hfd_lt(p4, hfd_lit(0.0, 0.0));
+    let v9 = hfd_or(v7, v8);
+    let v10 = hfd_not(v9);
+    let v11 = hfd_and(v1, v10);
+    let v12 = hfd_at(p1, p1_len, 0u);
+    let v13 = hfd_at(p1, p1_len, 1u);
+    let v14 = hfd_at(p1, p1_len, 2u);
+    let v15 = hfd_sub(v2, v12);
+    let v16 = hfd_add(v12, p2);
+    let v17 = hfd_sub(v16, v2);
+    let v18 = hfd_mul(v15, v17);
+    let v19 = hfd_sub(v3, v13);
+    let v20 = hfd_add(v13, p3);
+    let v21 = hfd_sub(v20, v3);
+    let v22 = hfd_mul(v19, v21);
+    let v23 = hfd_sub(v4, v14);
+    let v24 = hfd_add(v14, p4);
+    let v25 = hfd_sub(v24, v4);
+    let v26 = hfd_mul(v23, v25);
+    let v27 = hfd_inter(v18, v22);
+    let v28 = hfd_inter(v27, v26);
+    let v29 = hfd_select(v11, v28, hfd_lit((-1111111200000.0), (-1111111100000.0)));
+    return v29;
+}
+// hfRotate3DZ (printed from src/library)
+fn hfd_rotate3d_z(p0: u32, p0_len: u32, p1: vec4<f32>) -> vec4<f32> {
+    let v1 = hfd_at(p0, p0_len, 0u);
+    let v2 = hfd_at(p0, p0_len, 1u);
+    let v3 = hfd_at(p0, p0_len, 2u);
+    let v4 = hfd_cos(p1);
+    let v5 = hfd_sin(p1);
+    let v6 = hfd_mul(v1, v4);
+    let v7 = hfd_mul(v2, v5);
+    let v8 = hfd_add(v6, v7);
+    let v9 = hfd_neg(v1);
+    let v10 = hfd_mul(v9, v5);
+    let v11 = hfd_mul(v2, v4);
+    let v12 = hfd_add(v10, v11);
+    hfd_set(p0, p0_len, 0u, v8);
+    hfd_set(p0, p0_len, 1u, v12);
+    hfd_set(p0, p0_len, 2u, v3);
+    return hfd_lit(1.0, 1.0);
+}
+// hfTwistZ (printed from src/library)
+fn hfd_twist_z(p0: u32, p0_len: u32, p1: vec4<f32>, p2: vec4<f32>, p3: vec4<f32>, p4: vec4<f32>) -> vec4<f32> {
+    let v1 = hfd_at(p0, p0_len, 0u);
+    let v2 = hfd_at(p0, p0_len, 1u);
+    let v3 = hfd_at(p0, p0_len, 2u);
+    let v4 = hfd_sub(v3, p1);
+    let v5 = hfd_sub(p2, p1);
+    let v6 = hfd_div(v4, v5);
+    let v7 = hfd_sub(hfd_lit(1.0, 1.0), v6);
+    let v8 = hfd_mul(v7, p3);
+    let v9 = hfd_mul(v6, p4);
+    let v10 = hfd_add(v8, v9);
+    let v11 = hfd_cos(v10);
+    let v12 = hfd_sin(v10);
+    let v13 = hfd_mul(v1, v11);
+    let v14 = hfd_mul(v2, v12);
+    let v15 = hfd_add(v13, v14);
+    let v16 = hfd_neg(v1);
+    let v17 = hfd_mul(v16, v12);
+    let v18 = hfd_mul(v2, v11);
+    let v19 = hfd_add(v17, v18);
+    hfd_set(p0, p0_len, 0u, v15);
+    hfd_set(p0, p0_len, 1u, v19);
+    hfd_set(p0, p0_len, 2u, v3);
+    return hfd_lit(1.0, 1.0);
+}
+// object twisted
+fn hfd_obj0() -> vec4<f32> {
+    for (var i = 5u; i < 14u; i++) { hfd_mem[i] = hfd_nan(); }
+    var v0_q: vec4<f32> = hfd_nan();
+    let t0: vec4<f32> = hfd_mem[0u];
+    hfd_mem[5u] = t0;
+    let t1: vec4<f32> = hfd_mem[1u];
+    hfd_mem[6u] = t1;
+    let t2: vec4<f32> = hfd_mem[2u];
+    hfd_mem[7u] = t2;
+    let t3: vec4<f32> = hfd_twist_z(5u, 3u, hfd_lit(0.5, 0.5), hfd_lit(5.5, 5.5), hfd_lit(0.0, 0.0), hfd_lit(3.141593, 3.1415932));
+    v0_q = t3;
+    let t4: vec4<f32> = hfd_mem[5u];
+    hfd_mem[8u] = t4;
+    let t5: vec4<f32> = hfd_mem[6u];
+    hfd_mem[9u] = t5;
+    let t6: vec4<f32> = hfd_mem[7u];
+    hfd_mem[10u] = t6;
+    let t7: vec4<f32> = hfd_rotate3d_z(8u, 3u, hfd_lit(0.78539795, 0.785398));
+    v0_q = t7;
+    hfd_mem[11u] = hfd_lit((-0.6), (-0.59999996));
+    hfd_mem[12u] = hfd_lit((-0.6), (-0.59999996));
+    hfd_mem[13u] = hfd_lit(0.39999998, 0.4);
+    let t8: vec4<f32> = hfd_block(8u, 3u, 11u, 3u, hfd_lit(1.1999999, 1.2), hfd_lit(1.1999999, 1.2), hfd_lit(5.2, 5.2000003));
+    let t9: vec4<f32> = hfd_block(5u, 3u, 11u, 3u, hfd_lit(1.1999999, 1.2), hfd_lit(1.1999999, 1.2), hfd_lit(5.2, 5.2000003));
+    let t10: vec4<f32> = hfd_union(t9, t8);
+    let v1_shaft: vec4<f32> = t10;
+    hfd_mem[11u] = hfd_lit((-1.3000001), (-1.3));
+    hfd_mem[12u] = hfd_lit((-1.3000001), (-1.3));
+    hfd_mem[13u] = hfd_lit(0.0, 0.0);
+    let t11: vec4<f32> = hfd_block(0u, 3u, 11u, 3u, hfd_lit(2.6, 2.6000001), hfd_lit(2.6, 2.6000001), hfd_lit(0.5, 0.5));
+    let v2_plinth: vec4<f32> = t11;
+    hfd_mem[11u] = hfd_lit((-1.1), (-1.0999999));
+    hfd_mem[12u] = hfd_lit((-1.1), (-1.0999999));
+    hfd_mem[13u] = hfd_lit(5.5, 5.5);
+    let t12: vec4<f32> = hfd_block(0u, 3u, 11u, 3u, hfd_lit(2.1999998, 2.2), hfd_lit(2.1999998, 2.2), hfd_lit(0.5, 0.5));
+    let v3_capital: vec4<f32> = t12;
+    let t13: vec4<f32> = hfd_union(v2_plinth, v1_shaft);
+    let t14: vec4<f32> = hfd_union(t13, v3_capital);
+    return t14;
+}
+
+fn hfd_model(lo: vec3<f32>, hi: vec3<f32>, d: vec3<f32>) -> vec4<f32> {
+    hfd_whole = false;
+    hfd_mem[0u] = vec4<f32>(min(lo[0], hi[0]), max(lo[0], hi[0]), d[0], 0.0);
+    hfd_mem[1u] = vec4<f32>(min(lo[1], hi[1]), max(lo[1], hi[1]), d[1], 0.0);
+    hfd_mem[2u] = vec4<f32>(min(lo[2], hi[2]), max(lo[2], hi[2]), d[2], 0.0);
+    hfd_mem[3u] = hfd_c(hf_param(0u));
+    hfd_mem[4u] = hfd_c(0.0);
+    let r = hfd_obj0();
+    return select(r, hfd_entire(), hfd_whole);
+}
 

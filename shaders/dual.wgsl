@@ -468,23 +468,15 @@ fn hfd_elem(base: u32, len: u32, i: vec4<f32>) -> vec4<f32> {
     return hfd_rough(v);
 }
 
+// hfi_set_elem's: where the index may name several elements, their slopes are unknown after.
 fn hfd_set_elem(base: u32, len: u32, i: vec4<f32>, v: vec4<f32>) {
-    if hfi_is_nan(i.xy) {
+    let k = hfi_elem_range(len, i.xy);
+    if k.z == 1u {
+        hfd_mem[base + k.x] = v;
         return;
     }
-    let rl = hf_round(i.x);
-    let rh = hf_round(i.y);
-    let lo = max(rl, 1.0);
-    let hi = min(rh, f32(len));
-    if !(lo <= hi) {
-        return;
-    }
-    if rl == rh {
-        hfd_mem[base + u32(lo) - 1u] = v;
-        return;
-    }
-    for (var k = u32(lo) - 1u; k < u32(hi); k++) {
-        hfd_mem[base + k] = hfd_hull(hfd_mem[base + k], v);
+    for (var j = k.x; j < k.y; j++) {
+        hfd_mem[base + j] = hfd_hull(hfd_mem[base + j], v);
     }
 }
 

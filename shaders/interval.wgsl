@@ -738,25 +738,32 @@ fn hfi_elem(base: u32, len: u32, i: vec2<f32>) -> vec2<f32> {
     return v;
 }
 
-// An element assignment: a single index takes the value; any element a wider index may name either takes
-// it or keeps its own.
-fn hfi_set_elem(base: u32, len: u32, i: vec2<f32>, v: vec2<f32>) {
+// The elements, 0-based, that an element assignment at the 1-based index interval i may name: [x, y),
+// and z = 1 where i names one for certain; x = y where it names none.
+fn hfi_elem_range(len: u32, i: vec2<f32>) -> vec3<u32> {
     if hfi_is_nan(i) {
-        return;
+        return vec3<u32>(0u);
     }
     let rl = hf_round(i.x);
     let rh = hf_round(i.y);
     let lo = max(rl, 1.0);
     let hi = min(rh, f32(len));
     if !(lo <= hi) {
+        return vec3<u32>(0u);
+    }
+    return vec3<u32>(u32(lo) - 1u, u32(hi), select(0u, 1u, rl == rh));
+}
+
+// An element assignment: a single index takes the value; any element a wider index may name either takes
+// it or keeps its own.
+fn hfi_set_elem(base: u32, len: u32, i: vec2<f32>, v: vec2<f32>) {
+    let k = hfi_elem_range(len, i);
+    if k.z == 1u {
+        hfi_mem[base + k.x] = v;
         return;
     }
-    if rl == rh {
-        hfi_mem[base + u32(lo) - 1u] = v;
-        return;
-    }
-    for (var k = u32(lo) - 1u; k < u32(hi); k++) {
-        hfi_mem[base + k] = hfi_hull(hfi_mem[base + k], v);
+    for (var j = k.x; j < k.y; j++) {
+        hfi_mem[base + j] = hfi_hull(hfi_mem[base + j], v);
     }
 }
 

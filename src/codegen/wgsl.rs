@@ -1546,39 +1546,64 @@ fn interval_form(e: &mut Emitter, used: &[Func]) {
     for id in program.reachable() {
         e.object(id);
     }
+    let body = e.out[from..].to_string();
+    let spans = e.line_spans[from_line..].to_vec();
+    form_entry(
+        e,
+        "hfi",
+        "(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32>",
+        |i| format!("vec2<f32>(min(lo[{i}], hi[{i}]), max(lo[{i}], hi[{i}]))"),
+        "r",
+    );
+    e.interval = None;
+    dual_form(e, &body, &spans, !interval_needs.is_empty());
+}
+
+/// The entry point `fn {prefix}_model{signature}` of an interval form: it sets the root's frame (the
+/// first three coordinates from `coordinate`, the rest 0, `a` from the parameters, `s` to 0) and returns
+/// `result`, made of the root's value `r`, or the whole line where something could not be bounded.
+fn form_entry(
+    e: &mut Emitter,
+    prefix: &str,
+    signature: &str,
+    coordinate: impl Fn(u32) -> String,
+    result: &str,
+) {
+    let program = e.program;
     let root = program.root();
     let frame = e.layout.frames[program.root.0 as usize]
         .clone()
         .expect("the root is reachable");
-    let body = e.out[from..].to_string();
-    let spans = e.line_spans[from_line..].to_vec();
     e.span = Some(root.span);
-    e.line("fn hfi_model(lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {");
+    e.line(&format!("fn {prefix}_model{signature} {{"));
     e.indent += 1;
-    e.line("hfi_whole = false;");
+    e.line(&format!("{prefix}_whole = false;"));
     for i in 0..root.x_dim {
         let v = if i < 3 {
-            format!("vec2<f32>(min(lo[{i}], hi[{i}]), max(lo[{i}], hi[{i}]))")
+            coordinate(i)
         } else {
-            "hfi_c(0.0)".to_string()
+            format!("{prefix}_c(0.0)")
         };
-        e.line(&format!("hfi_mem[{}u] = {v};", frame.x + i));
+        e.line(&format!("{prefix}_mem[{}u] = {v};", frame.x + i));
     }
     for i in 0..root.a_dim {
         e.line(&format!(
-            "hfi_mem[{}u] = hfi_c(hf_param({i}u));",
+            "{prefix}_mem[{}u] = {prefix}_c(hf_param({i}u));",
             frame.a + i
         ));
     }
     for i in 0..root.s_dim {
-        e.line(&format!("hfi_mem[{}u] = hfi_c(0.0);", frame.s + i));
+        e.line(&format!(
+            "{prefix}_mem[{}u] = {prefix}_c(0.0);",
+            frame.s + i
+        ));
     }
-    e.line(&format!("let r = hfi_obj{}();", program.root.0));
-    e.line("return select(r, hfi_entire(), hfi_whole);");
+    e.line(&format!("let r = {prefix}_obj{}();", program.root.0));
+    e.line(&format!(
+        "return select({result}, {prefix}_entire(), {prefix}_whole);"
+    ));
     e.indent -= 1;
     e.line("}");
-    e.interval = None;
-    dual_form(e, &body, &spans, !interval_needs.is_empty());
 }
 
 /// The slope form of the model, after its interval form: the dual prelude, the interval form's library
@@ -1587,7 +1612,6 @@ fn interval_form(e: &mut Emitter, used: &[Func]) {
 /// along d. Where the model calls a library helper of the interval form's own (the Perlin tables
 /// read at an interval), the slope is the whole line: those helpers don't track one.
 fn dual_form(e: &mut Emitter, body: &str, spans: &[Option<Span>], rough: bool) {
-    let program = e.program;
     e.span = None;
     for l in DUAL_PRELUDE.lines() {
         e.line(l);
@@ -1597,39 +1621,13 @@ fn dual_form(e: &mut Emitter, body: &str, spans: &[Option<Span>], rough: bool) {
         e.out.push('\n');
         e.line_spans.push(*span);
     }
-    let root = program.root();
-    let frame = e.layout.frames[program.root.0 as usize]
-        .clone()
-        .expect("the root is reachable");
-    e.span = Some(root.span);
-    e.line("fn hfd_model(lo: vec3<f32>, hi: vec3<f32>, d: vec3<f32>) -> vec4<f32> {");
-    e.indent += 1;
-    e.line("hfd_whole = false;");
-    for i in 0..root.x_dim {
-        let v = if i < 3 {
-            format!("vec4<f32>(min(lo[{i}], hi[{i}]), max(lo[{i}], hi[{i}]), d[{i}], 0.0)")
-        } else {
-            "hfd_c(0.0)".to_string()
-        };
-        e.line(&format!("hfd_mem[{}u] = {v};", frame.x + i));
-    }
-    for i in 0..root.a_dim {
-        e.line(&format!(
-            "hfd_mem[{}u] = hfd_c(hf_param({i}u));",
-            frame.a + i
-        ));
-    }
-    for i in 0..root.s_dim {
-        e.line(&format!("hfd_mem[{}u] = hfd_c(0.0);", frame.s + i));
-    }
-    e.line(&format!("let r = hfd_obj{}();", program.root.0));
-    if rough {
-        e.line("return select(hfd_rough(r.xy), hfd_entire(), hfd_whole);");
-    } else {
-        e.line("return select(r, hfd_entire(), hfd_whole);");
-    }
-    e.indent -= 1;
-    e.line("}");
+    form_entry(
+        e,
+        "hfd",
+        "(lo: vec3<f32>, hi: vec3<f32>, d: vec3<f32>) -> vec4<f32>",
+        |i| format!("vec4<f32>(min(lo[{i}], hi[{i}]), max(lo[{i}], hi[{i}]), d[{i}], 0.0)"),
+        if rough { "hfd_rough(r.xy)" } else { "r" },
+    );
 }
 
 /// One line of the interval form as the slope form: every `hfi_` name (ours only: a HyperFun name

@@ -1,6 +1,17 @@
 // The shading pass, after common.wgsl: every pixel's colour from the hit, normal and flags the model's pass
 // left in two integer textures. The same for every model and mode, so it is compiled once per device.
 
+// The pipeline is specialised per texture by these constants (`render::uniforms::ShadeKey`, from the same
+// settings as the parameter block's `texture` words): a SIMD software rasterizer such as lavapipe runs
+// both sides of every branch under a mask, so the textures' and views' code behind uniform branches cost
+// a plain frame's shading more than its lights did (torus at 256²: 3.9 ms → 1.4 ms specialised).
+// The model's texture or view (`TX_*`, 0 for none), whether that is a view, the morph target's texture,
+// and whether the model's attribute pass ran.
+override SH_KIND: u32 = 0u;
+override SH_VIEW: bool = false;
+override SH_TARGET: u32 = 0u;
+override SH_ATTRIBUTES: bool = false;
+
 @group(0) @binding(1) var surface_t: texture_2d<u32>;
 @group(0) @binding(2) var stats_t: texture_2d<u32>;
 // The attribute pass's colours (alpha 1 at a hit of a model that assigns `s`), or one transparent texel.
@@ -82,13 +93,13 @@ struct Tx {
 }
 
 fn tx_model() -> Tx {
-    return Tx(P.texture.x, P.texture.y, P.texture.z, P.texture_f.x, P.texture_f.y, P.texture_c0.xyz, P.texture_c1.xyz);
+    return Tx(SH_KIND, P.texture.y, P.texture.z, P.texture_f.x, P.texture_f.y, P.texture_c0.xyz, P.texture_c1.xyz);
 }
 
 fn tx_target() -> Tx {
     let u = P.target_texture;
     let f = P.target_texture_f;
-    return Tx(u.x, u.y, u.z, f.x, f.y, P.target_c0.xyz, P.target_c1.xyz);
+    return Tx(SH_TARGET, u.y, u.z, f.x, f.y, P.target_c0.xyz, P.target_c1.xyz);
 }
 
 // A pattern's colour at p, or `base` where the texture is none.
@@ -148,7 +159,7 @@ fn tx_heat(t: f32) -> vec3<f32> {
 
 // A diagnostic view's colour at a hit, unlit.
 fn tx_view(pos: vec4<f32>, stats: vec4<u32>, n: vec3<f32>) -> vec3<f32> {
-    switch P.texture.x {
+    switch SH_KIND {
         case TX_NORMAL: {
             return n * 0.5 + 0.5;
         }
@@ -186,9 +197,8 @@ fn fs_shade(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     let at = vec2<i32>(pos.xy);
     let stats = textureLoad(stats_t, at, 0);
     var color = P.background;
-    let view = P.texture.w != 0u;
-    let heat = P.texture.x == TX_EVALS || P.texture.x == TX_WORK || P.texture.x == TX_ITERATIONS;
-    if view && heat && pos.y > P.fwd.w - 6.0 {
+    let heat = SH_KIND == TX_EVALS || SH_KIND == TX_WORK || SH_KIND == TX_ITERATIONS;
+    if SH_VIEW && heat && pos.y > P.fwd.w - 6.0 {
         // The heat map's legend along the bottom: 0 at the left, the scale's top at the right.
         return vec4<f32>(tx_heat(pos.x / P.up.w), 1.0);
     }
@@ -199,21 +209,26 @@ fn fs_shade(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     } else {
         let r = rc_ray(pos);
         let n = bitcast<vec3<f32>>(textureLoad(surface_t, at, 0).xyz);
-        let last = vec2<i32>(textureDimensions(attributes_t)) - vec2<i32>(1);
-        let attr = textureLoad(attributes_t, min(at, last), 0);
         let p = r.o + r.d * bitcast<f32>(stats.z);
-        // Alpha 0 keeps the material's colour, 1 takes the attributes', and a morph's weight between
-        // mixes them.
-        var base = select(mix(P.color.xyz, attr.xyz, attr.w), attr.xyz, attr.w >= 1.0);
-        if view {
+        var base = P.color.xyz;
+        if SH_ATTRIBUTES {
+            let last = vec2<i32>(textureDimensions(attributes_t)) - vec2<i32>(1);
+            let attr = textureLoad(attributes_t, min(at, last), 0);
+            // Alpha 0 keeps the material's colour, 1 takes the attributes', and a morph's weight
+            // between mixes them.
+            base = select(mix(P.color.xyz, attr.xyz, attr.w), attr.xyz, attr.w >= 1.0);
+        }
+        if SH_VIEW {
             color = vec4<f32>(tx_view(pos, stats, n), 1.0);
         } else {
-            let own = tx_colour(tx_model(), p, base);
+            if SH_KIND != 0u {
+                base = tx_colour(tx_model(), p, base);
+            }
             // A morph target's texture blends in by the morph's time; at 0 the model's alone.
             let w = P.target_texture_f.z;
-            base = own;
-            if P.target_texture.x != 0u && w > 0.0 {
-                base = select(mix(own, tx_colour(tx_target(), p, base), w), tx_colour(tx_target(), p, base), w >= 1.0);
+            if SH_TARGET != 0u && w > 0.0 {
+                let own = base;
+                base = select(mix(own, tx_colour(tx_target(), p, own), w), tx_colour(tx_target(), p, own), w >= 1.0);
             }
             color = vec4<f32>(rc_shade(p, n, r.d, base), 1.0);
         }

@@ -121,6 +121,37 @@ pub struct Camera {
     pub projection: Projection,
 }
 
+/// The rays of one image, with what every pixel's ray shares (the camera's basis, the tangent of half
+/// the field of view) worked out once rather than per pixel: exact mode's root finder asks for one ray
+/// per pixel.
+#[derive(Clone, Copy, Debug)]
+pub struct Rays {
+    eye: DVec3,
+    basis: Basis,
+    size: (f64, f64),
+    ortho: bool,
+    /// The half height of an orthographic view, or the tangent of half a perspective one's field.
+    scale: f64,
+}
+
+impl Rays {
+    /// The ray through pixel (i, j): origin and unit direction.
+    pub fn ray(&self, i: u32, j: u32) -> (DVec3, DVec3) {
+        let (wf, hf) = self.size;
+        let b = &self.basis;
+        let u = (2.0 * (f64::from(i) + 0.5) / wf - 1.0) * wf / hf;
+        let v = 1.0 - 2.0 * (f64::from(j) + 0.5) / hf;
+        if self.ortho {
+            (self.eye + self.scale * (u * b.r + v * b.u), b.f)
+        } else {
+            (
+                self.eye,
+                (b.f + self.scale * (u * b.r + v * b.u)).normalize(),
+            )
+        }
+    }
+}
+
 /// The orthonormal basis of a camera.
 #[derive(Clone, Copy, Debug)]
 pub struct Basis {
@@ -240,16 +271,21 @@ impl Camera {
 
     /// The ray through pixel (i, j) of a `w`×`h` image: origin and unit direction.
     pub fn ray(&self, i: u32, j: u32, w: u32, h: u32) -> (DVec3, DVec3) {
-        let b = self.basis();
-        let (wf, hf) = (f64::from(w), f64::from(h));
-        let u = (2.0 * (f64::from(i) + 0.5) / wf - 1.0) * wf / hf;
-        let v = 1.0 - 2.0 * (f64::from(j) + 0.5) / hf;
-        match self.projection {
-            Projection::Ortho(half) => (self.eye + half * (u * b.r + v * b.u), b.f),
-            Projection::Perspective(fov) => {
-                let t = (fov.to_radians() * 0.5).tan();
-                (self.eye, (b.f + t * (u * b.r + v * b.u)).normalize())
-            }
+        self.rays(w, h).ray(i, j)
+    }
+
+    /// The rays of a `w`×`h` image, with what they share worked out once ([`Rays::ray`]).
+    pub fn rays(&self, w: u32, h: u32) -> Rays {
+        let (ortho, scale) = match self.projection {
+            Projection::Ortho(half) => (true, half),
+            Projection::Perspective(fov) => (false, (fov.to_radians() * 0.5).tan()),
+        };
+        Rays {
+            eye: self.eye,
+            basis: self.basis(),
+            size: (f64::from(w), f64::from(h)),
+            ortho,
+            scale,
         }
     }
 

@@ -56,9 +56,17 @@ pub fn render_mode(
                     reason: e.reason,
                 })?;
             if mode == Mode::Exact {
-                let start = Instant::now();
-                let t = roots::encode(&roots::depths(&solver, s));
-                let ms = start.elapsed().as_secs_f64() * 1e3;
+                // Timed like the GPU's frames: the median of as many runs, so that neither side
+                // counts the first run's start-up (the thread pool, cold caches).
+                let mut times = Vec::new();
+                let mut t = Vec::new();
+                for _ in 0..frames.max(1) {
+                    let start = Instant::now();
+                    t = roots::encode(&roots::depths(&solver, s));
+                    times.push(start.elapsed().as_secs_f64() * 1e3);
+                }
+                times.sort_by(f64::total_cmp);
+                let ms = times[times.len() / 2];
                 let data = ModeData::PixelDepths(&t);
                 (gpu.render_mode(pipeline, s, mode, data, frames)?, Some(ms))
             } else {

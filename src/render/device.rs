@@ -1,6 +1,7 @@
 //! Opening a GPU: the adapter, the device, and the errors every GPU call can return.
 
 use crate::diag::Diagnostic;
+use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
 #[derive(Debug, thiserror::Error)]
@@ -23,9 +24,11 @@ pub struct Gpu {
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
     pub info: wgpu::AdapterInfo,
-    /// The shading pass, built on the first frame.
-    pub(super) shade: OnceLock<super::pipelines::Shade>,
+    /// The shading pass's module and layout, made on the first frame, and its pipelines by
+    /// specialisation, each built on its first use.
+    pub(super) shade_module: OnceLock<super::pipelines::ShadeModule>,
     pub(super) building_shade: Mutex<()>,
+    pub(super) shades: Mutex<HashMap<super::uniforms::ShadeKey, wgpu::RenderPipeline>>,
     /// The tile starts of frames without the tile pass (one texel of zero), made on the first.
     pub(super) no_tiles: OnceLock<wgpu::TextureView>,
     /// The attributes of frames whose model has none ([`ATTRIBUTES`](super::frame)).
@@ -137,8 +140,9 @@ impl Gpu {
             device,
             queue,
             info,
-            shade: OnceLock::new(),
+            shade_module: OnceLock::new(),
             building_shade: Mutex::new(()),
+            shades: Mutex::new(HashMap::new()),
             no_tiles: OnceLock::new(),
             no_attributes: OnceLock::new(),
             piece: None,

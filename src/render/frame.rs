@@ -7,6 +7,7 @@ use super::modes::{
     TABLES, TILES, TILES_ENTRY,
 };
 use super::pipelines::{ModelPipeline, Shade};
+use super::uniforms::ShadeKey;
 use super::MAX_SIZE;
 use crate::scene::{Mode, Settings};
 use std::sync::Arc;
@@ -330,7 +331,7 @@ impl Gpu {
             entries: &entries,
         });
         let pipeline = self.mode_pipeline(p, mode)?;
-        let shade = self.shade()?;
+        let shade = self.shade(ShadeKey::of(s, p.attributes))?;
         let attr_pass = if p.attributes {
             Some(self.attributes_pipeline(p)?)
         } else {
@@ -423,7 +424,7 @@ impl Gpu {
             }
             self.shade_pass(
                 &mut enc,
-                shade,
+                &shade,
                 &uniform,
                 [&surface_view, &stats_view, &attr_view],
                 &colour_view,
@@ -641,7 +642,7 @@ impl Gpu {
             .ok_or_else(|| {
                 RenderError::Settings("the frame was traced with other settings".into())
             })?;
-        let shade = self.shade()?;
+        let shade = self.shade(ShadeKey::of(s, traced.attributes.is_some()))?;
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let uniform = self.params_buffer(s);
         let colour = self.target(traced.surface.size(), COLOUR, wgpu::TextureUsages::COPY_SRC);
@@ -654,7 +655,7 @@ impl Gpu {
         let mut enc = self.device.create_command_encoder(&Default::default());
         self.shade_pass(
             &mut enc,
-            shade,
+            &shade,
             &uniform,
             [&view(&traced.surface), &view(&traced.stats), &attr_view],
             &view(&colour),

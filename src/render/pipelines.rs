@@ -7,17 +7,25 @@ use super::modes::{
     Input, ModeSpec, ATTRIBUTES_ENTRY, ATTR_STATS, BOXES, CONSTANTS, PARAMS, SPECS, TABLES, TILES,
     TILES_ENTRY,
 };
-use super::uniforms::{float_texture_entry, storage_entry, uint_texture_entry};
+use super::uniforms::{float_texture_entry, storage_entry, uint_texture_entry, ShadeKey};
 use crate::codegen::{self, trace::interval_ends, wgsl::ModelWgsl};
-use crate::scene::Mode;
+use crate::scene::{Mode, Settings};
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Instant;
 
-/// The second pass of every frame: colour from the model pass's surface and statistics targets.
-#[derive(Debug)]
+/// The second pass of every frame: colour from the model pass's surface and statistics targets, its
+/// pipeline specialised for one [`ShadeKey`].
+#[derive(Clone, Debug)]
 pub(super) struct Shade {
     pub pipeline: wgpu::RenderPipeline,
     pub layout: wgpu::BindGroupLayout,
+}
+
+/// What every specialisation of the shading pass shares, made once per device: its module and layout.
+#[derive(Debug)]
+pub(super) struct ShadeModule {
+    module: wgpu::ShaderModule,
+    layout: wgpu::BindGroupLayout,
 }
 
 /// The row boxes' buffer, and the bits of the box and `a` values it was made for.
@@ -299,20 +307,21 @@ impl Gpu {
         layout: &wgpu::BindGroupLayout,
         entry: &str,
     ) -> wgpu::RenderPipeline {
-        self.full_screen_pipeline(module, layout, entry, &[SURFACE.format, STATS.format])
+        self.full_screen_pipeline(module, layout, entry, &[SURFACE.format, STATS.format], &[])
     }
 
-    /// Builds what a frame of `mode` needs and has not built yet (its pipeline, the tile pass's with
-    /// `prune`, the shading pass), so that a benchmark can time compiling apart from frames.
-    pub fn prepare(&self, p: &ModelPipeline, mode: Mode, prune: bool) -> Result<(), RenderError> {
+    /// Builds what a frame of `mode` with the settings `s` needs and has not built yet (its pipeline, the
+    /// tile pass's when `s` prunes, the shading pass for its texture), so that a benchmark can time
+    /// compiling apart from frames.
+    pub fn prepare(&self, p: &ModelPipeline, mode: Mode, s: &Settings) -> Result<(), RenderError> {
         self.mode_pipeline(p, mode)?;
-        if prune && ModeSpec::of(mode).tiled {
+        if s.prune && ModeSpec::of(mode).tiled {
             self.tiles_pipeline(p)?;
         }
         if p.attributes {
             self.attributes_pipeline(p)?;
         }
-        self.shade().map(|_| ())
+        self.shade(ShadeKey::of(s, p.attributes)).map(|_| ())
     }
 
     /// The tile pass's pipeline, built on first use, and its bind group layout.
@@ -342,7 +351,7 @@ impl Gpu {
     ) -> Result<(&'p wgpu::RenderPipeline, &'p wgpu::BindGroupLayout), RenderError> {
         let pipeline = build_once(cell, &p.building, || {
             let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-            let made = self.full_screen_pipeline(&p.module, layout, entry, &[output.format]);
+            let made = self.full_screen_pipeline(&p.module, layout, entry, &[output.format], &[]);
             match pollster::block_on(scope.pop()) {
                 Some(e) => Err(RenderError::Gpu(e.to_string())),
                 None => Ok(made),
@@ -369,8 +378,10 @@ impl Gpu {
     }
 
     /// The shading pass, built once per device (on its first frame).
-    pub(super) fn shade(&self) -> Result<&Shade, RenderError> {
-        build_once(&self.shade, &self.building_shade, || {
+    /// The shading pass for `key`, built on its first use (a small shader: lavapipe takes a few tens of
+    /// milliseconds over it) and kept for the device's life; a handful of keys are ever used.
+    pub(super) fn shade(&self, key: ShadeKey) -> Result<Shade, RenderError> {
+        let shared = build_once(&self.shade_module, &self.building_shade, || {
             let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
             let module = self
                 .device
@@ -389,12 +400,33 @@ impl Gpu {
                         float_texture_entry(SHADE_INPUTS[2].1),
                     ],
                 });
-            let pipeline =
-                self.full_screen_pipeline(&module, &layout, "fs_shade", &[COLOUR.format]);
             match pollster::block_on(scope.pop()) {
                 Some(e) => Err(RenderError::Gpu(format!("the shading pass: {e}"))),
-                None => Ok(Shade { pipeline, layout }),
+                None => Ok(ShadeModule { module, layout }),
             }
+        })?;
+        let mut built = self.shades.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(pipeline) = built.get(&key) {
+            return Ok(Shade {
+                pipeline: pipeline.clone(),
+                layout: shared.layout.clone(),
+            });
+        }
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let pipeline = self.full_screen_pipeline(
+            &shared.module,
+            &shared.layout,
+            "fs_shade",
+            &[COLOUR.format],
+            &key.constants(),
+        );
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(format!("the shading pass: {e}")));
+        }
+        built.insert(key, pipeline.clone());
+        Ok(Shade {
+            pipeline,
+            layout: shared.layout.clone(),
         })
     }
 
@@ -404,6 +436,7 @@ impl Gpu {
         layout: &wgpu::BindGroupLayout,
         entry: &str,
         formats: &[wgpu::TextureFormat],
+        constants: &[(&str, f64)],
     ) -> wgpu::RenderPipeline {
         let target = |format: wgpu::TextureFormat| {
             Some(wgpu::ColorTargetState {
@@ -435,7 +468,10 @@ impl Gpu {
                 fragment: Some(wgpu::FragmentState {
                     module,
                     entry_point: Some(entry),
-                    compilation_options: Default::default(),
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        constants,
+                        ..Default::default()
+                    },
                     targets: &formats.iter().map(|f| target(*f)).collect::<Vec<_>>(),
                 }),
                 multiview_mask: None,

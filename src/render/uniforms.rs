@@ -51,6 +51,44 @@ pub(super) struct Params {
     params: [[f32; 4]; 16],
 }
 
+/// What the shading pipeline is specialised for (the `override`s of `shaders/shade.wgsl`): the model's
+/// texture or view, the morph target's texture and whether the model has attributes. The parameter
+/// block's `texture` words are made from the same key, so the two always agree.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(super) struct ShadeKey {
+    kind: u32,
+    view: bool,
+    target: u32,
+    attributes: bool,
+}
+
+impl ShadeKey {
+    pub fn of(s: &Settings, attributes: bool) -> ShadeKey {
+        let m = &s.material;
+        ShadeKey {
+            kind: m.texture.kind.code(),
+            view: m.texture.kind.is_view(),
+            // A view never blends.
+            target: if m.target_texture.kind.is_view() {
+                0
+            } else {
+                m.target_texture.kind.code()
+            },
+            attributes,
+        }
+    }
+
+    /// The values of the shader's `override`s.
+    pub fn constants(&self) -> [(&'static str, f64); 4] {
+        [
+            ("SH_KIND", f64::from(self.kind)),
+            ("SH_VIEW", f64::from(u8::from(self.view))),
+            ("SH_TARGET", f64::from(self.target)),
+            ("SH_ATTRIBUTES", f64::from(u8::from(self.attributes))),
+        ]
+    }
+}
+
 fn v4(v: glam::DVec3, w: f64) -> [f32; 4] {
     [v.x as f32, v.y as f32, v.z as f32, w as f32]
 }
@@ -68,6 +106,7 @@ pub(super) fn params(s: &Settings) -> Params {
     let m = &s.material;
     let t = &m.texture;
     let g = &m.target_texture;
+    let key = ShadeKey::of(s, false);
     Params {
         eye: v4(s.camera.eye, ortho),
         right: v4(b.r, tan),
@@ -94,21 +133,16 @@ pub(super) fn params(s: &Settings) -> Params {
             0,
         ],
         texture: [
-            t.kind.code(),
+            key.kind,
             t.octaves.clamp(1, 8),
             t.axis.min(2),
-            u32::from(t.kind.is_view()),
+            u32::from(key.view),
         ],
         texture_f: [t.scale as f32, t.turbulence as f32, t.max_evals as f32, 0.0],
         texture_c0: v4(t.colors[0], 0.0),
         texture_c1: v4(t.colors[1], 0.0),
         // A morph target's own pattern, and its weight (a view never blends).
-        target_texture: [
-            if g.kind.is_view() { 0 } else { g.kind.code() },
-            g.octaves.clamp(1, 8),
-            g.axis.min(2),
-            0,
-        ],
+        target_texture: [key.target, g.octaves.clamp(1, 8), g.axis.min(2), 0],
         target_texture_f: [
             g.scale as f32,
             g.turbulence as f32,

@@ -26,10 +26,11 @@ pub fn analyze(program: &Program, params: &[f64]) -> Result<Solver, NotExact> {
 pub fn depths(solver: &Solver, s: &Settings) -> Vec<Option<(f64, bool)>> {
     let (w, h) = (s.width, s.height);
     let solver = &solver.culled(&s.bbox);
+    let rays = s.camera.rays(w, h);
     (0..w * h)
         .into_par_iter()
         .map(|k| {
-            let (o, d) = s.camera.ray(k % w, k / w, w, h);
+            let (o, d) = rays.ray(k % w, k / w);
             let (t0, t1) = s.bbox.clip(o, d)?;
             let t = solver.first_hit(o, d, t0, t1)?;
             Some((t, t == t0))

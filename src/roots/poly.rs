@@ -408,11 +408,24 @@ impl std::fmt::Debug for Few {
     }
 }
 
-/// The real roots of the polynomial `c` in `[lo, hi]`, sorted, double roots included once. Degree ≤ 2 in
-/// closed form; higher degrees split at the roots of the derivative (found the same way), so that each
-/// piece is monotone and holds at most one root, found by safeguarded Newton. On the stack: the solver
-/// calls this once per ray and leaf.
+/// The real roots of the polynomial `c` in `[lo, hi]`, sorted, double roots included once ([`each_root`]).
 pub fn roots_in(c: &[f64], lo: f64, hi: f64) -> Few {
+    let mut out = Few::new();
+    each_root(c, lo, hi, &mut |x| {
+        out.push(x);
+        false
+    });
+    out
+}
+
+/// Hands the real roots of the polynomial `c` in `[lo, hi]` to `visit` in increasing order, double roots
+/// once, until `visit` returns true (then true). Degree ≤ 2 in closed form; higher degrees split at the
+/// roots of the derivative, visited the same way, so that each piece is monotone and holds at most one
+/// root, found by safeguarded Newton. The pieces are solved only as far as the caller looks: the ray
+/// that enters a quartic leaf needs its first root, which takes the derivative's first root, not all
+/// seven of the two degrees' roots (exact mode's CPU time was mostly this). On the stack: the solver
+/// calls this once per ray and leaf.
+pub fn each_root(c: &[f64], lo: f64, hi: f64, visit: &mut dyn FnMut(f64) -> bool) -> bool {
     // Leading coefficients that are zero relative to the rest lower the degree.
     let scale = c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let mut n = c.len();
@@ -420,56 +433,54 @@ pub fn roots_in(c: &[f64], lo: f64, hi: f64) -> Few {
         n -= 1;
     }
     let c = &c[..n];
-    let mut found = Few::new();
+    // Roots within rounding of the last one visited are that one.
+    let mut last: Option<f64> = None;
+    let mut emit = |x: f64| {
+        if !(x >= lo && x <= hi && x.is_finite())
+            || last.is_some_and(|l| x - l <= 1e-15 * (hi - lo))
+        {
+            return false;
+        }
+        last = Some(x);
+        visit(x)
+    };
     match n {
-        0 | 1 => {}
-        2 => found.push(-c[0] / c[1]),
-        3 => quadratic(c[2], c[1], c[0], &mut found),
+        0 | 1 => false,
+        2 => emit(-c[0] / c[1]),
+        3 => {
+            let mut found = Few::new();
+            quadratic(c[2], c[1], c[0], &mut found);
+            let mut r = [found.v[0], found.v[1]];
+            if found.n == 2 && r[1] < r[0] {
+                r.swap(0, 1);
+            }
+            r[..found.n].iter().any(|&x| emit(x))
+        }
         _ => {
             let mut dc = [0.0; MAX_DEGREE as usize + 1];
             for k in 1..n {
                 dc[k - 1] = c[k] * k as f64;
             }
-            let crit = roots_in(&dc[..n - 1], lo, hi);
+            // Each piece from `a` to the next critical point: a root at its start, the one where it
+            // changes sign, and the critical point where the polynomial touches zero (a double root).
             let mut a = lo;
-            for k in 0..=crit.n {
-                let b = if k < crit.n { crit.v[k] } else { hi };
-                let (fa, fb) = (horner(c, a), horner(c, b));
-                if fa == 0.0 {
-                    found.push(a);
-                } else if fa.signum() != fb.signum() && fb != 0.0 {
-                    found.push(root_in_piece(c, a, b, fa));
-                }
+            let mut fa = horner(c, a);
+            let mut piece = |b: f64, fb: f64, critical: bool| {
+                let stop = (fa == 0.0 && emit(a))
+                    || (fa.signum() != fb.signum()
+                        && fa != 0.0
+                        && fb != 0.0
+                        && emit(root_in_piece(c, a, b, fa)))
+                    || (critical && fb.abs() <= scale * 1e-15 && emit(b));
                 a = b;
-            }
-            if horner(c, hi) == 0.0 {
-                found.push(hi);
-            }
-            // A critical point where the polynomial touches zero is a double root.
-            for &x in crit.as_slice() {
-                if horner(c, x).abs() <= scale * 1e-15 {
-                    found.push(x);
-                }
-            }
+                fa = fb;
+                stop
+            };
+            each_root(&dc[..n - 1], lo, hi, &mut |x| piece(x, horner(c, x), true))
+                || piece(hi, horner(c, hi), false)
+                || (fa == 0.0 && emit(hi))
         }
     }
-    let mut out = Few::new();
-    for &x in found.as_slice() {
-        if x >= lo && x <= hi && x.is_finite() {
-            out.push(x);
-        }
-    }
-    out.v[..out.n].sort_by(f64::total_cmp);
-    // Roots within rounding of each other are one.
-    let mut kept = 0;
-    for k in 0..out.n {
-        if kept == 0 || (out.v[k] - out.v[kept - 1]).abs() > 1e-15 * (hi - lo) {
-            out.v[kept] = out.v[k];
-            kept += 1;
-        }
-    }
-    out.n = kept;
-    out
 }
 
 /// The root of `c` in the monotone piece [a, b], where it changes sign (`fa` its value at a): Newton's
@@ -588,6 +599,32 @@ mod tests {
         let mut none = Few::new();
         quadratic(1.0, 0.0, 1.0, &mut none);
         assert!(none.as_slice().is_empty());
+    }
+
+    #[test]
+    fn each_root_visits_in_order_and_stops_where_told() {
+        // (s + 0.6)(s - 0.1)(s - 0.2)(s - 0.7)(s - 0.9) (s² + 0.5) and (s - 0.3)² (s² + 1), whose one
+        // root is a double root at a critical point.
+        let c = times_roots(vec![0.5, 0.0, 1.0], &[-0.6, 0.1, 0.2, 0.7, 0.9]);
+        for poly in [c, vec![0.09, -0.6, 1.09, -0.6, 1.0]] {
+            let all = roots_in(&poly, -1.0, 1.0);
+            let mut seen = Vec::new();
+            assert!(!each_root(&poly, -1.0, 1.0, &mut |x| {
+                seen.push(x);
+                false
+            }));
+            assert_eq!(seen, all.as_slice());
+            for k in 0..all.len() {
+                let mut visits = 0;
+                let stopped = each_root(&poly, -1.0, 1.0, &mut |x| {
+                    assert_eq!(x, all[visits]);
+                    visits += 1;
+                    visits == k + 1
+                });
+                assert!(stopped);
+                assert_eq!(visits, k + 1);
+            }
+        }
     }
 
     #[test]

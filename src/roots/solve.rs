@@ -3,7 +3,8 @@
 
 use super::analysis::{Csg, SoftLeaf};
 use super::poly::{
-    horner_with_derivative, reach, roots_in, Few, Flat, Interpolator, Poly, Reach, MAX_COEFFICIENTS,
+    each_root, horner_with_derivative, reach, roots_in, Few, Flat, Interpolator, Poly, Reach,
+    MAX_COEFFICIENTS,
 };
 use crate::scene::Aabb;
 use glam::DVec3;
@@ -174,6 +175,20 @@ impl Solver {
                 return reaches(leaf, o, d, t0, t1)
                     .then(|| leaf_first(leaf, o, d, t0, t1))
                     .flatten();
+            }
+            if let Node::Soft(i) = n {
+                let mut first = None;
+                soft_inside(
+                    &self.softs[*i],
+                    &self.soft_interp,
+                    (o, d),
+                    (t0, t1),
+                    &mut |a, _| {
+                        first = Some(a);
+                        true
+                    },
+                );
+                return first;
             }
             return self.spans(n, o, d, t0, t1).first().map(|s| s.0);
         };
@@ -546,9 +561,27 @@ fn leaf_first(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Option<f64> {
     }
     let (coeffs, n) = restricted(l, &at, tm, hw);
     let coeffs = &coeffs[..n];
-    let raw = roots_in(coeffs, -1.0, 1.0);
     // As in `leaf_spans`: a root the model touches (a double root) counts as a span of its own.
     let touches = |r: f64| at(r) >= -1e-12 * l.flat.eval(o).abs().max(1.0);
+    // The first root decides it but where rounding made the interpolant cross zero where the leaf
+    // does not: before it the leaf is outside or inside throughout, and at it the leaf is zero. So
+    // only it is solved, and only the derivatives' roots left of it ([`each_root`]).
+    let mut first = None;
+    each_root(coeffs, -1.0, 1.0, &mut |s| {
+        first = Some(s);
+        true
+    });
+    let Some(s) = first else {
+        return inside(at(tm)).then_some(t0);
+    };
+    let r = polish(&at, coeffs, tm, hw, (tm + s * hw).clamp(t0, t1));
+    if inside(at(0.5 * (t0 + r))) {
+        return Some(t0);
+    }
+    if touches(r) {
+        return Some(r);
+    }
+    let raw = roots_in(coeffs, -1.0, 1.0);
     let mut roots = Few::new();
     let mut start = t0;
     for k in 0..=raw.len() {
@@ -576,9 +609,16 @@ fn leaf_first(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Option<f64> {
     roots.iter().copied().find(|&r| touches(r))
 }
 
-/// Where the soft object is inside on [t0, t1]: the ray is cut where it enters and leaves each sphere of
+/// The pieces of [t0, t1] where the soft object is inside, handed to `visit` in order until it returns
+/// true: the ray is cut where it enters and leaves each sphere of
 /// influence; on each piece the active terms sum to a polynomial of degree 6 in t, solved like a leaf.
-fn soft_spans(s: &Soft, interp: &Interpolator, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
+fn soft_inside(
+    s: &Soft,
+    interp: &Interpolator,
+    (o, d): (DVec3, DVec3),
+    (t0, t1): (f64, f64),
+    visit: &mut dyn FnMut(f64, f64) -> bool,
+) {
     let mut cuts = vec![t0, t1];
     for (r2, rad) in &s.terms {
         // r²(t) - d² is a quadratic in t: exact from three values.
@@ -592,7 +632,6 @@ fn soft_spans(s: &Soft, interp: &Interpolator, o: DVec3, d: DVec3, t0: f64, t1: 
     cuts.sort_by(f64::total_cmp);
     cuts.dedup();
     let at = |t: f64| s.eval(o + d * t, None);
-    let mut out: Spans = Vec::new();
     for w in cuts.windows(2) {
         let (a, b) = (w[0], w[1]);
         if b <= a {
@@ -606,24 +645,34 @@ fn soft_spans(s: &Soft, interp: &Interpolator, o: DVec3, d: DVec3, t0: f64, t1: 
             .collect();
         let piece = |t: f64| s.eval(o + d * t, Some(&active));
         let values: Vec<f64> = interp.nodes.iter().map(|&x| piece(tm + x * hw)).collect();
-        let mut pts = vec![a];
         let coeffs = interp.coefficients(&values);
         let coeffs = &coeffs[..values.len()];
-        pts.extend(
-            roots_in(coeffs, -1.0, 1.0)
-                .iter()
-                .map(|x| polish(&piece, coeffs, tm, hw, (tm + x * hw).clamp(a, b))),
-        );
-        pts.push(b);
-        for q in pts.windows(2) {
-            if q[1] > q[0] && inside(at(0.5 * (q[0] + q[1]))) {
-                match out.last_mut() {
-                    Some(last) if last.1 >= q[0] => last.1 = q[1],
-                    _ => out.push((q[0], q[1])),
-                }
-            }
+        // The piece is cut again at its polynomial's roots, found from the left only as far as the
+        // caller looks: the first hit of a lone soft object needs the first piece inside.
+        let mut start = a;
+        let mut sub = |end: f64| {
+            let from = std::mem::replace(&mut start, end);
+            end > from && inside(at(0.5 * (from + end))) && visit(from, end)
+        };
+        let stop = each_root(coeffs, -1.0, 1.0, &mut |x| {
+            sub(polish(&piece, coeffs, tm, hw, (tm + x * hw).clamp(a, b)))
+        }) || sub(b);
+        if stop {
+            return;
         }
     }
+}
+
+/// Where the soft object is inside on [t0, t1] ([`soft_inside`]).
+fn soft_spans(s: &Soft, interp: &Interpolator, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
+    let mut out: Spans = Vec::new();
+    soft_inside(s, interp, (o, d), (t0, t1), &mut |a, b| {
+        match out.last_mut() {
+            Some(last) if last.1 >= a => last.1 = b,
+            _ => out.push((a, b)),
+        }
+        false
+    });
     out
 }
 

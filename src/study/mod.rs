@@ -350,7 +350,9 @@ pub fn run_model(
             });
             continue;
         }
-        gpu.prepare(&pipeline, mode, variants.iter().any(|v| v.settings.prune))?;
+        for v in &variants {
+            gpu.prepare(&pipeline, mode, &v.settings)?;
+        }
         let compile = module_ms + ms(start);
         for v in &variants {
             progress(Progress::Variant(v));

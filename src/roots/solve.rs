@@ -562,7 +562,8 @@ fn leaf_first(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Option<f64> {
     let (coeffs, n) = restricted(l, &at, tm, hw);
     let coeffs = &coeffs[..n];
     // As in `leaf_spans`: a root the model touches (a double root) counts as a span of its own.
-    let touches = |r: f64| at(r) >= -1e-12 * l.flat.eval(o).abs().max(1.0);
+    let touching = |v: f64| v >= 0.0 || v >= -1e-12 * l.flat.eval(o).abs().max(1.0);
+    let touches = |r: f64| touching(at(r));
     // The first root decides it but where rounding made the interpolant cross zero where the leaf
     // does not: before it the leaf is outside or inside throughout, and at it the leaf is zero. So
     // only it is solved, and only the derivatives' roots left of it ([`each_root`]).
@@ -574,11 +575,12 @@ fn leaf_first(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Option<f64> {
     let Some(s) = first else {
         return inside(at(tm)).then_some(t0);
     };
-    let r = polish(&at, coeffs, tm, hw, (tm + s * hw).clamp(t0, t1));
+    let (r, fr) = polished(&at, coeffs, tm, hw, (tm + s * hw).clamp(t0, t1));
     if inside(at(0.5 * (t0 + r))) {
         return Some(t0);
     }
-    if touches(r) {
+    // `touches(r)` from the value the polish left, without evaluating the leaf again.
+    if touching(fr) {
         return Some(r);
     }
     let raw = roots_in(coeffs, -1.0, 1.0);
@@ -680,6 +682,11 @@ fn soft_spans(s: &Soft, interp: &Interpolator, o: DVec3, d: DVec3, t0: f64, t1: 
 /// slope is the interpolant's (`c`, in s = (t - tm) / hw), which is the polynomial's to rounding: one
 /// evaluation a step, where central differences took three.
 fn polish(at: &impl Fn(f64) -> f64, c: &[f64], tm: f64, hw: f64, t: f64) -> f64 {
+    polished(at, c, tm, hw, t).0
+}
+
+/// [`polish`]'s root and the leaf's value there.
+fn polished(at: &impl Fn(f64) -> f64, c: &[f64], tm: f64, hw: f64, t: f64) -> (f64, f64) {
     let mut best = t;
     let mut fx = at(t);
     for _ in 0..4 {
@@ -696,7 +703,7 @@ fn polish(at: &impl Fn(f64) -> f64, c: &[f64], tm: f64, hw: f64, t: f64) -> f64 
             break;
         }
     }
-    best
+    (best, fx)
 }
 
 /// Words of the procedural solver's uniform block (`shaders/raycast.wgsl`, `PR`).

@@ -27,15 +27,23 @@ pub fn depths(solver: &Solver, s: &Settings) -> Vec<Option<(f64, bool)>> {
     let (w, h) = (s.width, s.height);
     let solver = &solver.culled(&s.bbox);
     let rays = s.camera.rays(w, h);
-    (0..w * h)
-        .into_par_iter()
-        .map(|k| {
-            let (o, d) = rays.ray(k % w, k / w);
-            let (t0, t1) = s.bbox.clip(o, d)?;
-            let t = solver.first_hit(o, d, t0, t1)?;
-            Some((t, t == t0))
-        })
-        .collect()
+    let mut out = vec![None; (w * h) as usize];
+    // Row by row, each from its left end, so that a ray starts from its left neighbour's hit
+    // ([`Solver::first_hit_near`]) and the result does not depend on how the rows are shared out.
+    out.par_chunks_mut(w as usize)
+        .enumerate()
+        .for_each(|(j, row)| {
+            let mut near = None;
+            for (i, px) in row.iter_mut().enumerate() {
+                let (o, d) = rays.ray(i as u32, j as u32);
+                *px = s.bbox.clip(o, d).and_then(|(t0, t1)| {
+                    let t = solver.first_hit_near(o, d, t0, t1, near)?;
+                    Some((t, t == t0))
+                });
+                near = px.map(|(t, _)| t);
+            }
+        });
+    out
 }
 
 /// The per-pixel values the GPU's exact mode reads: t for a hit, -1 for a miss, -(t + 2) for a box face.

@@ -361,6 +361,69 @@ impl Interpolator {
     }
 }
 
+/// Binomial coefficients C(n, k) for n, k ≤ [`MAX_DEGREE`].
+const BINOMIAL: [[f64; MAX_COEFFICIENTS]; MAX_COEFFICIENTS] = {
+    let mut b = [[0.0; MAX_COEFFICIENTS]; MAX_COEFFICIENTS];
+    let mut n = 0;
+    while n < MAX_COEFFICIENTS {
+        b[n][0] = 1.0;
+        let mut k = 1;
+        while k <= n {
+            b[n][k] = b[n - 1][k - 1] + b[n - 1][k];
+            k += 1;
+        }
+        n += 1;
+    }
+    b
+};
+
+/// Whether the polynomial `c` is proven negative on [-1, s): its Bernstein coefficients on [-1, s] are,
+/// but for the last (the value at s), and the polynomial lies within their convex hull. Where `s` is a
+/// root, that makes it the first root in [-1, 1], with no derivative solved: a polynomial that rises
+/// steadily to its root passes, one that nears zero before it (a ray that grazes first) does not.
+pub fn negative_before(c: &[f64], s: f64) -> bool {
+    let n = c.len() - 1;
+    let mut a = [0.0; MAX_COEFFICIENTS];
+    a[..=n].copy_from_slice(c);
+    // The polynomial in u ∈ [0, 1], s = -1 + (s + 1) u: the Taylor shift to -1, then the scale.
+    for i in 0..n {
+        for j in (i..n).rev() {
+            a[j] -= a[j + 1];
+        }
+    }
+    let (w, mut scale) = (s + 1.0, 1.0);
+    for ak in a.iter_mut().take(n + 1) {
+        *ak *= scale;
+        scale *= w;
+    }
+    // Monomials to Bernstein on [0, 1]: b_k = Σ_{j ≤ k} C(k, j) / C(n, j) a_j.
+    (0..n).all(|k| {
+        let b: f64 = (0..=k)
+            .map(|j| BINOMIAL[k][j] / BINOMIAL[n][j] * a[j])
+            .sum();
+        b < 0.0
+    })
+}
+
+/// A root of `c` in [-1, 1] by Newton's iteration from `s`, where it converges within a few steps.
+pub fn newton_root(c: &[f64], mut s: f64) -> Option<f64> {
+    for _ in 0..8 {
+        let (f, df) = horner_with_derivative(c, s);
+        if f == 0.0 {
+            return Some(s);
+        }
+        let next = s - f / df;
+        if !(-1.0..=1.0).contains(&next) {
+            return None;
+        }
+        if (next - s).abs() <= 4.0 * f64::EPSILON * next.abs().max(1.0) {
+            return Some(next);
+        }
+        s = next;
+    }
+    None
+}
+
 fn horner(c: &[f64], s: f64) -> f64 {
     c.iter().rev().fold(0.0, |acc, &k| acc * s + k)
 }
@@ -599,6 +662,28 @@ mod tests {
         let mut none = Few::new();
         quadratic(1.0, 0.0, 1.0, &mut none);
         assert!(none.as_slice().is_empty());
+    }
+
+    #[test]
+    fn a_root_from_a_guess_is_proven_first_or_not_at_all() {
+        // Roots at -0.5, 0.2, 0.6 and 0.9 of a quartic negative at -1.
+        let c: Vec<f64> = times_roots(vec![1.0], &[-0.5, 0.2, 0.6, 0.9])
+            .iter()
+            .map(|v| -v)
+            .collect();
+        assert!(horner(&c, -1.0) < 0.0);
+        let first = newton_root(&c, -0.45).unwrap();
+        assert!((first + 0.5).abs() < 1e-14);
+        assert!(negative_before(&c, first));
+        // Newton from near the second root finds it, which is not the first.
+        let second = newton_root(&c, 0.25).unwrap();
+        assert!((second - 0.2).abs() < 1e-14);
+        assert!(!negative_before(&c, second));
+        // (s + 0.2)² (s - 0.3) touches zero at -0.2, before its root at 0.3.
+        let dip = times_roots(vec![1.0], &[-0.2, -0.2, 0.3]);
+        let root = newton_root(&dip, 0.35).unwrap();
+        assert!((root - 0.3).abs() < 1e-14);
+        assert!(!negative_before(&dip, root));
     }
 
     #[test]

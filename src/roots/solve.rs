@@ -3,8 +3,8 @@
 
 use super::analysis::{Csg, SoftLeaf};
 use super::poly::{
-    each_root, horner_with_derivative, reach, roots_in, Few, Flat, Interpolator, Poly, Reach,
-    MAX_COEFFICIENTS,
+    each_root, horner_with_derivative, negative_before, newton_root, reach, roots_in, Few, Flat,
+    Interpolator, Poly, Reach, MAX_COEFFICIENTS,
 };
 use crate::scene::Aabb;
 use glam::DVec3;
@@ -164,6 +164,29 @@ impl Solver {
         self.first(&self.root, o, d, t0, t1)
     }
 
+    /// [`Solver::first_hit`], given `near`, the hit of a neighbouring ray: a model that is one leaf
+    /// starts Newton's iteration there and keeps the root it finds where it is proven the first
+    /// ([`negative_before`]), before it isolates the roots from the derivatives'. The same hits to
+    /// rounding, with fewer steps: neighbouring pixels' hits lie close together.
+    pub fn first_hit_near(
+        &self,
+        o: DVec3,
+        d: DVec3,
+        t0: f64,
+        t1: f64,
+        near: Option<f64>,
+    ) -> Option<f64> {
+        match (&self.root, near) {
+            (Node::Leaf(i), Some(near)) => {
+                let leaf = &self.leaves[*i];
+                reaches(leaf, o, d, t0, t1)
+                    .then(|| leaf_first(leaf, o, d, t0, t1, Some(near)))
+                    .flatten()
+            }
+            _ => self.first_hit(o, d, t0, t1),
+        }
+    }
+
     /// Where the ray first enters the node's inside. A union's is the earliest of its operands':
     /// they are solved in the order the ray enters their boxes, and once one is hit, those whose box
     /// the ray enters later are not solved at all (in a dense union only the few near the ray's entry
@@ -173,7 +196,7 @@ impl Solver {
             if let Node::Leaf(i) = n {
                 let leaf = &self.leaves[*i];
                 return reaches(leaf, o, d, t0, t1)
-                    .then(|| leaf_first(leaf, o, d, t0, t1))
+                    .then(|| leaf_first(leaf, o, d, t0, t1, None))
                     .flatten();
             }
             if let Node::Soft(i) = n {
@@ -553,7 +576,7 @@ fn restricted(
 /// Where the leaf is first inside on [t0, t1]: the start of the first of [`leaf_spans`], without
 /// building them. The roots are polished and the pieces between them classified from the left, only
 /// until the first inside piece: a ray that hits a torus needs the first two of its four roots.
-fn leaf_first(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Option<f64> {
+fn leaf_first(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64, near: Option<f64>) -> Option<f64> {
     let at = |t: f64| l.flat.eval(o + d * t);
     let (tm, hw) = (0.5 * (t0 + t1), 0.5 * (t1 - t0));
     if l.degree == 0 || hw <= 0.0 {
@@ -564,6 +587,17 @@ fn leaf_first(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Option<f64> {
     // As in `leaf_spans`: a root the model touches (a double root) counts as a span of its own.
     let touching = |v: f64| v >= 0.0 || v >= -1e-12 * l.flat.eval(o).abs().max(1.0);
     let touches = |r: f64| touching(at(r));
+    // A neighbour's hit: Newton from there, kept where the interpolant is proven negative before the
+    // root it reaches (then the first piece is outside, and the root the first).
+    if let Some(s) = near
+        .and_then(|t| newton_root(coeffs, ((t - tm) / hw).clamp(-1.0, 1.0)))
+        .filter(|&s| negative_before(coeffs, s))
+    {
+        let (r, fr) = polished(&at, coeffs, tm, hw, (tm + s * hw).clamp(t0, t1));
+        if touching(fr) {
+            return Some(r);
+        }
+    }
     // The first root decides it but where rounding made the interpolant cross zero where the leaf
     // does not: before it the leaf is outside or inside throughout, and at it the leaf is zero. So
     // only it is solved, and only the derivatives' roots left of it ([`each_root`]).

@@ -1,5 +1,5 @@
-//! A model's pipelines, one per render mode ([`super::modes::SPECS`]), and the shading pass, one per
-//! device.
+//! A model's pipelines, one per render mode ([`super::modes::SPECS`]), and the shading pass's, one per
+//! device and texture ([`ShadeKey`]).
 
 use super::device::{build_once, Gpu, RenderError};
 use super::frame::{ATTRIBUTES, COLOUR, SHADE_INPUTS, STATS, SURFACE, TILE_STARTS};
@@ -377,9 +377,8 @@ impl Gpu {
         })
     }
 
-    /// The shading pass, built once per device (on its first frame).
-    /// The shading pass for `key`, built on its first use (a small shader: lavapipe takes a few tens of
-    /// milliseconds over it) and kept for the device's life; a handful of keys are ever used.
+    /// The shading pass for `key`, built on its first use and kept for the device's life: a small
+    /// shader beside a model's, and a session uses a handful of keys.
     pub(super) fn shade(&self, key: ShadeKey) -> Result<Shade, RenderError> {
         let shared = build_once(&self.shade_module, &self.building_shade, || {
             let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);

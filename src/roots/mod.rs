@@ -13,7 +13,7 @@ pub use analysis::{Csg, NotExact};
 pub use solve::Solver;
 
 use crate::ir::Program;
-use crate::scene::Settings;
+use crate::scene::{Projection, Settings};
 use rayon::prelude::*;
 
 /// Whether the model's rendered object qualifies for exact roots, with its `a` values.
@@ -25,7 +25,8 @@ pub fn analyze(program: &Program, params: &[f64]) -> Result<Solver, NotExact> {
 /// with `face` when the solid is clipped by the box at the entry point.
 pub fn depths(solver: &Solver, s: &Settings) -> Vec<Option<(f64, bool)>> {
     let (w, h) = (s.width, s.height);
-    let solver = &solver.culled(&s.bbox);
+    let eye = matches!(s.camera.projection, Projection::Perspective(_)).then_some(s.camera.eye);
+    let solver = &solver.culled(&s.bbox, eye);
     let rays = s.camera.rays(w, h);
     let mut out = vec![None; (w * h) as usize];
     // Row by row, each from its left end, so that a ray starts from its left neighbour's hit

@@ -71,6 +71,81 @@ struct Leaf {
     /// Where it may be inside, once [`Solver::culled`] has bounded it: a ray that misses this box
     /// has no inside span of the leaf, without solving it.
     reach: Reach,
+    /// Its Taylor form at the eye, once [`Solver::culled`] was given one where that pays and is well
+    /// conditioned: what restricts it to a ray from there.
+    along: Option<Along>,
+}
+
+/// A leaf about one point o: P(o + q) as the sum of `coef · q^e`. Along a ray from o, P(o + t d) is the
+/// polynomial in t whose t^k coefficient sums the terms of degree k, with q^e read at d: one
+/// multiply-add a term instead of [`Interpolator`]'s `degree + 1` evaluations of the leaf. Rays of a
+/// perspective camera share the eye, so this is made once a frame. A quadric interpolates from three
+/// values, which was faster (the cup and the stand took 5–10% longer with it), so only leaves of degree
+/// 3 and more get one.
+#[derive(Clone, Debug)]
+struct Along {
+    origin: DVec3,
+    terms: Vec<([usize; 3], f64)>,
+}
+
+/// The worst growth of rounding, against evaluating the leaf at its own points, that [`Along`] may
+/// bring: its terms grow like the eye's distance to the leaf's box over the box's size, to the power of
+/// the degree, and cancel near the surface. Below this the roots it brackets are polished against the
+/// leaf as before, so only rays that graze a surface within about 1e6·ε of tangency could be bracketed
+/// differently; past it (a far eye, a high degree) the leaf is interpolated along each ray.
+const ALONG_GROWTH: f64 = 1e6;
+
+impl Along {
+    /// `p` about `eye`, where it is of degree 3 or more and the growth above stays under
+    /// [`ALONG_GROWTH`] over the box `reach`.
+    fn new(p: &Poly, eye: DVec3, reach: &Aabb) -> Option<Along> {
+        let size = 0.5 * (reach.max - reach.min).length();
+        let far = (0..8)
+            .map(|k| {
+                let corner = DVec3::new(
+                    if k & 1 == 0 { reach.min.x } else { reach.max.x },
+                    if k & 2 == 0 { reach.min.y } else { reach.max.y },
+                    if k & 4 == 0 { reach.min.z } else { reach.max.z },
+                );
+                (corner - eye).length()
+            })
+            .fold(0.0, f64::max);
+        let growth = (far / size).max(1.0).powi(p.degree() as i32);
+        (p.degree() >= 3 && size > 0.0 && growth <= ALONG_GROWTH).then(|| Along {
+            origin: eye,
+            terms: p
+                .shifted(eye)
+                .terms()
+                .map(|(e, c)| ([e[0] as usize, e[1] as usize, e[2] as usize], c))
+                .collect(),
+        })
+    }
+
+    /// The coefficients of s^k of P(o + (tm + s·hw) d), for a ray from the origin o.
+    fn restrict(&self, degree: usize, d: DVec3, tm: f64, hw: f64) -> [f64; MAX_COEFFICIENTS] {
+        let mut pw = [[1.0f64; MAX_COEFFICIENTS]; 3];
+        for axis in 0..3 {
+            for k in 1..=degree {
+                pw[axis][k] = pw[axis][k - 1] * d[axis];
+            }
+        }
+        let mut c = [0.0; MAX_COEFFICIENTS];
+        for (e, k) in &self.terms {
+            c[e[0] + e[1] + e[2]] += k * pw[0][e[0]] * pw[1][e[1]] * pw[2][e[2]];
+        }
+        // t = tm + u by repeated synthetic division (the Taylor shift), then u = hw·s.
+        for i in 0..degree {
+            for j in (i..degree).rev() {
+                c[j] += tm * c[j + 1];
+            }
+        }
+        let mut scale = 1.0;
+        for ck in c.iter_mut().take(degree + 1) {
+            *ck *= scale;
+            scale *= hw;
+        }
+        c
+    }
 }
 
 /// A soft object compiled for rays.
@@ -295,11 +370,17 @@ impl Solver {
 
     /// The same solver with each leaf bounded within `within` ([`reach`]), so that a ray skips the
     /// leaves whose box it misses: a union of thousands of primitives costs a ray the few near it.
-    pub fn culled(&self, within: &Aabb) -> Solver {
+    /// With `eye`, the origin every ray will have, a leaf also gets its Taylor form there ([`Along`]).
+    pub fn culled(&self, within: &Aabb, eye: Option<DVec3>) -> Solver {
         let mut s = self.clone();
-        s.leaves
-            .par_iter_mut()
-            .for_each(|l| l.reach = reach(&l.poly, within));
+        s.leaves.par_iter_mut().for_each(|l| {
+            l.reach = reach(&l.poly, within);
+            l.along = match (eye, l.reach) {
+                (Some(eye), Reach::Within(b)) => Along::new(&l.poly, eye, &b),
+                (Some(eye), Reach::Anywhere) => Along::new(&l.poly, eye, within),
+                _ => None,
+            };
+        });
         let leaves = std::mem::take(&mut s.leaves);
         grids(&mut s.root, &leaves);
         s.leaves = leaves;
@@ -494,6 +575,7 @@ fn build(c: &Csg, leaves: &mut Vec<Leaf>, softs: &mut Vec<Soft>) -> Node {
                 degree,
                 interp: Interpolator::new(degree),
                 reach: Reach::Anywhere,
+                along: None,
             });
             Node::Leaf(leaves.len() - 1)
         }
@@ -526,7 +608,7 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
             Vec::new()
         };
     }
-    let (coeffs, n) = restricted(l, &at, tm, hw);
+    let (coeffs, n) = restricted(l, (o, d), &at, tm, hw);
     let coeffs = &coeffs[..n];
     let mut roots = Few::new();
     for &s in roots_in(coeffs, -1.0, 1.0).iter() {
@@ -561,10 +643,14 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
 /// (exact to rounding): its coefficients, and how many there are.
 fn restricted(
     l: &Leaf,
+    (o, d): (DVec3, DVec3),
     at: &impl Fn(f64) -> f64,
     tm: f64,
     hw: f64,
 ) -> ([f64; MAX_COEFFICIENTS], usize) {
+    if let Some(a) = l.along.as_ref().filter(|a| a.origin == o) {
+        return (a.restrict(l.degree, d, tm, hw), l.degree + 1);
+    }
     let mut values = [0.0; MAX_COEFFICIENTS];
     let n = l.interp.nodes.len();
     for (v, &s) in values.iter_mut().zip(&l.interp.nodes) {
@@ -582,7 +668,7 @@ fn leaf_first(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64, near: Option<f64>)
     if l.degree == 0 || hw <= 0.0 {
         return inside(at(t0)).then_some(t0);
     }
-    let (coeffs, n) = restricted(l, &at, tm, hw);
+    let (coeffs, n) = restricted(l, (o, d), &at, tm, hw);
     let coeffs = &coeffs[..n];
     // As in `leaf_spans`: a root the model touches (a double root) counts as a span of its own.
     let touching = |v: f64| v >= 0.0 || v >= -1e-12 * l.flat.eval(o).abs().max(1.0);
@@ -843,5 +929,45 @@ mod tests {
         assert_eq!(intersection(&a, &b), vec![(1.0, 2.0), (5.0, 5.5)]);
         assert_eq!(complement(&a, 0.0, 10.0), vec![(2.0, 5.0), (6.0, 10.0)]);
         assert_eq!(complement(&Vec::new(), 0.0, 1.0), vec![(0.0, 1.0)]);
+    }
+
+    #[test]
+    fn the_taylor_form_at_the_eye_restricts_a_leaf_as_interpolation_does() {
+        // (x² + y² + z² + 5.25)² - 25 (x² + y²): the torus of radii 2.5 and 1, and a quadric.
+        let (x, y, z) = (Poly::var(0), Poly::var(1), Poly::var(2));
+        let sq = |p: &Poly| p.square().unwrap();
+        let rho = sq(&x).add(&sq(&y));
+        let torus = sq(&rho.add(&sq(&z)).add(&Poly::constant(5.25)))
+            .sub(&rho.scale(25.0))
+            .scale(-1.0);
+        let within = Aabb {
+            min: DVec3::new(-4.0, -4.0, -2.0),
+            max: DVec3::new(4.0, 4.0, 2.0),
+        };
+        let eye = DVec3::new(8.0, 5.0, 6.0);
+        let along = Along::new(&torus, eye, &within).expect("well conditioned");
+        assert!(
+            Along::new(&rho, eye, &within).is_none(),
+            "a quadric interpolates"
+        );
+        assert!(Along::new(&torus, eye * 1e3, &within).is_none(), "too far");
+        let interp = Interpolator::new(4);
+        let flat = Flat::new(&torus);
+        for k in 0..50 {
+            let f = |i: u32| (f64::from(k * 3 + i) * 0.77).sin();
+            let d = (within.center() + DVec3::new(f(0), f(1), f(2)) * 3.0 - eye).normalize();
+            let (tm, hw) = (10.0 + f(3), 4.0 + f(4));
+            let values: Vec<f64> = interp
+                .nodes
+                .iter()
+                .map(|&s| flat.eval(eye + d * (tm + s * hw)))
+                .collect();
+            let want = interp.coefficients(&values);
+            let got = along.restrict(4, d, tm, hw);
+            let scale = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for (g, w) in got.iter().zip(want) {
+                assert!((g - w).abs() <= 1e-11 * scale, "{got:?} {want:?}");
+            }
+        }
     }
 }

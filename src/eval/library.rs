@@ -62,8 +62,9 @@ fn trunc(v: f64) -> i64 {
 // ---------------------------------------------------------------------------------------------------
 // §5 Other registered functions
 
-/// Binomial coefficients C(d, i) for d ≤ 20 (all exact in f64).
-const BINOM: [[u64; BEZ_MAX]; BEZ_MAX] = {
+/// Binomial coefficients C(d, i) for d ≤ 20 (all exact in f64); exact mode's Bernstein proofs
+/// (`roots::poly::negative_before`) read them too.
+pub(crate) const BINOM: [[u64; BEZ_MAX]; BEZ_MAX] = {
     let mut t = [[0u64; BEZ_MAX]; BEZ_MAX];
     let mut d = 0;
     while d < BEZ_MAX {

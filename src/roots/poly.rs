@@ -1,6 +1,7 @@
 //! Polynomials in the three world coordinates, of total degree at most [`MAX_DEGREE`], and the
 //! univariate tools the exact-root solver needs.
 
+use crate::eval::library::BINOM;
 use glam::DVec3;
 use std::collections::BTreeMap;
 
@@ -361,22 +362,6 @@ impl Interpolator {
     }
 }
 
-/// Binomial coefficients C(n, k) for n, k ≤ [`MAX_DEGREE`].
-const BINOMIAL: [[f64; MAX_COEFFICIENTS]; MAX_COEFFICIENTS] = {
-    let mut b = [[0.0; MAX_COEFFICIENTS]; MAX_COEFFICIENTS];
-    let mut n = 0;
-    while n < MAX_COEFFICIENTS {
-        b[n][0] = 1.0;
-        let mut k = 1;
-        while k <= n {
-            b[n][k] = b[n - 1][k - 1] + b[n - 1][k];
-            k += 1;
-        }
-        n += 1;
-    }
-    b
-};
-
 /// Whether the polynomial `c` is proven negative on [-1, s): its Bernstein coefficients on [-1, s] are,
 /// but for the last (the value at s), and the polynomial lies within their convex hull. Where `s` is a
 /// root, that makes it the first root in [-1, 1], with no derivative solved: a polynomial that rises
@@ -399,7 +384,7 @@ pub fn negative_before(c: &[f64], s: f64) -> bool {
     // Monomials to Bernstein on [0, 1]: b_k = Σ_{j ≤ k} C(k, j) / C(n, j) a_j.
     (0..n).all(|k| {
         let b: f64 = (0..=k)
-            .map(|j| BINOMIAL[k][j] / BINOMIAL[n][j] * a[j])
+            .map(|j| BINOM[k][j] as f64 / BINOM[n][j] as f64 * a[j])
             .sum();
         b < 0.0
     })

@@ -9,14 +9,16 @@ use super::poly::{
 use crate::scene::Aabb;
 use glam::DVec3;
 use rayon::prelude::*;
+use smallvec::{smallvec, SmallVec};
 
-/// Closed intervals, sorted and disjoint.
-type Spans = Vec<(f64, f64)>;
+/// Closed intervals, sorted and disjoint: a few on the stack, since every leaf and set operation makes
+/// some for every ray, and malloc and free took a fifth of a CSG model's roots.
+type Spans = SmallVec<[(f64, f64); 4]>;
 
 /// Spans in any order, sorted and merged where they meet.
 fn merged(mut all: Spans) -> Spans {
     all.sort_by(|x, y| x.0.total_cmp(&y.0));
-    let mut out: Spans = Vec::with_capacity(all.len());
+    let mut out = Spans::new();
     for (s, e) in all {
         match out.last_mut() {
             Some(last) if s <= last.1 => last.1 = last.1.max(e),
@@ -27,7 +29,7 @@ fn merged(mut all: Spans) -> Spans {
 }
 
 fn intersection(a: &Spans, b: &Spans) -> Spans {
-    let mut out = Vec::new();
+    let mut out = Spans::new();
     let (mut i, mut j) = (0, 0);
     while i < a.len() && j < b.len() {
         let s = a[i].0.max(b[j].0);
@@ -46,7 +48,7 @@ fn intersection(a: &Spans, b: &Spans) -> Spans {
 
 /// The closure of the complement within [t0, t1]: `-F >= 0` includes the boundary `F = 0`.
 fn complement(a: &Spans, t0: f64, t1: f64) -> Spans {
-    let mut out = Vec::new();
+    let mut out = Spans::new();
     let mut start = t0;
     for &(s, e) in a {
         if s > start {
@@ -334,12 +336,12 @@ impl Solver {
                 if reaches(leaf, o, d, t0, t1) {
                     leaf_spans(leaf, o, d, t0, t1)
                 } else {
-                    Vec::new()
+                    Spans::new()
                 }
             }
             Node::Soft(i) => soft_spans(&self.softs[*i], &self.soft_interp, o, d, t0, t1),
             Node::Union(v, None) => {
-                let mut all: Spans = Vec::new();
+                let mut all = Spans::new();
                 for c in v {
                     all.extend(self.spans(c, o, d, t0, t1));
                 }
@@ -348,7 +350,7 @@ impl Solver {
             // A union is the same whatever its operands' order: only those in the cells the ray
             // crosses, and those without a box.
             Node::Union(v, Some(g)) => {
-                let mut all: Spans = Vec::new();
+                let mut all = Spans::new();
                 for i in g.visit(o, d, t0, t1) {
                     all.extend(self.spans(&v[i as usize], o, d, t0, t1));
                 }
@@ -594,18 +596,18 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
     let at = |t: f64| l.flat.eval(o + d * t);
     if l.degree == 0 {
         return if inside(at(t0)) {
-            vec![(t0, t1)]
+            smallvec![(t0, t1)]
         } else {
-            Vec::new()
+            Spans::new()
         };
     }
     // The polynomial in s ∈ [-1, 1], t = tm + s·hw: interpolated at Chebyshev points, exact to rounding.
     let (tm, hw) = (0.5 * (t0 + t1), 0.5 * (t1 - t0));
     if hw <= 0.0 {
         return if inside(at(t0)) {
-            vec![(t0, t0)]
+            smallvec![(t0, t0)]
         } else {
-            Vec::new()
+            Spans::new()
         };
     }
     let (coeffs, n) = restricted(l, (o, d), &at, tm, hw);
@@ -619,7 +621,7 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
     cuts.push(t0);
     roots.iter().for_each(|&r| cuts.push(r));
     cuts.push(t1);
-    let mut out: Spans = Vec::new();
+    let mut out = Spans::new();
     for w in cuts.windows(2) {
         let (a, b) = (w[0], w[1]);
         if inside(at(0.5 * (a + b))) {
@@ -787,7 +789,7 @@ fn soft_inside(
 
 /// Where the soft object is inside on [t0, t1] ([`soft_inside`]).
 fn soft_spans(s: &Soft, interp: &Interpolator, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
-    let mut out: Spans = Vec::new();
+    let mut out = Spans::new();
     soft_inside(s, interp, (o, d), (t0, t1), &mut |a, b| {
         match out.last_mut() {
             Some(last) if last.1 >= a => last.1 = b,
@@ -923,12 +925,16 @@ mod tests {
 
     #[test]
     fn interval_algebra() {
-        let a = vec![(0.0, 2.0), (5.0, 6.0)];
-        let b = vec![(1.0, 5.5)];
-        assert_eq!(merged([a.clone(), b.clone()].concat()), vec![(0.0, 6.0)]);
-        assert_eq!(intersection(&a, &b), vec![(1.0, 2.0), (5.0, 5.5)]);
-        assert_eq!(complement(&a, 0.0, 10.0), vec![(2.0, 5.0), (6.0, 10.0)]);
-        assert_eq!(complement(&Vec::new(), 0.0, 1.0), vec![(0.0, 1.0)]);
+        let a: Spans = smallvec![(0.0, 2.0), (5.0, 6.0)];
+        let b: Spans = smallvec![(1.0, 5.5)];
+        let both: Spans = a.iter().chain(&b).copied().collect();
+        assert_eq!(merged(both).as_slice(), [(0.0, 6.0)]);
+        assert_eq!(intersection(&a, &b).as_slice(), [(1.0, 2.0), (5.0, 5.5)]);
+        assert_eq!(
+            complement(&a, 0.0, 10.0).as_slice(),
+            [(2.0, 5.0), (6.0, 10.0)]
+        );
+        assert_eq!(complement(&Spans::new(), 0.0, 1.0).as_slice(), [(0.0, 1.0)]);
     }
 
     #[test]

@@ -65,8 +65,7 @@ pub fn render_mode(
                     t = roots::encode(&roots::depths(&solver, s));
                     times.push(start.elapsed().as_secs_f64() * 1e3);
                 }
-                times.sort_by(f64::total_cmp);
-                let ms = times[times.len() / 2];
+                let ms = crate::render::frame::median(times);
                 let data = ModeData::PixelDepths(&t);
                 (gpu.render_mode(pipeline, s, mode, data, frames)?, Some(ms))
             } else {

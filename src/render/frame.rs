@@ -49,6 +49,13 @@ pub struct Traced {
     settings: Settings,
 }
 
+/// The median of timings (the upper one of an even count), NaN for none: how frames, and exact mode's
+/// CPU roots beside them, are reported.
+pub fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+}
+
 impl Frame {
     /// Whether [`Gpu::reshade`] can give this frame the look of `s`.
     /// The settings the frame was traced with (a frame read back from a trace keeps them).
@@ -67,9 +74,7 @@ impl Frame {
     }
 
     pub fn median_frame_ms(&self) -> f64 {
-        let mut v = self.frame_ms.clone();
-        v.sort_by(f64::total_cmp);
-        v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+        median(self.frame_ms.clone())
     }
 
     pub fn mean_evals(&self) -> f64 {

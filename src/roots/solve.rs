@@ -238,7 +238,7 @@ impl Solver {
 
     /// The first t in [t0, t1] where the model is inside, along `o + t d`.
     pub fn first_hit(&self, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Option<f64> {
-        self.first(&self.root, o, d, t0, t1)
+        self.first(&self.root, o, d, t0, t1, None)
     }
 
     /// [`Solver::first_hit`], given `near`, the hit of a neighbouring ray: a model that is one leaf
@@ -253,27 +253,28 @@ impl Solver {
         t1: f64,
         near: Option<f64>,
     ) -> Option<f64> {
-        match (&self.root, near) {
-            (Node::Leaf(i), Some(near)) => {
-                let leaf = &self.leaves[*i];
-                reaches(leaf, o, d, t0, t1)
-                    .then(|| leaf_first(leaf, o, d, t0, t1, Some(near)))
-                    .flatten()
-            }
-            _ => self.first_hit(o, d, t0, t1),
-        }
+        self.first(&self.root, o, d, t0, t1, near)
     }
 
     /// Where the ray first enters the node's inside. A union's is the earliest of its operands':
     /// they are solved in the order the ray enters their boxes, and once one is hit, those whose box
     /// the ray enters later are not solved at all (in a dense union only the few near the ray's entry
-    /// are).
-    fn first(&self, n: &Node, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Option<f64> {
+    /// are). `near` is a neighbouring ray's hit on this node ([`Solver::first_hit_near`]); a union's
+    /// operands are not given it, as it came from one of them.
+    fn first(
+        &self,
+        n: &Node,
+        o: DVec3,
+        d: DVec3,
+        t0: f64,
+        t1: f64,
+        near: Option<f64>,
+    ) -> Option<f64> {
         let Node::Union(v, grid) = n else {
             if let Node::Leaf(i) = n {
                 let leaf = &self.leaves[*i];
                 return reaches(leaf, o, d, t0, t1)
-                    .then(|| leaf_first(leaf, o, d, t0, t1, None))
+                    .then(|| leaf_first(leaf, o, d, t0, t1, near))
                     .flatten();
             }
             if let Node::Soft(i) = n {
@@ -322,7 +323,7 @@ impl Solver {
             if best.is_some_and(|b| entry > b) {
                 break;
             }
-            if let Some(h) = self.first(&v[i as usize], o, d, t0, t1) {
+            if let Some(h) = self.first(&v[i as usize], o, d, t0, t1, None) {
                 best = Some(best.map_or(h, |b| b.min(h)));
             }
         }

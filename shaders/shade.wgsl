@@ -221,9 +221,7 @@ fn fs_shade(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
         if SH_VIEW {
             color = vec4<f32>(tx_view(pos, stats, n), 1.0);
         } else {
-            if SH_KIND != 0u {
-                base = tx_colour(tx_model(), p, base);
-            }
+            base = tx_colour(tx_model(), p, base);
             // A morph target's texture blends in by the morph's time; at 0 the model's alone.
             let w = P.target_texture_f.z;
             if SH_TARGET != 0u && w > 0.0 {

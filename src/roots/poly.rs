@@ -362,25 +362,33 @@ impl Interpolator {
     }
 }
 
+/// The coefficients of `c(at + w·u)` in u (as many as `c` has, the rest 0): the Taylor shift to `at` by
+/// repeated synthetic division, then the scale.
+pub fn reparametrized(c: &[f64], at: f64, w: f64) -> [f64; MAX_COEFFICIENTS] {
+    let n = c.len() - 1;
+    let mut a = [0.0; MAX_COEFFICIENTS];
+    a[..=n].copy_from_slice(c);
+    for i in 0..n {
+        for j in (i..n).rev() {
+            a[j] += at * a[j + 1];
+        }
+    }
+    let mut scale = 1.0;
+    for ak in a.iter_mut().take(n + 1) {
+        *ak *= scale;
+        scale *= w;
+    }
+    a
+}
+
 /// Whether the polynomial `c` is proven negative on [-1, s): its Bernstein coefficients on [-1, s] are,
 /// but for the last (the value at s), and the polynomial lies within their convex hull. Where `s` is a
 /// root, that makes it the first root in [-1, 1], with no derivative solved: a polynomial that rises
 /// steadily to its root passes, one that nears zero before it (a ray that grazes first) does not.
 pub fn negative_before(c: &[f64], s: f64) -> bool {
     let n = c.len() - 1;
-    let mut a = [0.0; MAX_COEFFICIENTS];
-    a[..=n].copy_from_slice(c);
-    // The polynomial in u ∈ [0, 1], s = -1 + (s + 1) u: the Taylor shift to -1, then the scale.
-    for i in 0..n {
-        for j in (i..n).rev() {
-            a[j] -= a[j + 1];
-        }
-    }
-    let (w, mut scale) = (s + 1.0, 1.0);
-    for ak in a.iter_mut().take(n + 1) {
-        *ak *= scale;
-        scale *= w;
-    }
+    // The polynomial in u ∈ [0, 1], s = -1 + (s + 1) u.
+    let a = reparametrized(c, -1.0, s + 1.0);
     // Monomials to Bernstein on [0, 1]: b_k = Σ_{j ≤ k} C(k, j) / C(n, j) a_j.
     (0..n).all(|k| {
         let b: f64 = (0..=k)

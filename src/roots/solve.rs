@@ -3,8 +3,8 @@
 
 use super::analysis::{Csg, SoftLeaf};
 use super::poly::{
-    each_root, horner_with_derivative, negative_before, newton_root, reach, roots_in, Few, Flat,
-    Interpolator, Poly, Reach, MAX_COEFFICIENTS,
+    each_root, horner_with_derivative, negative_before, newton_root, reach, reparametrized,
+    roots_in, Few, Flat, Interpolator, Poly, Reach, MAX_COEFFICIENTS,
 };
 use crate::scene::Aabb;
 use glam::DVec3;
@@ -135,18 +135,8 @@ impl Along {
         for (e, k) in &self.terms {
             c[e[0] + e[1] + e[2]] += k * pw[0][e[0]] * pw[1][e[1]] * pw[2][e[2]];
         }
-        // t = tm + u by repeated synthetic division (the Taylor shift), then u = hw·s.
-        for i in 0..degree {
-            for j in (i..degree).rev() {
-                c[j] += tm * c[j + 1];
-            }
-        }
-        let mut scale = 1.0;
-        for ck in c.iter_mut().take(degree + 1) {
-            *ck *= scale;
-            scale *= hw;
-        }
-        c
+        // In s, t = tm + hw·s.
+        reparametrized(&c[..=degree], tm, hw)
     }
 }
 

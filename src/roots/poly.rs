@@ -368,7 +368,7 @@ pub fn reparametrized(c: &[f64], at: f64, w: f64) -> [f64; MAX_COEFFICIENTS] {
     let n = c.len() - 1;
     let mut a = [0.0; MAX_COEFFICIENTS];
     a[..=n].copy_from_slice(c);
-    for i in 0..n {
+    for i in (0..n).take_while(|_| at != 0.0) {
         for j in (i..n).rev() {
             a[j] += at * a[j + 1];
         }
@@ -381,37 +381,113 @@ pub fn reparametrized(c: &[f64], at: f64, w: f64) -> [f64; MAX_COEFFICIENTS] {
     a
 }
 
-/// Whether the polynomial `c` is proven negative on [-1, s): its Bernstein coefficients on [-1, s] are,
-/// but for the last (the value at s), and the polynomial lies within their convex hull. Where `s` is a
-/// root, that makes it the first root in [-1, 1], with no derivative solved: a polynomial that rises
-/// steadily to its root passes, one that nears zero before it (a ray that grazes first) does not.
-pub fn negative_before(c: &[f64], s: f64) -> bool {
+/// `TO_BERNSTEIN[n][k][j]` = C(k, j) / C(n, j): what the monomial coefficient of u^j adds to the k-th
+/// Bernstein coefficient of degree n on [0, 1]. A table, because the proofs below run once per ray.
+const TO_BERNSTEIN: [[[f64; MAX_COEFFICIENTS]; MAX_COEFFICIENTS]; MAX_COEFFICIENTS] = {
+    let mut t = [[[0.0; MAX_COEFFICIENTS]; MAX_COEFFICIENTS]; MAX_COEFFICIENTS];
+    let mut n = 0;
+    while n < MAX_COEFFICIENTS {
+        let mut k = 0;
+        while k <= n {
+            let mut j = 0;
+            while j <= k {
+                t[n][k][j] = BINOM[k][j] as f64 / BINOM[n][j] as f64;
+                j += 1;
+            }
+            k += 1;
+        }
+        n += 1;
+    }
+    t
+};
+
+/// The Bernstein coefficients of `c` on [lo, hi] (as many as `c` has, the rest 0). The polynomial lies
+/// within their convex hull there; the first and last are its values at the ends.
+pub fn bernstein(c: &[f64], lo: f64, hi: f64) -> [f64; MAX_COEFFICIENTS] {
     let n = c.len() - 1;
-    // The polynomial in u ∈ [0, 1], s = -1 + (s + 1) u.
-    let a = reparametrized(c, -1.0, s + 1.0);
-    // Monomials to Bernstein on [0, 1]: b_k = Σ_{j ≤ k} C(k, j) / C(n, j) a_j.
-    (0..n).all(|k| {
-        let b: f64 = (0..=k)
-            .map(|j| BINOM[k][j] as f64 / BINOM[n][j] as f64 * a[j])
-            .sum();
-        b < 0.0
-    })
+    let a = reparametrized(c, lo, hi - lo);
+    let mut b = [0.0; MAX_COEFFICIENTS];
+    for (k, bk) in b.iter_mut().enumerate().take(n + 1) {
+        let row = &TO_BERNSTEIN[n][k];
+        *bk = (0..=k).map(|j| row[j] * a[j]).sum();
+    }
+    b
 }
 
-/// A root of `c` in [-1, 1] by Newton's iteration from `s`, where it converges within a few steps.
-pub fn newton_root(c: &[f64], mut s: f64) -> Option<f64> {
+/// Whether the polynomial `c` is proven negative on [lo, s): its Bernstein coefficients on [lo, s]
+/// are, but for the last (the value at s). Where `s` is a root, that makes it the first root in
+/// [lo, hi], with no derivative solved: a polynomial that rises steadily to its root passes, one that
+/// nears zero before it (a ray that grazes first) does not.
+pub fn negative_before(c: &[f64], lo: f64, s: f64) -> bool {
+    let n = c.len() - 1;
+    bernstein(c, lo, s)[..n].iter().all(|&b| b < 0.0)
+}
+
+/// How many times [`below`] may halve its interval: a ray that passes within a few percent of a
+/// surface takes three or four halvings; one that is closer still is left to the full solve.
+const BELOW_HALVINGS: u32 = 5;
+
+/// Whether the polynomial `c` is proven below `-margin` on all of [lo, hi], by its Bernstein
+/// coefficients there, or on halves of it cut by de Casteljau's rule where the hull is too loose (a
+/// ray that passes near a surface). False where it is not proven: at once where a piece's end, a value
+/// of the polynomial, is not below, or after [`BELOW_HALVINGS`]. A ray that misses a leaf costs this,
+/// where the roots of its derivatives took far longer to show that it has none.
+pub fn below(c: &[f64], lo: f64, hi: f64, margin: f64) -> bool {
+    let n = c.len() - 1;
+    let mut stack = [([0.0; MAX_COEFFICIENTS], 0u32); BELOW_HALVINGS as usize + 1];
+    stack[0] = (bernstein(c, lo, hi), 0);
+    let mut len = 1;
+    while len > 0 {
+        len -= 1;
+        let (b, depth) = stack[len];
+        if b[0] >= -margin || b[n] >= -margin {
+            return false;
+        }
+        if b[..=n].iter().all(|&v| v < -margin) {
+            continue;
+        }
+        if depth == BELOW_HALVINGS {
+            return false;
+        }
+        // de Casteljau at the middle: the left half's coefficients are the first of each row, the
+        // right half's the last, of the triangle of averages.
+        let (mut left, mut right, mut row) = ([0.0; MAX_COEFFICIENTS], [0.0; MAX_COEFFICIENTS], b);
+        for k in 0..=n {
+            left[k] = row[0];
+            right[n - k] = row[n - k];
+            for i in 0..n - k {
+                row[i] = 0.5 * (row[i] + row[i + 1]);
+            }
+        }
+        // Right below left on the stack, so that the left half, nearer the eye, is tried first.
+        stack[len] = (right, depth + 1);
+        stack[len + 1] = (left, depth + 1);
+        len += 2;
+    }
+    true
+}
+
+/// A root of `c` in [lo, hi] by Newton's iteration from `s`, where it converges within a few steps.
+/// Near a simple root the error squares each step, so two steps predict the next iterate's error
+/// (step³ / last step²); where that is within rounding the iterate is taken without a step to
+/// confirm it, which was a fourth of exact mode's Newton steps.
+pub fn newton_root(c: &[f64], mut s: f64, lo: f64, hi: f64) -> Option<f64> {
+    let mut last: Option<f64> = None;
     for _ in 0..8 {
         let (f, df) = horner_with_derivative(c, s);
         if f == 0.0 {
             return Some(s);
         }
         let next = s - f / df;
-        if !(-1.0..=1.0).contains(&next) {
+        if !(lo..=hi).contains(&next) {
             return None;
         }
-        if (next - s).abs() <= 4.0 * f64::EPSILON * next.abs().max(1.0) {
+        let step = (next - s).abs();
+        let rounding = 4.0 * f64::EPSILON * next.abs().max(1.0);
+        if step <= rounding || last.is_some_and(|l| step * step * step <= rounding * l * l) {
             return Some(next);
         }
+        last = Some(step);
         s = next;
     }
     None
@@ -665,18 +741,40 @@ mod tests {
             .map(|v| -v)
             .collect();
         assert!(horner(&c, -1.0) < 0.0);
-        let first = newton_root(&c, -0.45).unwrap();
+        let first = newton_root(&c, -0.45, -1.0, 1.0).unwrap();
         assert!((first + 0.5).abs() < 1e-14);
-        assert!(negative_before(&c, first));
+        assert!(negative_before(&c, -1.0, first));
         // Newton from near the second root finds it, which is not the first.
-        let second = newton_root(&c, 0.25).unwrap();
+        let second = newton_root(&c, 0.25, -1.0, 1.0).unwrap();
         assert!((second - 0.2).abs() < 1e-14);
-        assert!(!negative_before(&c, second));
+        assert!(!negative_before(&c, -1.0, second));
         // (s + 0.2)² (s - 0.3) touches zero at -0.2, before its root at 0.3.
         let dip = times_roots(vec![1.0], &[-0.2, -0.2, 0.3]);
-        let root = newton_root(&dip, 0.35).unwrap();
+        let root = newton_root(&dip, 0.35, -1.0, 1.0).unwrap();
         assert!((root - 0.3).abs() < 1e-14);
-        assert!(!negative_before(&dip, root));
+        assert!(!negative_before(&dip, -1.0, root));
+    }
+
+    #[test]
+    fn a_miss_is_proven_where_the_polynomial_stays_below_and_only_there() {
+        // -(s² + 0.1): its hull on [-1, 1] reaches above zero (the middle coefficient is 0.9), so
+        // the proof takes halvings.
+        let dip = [-0.1, 0.0, -1.0];
+        assert!(bernstein(&dip, -1.0, 1.0)[1] > 0.0);
+        assert!(below(&dip, -1.0, 1.0, 0.0));
+        assert!(below(&dip, -1.0, 1.0, 0.05));
+        // Not below a margin it comes within, nor where it touches zero or crosses it.
+        assert!(!below(&dip, -1.0, 1.0, 0.2));
+        assert!(!below(&[0.0, 0.0, -1.0], -1.0, 1.0, 0.0));
+        let quartic = times_roots(vec![-1.0], &[0.3, 0.35, 2.0, 3.0]);
+        assert!(!below(&quartic, -1.0, 1.0, 0.0));
+        // ... but below on an interval short of its roots, however it is placed.
+        assert!(below(&quartic, -1.0, 0.29, 0.0));
+        assert!(below(&quartic, 0.36, 1.9, 0.0));
+        // The Bernstein coefficients' ends are the values at the ends.
+        let b = bernstein(&quartic, -0.7, 0.9);
+        assert!((b[0] - horner(&quartic, -0.7)).abs() < 1e-12);
+        assert!((b[4] - horner(&quartic, 0.9)).abs() < 1e-12);
     }
 
     #[test]

@@ -3,7 +3,7 @@
 
 use super::analysis::{Csg, SoftLeaf};
 use super::poly::{
-    each_root, horner_with_derivative, negative_before, newton_root, reach, reparametrized,
+    below, each_root, horner_with_derivative, negative_before, newton_root, reach, reparametrized,
     roots_in, Few, Flat, Interpolator, Poly, Reach, MAX_COEFFICIENTS,
 };
 use crate::scene::Aabb;
@@ -87,7 +87,13 @@ struct Leaf {
 #[derive(Clone, Debug)]
 struct Along {
     origin: DVec3,
+    /// The leaf's value at the origin, as [`Flat::eval`] gives it: the scale of its touch tolerance.
+    at_origin: f64,
+    /// The terms by total degree, that degree's from `starts[k]` to `starts[k + 1]`: each degree's sum
+    /// is one coefficient, kept in a register rather than added to an array a term at a time (which
+    /// made every term wait on the last).
     terms: Vec<([usize; 3], f64)>,
+    starts: [usize; MAX_COEFFICIENTS + 1],
 }
 
 /// The worst growth of rounding, against evaluating the leaf at its own points, that [`Along`] may
@@ -113,18 +119,35 @@ impl Along {
             })
             .fold(0.0, f64::max);
         let growth = (far / size).max(1.0).powi(p.degree() as i32);
-        (p.degree() >= 3 && size > 0.0 && growth <= ALONG_GROWTH).then(|| Along {
-            origin: eye,
-            terms: p
+        (p.degree() >= 3 && size > 0.0 && growth <= ALONG_GROWTH).then(|| {
+            let mut terms: Vec<([usize; 3], f64)> = p
                 .shifted(eye)
                 .terms()
                 .map(|(e, c)| ([e[0] as usize, e[1] as usize, e[2] as usize], c))
-                .collect(),
+                .collect();
+            terms.sort_by_key(|(e, _)| e[0] + e[1] + e[2]);
+            let mut starts = [terms.len(); MAX_COEFFICIENTS + 1];
+            for k in (0..=MAX_COEFFICIENTS).rev() {
+                if let Some(i) = terms.iter().position(|(e, _)| e[0] + e[1] + e[2] >= k) {
+                    starts[k] = i;
+                }
+            }
+            Along {
+                origin: eye,
+                at_origin: Flat::new(p).eval(eye),
+                terms,
+                starts,
+            }
         })
     }
 
     /// The coefficients of s^k of P(o + (tm + s·hw) d), for a ray from the origin o.
     fn restrict(&self, degree: usize, d: DVec3, tm: f64, hw: f64) -> [f64; MAX_COEFFICIENTS] {
+        reparametrized(&self.coefficients(degree, d)[..=degree], tm, hw)
+    }
+
+    /// The coefficients of t^k of P(o + t d), for a ray from the origin o.
+    fn coefficients(&self, degree: usize, d: DVec3) -> [f64; MAX_COEFFICIENTS] {
         let mut pw = [[1.0f64; MAX_COEFFICIENTS]; 3];
         for axis in 0..3 {
             for k in 1..=degree {
@@ -132,11 +155,13 @@ impl Along {
             }
         }
         let mut c = [0.0; MAX_COEFFICIENTS];
-        for (e, k) in &self.terms {
-            c[e[0] + e[1] + e[2]] += k * pw[0][e[0]] * pw[1][e[1]] * pw[2][e[2]];
+        for (k, ck) in c.iter_mut().enumerate().take(degree + 1) {
+            *ck = self.terms[self.starts[k]..self.starts[k + 1]]
+                .iter()
+                .map(|(e, v)| v * pw[0][e[0]] * pw[1][e[1]] * pw[2][e[2]])
+                .sum();
         }
-        // In s, t = tm + hw·s.
-        reparametrized(&c[..=degree], tm, hw)
+        c
     }
 }
 
@@ -582,6 +607,18 @@ fn inside(v: f64) -> bool {
     v.is_finite() && v >= 0.0
 }
 
+/// How far below zero the leaf may be at a root it touches (a double root, to rounding): relative to
+/// its value at the ray's origin, so that one tolerance serves every ray from a perspective eye. A miss
+/// is proven only below it ([`below`]), so that no ray the full solve would find touching is called
+/// a miss.
+fn touch_tolerance(l: &Leaf, o: DVec3) -> f64 {
+    let at_origin = match &l.along {
+        Some(a) if a.origin == o => a.at_origin,
+        _ => l.flat.eval(o),
+    };
+    1e-12 * at_origin.abs().max(1.0)
+}
+
 /// Where `P(o + t d) >= 0` on [t0, t1].
 fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
     let at = |t: f64| l.flat.eval(o + d * t);
@@ -624,7 +661,7 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
     }
     for &r in roots.iter() {
         let covered = out.iter().any(|&(a, b)| a <= r && r <= b);
-        if !covered && at(r) >= -1e-12 * l.flat.eval(o).abs().max(1.0) {
+        if !covered && at(r) >= -touch_tolerance(l, o) {
             out.push((r, r));
         }
     }
@@ -661,20 +698,45 @@ fn leaf_first(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64, near: Option<f64>)
     if l.degree == 0 || hw <= 0.0 {
         return inside(at(t0)).then_some(t0);
     }
+    // As in `leaf_spans`: a root the model touches (a double root) counts as a span of its own.
+    let tolerance = touch_tolerance(l, o);
+    let touching = |v: f64| v >= -tolerance;
+    let touches = |r: f64| touching(at(r));
+    let along = l.along.as_ref().filter(|a| a.origin == o);
+    if let Some(a) = along {
+        // The Taylor form in u = t - t0, on [0, w]: it is the leaf to rounding (within
+        // `ALONG_GROWTH`·ε, far below an f32 depth), so what it proves needs no polish on the leaf.
+        let w = t1 - t0;
+        let c = reparametrized(&a.coefficients(l.degree, d)[..=l.degree], t0, 1.0);
+        let c = &c[..=l.degree];
+        if let Some(u) = near
+            .and_then(|t| newton_root(c, (t - t0).clamp(0.0, w), 0.0, w))
+            .filter(|&u| negative_before(c, 0.0, u))
+        {
+            return Some(t0 + u);
+        }
+        if below(c, 0.0, w, tolerance) {
+            return None;
+        }
+    }
     let (coeffs, n) = restricted(l, (o, d), &at, tm, hw);
     let coeffs = &coeffs[..n];
-    // As in `leaf_spans`: a root the model touches (a double root) counts as a span of its own.
-    let touching = |v: f64| v >= 0.0 || v >= -1e-12 * l.flat.eval(o).abs().max(1.0);
-    let touches = |r: f64| touching(at(r));
-    // A neighbour's hit: Newton from there, kept where the interpolant is proven negative before the
-    // root it reaches (then the first piece is outside, and the root the first).
-    if let Some(s) = near
-        .and_then(|t| newton_root(coeffs, ((t - tm) / hw).clamp(-1.0, 1.0)))
-        .filter(|&s| negative_before(coeffs, s))
-    {
-        let (r, fr) = polished(&at, coeffs, tm, hw, (tm + s * hw).clamp(t0, t1));
-        if touching(fr) {
-            return Some(r);
+    if along.is_none() {
+        // A neighbour's hit: Newton from there, kept where the interpolant is proven negative
+        // before the root it reaches (then the first piece is outside, and the root the first).
+        if let Some(s) = near
+            .and_then(|t| newton_root(coeffs, ((t - tm) / hw).clamp(-1.0, 1.0), -1.0, 1.0))
+            .filter(|&s| negative_before(coeffs, -1.0, s))
+        {
+            let (r, fr) = polished(&at, coeffs, tm, hw, (tm + s * hw).clamp(t0, t1));
+            if touching(fr) {
+                return Some(r);
+            }
+        }
+        // A miss, where the interpolant is proven below the touch tolerance throughout: nothing
+        // there could be a root, or a piece inside, of the solve below.
+        if below(coeffs, -1.0, 1.0, tolerance) {
+            return None;
         }
     }
     // The first root decides it but where rounding made the interpolant cross zero where the leaf

@@ -239,3 +239,47 @@ fn cylinders_blocks_tori_and_csg() {
         assert!(both > 30, "{text}: {both}");
     }
 }
+
+/// What `depths` takes from the neighbouring pixel (Newton from its hit, a Bernstein proof that the
+/// root it reaches is the first, a proof of a miss, the Taylor form at the eye) must not change what
+/// is found: every pixel against the solver asked about that ray alone, from a near and a far eye.
+#[test]
+fn a_whole_image_finds_what_each_ray_alone_finds() {
+    for text in [
+        // A lone quartic (the Taylor form at the eye), a lone quadric (interpolated), and a cubic.
+        "m(x[3], a[1]) { array c[3]; c = [0.3, -0.2, 0.1]; q = hfRotate3DX(x, 0.5); m = hfTorusY(x, c, 2.5, 0.8); }",
+        "m(x[3], a[1]) { array c[3]; c = [0.2, 0.1, 0]; m = hfEllipsoid(x, c, 3, 2, 1.5); }",
+        "m(x[3], a[1]) { m = 4 - x[1]*x[1]*x[1]/3 - x[2]*x[2] - x[3]*x[3] - x[1]*x[2]; }",
+    ] {
+        let s = solver(text);
+        let bbox = Aabb {
+            min: DVec3::splat(-4.0),
+            max: DVec3::splat(4.0),
+        };
+        for distance in [11.0, 60.0] {
+            let cam = hypercast::scene::Camera::orbit(
+                DVec3::ZERO,
+                30.0,
+                35.0,
+                distance,
+                hypercast::scene::Projection::Perspective(if distance > 20.0 { 8.0 } else { 45.0 }),
+            );
+            let st = hypercast::scene::Settings::new(64, 48, bbox, cam);
+            let image = roots::depths(&s, &st);
+            let (mut hits, mut misses) = (0, 0);
+            for (k, got) in image.iter().enumerate() {
+                let (o, d) = st.camera.ray(k as u32 % 64, k as u32 / 64, 64, 48);
+                let want = bbox.clip(o, d).and_then(|(t0, t1)| s.first_hit(o, d, t0, t1));
+                match (got.map(|(t, _)| t), want) {
+                    (Some(g), Some(w)) => {
+                        assert!((g - w).abs() <= 1e-9 * bbox.diagonal(), "{text}: pixel {k}: {g} vs {w}");
+                        hits += 1;
+                    }
+                    (None, None) => misses += 1,
+                    (g, w) => panic!("{text}, distance {distance}: pixel {k}: {g:?} vs {w:?}"),
+                }
+            }
+            assert!(hits > 300 && misses > 300, "{text}: {hits} hits, {misses} misses");
+        }
+    }
+}

@@ -362,19 +362,44 @@ impl Interpolator {
     }
 }
 
+/// Calls the copy of the function `$f` made for degree `$n` (0 to [`MAX_DEGREE`]): its loops then have
+/// known lengths and unroll to straight multiply-adds. With the degree read at run time they branched
+/// and checked bounds at every step, which took a third of exact mode's time on the torus.
+macro_rules! by_degree {
+    ($n:expr, $f:ident ( $($arg:expr),* )) => {
+        match $n {
+            0 => $f::<0>($($arg),*),
+            1 => $f::<1>($($arg),*),
+            2 => $f::<2>($($arg),*),
+            3 => $f::<3>($($arg),*),
+            4 => $f::<4>($($arg),*),
+            5 => $f::<5>($($arg),*),
+            6 => $f::<6>($($arg),*),
+            7 => $f::<7>($($arg),*),
+            _ => $f::<{ $crate::roots::poly::MAX_DEGREE as usize }>($($arg),*),
+        }
+    };
+}
+pub(crate) use by_degree;
+
 /// The coefficients of `c(at + w·u)` in u (as many as `c` has, the rest 0): the Taylor shift to `at` by
 /// repeated synthetic division, then the scale.
 pub fn reparametrized(c: &[f64], at: f64, w: f64) -> [f64; MAX_COEFFICIENTS] {
-    let n = c.len() - 1;
+    by_degree!(c.len() - 1, reparametrized_of(c, at, w))
+}
+
+fn reparametrized_of<const N: usize>(c: &[f64], at: f64, w: f64) -> [f64; MAX_COEFFICIENTS] {
     let mut a = [0.0; MAX_COEFFICIENTS];
-    a[..=n].copy_from_slice(c);
-    for i in (0..n).take_while(|_| at != 0.0) {
-        for j in (i..n).rev() {
-            a[j] += at * a[j + 1];
+    a[..=N].copy_from_slice(&c[..=N]);
+    if at != 0.0 {
+        for i in 0..N {
+            for j in (i..N).rev() {
+                a[j] += at * a[j + 1];
+            }
         }
     }
     let mut scale = 1.0;
-    for ak in a.iter_mut().take(n + 1) {
+    for ak in a.iter_mut().take(N + 1) {
         *ak *= scale;
         scale *= w;
     }
@@ -404,11 +429,14 @@ const TO_BERNSTEIN: [[[f64; MAX_COEFFICIENTS]; MAX_COEFFICIENTS]; MAX_COEFFICIEN
 /// The Bernstein coefficients of `c` on [lo, hi] (as many as `c` has, the rest 0). The polynomial lies
 /// within their convex hull there; the first and last are its values at the ends.
 pub fn bernstein(c: &[f64], lo: f64, hi: f64) -> [f64; MAX_COEFFICIENTS] {
-    let n = c.len() - 1;
-    let a = reparametrized(c, lo, hi - lo);
+    by_degree!(c.len() - 1, bernstein_of(c, lo, hi))
+}
+
+fn bernstein_of<const N: usize>(c: &[f64], lo: f64, hi: f64) -> [f64; MAX_COEFFICIENTS] {
+    let a = reparametrized_of::<N>(c, lo, hi - lo);
     let mut b = [0.0; MAX_COEFFICIENTS];
-    for (k, bk) in b.iter_mut().enumerate().take(n + 1) {
-        let row = &TO_BERNSTEIN[n][k];
+    for (k, bk) in b.iter_mut().enumerate().take(N + 1) {
+        let row = &TO_BERNSTEIN[N][k];
         *bk = (0..=k).map(|j| row[j] * a[j]).sum();
     }
     b
@@ -433,17 +461,20 @@ const BELOW_HALVINGS: u32 = 5;
 /// of the polynomial, is not below, or after [`BELOW_HALVINGS`]. A ray that misses a leaf costs this,
 /// where the roots of its derivatives took far longer to show that it has none.
 pub fn below(c: &[f64], lo: f64, hi: f64, margin: f64) -> bool {
-    let n = c.len() - 1;
+    by_degree!(c.len() - 1, below_of(c, lo, hi, margin))
+}
+
+fn below_of<const N: usize>(c: &[f64], lo: f64, hi: f64, margin: f64) -> bool {
     let mut stack = [([0.0; MAX_COEFFICIENTS], 0u32); BELOW_HALVINGS as usize + 1];
-    stack[0] = (bernstein(c, lo, hi), 0);
+    stack[0] = (bernstein_of::<N>(c, lo, hi), 0);
     let mut len = 1;
     while len > 0 {
         len -= 1;
         let (b, depth) = stack[len];
-        if b[0] >= -margin || b[n] >= -margin {
+        if b[0] >= -margin || b[N] >= -margin {
             return false;
         }
-        if b[..=n].iter().all(|&v| v < -margin) {
+        if b[..=N].iter().all(|&v| v < -margin) {
             continue;
         }
         if depth == BELOW_HALVINGS {
@@ -452,10 +483,10 @@ pub fn below(c: &[f64], lo: f64, hi: f64, margin: f64) -> bool {
         // de Casteljau at the middle: the left half's coefficients are the first of each row, the
         // right half's the last, of the triangle of averages.
         let (mut left, mut right, mut row) = ([0.0; MAX_COEFFICIENTS], [0.0; MAX_COEFFICIENTS], b);
-        for k in 0..=n {
+        for k in 0..=N {
             left[k] = row[0];
-            right[n - k] = row[n - k];
-            for i in 0..n - k {
+            right[N - k] = row[N - k];
+            for i in 0..N - k {
                 row[i] = 0.5 * (row[i] + row[i + 1]);
             }
         }

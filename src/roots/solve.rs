@@ -3,8 +3,8 @@
 
 use super::analysis::{Csg, SoftLeaf};
 use super::poly::{
-    below, each_root, horner_with_derivative, negative_before, newton_root, reach, reparametrized,
-    roots_in, Few, Flat, Interpolator, Poly, Reach, MAX_COEFFICIENTS,
+    below, by_degree, each_root, horner_with_derivative, negative_before, newton_root, reach,
+    reparametrized, roots_in, Few, Flat, Interpolator, Poly, Reach, MAX_COEFFICIENTS,
 };
 use crate::scene::Aabb;
 use glam::DVec3;
@@ -89,18 +89,19 @@ struct Along {
     origin: DVec3,
     /// The leaf's value at the origin, as [`Flat::eval`] gives it: the scale of its touch tolerance.
     at_origin: f64,
-    /// The terms by total degree, that degree's from `starts[k]` to `starts[k + 1]`: each degree's sum
-    /// is one coefficient, kept in a register rather than added to an array a term at a time (which
-    /// made every term wait on the last).
-    terms: Vec<([usize; 3], f64)>,
-    starts: [usize; MAX_COEFFICIENTS + 1],
+    degree: usize,
+    /// Every coefficient of degree at most `degree`, absent ones 0, in the order [`Along::coefficients`]
+    /// reads them: by degree k, then the power of x, then of y (z's is what is left). Dense, so that
+    /// the exponents follow from the loops and need not be read with each term, and each power of x
+    /// sums its own terms (the sums of one degree then run side by side, not one after another).
+    dense: Vec<f64>,
 }
 
 /// The worst growth of rounding, against evaluating the leaf at its own points, that [`Along`] may
 /// bring: its terms grow like the eye's distance to the leaf's box over the box's size, to the power of
-/// the degree, and cancel near the surface. Below this the roots it brackets are polished against the
-/// leaf as before, so only rays that graze a surface within about 1e6·ε of tangency could be bracketed
-/// differently; past it (a far eye, a high degree) the leaf is interpolated along each ray.
+/// the degree, and cancel near the surface. Below this its roots are within about 1e6·ε of the leaf's,
+/// far below an f32 depth, and only rays that graze a surface within about that of tangency could be
+/// bracketed differently; past it (a far eye, a high degree) the leaf is interpolated along each ray.
 const ALONG_GROWTH: f64 = 1e6;
 
 impl Along {
@@ -118,51 +119,62 @@ impl Along {
                 (corner - eye).length()
             })
             .fold(0.0, f64::max);
-        let growth = (far / size).max(1.0).powi(p.degree() as i32);
-        (p.degree() >= 3 && size > 0.0 && growth <= ALONG_GROWTH).then(|| {
-            let mut terms: Vec<([usize; 3], f64)> = p
-                .shifted(eye)
-                .terms()
-                .map(|(e, c)| ([e[0] as usize, e[1] as usize, e[2] as usize], c))
-                .collect();
-            terms.sort_by_key(|(e, _)| e[0] + e[1] + e[2]);
-            let mut starts = [terms.len(); MAX_COEFFICIENTS + 1];
-            for k in (0..=MAX_COEFFICIENTS).rev() {
-                if let Some(i) = terms.iter().position(|(e, _)| e[0] + e[1] + e[2] >= k) {
-                    starts[k] = i;
+        let degree = p.degree() as usize;
+        let growth = (far / size).max(1.0).powi(degree as i32);
+        (degree >= 3 && size > 0.0 && growth <= ALONG_GROWTH).then(|| {
+            let terms: std::collections::HashMap<[u8; 3], f64> = p.shifted(eye).terms().collect();
+            let mut dense = Vec::new();
+            for k in 0..=degree {
+                for a in 0..=k {
+                    for b in 0..=k - a {
+                        let e = [a as u8, b as u8, (k - a - b) as u8];
+                        dense.push(terms.get(&e).copied().unwrap_or(0.0));
+                    }
                 }
             }
             Along {
                 origin: eye,
                 at_origin: Flat::new(p).eval(eye),
-                terms,
-                starts,
+                degree,
+                dense,
             }
         })
     }
 
     /// The coefficients of s^k of P(o + (tm + s·hw) d), for a ray from the origin o.
     fn restrict(&self, degree: usize, d: DVec3, tm: f64, hw: f64) -> [f64; MAX_COEFFICIENTS] {
-        reparametrized(&self.coefficients(degree, d)[..=degree], tm, hw)
+        reparametrized(&self.coefficients(d)[..=degree], tm, hw)
     }
 
     /// The coefficients of t^k of P(o + t d), for a ray from the origin o.
-    fn coefficients(&self, degree: usize, d: DVec3) -> [f64; MAX_COEFFICIENTS] {
-        let mut pw = [[1.0f64; MAX_COEFFICIENTS]; 3];
-        for axis in 0..3 {
-            for k in 1..=degree {
-                pw[axis][k] = pw[axis][k - 1] * d[axis];
-            }
-        }
-        let mut c = [0.0; MAX_COEFFICIENTS];
-        for (k, ck) in c.iter_mut().enumerate().take(degree + 1) {
-            *ck = self.terms[self.starts[k]..self.starts[k + 1]]
-                .iter()
-                .map(|(e, v)| v * pw[0][e[0]] * pw[1][e[1]] * pw[2][e[2]])
-                .sum();
-        }
-        c
+    fn coefficients(&self, d: DVec3) -> [f64; MAX_COEFFICIENTS] {
+        by_degree!(self.degree, coefficients_of(self, d))
     }
+}
+
+/// [`Along::coefficients`] for a leaf of degree `N` ([`by_degree`]).
+fn coefficients_of<const N: usize>(along: &Along, d: DVec3) -> [f64; MAX_COEFFICIENTS] {
+    let mut pw = [[1.0f64; MAX_COEFFICIENTS]; 3];
+    for axis in 0..3 {
+        for k in 1..=N {
+            pw[axis][k] = pw[axis][k - 1] * d[axis];
+        }
+    }
+    let [px, py, pz] = &pw;
+    let dense = &along.dense[..(N + 1) * (N + 2) * (N + 3) / 6];
+    let mut c = [0.0; MAX_COEFFICIENTS];
+    let mut i = 0;
+    for (k, ck) in c.iter_mut().enumerate().take(N + 1) {
+        for (a, xa) in px.iter().enumerate().take(k + 1) {
+            let mut sum = 0.0;
+            for b in 0..=k - a {
+                sum += dense[i] * py[b] * pz[k - a - b];
+                i += 1;
+            }
+            *ck += xa * sum;
+        }
+    }
+    c
 }
 
 /// A soft object compiled for rays.
@@ -704,18 +716,17 @@ fn leaf_first(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64, near: Option<f64>)
     let touches = |r: f64| touching(at(r));
     let along = l.along.as_ref().filter(|a| a.origin == o);
     if let Some(a) = along {
-        // The Taylor form in u = t - t0, on [0, w]: it is the leaf to rounding (within
-        // `ALONG_GROWTH`·ε, far below an f32 depth), so what it proves needs no polish on the leaf.
-        let w = t1 - t0;
-        let c = reparametrized(&a.coefficients(l.degree, d)[..=l.degree], t0, 1.0);
+        // The Taylor form, in t itself: it is the leaf to rounding (within `ALONG_GROWTH`·ε, far
+        // below an f32 depth), so what it proves needs no polish on the leaf.
+        let c = a.coefficients(d);
         let c = &c[..=l.degree];
-        if let Some(u) = near
-            .and_then(|t| newton_root(c, (t - t0).clamp(0.0, w), 0.0, w))
-            .filter(|&u| negative_before(c, 0.0, u))
+        if let Some(r) = near
+            .and_then(|t| newton_root(c, t.clamp(t0, t1), t0, t1))
+            .filter(|&r| negative_before(c, t0, r))
         {
-            return Some(t0 + u);
+            return Some(r);
         }
-        if below(c, 0.0, w, tolerance) {
+        if below(c, t0, t1, tolerance) {
             return None;
         }
     }

@@ -91,16 +91,10 @@ impl Aabb {
         let b = (self.max - origin) * inv;
         let lo = a.min(b);
         let hi = a.max(b);
-        // NaN (a zero direction component with the origin on the slab) counts as unbounded.
-        let t0 = [lo.x, lo.y, lo.z]
-            .into_iter()
-            .filter(|v| !v.is_nan())
-            .fold(f64::NEG_INFINITY, f64::max)
-            .max(0.0);
-        let t1 = [hi.x, hi.y, hi.z]
-            .into_iter()
-            .filter(|v| !v.is_nan())
-            .fold(f64::INFINITY, f64::min);
+        // NaN (a zero direction component with the origin on the slab) counts as unbounded: `max` and
+        // `min` return the other operand where one is NaN.
+        let t0 = lo.x.max(lo.y).max(lo.z).max(0.0);
+        let t1 = hi.x.min(hi.y).min(hi.z).min(f64::INFINITY);
         (t0 <= t1).then_some((t0, t1))
     }
 }

@@ -29,19 +29,25 @@ pub fn depths(solver: &Solver, s: &Settings) -> Vec<Option<(f64, bool)>> {
     let solver = &solver.culled(&s.bbox, eye);
     let rays = s.camera.rays(w, h);
     let mut out = vec![None; (w * h) as usize];
-    // Row by row, each from its left end, so that a ray starts from its left neighbour's hit
-    // ([`Solver::first_hit_near`]) and the result does not depend on how the rows are shared out.
+    // Row by row, each from its left end, so that a ray starts from where its left neighbours' hits
+    // lead ([`Solver::first_hit_near`]) and the result does not depend on how the rows are shared out.
+    // Two hits in a row extrapolate: that guess is off by the change of slope, one more Newton step's
+    // worth closer than the neighbour's hit, off by the slope.
     out.par_chunks_mut(w as usize)
         .enumerate()
         .for_each(|(j, row)| {
-            let mut near = None;
+            let (mut last, mut before) = (None, None);
             for (i, px) in row.iter_mut().enumerate() {
                 let (o, d) = rays.ray(i as u32, j as u32);
+                let near = match (last, before) {
+                    (Some(a), Some(b)) => Some(2.0 * a - b),
+                    (a, _) => a,
+                };
                 *px = s.bbox.clip(o, d).and_then(|(t0, t1)| {
                     let t = solver.first_hit_near(o, d, t0, t1, near)?;
                     Some((t, t == t0))
                 });
-                near = px.map(|(t, _)| t);
+                before = std::mem::replace(&mut last, px.map(|(t, _)| t));
             }
         });
     out

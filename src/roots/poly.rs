@@ -524,7 +524,7 @@ pub fn newton_root(c: &[f64], mut s: f64, lo: f64, hi: f64) -> Option<f64> {
     None
 }
 
-fn horner(c: &[f64], s: f64) -> f64 {
+pub fn horner(c: &[f64], s: f64) -> f64 {
     c.iter().rev().fold(0.0, |acc, &k| acc * s + k)
 }
 

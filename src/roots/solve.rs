@@ -3,8 +3,8 @@
 
 use super::analysis::{Csg, SoftLeaf};
 use super::poly::{
-    below, by_degree, each_root, horner_with_derivative, negative_before, newton_root, reach,
-    reparametrized, roots_in, Few, Flat, Interpolator, Poly, Reach, MAX_COEFFICIENTS,
+    below, by_degree, each_root, horner, horner_with_derivative, negative_before, newton_root,
+    reach, reparametrized, roots_in, Few, Flat, Interpolator, Poly, Reach, MAX_COEFFICIENTS,
 };
 use crate::scene::Aabb;
 use glam::DVec3;
@@ -81,9 +81,9 @@ struct Leaf {
 /// A leaf about one point o: P(o + q) as the sum of `coef · q^e`. Along a ray from o, P(o + t d) is the
 /// polynomial in t whose t^k coefficient sums the terms of degree k, with q^e read at d: one
 /// multiply-add a term instead of [`Interpolator`]'s `degree + 1` evaluations of the leaf. Rays of a
-/// perspective camera share the eye, so this is made once a frame. A quadric interpolates from three
-/// values, which was faster (the cup and the stand took 5–10% longer with it), so only leaves of degree
-/// 3 and more get one.
+/// perspective camera share the eye, so this is made once a frame. Planes and quadrics get one too: with
+/// the coefficients dense and compiled per degree it is faster than interpolating from their values
+/// (the cup's roots 22.5 → 20.5 ms at 256²), where the sparse loop it replaced was 5–10% slower.
 #[derive(Clone, Debug)]
 struct Along {
     origin: DVec3,
@@ -105,8 +105,8 @@ struct Along {
 const ALONG_GROWTH: f64 = 1e6;
 
 impl Along {
-    /// `p` about `eye`, where it is of degree 3 or more and the growth above stays under
-    /// [`ALONG_GROWTH`] over the box `reach`.
+    /// `p` about `eye`, where it is not constant and the growth above stays under [`ALONG_GROWTH`]
+    /// over the box `reach`.
     fn new(p: &Poly, eye: DVec3, reach: &Aabb) -> Option<Along> {
         let size = 0.5 * (reach.max - reach.min).length();
         let far = (0..8)
@@ -121,7 +121,7 @@ impl Along {
             .fold(0.0, f64::max);
         let degree = p.degree() as usize;
         let growth = (far / size).max(1.0).powi(degree as i32);
-        (degree >= 3 && size > 0.0 && growth <= ALONG_GROWTH).then(|| {
+        (degree >= 1 && size > 0.0 && growth <= ALONG_GROWTH).then(|| {
             let terms: std::collections::HashMap<[u8; 3], f64> = p.shifted(eye).terms().collect();
             let mut dense = Vec::new();
             for k in 0..=degree {
@@ -181,20 +181,29 @@ fn coefficients_of<const N: usize>(along: &Along, d: DVec3) -> [f64; MAX_COEFFIC
 #[derive(Clone, Debug)]
 struct Soft {
     terms: Vec<(Flat, f64)>,
+    /// Each term's squared distance, for its Taylor form.
+    squared: Vec<Poly>,
     threshold: f64,
+    /// Each term's squared distance about the eye, once [`Solver::culled`] was given one where every
+    /// term's is well conditioned: then a ray's pieces are composed from them ([`soft_inside`]).
+    along: Option<Vec<Along>>,
 }
 
-/// Wyvill's kernel `k(u) = 1 - 22u/9 + 17u²/9 - 4u³/9`; it vanishes at u = 1, so a soft object's sum is
-/// continuous where a term switches on.
+/// Wyvill's kernel `k(u) = 1 - 22u/9 + 17u²/9 - 4u³/9`, by its coefficients; it vanishes at u = 1, so a
+/// soft object's sum is continuous where a term switches on.
+const WYVILL: [f64; 4] = [1.0, -22.0 / 9.0, 17.0 / 9.0, -4.0 / 9.0];
+
 fn wyvill(u: f64) -> f64 {
-    1.0 - 22.0 * u / 9.0 + 17.0 * u * u / 9.0 - 4.0 * u * u * u / 9.0
+    horner(&WYVILL, u)
 }
 
 impl Soft {
     fn new(s: &SoftLeaf) -> Soft {
         Soft {
             terms: s.terms.iter().map(|(p, d)| (Flat::new(p), *d)).collect(),
+            squared: s.terms.iter().map(|(p, _)| p.clone()).collect(),
             threshold: s.threshold,
+            along: None,
         }
     }
 
@@ -410,6 +419,14 @@ impl Solver {
                 (Some(eye), Reach::Anywhere) => Along::new(&l.poly, eye, within),
                 _ => None,
             };
+        });
+        s.softs.iter_mut().for_each(|soft| {
+            soft.along = eye.and_then(|eye| {
+                (soft.squared.iter())
+                    .map(|p| Along::new(p, eye, within))
+                    .collect::<Option<Vec<Along>>>()
+                    .filter(|terms| !terms.is_empty())
+            });
         });
         let leaves = std::mem::take(&mut s.leaves);
         grids(&mut s.root, &leaves);
@@ -652,6 +669,9 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
     }
     let (coeffs, n) = restricted(l, (o, d), &at, tm, hw);
     let coeffs = &coeffs[..n];
+    if l.degree <= 2 {
+        return low_degree_spans(coeffs, t0, t1);
+    }
     let mut roots = Few::new();
     for &s in roots_in(coeffs, -1.0, 1.0).iter() {
         roots.push(polish(&at, coeffs, tm, hw, (tm + s * hw).clamp(t0, t1)));
@@ -678,6 +698,44 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
         }
     }
     out.sort_by(|x, y| x.0.total_cmp(&y.0));
+    out
+}
+
+/// [`leaf_spans`] of a plane or a quadric on [t0, t1], from its polynomial in s ∈ [-1, 1] alone. Its
+/// roots in closed form are exact to rounding, and between them its sign is plain: the pieces are
+/// classified by the polynomial at their middles, where the leaf took an evaluation each, and the
+/// roots go unpolished, where polishing took two or more. (A higher degree's roots come from its
+/// derivatives' and are polished and classified on the leaf.) A double root (the ray touches a
+/// quadric) is a span of its own.
+fn low_degree_spans(c: &[f64], t0: f64, t1: f64) -> Spans {
+    let at = |s: f64| horner(c, s);
+    let roots = roots_in(c, -1.0, 1.0);
+    let mut out = Spans::new();
+    let mut start = -1.0;
+    for &end in roots.iter().chain([1.0].iter()) {
+        if end > start && inside(at(0.5 * (start + end))) {
+            match out.last_mut() {
+                Some(last) if last.1 >= start => last.1 = end,
+                _ => out.push((start, end)),
+            }
+        }
+        start = end;
+    }
+    let scale = c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for &r in roots.iter() {
+        if !out.iter().any(|&(a, b)| a <= r && r <= b) && at(r) >= -1e-12 * scale {
+            out.push((r, r));
+        }
+    }
+    out.sort_by(|x, y| x.0.total_cmp(&y.0));
+    // The ends map to t0 and t1 exactly: a span from t0 is a hit on the box's face.
+    let (tm, hw) = (0.5 * (t0 + t1), 0.5 * (t1 - t0));
+    let t = |s: f64| match s {
+        -1.0 => t0,
+        1.0 => t1,
+        _ => (tm + s * hw).clamp(t0, t1),
+    };
+    out.iter_mut().for_each(|(a, b)| (*a, *b) = (t(*a), t(*b)));
     out
 }
 
@@ -807,6 +865,9 @@ fn soft_inside(
     (t0, t1): (f64, f64),
     visit: &mut dyn FnMut(f64, f64) -> bool,
 ) {
+    if let Some(along) = s.along.as_ref().filter(|a| a[0].origin == o) {
+        return soft_inside_along(s, along, d, (t0, t1), visit);
+    }
     let mut cuts = vec![t0, t1];
     for (r2, rad) in &s.terms {
         // r²(t) - d² is a quadratic in t: exact from three values.
@@ -846,6 +907,84 @@ fn soft_inside(
             sub(polish(&piece, coeffs, tm, hw, (tm + x * hw).clamp(a, b)))
         }) || sub(b);
         if stop {
+            return;
+        }
+    }
+}
+
+/// [`soft_inside`] from the terms' Taylor forms at the ray's origin: each term's squared distance along
+/// the ray is a quadratic in t, read off its form. Its roots cut the ray where it enters and leaves
+/// the sphere of influence, and on each piece the active terms' kernels are composed into the sum's
+/// polynomial, exact to rounding: in the piece's own s ∈ [-1, 1], where a term's u = r²/d² stays
+/// within [0, 1], so its powers do not cancel. That took seven evaluations of every active term and
+/// an interpolation a piece, polished the roots on the object and classified the pieces on it; here
+/// the pieces are classified on the polynomial, which the active set makes the object's throughout.
+fn soft_inside_along(
+    s: &Soft,
+    along: &[Along],
+    d: DVec3,
+    (t0, t1): (f64, f64),
+    visit: &mut dyn FnMut(f64, f64) -> bool,
+) {
+    // The terms the ray meets, each with its squared distance over d² in t.
+    let mut near: SmallVec<[[f64; 3]; 16]> = SmallVec::new();
+    let mut cuts: SmallVec<[f64; 32]> = smallvec![t0, t1];
+    for (a, (_, rad)) in along.iter().zip(&s.terms) {
+        let c = a.coefficients(d);
+        let inv = 1.0 / (rad * rad);
+        let u = [c[0] * inv, c[1] * inv, c[2] * inv];
+        let crossings = roots_in(&[u[0] - 1.0, u[1], u[2]], t0, t1);
+        if !crossings.is_empty() || horner(&u, t0) <= 1.0 {
+            cuts.extend(crossings.iter().copied());
+            near.push(u);
+        }
+    }
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    for w in cuts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if b <= a {
+            continue;
+        }
+        let (tm, hw) = (0.5 * (a + b), 0.5 * (b - a));
+        // The sum on this piece in s, t = tm + hw·s, over the terms active at its middle.
+        let mut p = [0.0; MAX_COEFFICIENTS];
+        p[0] = -s.threshold;
+        for u in near.iter().filter(|u| horner(&u[..], tm) <= 1.0) {
+            let u = reparametrized(u, tm, hw);
+            let u2 = [
+                u[0] * u[0],
+                2.0 * u[0] * u[1],
+                u[1] * u[1] + 2.0 * u[0] * u[2],
+                2.0 * u[1] * u[2],
+                u[2] * u[2],
+            ];
+            p[0] += WYVILL[0];
+            for k in 0..3 {
+                p[k] += WYVILL[1] * u[k];
+            }
+            for k in 0..5 {
+                p[k] += WYVILL[2] * u2[k];
+            }
+            for i in 0..5 {
+                for j in 0..3 {
+                    p[i + j] += WYVILL[3] * u2[i] * u[j];
+                }
+            }
+        }
+        let p = &p[..7];
+        let t = |x: f64| (tm + x * hw).clamp(a, b);
+        let mut start = -1.0;
+        let mut sub = |end: f64| {
+            let from = std::mem::replace(&mut start, end);
+            end > from
+                && inside(horner(p, 0.5 * (from + end)))
+                && visit(
+                    if from == -1.0 { a } else { t(from) },
+                    if end == 1.0 { b } else { t(end) },
+                )
+        };
+        if each_root(p, -1.0, 1.0, &mut |x| sub(x)) || sub(1.0) {
             return;
         }
     }
@@ -1003,40 +1142,44 @@ mod tests {
 
     #[test]
     fn the_taylor_form_at_the_eye_restricts_a_leaf_as_interpolation_does() {
-        // (x² + y² + z² + 5.25)² - 25 (x² + y²): the torus of radii 2.5 and 1, and a quadric.
+        // (x² + y² + z² + 5.25)² - 25 (x² + y²): the torus of radii 2.5 and 1; a quadric; a plane.
         let (x, y, z) = (Poly::var(0), Poly::var(1), Poly::var(2));
         let sq = |p: &Poly| p.square().unwrap();
         let rho = sq(&x).add(&sq(&y));
         let torus = sq(&rho.add(&sq(&z)).add(&Poly::constant(5.25)))
             .sub(&rho.scale(25.0))
             .scale(-1.0);
+        let plane = x.scale(0.5).sub(&z).add(&Poly::constant(0.25));
         let within = Aabb {
             min: DVec3::new(-4.0, -4.0, -2.0),
             max: DVec3::new(4.0, 4.0, 2.0),
         };
         let eye = DVec3::new(8.0, 5.0, 6.0);
-        let along = Along::new(&torus, eye, &within).expect("well conditioned");
-        assert!(
-            Along::new(&rho, eye, &within).is_none(),
-            "a quadric interpolates"
-        );
         assert!(Along::new(&torus, eye * 1e3, &within).is_none(), "too far");
-        let interp = Interpolator::new(4);
-        let flat = Flat::new(&torus);
-        for k in 0..50 {
-            let f = |i: u32| (f64::from(k * 3 + i) * 0.77).sin();
-            let d = (within.center() + DVec3::new(f(0), f(1), f(2)) * 3.0 - eye).normalize();
-            let (tm, hw) = (10.0 + f(3), 4.0 + f(4));
-            let values: Vec<f64> = interp
-                .nodes
-                .iter()
-                .map(|&s| flat.eval(eye + d * (tm + s * hw)))
-                .collect();
-            let want = interp.coefficients(&values);
-            let got = along.restrict(4, d, tm, hw);
-            let scale = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            for (g, w) in got.iter().zip(want) {
-                assert!((g - w).abs() <= 1e-11 * scale, "{got:?} {want:?}");
+        assert!(Along::new(&Poly::constant(2.0), eye, &within).is_none());
+        for p in [&torus, &rho, &plane] {
+            let along = Along::new(p, eye, &within).expect("well conditioned");
+            let n = p.degree() as usize;
+            let interp = Interpolator::new(n);
+            let flat = Flat::new(p);
+            for k in 0..50 {
+                let f = |i: u32| (f64::from(k * 3 + i) * 0.77).sin();
+                let d = (within.center() + DVec3::new(f(0), f(1), f(2)) * 3.0 - eye).normalize();
+                let (tm, hw) = (10.0 + f(3), 4.0 + f(4));
+                let values: Vec<f64> = interp
+                    .nodes
+                    .iter()
+                    .map(|&s| flat.eval(eye + d * (tm + s * hw)))
+                    .collect();
+                let want = interp.coefficients(&values);
+                let got = along.restrict(n, d, tm, hw);
+                let scale = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                for (g, w) in got.iter().zip(want) {
+                    assert!(
+                        (g - w).abs() <= 1e-11 * scale,
+                        "degree {n}: {got:?} {want:?}"
+                    );
+                }
             }
         }
     }

@@ -250,6 +250,11 @@ fn a_whole_image_finds_what_each_ray_alone_finds() {
         "m(x[3], a[1]) { array c[3]; c = [0.3, -0.2, 0.1]; q = hfRotate3DX(x, 0.5); m = hfTorusY(x, c, 2.5, 0.8); }",
         "m(x[3], a[1]) { array c[3]; c = [0.2, 0.1, 0]; m = hfEllipsoid(x, c, 3, 2, 1.5); }",
         "m(x[3], a[1]) { m = 4 - x[1]*x[1]*x[1]/3 - x[2]*x[2] - x[3]*x[3] - x[1]*x[2]; }",
+        // A soft object alone and cut by a plane (its pieces composed from the terms' Taylor forms).
+        "m(x[3], a[1]) { array a0[4], b0[4], c0[4], d[4]; a0 = [0, 1.8, -1.2, 0.4]; b0 = [0, 0.6, 1, -1.6]; \
+         c0 = [0, 0.4, -0.8, 1.2]; d = [2.4, 1.8, 2, 1.6]; m = hfSoft(x, a0, b0, c0, d, 0.3); }",
+        "m(x[3], a[1]) { array a0[4], b0[4], c0[4], d[4]; a0 = [0, 1.8, -1.2, 0.4]; b0 = [0, 0.6, 1, -1.6]; \
+         c0 = [0, 0.4, -0.8, 1.2]; d = [2.4, 1.8, 2, 1.6]; m = hfSoft(x, a0, b0, c0, d, 0.3) & (x[3] + 0.5); }",
     ] {
         let s = solver(text);
         let bbox = Aabb {

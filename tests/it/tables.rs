@@ -454,7 +454,8 @@ fn exact_modes_grid_and_early_exit_find_what_solving_every_leaf_finds() {
     let solver = hypercast::roots::analyze(&p, &[]).ok().unwrap();
     let s = settings(40);
     // `depths` bounds the leaves, grids the union and stops at the first hit; `first_hit` on the
-    // solver as analysed solves every leaf on every ray.
+    // solver as analysed solves every leaf on every ray. The hits agree to rounding: `depths` reads
+    // each sphere along the ray from its Taylor form at the eye, `first_hit` interpolates it.
     let culled = hypercast::roots::depths(&solver, &s);
     let (w, h) = (s.width, s.height);
     let mut hits = 0;
@@ -464,7 +465,10 @@ fn exact_modes_grid_and_early_exit_find_what_solving_every_leaf_finds() {
             .bbox
             .clip(o, d)
             .and_then(|(t0, t1)| solver.first_hit(o, d, t0, t1));
-        assert_eq!(c.map(|(t, _)| t), plain, "pixel {k}");
+        match (c.map(|(t, _)| t), plain) {
+            (Some(g), Some(w)) => assert!((g - w).abs() <= 1e-12 * w, "pixel {k}: {g} vs {w}"),
+            (g, w) => assert_eq!(g, w, "pixel {k}"),
+        }
         hits += usize::from(plain.is_some());
     }
     assert!(hits * 3 > culled.len(), "{hits}");

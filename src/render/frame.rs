@@ -176,7 +176,9 @@ pub const SHADE_INPUTS: [(Target, Binding); 3] = [
 
 /// A mode's own input, made for one frame.
 enum Owned {
-    View(wgpu::TextureView),
+    /// Exact mode's depths: written again before every timed frame, as a frame of a moving camera
+    /// uploads its own, so that the upload is in the frame's time.
+    Depths(wgpu::Texture, wgpu::TextureView),
     Buffer(wgpu::Buffer),
 }
 
@@ -325,7 +327,7 @@ impl Gpu {
             entries.push(wgpu::BindGroupEntry {
                 binding: b.index,
                 resource: match owned {
-                    Owned::View(v) => wgpu::BindingResource::TextureView(v),
+                    Owned::Depths(_, v) => wgpu::BindingResource::TextureView(v),
                     Owned::Buffer(buf) => buf.as_entire_binding(),
                 },
             });
@@ -385,6 +387,18 @@ impl Gpu {
         let mut gpu_ms = Vec::new();
         for _ in 0..frames.max(1) {
             let start = Instant::now();
+            if let (Some((_, Owned::Depths(tex, _))), ModeData::PixelDepths(t)) = (&input, data) {
+                self.queue.write_texture(
+                    tex.as_image_copy(),
+                    bytemuck::cast_slice(t),
+                    wgpu::TexelCopyBufferLayout {
+                        offset: 0,
+                        bytes_per_row: Some(4 * s.width),
+                        rows_per_image: Some(s.height),
+                    },
+                    size,
+                );
+            }
             let mut enc = self.device.create_command_encoder(&Default::default());
             let first = clock.as_ref().map(|c| c.writes(true));
             let first = if let (Some((pipeline, bind)), Some(view)) = (&tile_pass, &tiles_view) {
@@ -591,23 +605,18 @@ impl Gpu {
                         size.height
                     )));
                 }
-                let tex = wgpu::util::DeviceExt::create_texture_with_data(
-                    &self.device,
-                    &self.queue,
-                    &wgpu::TextureDescriptor {
-                        label: Some(b.name),
-                        size,
-                        mip_level_count: 1,
-                        sample_count: 1,
-                        dimension: wgpu::TextureDimension::D2,
-                        format: wgpu::TextureFormat::R32Float,
-                        usage: wgpu::TextureUsages::TEXTURE_BINDING,
-                        view_formats: &[],
-                    },
-                    wgpu::util::TextureDataOrder::LayerMajor,
-                    bytemuck::cast_slice(t),
-                );
-                Some((b, Owned::View(tex.create_view(&Default::default()))))
+                let tex = self.device.create_texture(&wgpu::TextureDescriptor {
+                    label: Some(b.name),
+                    size,
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: wgpu::TextureFormat::R32Float,
+                    usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                    view_formats: &[],
+                });
+                let view = tex.create_view(&Default::default());
+                Some((b, Owned::Depths(tex, view)))
             }
             (Some(Input::Words(b, max)), ModeData::Words(words)) => {
                 if words.len() > max {

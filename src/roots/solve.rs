@@ -277,10 +277,11 @@ impl Solver {
         self.first(&self.root, o, d, t0, t1, None)
     }
 
-    /// [`Solver::first_hit`], given `near`, the hit of a neighbouring ray: a model that is one leaf
-    /// starts Newton's iteration there and keeps the root it finds where it is proven the first
-    /// ([`negative_before`]), before it isolates the roots from the derivatives'. The same hits to
-    /// rounding, with fewer steps: neighbouring pixels' hits lie close together.
+    /// [`Solver::first_hit`], given `near`, a guess from neighbouring rays' hits ([`super::depths`]
+    /// extrapolates the row's last two): a model that is one leaf starts Newton's iteration there and
+    /// keeps the root it finds where it is proven the first ([`negative_before`]), before it isolates
+    /// the roots from the derivatives'. The same hits to rounding, with fewer steps: neighbouring
+    /// pixels' hits lie close together.
     pub fn first_hit_near(
         &self,
         o: DVec3,

@@ -677,24 +677,35 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
     for &s in roots_in(coeffs, -1.0, 1.0).iter() {
         roots.push(polish(&at, coeffs, tm, hw, (tm + s * hw).clamp(t0, t1)));
     }
-    // Classify the pieces between roots by their middles, and keep roots the model touches.
-    let mut cuts = Few::new();
-    cuts.push(t0);
-    roots.iter().for_each(|&r| cuts.push(r));
-    cuts.push(t1);
+    classified(
+        (t0, t1),
+        &roots,
+        |t| inside(at(t)),
+        |r| at(r) >= -touch_tolerance(l, o),
+    )
+}
+
+/// The spans of [lo, hi] cut at `roots` (sorted, within it): the pieces inside at their middles,
+/// merged, and a span of its own for each root no piece covers that `touches` (a double root).
+fn classified(
+    (lo, hi): (f64, f64),
+    roots: &[f64],
+    inside_at: impl Fn(f64) -> bool,
+    touches: impl Fn(f64) -> bool,
+) -> Spans {
     let mut out = Spans::new();
-    for w in cuts.windows(2) {
-        let (a, b) = (w[0], w[1]);
-        if inside(at(0.5 * (a + b))) {
+    let mut start = lo;
+    for &end in roots.iter().chain(&[hi]) {
+        if inside_at(0.5 * (start + end)) {
             match out.last_mut() {
-                Some(last) if last.1 >= a => last.1 = b,
-                _ => out.push((a, b)),
+                Some(last) if last.1 >= start => last.1 = end,
+                _ => out.push((start, end)),
             }
         }
+        start = end;
     }
-    for &r in roots.iter() {
-        let covered = out.iter().any(|&(a, b)| a <= r && r <= b);
-        if !covered && at(r) >= -touch_tolerance(l, o) {
+    for &r in roots {
+        if !out.iter().any(|&(a, b)| a <= r && r <= b) && touches(r) {
             out.push((r, r));
         }
     }
@@ -710,25 +721,13 @@ fn leaf_spans(l: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
 /// quadric) is a span of its own.
 fn low_degree_spans(c: &[f64], t0: f64, t1: f64) -> Spans {
     let at = |s: f64| horner(c, s);
-    let roots = roots_in(c, -1.0, 1.0);
-    let mut out = Spans::new();
-    let mut start = -1.0;
-    for &end in roots.iter().chain([1.0].iter()) {
-        if end > start && inside(at(0.5 * (start + end))) {
-            match out.last_mut() {
-                Some(last) if last.1 >= start => last.1 = end,
-                _ => out.push((start, end)),
-            }
-        }
-        start = end;
-    }
     let scale = c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    for &r in roots.iter() {
-        if !out.iter().any(|&(a, b)| a <= r && r <= b) && at(r) >= -1e-12 * scale {
-            out.push((r, r));
-        }
-    }
-    out.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let mut out = classified(
+        (-1.0, 1.0),
+        &roots_in(c, -1.0, 1.0),
+        |s| inside(at(s)),
+        |r| at(r) >= -1e-12 * scale,
+    );
     // The ends map to t0 and t1 exactly: a span from t0 is a hit on the box's face.
     let (tm, hw) = (0.5 * (t0 + t1), 0.5 * (t1 - t0));
     let t = |s: f64| match s {

@@ -10,6 +10,26 @@
 use crate::texture::TextureKind;
 use glam::DVec3;
 
+/// A ray `o + t d` with its direction's reciprocal, worked out once for all the boxes it is clipped
+/// to: exact mode clips each ray to the model's box and to the box of each leaf it may meet, and a
+/// ray's normalisation and divisions were about a sixth of the torus's root finding.
+#[derive(Clone, Copy, Debug)]
+pub struct Ray {
+    pub o: DVec3,
+    pub d: DVec3,
+    inv: DVec3,
+}
+
+impl Ray {
+    pub fn new(o: DVec3, d: DVec3) -> Ray {
+        Ray {
+            o,
+            d,
+            inv: d.recip(),
+        }
+    }
+}
+
 /// An axis-aligned box, hfp's `[-10,10]³` by default.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Aabb {
@@ -86,9 +106,13 @@ impl Aabb {
 
     /// The parameter range where the ray is inside the box, if any (slab method).
     pub fn clip(&self, origin: DVec3, dir: DVec3) -> Option<(f64, f64)> {
-        let inv = dir.recip();
-        let a = (self.min - origin) * inv;
-        let b = (self.max - origin) * inv;
+        self.clip_ray(&Ray::new(origin, dir))
+    }
+
+    /// [`Aabb::clip`] for a ray whose reciprocal is worked out already.
+    pub fn clip_ray(&self, ray: &Ray) -> Option<(f64, f64)> {
+        let a = (self.min - ray.o) * ray.inv;
+        let b = (self.max - ray.o) * ray.inv;
         let lo = a.min(b);
         let hi = a.max(b);
         // NaN (a zero direction component with the origin on the slab) counts as unbounded: `max` and
@@ -131,6 +155,14 @@ pub struct Rays {
 impl Rays {
     /// The ray through pixel (i, j): origin and unit direction.
     pub fn ray(&self, i: u32, j: u32) -> (DVec3, DVec3) {
+        let (o, d) = self.through(i, j);
+        (o, if self.ortho { d } else { d.normalize() })
+    }
+
+    /// [`Rays::ray`] with its direction not normalised, of length 1 or more (the view's axis plus an
+    /// offset across it): a root finder that needs no unit direction skips a square root and a
+    /// division, and scales t by the length at a hit only.
+    pub fn through(&self, i: u32, j: u32) -> (DVec3, DVec3) {
         let (wf, hf) = self.size;
         let b = &self.basis;
         let u = (2.0 * (f64::from(i) + 0.5) / wf - 1.0) * wf / hf;
@@ -138,10 +170,7 @@ impl Rays {
         if self.ortho {
             (self.eye + self.scale * (u * b.r + v * b.u), b.f)
         } else {
-            (
-                self.eye,
-                (b.f + self.scale * (u * b.r + v * b.u)).normalize(),
-            )
+            (self.eye, b.f + self.scale * (u * b.r + v * b.u))
         }
     }
 }

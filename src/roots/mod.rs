@@ -13,7 +13,7 @@ pub use analysis::{Csg, NotExact};
 pub use solve::Solver;
 
 use crate::ir::Program;
-use crate::scene::{Projection, Settings};
+use crate::scene::{Projection, Ray, Settings};
 use rayon::prelude::*;
 
 /// Whether the model's rendered object qualifies for exact roots, with its `a` values.
@@ -38,16 +38,20 @@ pub fn depths(solver: &Solver, s: &Settings) -> Vec<Option<(f64, bool)>> {
         .for_each(|(j, row)| {
             let (mut last, mut before) = (None, None);
             for (i, px) in row.iter_mut().enumerate() {
-                let (o, d) = rays.ray(i as u32, j as u32);
+                // Solved along the direction as it comes, not normalised (the hits' t are the
+                // same to rounding, in units of its length): only a hit pays for the length.
+                let (o, d) = rays.through(i as u32, j as u32);
+                let ray = Ray::new(o, d);
                 let near = match (last, before) {
                     (Some(a), Some(b)) => Some(2.0 * a - b),
                     (a, _) => a,
                 };
-                *px = s.bbox.clip(o, d).and_then(|(t0, t1)| {
-                    let t = solver.first_hit_near(o, d, t0, t1, near)?;
+                let hit = s.bbox.clip_ray(&ray).and_then(|(t0, t1)| {
+                    let t = solver.first_hit_near(&ray, t0, t1, near)?;
                     Some((t, t == t0))
                 });
-                before = std::mem::replace(&mut last, px.map(|(t, _)| t));
+                *px = hit.map(|(t, face)| (t * d.length(), face));
+                before = std::mem::replace(&mut last, hit.map(|(t, _)| t));
             }
         });
     out

@@ -6,7 +6,7 @@ use super::poly::{
     below, by_degree, each_root, horner, horner_with_derivative, negative_before, newton_root,
     reach, reparametrized, roots_in, Few, Flat, Interpolator, Poly, Reach, MAX_COEFFICIENTS,
 };
-use crate::scene::Aabb;
+use crate::scene::{Aabb, Ray};
 use glam::DVec3;
 use rayon::prelude::*;
 use smallvec::{smallvec, SmallVec};
@@ -274,7 +274,7 @@ impl Solver {
 
     /// The first t in [t0, t1] where the model is inside, along `o + t d`.
     pub fn first_hit(&self, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Option<f64> {
-        self.first(&self.root, o, d, t0, t1, None)
+        self.first(&self.root, &Ray::new(o, d), t0, t1, None)
     }
 
     /// [`Solver::first_hit`], given `near`, a guess from neighbouring rays' hits ([`super::depths`]
@@ -282,15 +282,8 @@ impl Solver {
     /// keeps the root it finds where it is proven the first ([`negative_before`]), before it isolates
     /// the roots from the derivatives'. The same hits to rounding, with fewer steps: neighbouring
     /// pixels' hits lie close together.
-    pub fn first_hit_near(
-        &self,
-        o: DVec3,
-        d: DVec3,
-        t0: f64,
-        t1: f64,
-        near: Option<f64>,
-    ) -> Option<f64> {
-        self.first(&self.root, o, d, t0, t1, near)
+    pub fn first_hit_near(&self, ray: &Ray, t0: f64, t1: f64, near: Option<f64>) -> Option<f64> {
+        self.first(&self.root, ray, t0, t1, near)
     }
 
     /// Where the ray first enters the node's inside. A union's is the earliest of its operands':
@@ -298,19 +291,12 @@ impl Solver {
     /// the ray enters later are not solved at all (in a dense union only the few near the ray's entry
     /// are). `near` is a neighbouring ray's hit on this node ([`Solver::first_hit_near`]); a union's
     /// operands are not given it, as it came from one of them.
-    fn first(
-        &self,
-        n: &Node,
-        o: DVec3,
-        d: DVec3,
-        t0: f64,
-        t1: f64,
-        near: Option<f64>,
-    ) -> Option<f64> {
+    fn first(&self, n: &Node, ray: &Ray, t0: f64, t1: f64, near: Option<f64>) -> Option<f64> {
+        let (o, d) = (ray.o, ray.d);
         let Node::Union(v, grid) = n else {
             if let Node::Leaf(i) = n {
                 let leaf = &self.leaves[*i];
-                return reaches(leaf, o, d, t0, t1)
+                return reaches(leaf, ray, t0, t1)
                     .then(|| leaf_first(leaf, o, d, t0, t1, near))
                     .flatten();
             }
@@ -328,10 +314,10 @@ impl Solver {
                 );
                 return first;
             }
-            return self.spans(n, o, d, t0, t1).first().map(|s| s.0);
+            return self.spans(n, ray, t0, t1).first().map(|s| s.0);
         };
         let candidates: Vec<u32> = match grid {
-            Some(g) => g.visit(o, d, t0, t1),
+            Some(g) => g.visit(ray, t0, t1),
             None => (0..v.len() as u32).collect(),
         };
         let mut order: Vec<(f64, u32)> = candidates
@@ -341,7 +327,7 @@ impl Solver {
                     Node::Leaf(l) => match self.leaves[*l].reach {
                         Reach::Nowhere => return None,
                         Reach::Within(b) => {
-                            let (s, e) = b.clip(o, d)?;
+                            let (s, e) = b.clip_ray(ray)?;
                             if s > t1 || e < t0 {
                                 return None;
                             }
@@ -360,18 +346,19 @@ impl Solver {
             if best.is_some_and(|b| entry > b) {
                 break;
             }
-            if let Some(h) = self.first(&v[i as usize], o, d, t0, t1, None) {
+            if let Some(h) = self.first(&v[i as usize], ray, t0, t1, None) {
                 best = Some(best.map_or(h, |b| b.min(h)));
             }
         }
         best
     }
 
-    fn spans(&self, n: &Node, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Spans {
+    fn spans(&self, n: &Node, ray: &Ray, t0: f64, t1: f64) -> Spans {
+        let (o, d) = (ray.o, ray.d);
         match n {
             Node::Leaf(i) => {
                 let leaf = &self.leaves[*i];
-                if reaches(leaf, o, d, t0, t1) {
+                if reaches(leaf, ray, t0, t1) {
                     leaf_spans(leaf, o, d, t0, t1)
                 } else {
                     Spans::new()
@@ -381,7 +368,7 @@ impl Solver {
             Node::Union(v, None) => {
                 let mut all = Spans::new();
                 for c in v {
-                    all.extend(self.spans(c, o, d, t0, t1));
+                    all.extend(self.spans(c, ray, t0, t1));
                 }
                 merged(all)
             }
@@ -389,22 +376,22 @@ impl Solver {
             // crosses, and those without a box.
             Node::Union(v, Some(g)) => {
                 let mut all = Spans::new();
-                for i in g.visit(o, d, t0, t1) {
-                    all.extend(self.spans(&v[i as usize], o, d, t0, t1));
+                for i in g.visit(ray, t0, t1) {
+                    all.extend(self.spans(&v[i as usize], ray, t0, t1));
                 }
                 merged(all)
             }
             Node::Inter(v) => {
-                let mut x = self.spans(&v[0], o, d, t0, t1);
+                let mut x = self.spans(&v[0], ray, t0, t1);
                 for c in &v[1..] {
                     if x.is_empty() {
                         break;
                     }
-                    x = intersection(&x, &self.spans(c, o, d, t0, t1));
+                    x = intersection(&x, &self.spans(c, ray, t0, t1));
                 }
                 x
             }
-            Node::Not(a) => complement(&self.spans(a, o, d, t0, t1), t0, t1),
+            Node::Not(a) => complement(&self.spans(a, ray, t0, t1), t0, t1),
         }
     }
 
@@ -531,7 +518,7 @@ impl Grid {
     }
 
     /// The operands a ray `o + t d`, t in [t0, t1], may meet, in increasing order, each once.
-    fn visit(&self, o: DVec3, d: DVec3, t0: f64, t1: f64) -> Vec<u32> {
+    fn visit(&self, ray: &Ray, t0: f64, t1: f64) -> Vec<u32> {
         let mut out = self.always.clone();
         let hi =
             self.min + self.cell * DVec3::new(self.n[0] as f64, self.n[1] as f64, self.n[2] as f64);
@@ -539,10 +526,10 @@ impl Grid {
             min: self.min,
             max: hi,
         };
-        if let Some((a, b)) = bounds.clip(o, d) {
+        if let Some((a, b)) = bounds.clip_ray(ray) {
             let (ta, tb) = (a.max(t0), b.min(t1));
             if ta <= tb {
-                self.walk(o, d, ta, tb, &mut out);
+                self.walk(ray.o, ray.d, ta, tb, &mut out);
             }
         }
         out.sort_unstable();
@@ -596,17 +583,17 @@ impl Grid {
 }
 
 /// Whether the ray `o + t d`, t in [t0, t1], may meet the leaf's inside (its box, once culled).
-fn reaches(leaf: &Leaf, o: DVec3, d: DVec3, t0: f64, t1: f64) -> bool {
+fn reaches(leaf: &Leaf, ray: &Ray, t0: f64, t1: f64) -> bool {
     match leaf.reach {
         Reach::Nowhere => false,
-        Reach::Within(b) => meets(&b, o, d, t0, t1),
+        Reach::Within(b) => meets(&b, ray, t0, t1),
         Reach::Anywhere => true,
     }
 }
 
 /// Whether the ray `o + t d`, t in [t0, t1], meets the box.
-fn meets(b: &Aabb, o: DVec3, d: DVec3, t0: f64, t1: f64) -> bool {
-    b.clip(o, d).is_some_and(|(s, e)| s <= t1 && e >= t0)
+fn meets(b: &Aabb, ray: &Ray, t0: f64, t1: f64) -> bool {
+    b.clip_ray(ray).is_some_and(|(s, e)| s <= t1 && e >= t0)
 }
 
 fn build(c: &Csg, leaves: &mut Vec<Leaf>, softs: &mut Vec<Soft>) -> Node {

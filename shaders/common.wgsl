@@ -1,8 +1,9 @@
 // What both passes of a frame share (placed first in both shaders): the uniform block, the camera's rays
 // and the full-screen triangle. A frame is two passes: the model's (raycast.wgsl, compiled for every
 // model) finds each pixel's hit, normal and statistics; the shading pass (shade.wgsl, compiled once) turns
-// them into colour. Shading is not in the model's shader because a software driver compiles that shader
-// again after every edit, and the lights alone took about a fifth of that compile on lavapipe.
+// them into colour. Shading is not in general mode's pass because a software driver compiles that shader
+// again after every edit, and the lights alone took about a fifth of that compile on lavapipe; exact
+// mode's small pass shades its own pixels where the frame has no texture (`fs_exact_shaded`).
 
 struct Params {
     eye: vec4<f32>,          // w: orthographic half height, 0 for perspective

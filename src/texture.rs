@@ -1,10 +1,10 @@
 //! Solid procedural textures: a colour as a function of the 3-D hit point, applied by the shading pass
-//! to any mode's frame (`shaders/shade.wgsl`), and a few diagnostic views of a frame. This module holds
+//! to any mode's frame (`shaders/shading.wgsl`), and a few diagnostic views of a frame. This module holds
 //! what a texture is (its kind and parameters, as the command line and the IDE set them) and the CPU
 //! twin of the shader's patterns, in the same f32 operations, which the tests compare with the GPU.
 //!
 //! The noise is gradient noise on the integer lattice with a hashed gradient per corner, defined here
-//! and in shade.wgsl only; turbulence sums its absolute value over octaves.
+//! and in shading.wgsl only; turbulence sums its absolute value over octaves.
 
 use glam::{DVec3, Vec3};
 
@@ -93,7 +93,7 @@ impl TextureKind {
         TextureKind::ALL.into_iter().find(|k| k.name() == s.trim())
     }
 
-    /// The view's code in the uniform block (`TX_*` in shade.wgsl).
+    /// The view's code in the uniform block (`TX_*` in common.wgsl).
     pub fn code(self) -> u32 {
         self as u32
     }
@@ -226,7 +226,7 @@ impl Texture {
         Ok(())
     }
 
-    /// The pattern's colour at `p` (CPU twin of `tx_colour` in shade.wgsl, in its f32 operations), for
+    /// The pattern's colour at `p` (CPU twin of `tx_colour` in shading.wgsl, in its f32 operations), for
     /// a pattern; `None` for no texture and the views. `box_min`/`box_max` are the scene's box.
     pub fn colour(&self, p: Vec3, box_min: Vec3, box_max: Vec3) -> Option<Vec3> {
         let t = pattern(self, p, box_min, box_max)?;
@@ -235,7 +235,7 @@ impl Texture {
     }
 }
 
-/// A 32-bit hash of a lattice point (shade.wgsl's `tx_hash`).
+/// A 32-bit hash of a lattice point (shading.wgsl's `tx_hash`).
 fn hash(x: i32, y: i32, z: i32) -> u32 {
     let mut h = (x as u32).wrapping_mul(73_856_093)
         ^ (y as u32).wrapping_mul(19_349_663)
@@ -251,7 +251,7 @@ fn gradient(h: u32) -> Vec3 {
     Vec3::new(c(0), c(10), c(20))
 }
 
-/// Gradient noise at `p`: 0 at lattice points, smooth between (shade.wgsl's `tx_noise`).
+/// Gradient noise at `p`: 0 at lattice points, smooth between (shading.wgsl's `tx_noise`).
 pub fn noise(p: Vec3) -> f32 {
     let i = p.floor();
     let f = p - i;

@@ -6,6 +6,28 @@
 
 @fragment
 fn fs_exact(@builtin(position) pos: vec4<f32>) -> FsOut {
+    return ex_trace(pos);
+}
+
+// Exact mode's pass with the shading pass's work in it, for a frame with no texture, view or attributes
+// (`render::uniforms::ShadeKey::PLAIN`): on lavapipe the shading pass, with its reads of two targets,
+// cost more than its lights (the torus's frame at 256²: 3.4–4.6 ms in two passes, 2.8–3.0 in one). The
+// colour is the one the shading pass would give, from the same values.
+struct FsShaded {
+    @location(0) surface: vec4<u32>,
+    @location(1) stats: vec4<u32>,
+    @location(2) colour: vec4<f32>,
+}
+
+@fragment
+fn fs_exact_shaded(@builtin(position) pos: vec4<f32>) -> FsShaded {
+    let out = ex_trace(pos);
+    let n = bitcast<vec3<f32>>(out.surface.xyz);
+    let colour = sh_colour(pos, out.stats, n, bitcast<f32>(out.surface.w), vec4<f32>(0.0));
+    return FsShaded(out.surface, out.stats, colour);
+}
+
+fn ex_trace(pos: vec4<f32>) -> FsOut {
     let r = rc_begin(pos);
     let t = textureLoad(exact_t, vec2<i32>(pos.xy), 0).x;
     var hit = Hit(0.0, vec3<f32>(0.0), false);

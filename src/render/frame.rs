@@ -337,8 +337,14 @@ impl Gpu {
             layout: &p.layouts[mode as usize],
             entries: &entries,
         });
-        let pipeline = self.mode_pipeline(p, mode)?;
-        let shade = self.shade(ShadeKey::of(s, p.attributes))?;
+        let key = ShadeKey::of(s, p.attributes);
+        let (pipeline, self_shaded) = self.frame_pipeline(p, mode, key)?;
+        // A model pass that shades its own pixels leaves no work for the shading pass.
+        let shade = if self_shaded {
+            None
+        } else {
+            Some(self.shade(key)?)
+        };
         let attr_pass = if p.attributes {
             Some(self.attributes_pipeline(p)?)
         } else {
@@ -347,7 +353,8 @@ impl Gpu {
         let texture = |t: Target, usage| self.target(size, t, usage);
         let read_back = wgpu::TextureUsages::COPY_SRC;
         let shaded = wgpu::TextureUsages::TEXTURE_BINDING;
-        // Read back only on request ([`Gpu::normals`]).
+        // Read back only on request ([`Gpu::normals`]); the shading pass reads them, here or in a
+        // reshade.
         let surface = texture(SURFACE, read_back | shaded);
         let stats = texture(STATS, read_back | shaded);
         let colour = texture(COLOUR, read_back);
@@ -400,8 +407,10 @@ impl Gpu {
                 );
             }
             let mut enc = self.device.create_command_encoder(&Default::default());
-            let first = clock.as_ref().map(|c| c.writes(true));
-            let first = if let (Some((pipeline, bind)), Some(view)) = (&tile_pass, &tiles_view) {
+            // The model pass's timestamps: the frame's first unless the tile pass went before it, and
+            // its last where it shades its own pixels.
+            let mut begins = true;
+            if let (Some((pipeline, bind)), Some(view)) = (&tile_pass, &tiles_view) {
                 full_screen_pass(
                     &mut enc,
                     "hypercast tiles",
@@ -409,26 +418,29 @@ impl Gpu {
                     pipeline,
                     bind,
                     None,
-                    first,
+                    clock.as_ref().map(|c| c.writes(true, false)),
                 );
-                None
-            } else {
-                first
-            };
+                begins = false;
+            }
+            let first = clock
+                .as_ref()
+                .filter(|_| begins || self_shaded)
+                .map(|c| c.writes(begins, self_shaded));
+            let mut targets = vec![&surface_view, &stats_view];
+            if self_shaded {
+                targets.push(&colour_view);
+            }
             match self.piece {
                 None => full_screen_pass(
                     &mut enc,
                     "hypercast raycast",
-                    &[attach(&surface_view), attach(&stats_view)],
+                    &targets.iter().map(|v| attach(v)).collect::<Vec<_>>(),
                     pipeline,
                     &bind,
                     None,
                     first,
                 ),
-                Some(piece) => {
-                    enc =
-                        self.bands(enc, piece, s, pipeline, &bind, [&surface_view, &stats_view])?
-                }
+                Some(piece) => enc = self.bands(enc, piece, s, pipeline, &bind, &targets)?,
             }
             if let Some((pipeline, bind, _)) = &attributes {
                 full_screen_pass(
@@ -441,14 +453,16 @@ impl Gpu {
                     None,
                 );
             }
-            self.shade_pass(
-                &mut enc,
-                &shade,
-                &uniform,
-                [&surface_view, &stats_view, &attr_view],
-                &colour_view,
-                clock.as_ref().map(|c| c.writes(false)),
-            );
+            if let Some(shade) = &shade {
+                self.shade_pass(
+                    &mut enc,
+                    shade,
+                    &uniform,
+                    [&surface_view, &stats_view, &attr_view],
+                    &colour_view,
+                    clock.as_ref().map(|c| c.writes(false, true)),
+                );
+            }
             if let Some(c) = &clock {
                 c.resolve(&mut enc);
             }
@@ -513,7 +527,7 @@ impl Gpu {
         s: &Settings,
         pipeline: &wgpu::RenderPipeline,
         bind: &wgpu::BindGroup,
-        targets: [&wgpu::TextureView; 2],
+        targets: &[&wgpu::TextureView],
     ) -> Result<wgpu::CommandEncoder, RenderError> {
         // A band is never thinner than a software rasterizer's bins are tall.
         const MIN_ROWS: u32 = 16;
@@ -528,7 +542,10 @@ impl Gpu {
             full_screen_pass(
                 &mut enc,
                 "hypercast raycast band",
-                &[attach_with(targets[0], load), attach_with(targets[1], load)],
+                &targets
+                    .iter()
+                    .map(|v| attach_with(v, load))
+                    .collect::<Vec<_>>(),
                 pipeline,
                 bind,
                 Some((s.width, y, rows)),
@@ -918,11 +935,12 @@ struct Clock {
 }
 
 impl Clock {
-    fn writes(&self, start: bool) -> wgpu::RenderPassTimestampWrites<'_> {
+    /// The writes of a pass that begins the frame's timing, ends it, or both.
+    fn writes(&self, begins: bool, ends: bool) -> wgpu::RenderPassTimestampWrites<'_> {
         wgpu::RenderPassTimestampWrites {
             query_set: &self.set,
-            beginning_of_pass_write_index: start.then_some(0),
-            end_of_pass_write_index: (!start).then_some(1),
+            beginning_of_pass_write_index: begins.then_some(0),
+            end_of_pass_write_index: ends.then_some(1),
         }
     }
 

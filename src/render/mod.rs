@@ -34,12 +34,15 @@ pub const MAX_PARAMS: usize = 64;
 
 const COMMON: &str = include_str!("../../shaders/common.wgsl");
 
-/// What follows a model's WGSL in its shader: the shared declarations, the general ray caster, then the
-/// other modes' shaders, as their specs give them.
+/// What follows a model's WGSL in its shader: the shared declarations, the general ray caster, the
+/// shading functions, then the other modes' shaders, as their specs give them.
 pub fn raycast() -> &'static str {
     static TEXT: OnceLock<String> = OnceLock::new();
     TEXT.get_or_init(|| {
-        let mut t = format!("{COMMON}{}", include_str!("../../shaders/raycast.wgsl"));
+        let mut t = format!(
+            "{COMMON}{}{SHADING}",
+            include_str!("../../shaders/raycast.wgsl")
+        );
         for spec in &modes::SPECS {
             t.push_str(spec.shader);
         }
@@ -49,9 +52,14 @@ pub fn raycast() -> &'static str {
     })
 }
 
+/// How a pixel is lit and textured: in the shading pass's shader, and in the model's for the modes that
+/// shade their own pixels ([`modes::ModeSpec::shaded`]).
+const SHADING: &str = include_str!("../../shaders/shading.wgsl");
+
 /// The shading pass's shader, the same for every model.
 pub const SHADE: &str = concat!(
     include_str!("../../shaders/common.wgsl"),
+    include_str!("../../shaders/shading.wgsl"),
     include_str!("../../shaders/shade.wgsl")
 );
 pub const POINTS: &str = include_str!("../../shaders/points.wgsl");

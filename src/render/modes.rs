@@ -2,7 +2,9 @@
 //! builds its pipeline, binds its inputs, names it in the UI and checks its shader reads the row.
 //!
 //! Every mode's pass leaves the same outputs (the surface and statistics targets of
-//! [`super::frame`]), so modes compare pixel for pixel and all share the one shading pass.
+//! [`super::frame`]), so modes compare pixel for pixel and all share the one shading pass; a mode with a
+//! [`ModeSpec::shaded`] entry runs the shading pass's functions in its own pass where the frame has no
+//! texture, view or attributes, and leaves the same colour.
 
 use crate::scene::Mode;
 
@@ -86,6 +88,9 @@ pub struct ModeSpec {
     pub title: &'static str,
     /// Its pass reads the tile pass's starts ([`TILES`]).
     pub tiled: bool,
+    /// The entry point of its pass with the shading in it, which writes the colour target too
+    /// (`FsShaded`): a frame with no texture, view or attributes takes one pass instead of two.
+    pub shaded: Option<&'static str>,
 }
 
 /// The modes, in the order of [`Mode`]'s variants.
@@ -98,6 +103,8 @@ pub static SPECS: [ModeSpec; 4] = [
         eager: true,
         title: "general",
         tiled: true,
+        // Its shader is compiled again at every edit, and the lights would be a fifth of that.
+        shaded: None,
     },
     ModeSpec {
         mode: Mode::Exact,
@@ -110,6 +117,7 @@ pub static SPECS: [ModeSpec; 4] = [
         eager: false,
         title: "exact roots",
         tiled: false,
+        shaded: Some("fs_exact_shaded"),
     },
     ModeSpec {
         mode: Mode::Procedural,
@@ -125,6 +133,7 @@ pub static SPECS: [ModeSpec; 4] = [
         eager: false,
         title: "procedural roots",
         tiled: false,
+        shaded: None,
     },
     ModeSpec {
         mode: Mode::Robust,
@@ -137,6 +146,7 @@ pub static SPECS: [ModeSpec; 4] = [
         // and made its frames 5–10% slower (8×8 tiles; the paper's five models at 256² and 512²), and
         // with 4×4 tiles 13–19% and 7–27% slower (256²).
         tiled: false,
+        shaded: None,
     },
 ];
 

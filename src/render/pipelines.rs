@@ -31,6 +31,10 @@ pub(super) struct ShadeModule {
 /// The row boxes' buffer, and the bits of the box and `a` values it was made for.
 type RowBoxes = (Vec<u64>, wgpu::Buffer);
 
+/// The targets of a model pass that shades its own pixels ([`ModeSpec::shaded`]), at locations 0 to 2
+/// (`FsShaded` in shaders/modes/exact.wgsl).
+const SHADED_FORMATS: [wgpu::TextureFormat; 3] = [SURFACE.format, STATS.format, COLOUR.format];
+
 /// A model's compiled ray-casting pipelines.
 ///
 /// The eager modes' pipelines (general mode) are built with the module; the others on their first use,
@@ -47,6 +51,9 @@ pub struct ModelPipeline {
     pub(super) layouts: Arc<Vec<wgpu::BindGroupLayout>>,
     /// Per mode: its pipeline, once built.
     modes: Arc<Vec<OnceLock<wgpu::RenderPipeline>>>,
+    /// Per mode with a [`ModeSpec::shaded`] entry: that pass's pipeline, once built, for the frames
+    /// of [`ShadeKey::PLAIN`].
+    shaded: Arc<Vec<OnceLock<wgpu::RenderPipeline>>>,
     /// The tile pass's pipeline (`fs_tiles`), once built: for the first frame that prunes, as it costs
     /// a driver compile of the model's interval form.
     tiles: Arc<OnceLock<wgpu::RenderPipeline>>,
@@ -146,6 +153,7 @@ impl Gpu {
             module,
             layouts: Arc::new(layouts),
             modes: Arc::new(modes),
+            shaded: Arc::new(SPECS.iter().map(|_| OnceLock::new()).collect()),
             tiles: Arc::default(),
             tiles_layout: Arc::new(tiles_layout),
             attr: Arc::default(),
@@ -314,7 +322,7 @@ impl Gpu {
     /// tile pass's when `s` prunes, the shading pass for its texture), so that a benchmark can time
     /// compiling apart from frames.
     pub fn prepare(&self, p: &ModelPipeline, mode: Mode, s: &Settings) -> Result<(), RenderError> {
-        self.mode_pipeline(p, mode)?;
+        self.frame_pipeline(p, mode, ShadeKey::of(s, p.attributes))?;
         if s.prune && ModeSpec::of(mode).tiled {
             self.tiles_pipeline(p)?;
         }
@@ -375,6 +383,48 @@ impl Gpu {
                 None => Ok(made),
             }
         })
+    }
+
+    /// The pipeline a frame of `mode` with the shading `key` draws its model pass with, built on first
+    /// use, and whether that pass shades the pixels itself ([`ModeSpec::shaded`]), so that the frame
+    /// needs no shading pass.
+    pub(super) fn frame_pipeline<'p>(
+        &self,
+        p: &'p ModelPipeline,
+        mode: Mode,
+        key: ShadeKey,
+    ) -> Result<(&'p wgpu::RenderPipeline, bool), RenderError> {
+        let i = mode as usize;
+        let Some(entry) = self.shaded_entry(mode, key) else {
+            return Ok((self.mode_pipeline(p, mode)?, false));
+        };
+        let pipeline = build_once(&p.shaded[i], &p.building, || {
+            let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+            // The `override`s keep their defaults, which are the plain key's.
+            let made =
+                self.full_screen_pipeline(&p.module, &p.layouts[i], entry, &SHADED_FORMATS, &[]);
+            match pollster::block_on(scope.pop()) {
+                Some(e) => Err(RenderError::Gpu(e.to_string())),
+                None => Ok(made),
+            }
+        })?;
+        Ok((pipeline, true))
+    }
+
+    /// Whether a frame of `mode` with the settings `s` is shaded in its model pass, with no shading
+    /// pass ([`ModeSpec::shaded`]): with no texture, view or attributes, where the device takes the
+    /// three targets' bytes.
+    pub fn shades_in_its_pass(&self, p: &ModelPipeline, mode: Mode, s: &Settings) -> bool {
+        self.shaded_entry(mode, ShadeKey::of(s, p.attributes))
+            .is_some()
+    }
+
+    fn shaded_entry(&self, mode: Mode, key: ShadeKey) -> Option<&'static str> {
+        let limit = self.device.limits().max_color_attachment_bytes_per_sample;
+        let fits = bytes_per_sample(&SHADED_FORMATS) <= limit;
+        ModeSpec::of(mode)
+            .shaded
+            .filter(|_| fits && key == ShadeKey::PLAIN)
     }
 
     /// The shading pass for `key`, built on its first use and kept for the device's life: a small
@@ -477,4 +527,13 @@ impl Gpu {
                 cache: None,
             })
     }
+}
+
+/// What a pass writing `formats` takes of the device's `max_color_attachment_bytes_per_sample`, as
+/// wgpu counts it: each target's cost, aligned to its components.
+fn bytes_per_sample(formats: &[wgpu::TextureFormat]) -> u32 {
+    formats.iter().fold(0, |total, f| {
+        total.next_multiple_of(f.target_component_alignment().unwrap_or(1))
+            + f.target_pixel_byte_cost().unwrap_or(0)
+    })
 }

@@ -51,7 +51,7 @@ pub(super) struct Params {
     params: [[f32; 4]; 16],
 }
 
-/// What the shading pipeline is specialised for (the `override`s of `shaders/shade.wgsl`): the model's
+/// What the shading pipeline is specialised for (the `override`s of `shaders/shading.wgsl`): the model's
 /// texture or view, the morph target's texture and whether the model has attributes. The parameter
 /// block's `texture` words are made from the same key, so the two always agree.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -63,6 +63,15 @@ pub(super) struct ShadeKey {
 }
 
 impl ShadeKey {
+    /// No texture, view, morph target's texture or attributes: the `override`s' defaults, which a
+    /// pass that shades its own pixels is built with ([`super::modes::ModeSpec::shaded`]).
+    pub const PLAIN: ShadeKey = ShadeKey {
+        kind: 0,
+        view: false,
+        target: 0,
+        attributes: false,
+    };
+
     pub fn of(s: &Settings, attributes: bool) -> ShadeKey {
         let m = &s.material;
         ShadeKey {
@@ -245,6 +254,32 @@ mod tests {
             .collect();
         out.push(("(total)".into(), *span, 0));
         out
+    }
+
+    #[test]
+    fn the_plain_shading_key_is_the_overrides_defaults() {
+        // A pass that shades its own pixels is built without constants, so its overrides keep
+        // the WGSL's defaults: they must be the plain key's values.
+        let module = naga::front::wgsl::parse_str(super::super::SHADE).expect("the shader parses");
+        let defaults: Vec<(String, f64)> = module
+            .overrides
+            .iter()
+            .map(|(_, o)| {
+                let init = o.init.expect("every override has a default");
+                let value = match module.global_expressions[init] {
+                    naga::Expression::Literal(naga::Literal::U32(v)) => f64::from(v),
+                    naga::Expression::Literal(naga::Literal::Bool(b)) => f64::from(u8::from(b)),
+                    ref e => panic!("{:?}: {e:?}", o.name),
+                };
+                (o.name.clone().unwrap_or_default(), value)
+            })
+            .collect();
+        let plain: Vec<(String, f64)> = super::ShadeKey::PLAIN
+            .constants()
+            .iter()
+            .map(|(n, v)| (n.to_string(), *v))
+            .collect();
+        assert_eq!(defaults, plain);
     }
 
     #[test]

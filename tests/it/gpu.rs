@@ -658,3 +658,41 @@ fn a_frame_drawn_in_bands_is_the_frame_drawn_at_once() {
         }
     }
 }
+
+#[test]
+fn an_exact_frame_shaded_in_its_own_pass_has_the_shading_passs_colours() {
+    for name in ["torus.hf", "cup.hf"] {
+        let text = std::fs::read_to_string(common::examples_dir().join(name)).unwrap();
+        let program = compile(&text, &Options::default()).program.unwrap();
+        let s = settings_for(&text, &program, 64);
+        let mut marble = s.clone();
+        marble.material.texture.kind = hypercast::texture::TextureKind::Marble;
+        for (backend, gpu) in common::gpus() {
+            let pipeline = gpu.pipeline(&wgsl::generate(&program)).unwrap();
+            let frame = |s: &Settings| {
+                hypercast::shot::render_mode(&gpu, &pipeline, &program, s, Mode::Exact, 1)
+                    .unwrap()
+                    .frame
+            };
+            // Lavapipe takes the three targets; a texture needs the shading pass.
+            if backend == "vulkan" {
+                assert!(gpu.shades_in_its_pass(&pipeline, Mode::Exact, &s), "{name}");
+            }
+            assert!(!gpu.shades_in_its_pass(&pipeline, Mode::Exact, &marble));
+            assert!(!gpu.shades_in_its_pass(&pipeline, Mode::General, &s));
+            let own = frame(&s);
+            assert!(own.depth.iter().filter(|d| d.is_finite()).count() > 500);
+            // A reshade with the same look runs the shading pass over what the frame traced.
+            let again = gpu.reshade(own.clone(), &s).unwrap();
+            assert!(own.rgba == again.rgba, "{name} on {backend}");
+            // And a textured frame, shaded by the shading pass, is the reshade of the plain one.
+            let textured = frame(&marble);
+            let reshaded = gpu.reshade(own, &marble).unwrap();
+            assert!(
+                textured.rgba == reshaded.rgba,
+                "{name} on {backend}: marble"
+            );
+            assert_ne!(textured.rgba, again.rgba, "{name} on {backend}");
+        }
+    }
+}

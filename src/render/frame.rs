@@ -30,7 +30,7 @@ pub struct Frame {
     pub flags: Vec<u32>,
     /// Wall time of each frame, submission to completion (of a frame shaded again: those of its trace).
     pub frame_ms: Vec<f64>,
-    /// Each frame's GPU time from timestamp queries, first pass's start to the shading pass's end;
+    /// Each frame's GPU time from timestamp queries, first pass's start to the last one's end;
     /// empty where the adapter has no timestamps (or the frame was drawn in bands).
     pub gpu_ms: Vec<f64>,
     /// For a frame shaded again ([`Gpu::reshade`]), the wall time of that shading pass.

@@ -31,6 +31,9 @@ pub(super) struct ShadeModule {
 /// The row boxes' buffer, and the bits of the box and `a` values it was made for.
 type RowBoxes = (Vec<u64>, wgpu::Buffer);
 
+/// The targets of a mode's pass, at locations 0 and 1 (`FsOut` in shaders/raycast.wgsl).
+const MODEL_FORMATS: [wgpu::TextureFormat; 2] = [SURFACE.format, STATS.format];
+
 /// The targets of a model pass that shades its own pixels ([`ModeSpec::shaded`]), at locations 0 to 2
 /// (`FsShaded` in shaders/modes/exact.wgsl).
 const SHADED_FORMATS: [wgpu::TextureFormat; 3] = [SURFACE.format, STATS.format, COLOUR.format];
@@ -315,7 +318,7 @@ impl Gpu {
         layout: &wgpu::BindGroupLayout,
         entry: &str,
     ) -> wgpu::RenderPipeline {
-        self.full_screen_pipeline(module, layout, entry, &[SURFACE.format, STATS.format], &[])
+        self.full_screen_pipeline(module, layout, entry, &MODEL_FORMATS, &[])
     }
 
     /// Builds what a frame of `mode` with the settings `s` needs and has not built yet (its pipeline, the
@@ -337,7 +340,14 @@ impl Gpu {
         &self,
         p: &'p ModelPipeline,
     ) -> Result<(&'p wgpu::RenderPipeline, &'p wgpu::BindGroupLayout), RenderError> {
-        self.lazy_pass(p, &p.tiles, &p.tiles_layout, TILES_ENTRY, TILE_STARTS)
+        let pipeline = self.lazy_pass(
+            p,
+            &p.tiles,
+            &p.tiles_layout,
+            TILES_ENTRY,
+            &[TILE_STARTS.format],
+        )?;
+        Ok((pipeline, &p.tiles_layout))
     }
 
     /// The attribute pass's pipeline, built on first use, and its bind group layout.
@@ -345,27 +355,33 @@ impl Gpu {
         &self,
         p: &'p ModelPipeline,
     ) -> Result<(&'p wgpu::RenderPipeline, &'p wgpu::BindGroupLayout), RenderError> {
-        self.lazy_pass(p, &p.attr, &p.attr_layout, ATTRIBUTES_ENTRY, ATTRIBUTES)
+        let pipeline = self.lazy_pass(
+            p,
+            &p.attr,
+            &p.attr_layout,
+            ATTRIBUTES_ENTRY,
+            &[ATTRIBUTES.format],
+        )?;
+        Ok((pipeline, &p.attr_layout))
     }
 
-    /// A pass of the model's module besides its modes, with one output, built in `cell` on first use.
+    /// A pass of the model's module writing `formats`, built in `cell` on first use.
     fn lazy_pass<'p>(
         &self,
         p: &'p ModelPipeline,
         cell: &'p OnceLock<wgpu::RenderPipeline>,
-        layout: &'p wgpu::BindGroupLayout,
+        layout: &wgpu::BindGroupLayout,
         entry: &str,
-        output: super::frame::Target,
-    ) -> Result<(&'p wgpu::RenderPipeline, &'p wgpu::BindGroupLayout), RenderError> {
-        let pipeline = build_once(cell, &p.building, || {
+        formats: &[wgpu::TextureFormat],
+    ) -> Result<&'p wgpu::RenderPipeline, RenderError> {
+        build_once(cell, &p.building, || {
             let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-            let made = self.full_screen_pipeline(&p.module, layout, entry, &[output.format], &[]);
+            let made = self.full_screen_pipeline(&p.module, layout, entry, formats, &[]);
             match pollster::block_on(scope.pop()) {
                 Some(e) => Err(RenderError::Gpu(e.to_string())),
                 None => Ok(made),
             }
-        })?;
-        Ok((pipeline, layout))
+        })
     }
 
     /// The pipeline of `mode`, built on first use (in the IDE, on its render thread).
@@ -375,14 +391,8 @@ impl Gpu {
         mode: Mode,
     ) -> Result<&'p wgpu::RenderPipeline, RenderError> {
         let i = mode as usize;
-        build_once(&p.modes[i], &p.building, || {
-            let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-            let made = self.model_pass(&p.module, &p.layouts[i], ModeSpec::of(mode).entry);
-            match pollster::block_on(scope.pop()) {
-                Some(e) => Err(RenderError::Gpu(e.to_string())),
-                None => Ok(made),
-            }
-        })
+        let entry = ModeSpec::of(mode).entry;
+        self.lazy_pass(p, &p.modes[i], &p.layouts[i], entry, &MODEL_FORMATS)
     }
 
     /// The pipeline a frame of `mode` with the shading `key` draws its model pass with, built on first
@@ -398,16 +408,8 @@ impl Gpu {
         let Some(entry) = self.shaded_entry(mode, key) else {
             return Ok((self.mode_pipeline(p, mode)?, false));
         };
-        let pipeline = build_once(&p.shaded[i], &p.building, || {
-            let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-            // The `override`s keep their defaults, which are the plain key's.
-            let made =
-                self.full_screen_pipeline(&p.module, &p.layouts[i], entry, &SHADED_FORMATS, &[]);
-            match pollster::block_on(scope.pop()) {
-                Some(e) => Err(RenderError::Gpu(e.to_string())),
-                None => Ok(made),
-            }
-        })?;
+        // Built without constants: the `override`s keep their defaults, which are the plain key's.
+        let pipeline = self.lazy_pass(p, &p.shaded[i], &p.layouts[i], entry, &SHADED_FORMATS)?;
         Ok((pipeline, true))
     }
 

@@ -113,30 +113,25 @@ impl Gpu {
         }))
         .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
         let info = adapter.get_info();
-        let (device, queue) = pollster::block_on(
-            adapter.request_device(&wgpu::DeviceDescriptor {
-                label: Some("hypercast"),
-                // Timestamps where the adapter has them: the benchmark's frame times are then the GPU's.
-                required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
-                required_limits: wgpu::Limits {
-                    // A pass reads up to five storage blocks (uniforms::storage_entry); the downlevel
-                    // default is four.
-                    max_storage_buffers_per_shader_stage: adapter
-                        .limits()
-                        .max_storage_buffers_per_shader_stage
-                        .min(8),
-                    // A pass that shades its own pixels writes three targets, 40 bytes a pixel
-                    // (`modes::ModeSpec::shaded`); the downlevel default is 32. Where the adapter has
-                    // less, such frames take the shading pass instead.
-                    max_color_attachment_bytes_per_sample: adapter
-                        .limits()
-                        .max_color_attachment_bytes_per_sample
-                        .clamp(32, 64),
-                    ..wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits())
-                },
-                ..Default::default()
-            }),
-        )
+        let limits = adapter.limits();
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("hypercast"),
+            // Timestamps where the adapter has them: the benchmark's frame times are then the GPU's.
+            required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
+            required_limits: wgpu::Limits {
+                // A pass reads up to five storage blocks (uniforms::storage_entry); the downlevel
+                // default is four.
+                max_storage_buffers_per_shader_stage:
+                    limits.max_storage_buffers_per_shader_stage.min(8),
+                // A pass that shades its own pixels writes three targets, 40 bytes a pixel
+                // (`modes::ModeSpec::shaded`); the downlevel default is 32. Where the adapter has
+                // less, such frames take the shading pass instead.
+                max_color_attachment_bytes_per_sample:
+                    limits.max_color_attachment_bytes_per_sample.clamp(32, 64),
+                ..wgpu::Limits::downlevel_defaults().using_resolution(limits)
+            },
+            ..Default::default()
+        }))
         .map_err(|e| RenderError::Device(e.to_string()))?;
         Ok(Gpu::with_device(device, queue, info))
     }

@@ -928,11 +928,9 @@ fn soft_inside_along(
     }
     cuts.sort_by(f64::total_cmp);
     cuts.dedup();
+    // Sorted and without repeats (`dedup` takes -0 for 0 too), so each piece has a < b.
     for w in cuts.windows(2) {
         let (a, b) = (w[0], w[1]);
-        if b <= a {
-            continue;
-        }
         let (tm, hw) = (0.5 * (a + b), 0.5 * (b - a));
         // The sum on this piece in s, t = tm + hw·s, over the terms active at its middle.
         let mut p = [0.0; MAX_COEFFICIENTS];
